@@ -1,0 +1,1 @@
+// Scenario I/O arrives with issue 3.

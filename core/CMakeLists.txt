@@ -1,0 +1,15 @@
+# The physics and control core: Eigen and Bullet only, no Qt.
+add_library(slidingarm_core STATIC)
+add_library(slidingarm::core ALIAS slidingarm_core)
+slidingarm_target_settings(slidingarm_core)
+target_include_directories(slidingarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slidingarm_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE PkgConfig::BULLET)
+
+# Each room lists its own sources.
+add_subdirectory(params)
+add_subdirectory(dynamics)
+add_subdirectory(fuzzy)
+add_subdirectory(control)
+add_subdirectory(sim)

@@ -1,0 +1,120 @@
+#pragma once
+/// @file ControlParams.h
+/// Every controller gain, grouped by the term it belongs to. Controllers that
+/// share a term share its values, so a comparison is fair by construction.
+
+#include <span>
+#include <string_view>
+
+#include "control/SwitchingFunction.h"
+#include "params/Param.h"
+
+namespace sa {
+
+/// The controllers on offer; names as in scenario files and on the command line.
+enum class ControllerKind {
+    NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
+    Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
+    Fsmc,      ///< "fsmc": linear surface, fuzzy switching function (Hamzaoui et al. 2004)
+    Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
+    Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
+    Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
+    Ctc,       ///< "ctc": computed-torque PD
+};
+
+std::string_view toString(ControllerKind k);
+bool parseController(std::string_view s, ControllerKind& out);
+/// All controllers, in the order the comparison table lists them.
+std::span<const ControllerKind> allControllers();
+
+/// Which controller runs, and the switching function every sliding-mode law uses.
+struct ControllerChoice {
+    ControllerKind kind = ControllerKind::NftsmcT2;
+    SwitchingKind switching = SwitchingKind::Saturation;
+    double boundaryLayer = 0.05;  ///< φ of sat(S/φ) and tanh(S/φ); the fuzzy switching width of fsmc
+
+    static std::span<const Field<ControllerChoice>> fields();
+    static std::span<const ChoiceField<ControllerChoice>> choices();
+    void check(std::string_view) const {}
+};
+
+/// The reaching law shared by every sliding-mode controller (eq. 18):
+/// Γs = −M̂ [k01 S + (k02 + a0 + a1‖q‖ + a2‖q̇‖²) sw(S)].
+struct ReachingParams {
+    double k01 = 5.0;  ///< linear reaching gain k₀₁ (eq. 18)
+    double k02 = 0.5;  ///< constant reaching gain k₀₂ (eq. 18)
+    double a0 = 2.0;   ///< uncertainty bound a₀ (eq. 8)
+    double a1 = 0.5;   ///< uncertainty bound a₁, per rad (eq. 8)
+    double a2 = 0.2;   ///< uncertainty bound a₂, per (rad/s)² (eq. 8)
+
+    static std::span<const Field<ReachingParams>> fields();
+    static std::span<const ChoiceField<ReachingParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+};
+
+/// The paper's surface (9): S = e + k1|e|^α sign(e) + k2|ė|^β sign(ė), 1 < β < 2, α > β.
+struct NftsmcParams {
+    double k1 = 2.0;
+    double k2 = 0.5;
+    double alpha = 2.0;
+    double beta = 1.5;
+
+    static std::span<const Field<NftsmcParams>> fields();
+    static std::span<const ChoiceField<NftsmcParams>> choices() { return {}; }
+    /// α > β
+    void check(std::string_view section) const;
+};
+
+/// The linear surface s = ė + λ e of smc and fsmc.
+struct LinearSurfaceParams {
+    double lambda = 5.0;  ///< 1/s
+
+    static std::span<const Field<LinearSurfaceParams>> fields();
+    static std::span<const ChoiceField<LinearSurfaceParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+};
+
+/// Terminal surface s = ė + b |e|^γ sign(e), 0 < γ < 1.
+struct TsmcParams {
+    double b = 5.0;
+    double gamma = 0.6;  ///< γ = q/p, e.g. 3/5
+    double maxSingular = 50.0;  ///< cap on |e|^(γ−1) so the singular term stays finite, 1/rad^(1−γ)
+
+    static std::span<const Field<TsmcParams>> fields();
+    static std::span<const ChoiceField<TsmcParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+};
+
+/// Nonsingular terminal surface s = e + (1/b) |ė|^(p/q) sign(ė), 1 < p/q < 2.
+struct NtsmcParams {
+    double b = 2.0;
+    double pq = 1.5;  ///< p/q
+
+    static std::span<const Field<NtsmcParams>> fields();
+    static std::span<const ChoiceField<NtsmcParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+};
+
+/// Computed torque Γ = M0 (q̈d − kd ė − kp e) + C0 q̇ + G0.
+struct CtcParams {
+    double kp = 25.0;  ///< 1/s²
+    double kd = 10.0;  ///< 1/s
+
+    static std::span<const Field<CtcParams>> fields();
+    static std::span<const ChoiceField<CtcParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+};
+
+/// All gains of all controllers: the part of a scenario a controller reads, and
+/// what the window changes live.
+struct ControlParams {
+    ControllerChoice controller;
+    ReachingParams reaching;
+    NftsmcParams nftsmc;
+    LinearSurfaceParams linear;
+    TsmcParams tsmc;
+    NtsmcParams ntsmc;
+    CtcParams ctc;
+};
+
+}  // namespace sa

@@ -1,0 +1,22 @@
+#pragma once
+/// @file SwitchingFunction.h
+/// The discontinuity of the reaching law and its smooth replacements (NOTES §4).
+
+#include <string_view>
+
+namespace sa {
+
+enum class SwitchingKind {
+    Sign,        ///< sign(S): the paper's choice; chatters
+    Saturation,  ///< sat(S/φ): linear inside the boundary layer |S| < φ
+    Tanh,        ///< tanh(S/φ)
+};
+
+std::string_view toString(SwitchingKind k);
+/// Parses "sign", "sat", "tanh"; returns false otherwise.
+bool parseSwitching(std::string_view s, SwitchingKind& out);
+
+/// The switching function applied to one sliding variable s, with boundary layer phi > 0.
+double switching(SwitchingKind kind, double s, double phi);
+
+}  // namespace sa

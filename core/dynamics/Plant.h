@@ -1,0 +1,53 @@
+#pragma once
+/// @file Plant.h
+/// The simulated arm: something that advances the state under a torque.
+
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "dynamics/ArmParams.h"
+#include "dynamics/Types.h"
+#include "params/Param.h"
+
+namespace sa {
+
+/// Which simulator stands for the real arm.
+enum class PlantKind {
+    Bullet,    ///< btMultiBody in double precision (the default)
+    Analytic,  ///< RK4 on the correct model
+    Paper,     ///< RK4 on the paper's printed equations (wrong Coriolis sign)
+};
+
+std::string_view toString(PlantKind k);
+/// Parses "bullet", "analytic" or "paper"; returns false otherwise.
+bool parsePlantKind(std::string_view s, PlantKind& out);
+
+/// Settings of the plant.
+struct PlantParams {
+    PlantKind kind = PlantKind::Bullet;
+    int substeps = 1;  ///< integrator steps per control period
+
+    static std::span<const Field<PlantParams>> fields();
+    static std::span<const ChoiceField<PlantParams>> choices();
+    void check(std::string_view) const {}
+};
+
+/// Advances the arm's state under a generalized force in the paper's absolute coordinates.
+class Plant {
+public:
+    virtual ~Plant() = default;
+    /// Places the arm at x, at rest in the integrator's memory.
+    virtual void reset(const ArmState& x) = 0;
+    /// Holds the generalized force Γ (N·m, absolute coordinates) for dt seconds.
+    virtual void advance(const Vec2& torque, double dt) = 0;
+    [[nodiscard]] virtual ArmState state() const = 0;
+    /// Changes the physical parameters, keeping the current state (used for live uncertainty).
+    virtual void setArm(const ArmParams& p) = 0;
+    [[nodiscard]] virtual std::string_view name() const = 0;
+};
+
+/// Builds the plant of the given kind with the plant's true (perturbed) parameters.
+std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm);
+
+}  // namespace sa

@@ -1,0 +1,45 @@
+#pragma once
+/// @file TypeReducer.h
+/// Type reduction of an interval type-2 rule base's output (paper, section II).
+
+#include <span>
+#include <string_view>
+
+namespace sa {
+
+/// The type reducers on offer (NOTES §3).
+enum class TypeReducerKind {
+    Paper,         ///< eq. (1)–(2): lower firings with w_l, upper firings with w_r
+    KarnikMendel,  ///< exact centre-of-sets interval, iterative KM
+    EnhancedKM,    ///< exact interval, Wu & Mendel 2009
+    Eiasc,         ///< exact interval, enhanced iterative algorithm with stop condition
+    NieTan,        ///< closed form: mean of lower and upper firings as type-1 weights
+    Type1,         ///< upper firings only: the type-1 system of the upper membership functions
+};
+
+std::string_view toString(TypeReducerKind k);
+/// Parses "paper", "km", "ekm", "eiasc", "nie-tan", "type1"; returns false otherwise.
+bool parseTypeReducer(std::string_view s, TypeReducerKind& out);
+
+/// The type-reduced interval [y_l, y_r].
+struct Interval {
+    double l = 0.0;
+    double r = 0.0;
+    bool fired = true;  ///< false when no rule fired: then l = r = 0 by definition
+    [[nodiscard]] double mid() const { return 0.5 * (l + r); }  ///< eq. (2)
+};
+
+/// Reduces rules with consequent intervals [yl_i, yr_i] and firing intervals
+/// [lower_i, upper_i] (0 ≤ lower_i ≤ upper_i) to [y_l, y_r]. The spans have equal length.
+/// For the exact reducers (KM, EKM, EIASC) the result is the interval of
+/// Σ y_i f_i / Σ f_i over all f_i ∈ [lower_i, upper_i]. Nie–Tan, Type1 and,
+/// when every lower firing is zero, the paper's y_l give a degenerate or
+/// fallback result documented in TypeReducer.cpp.
+Interval typeReduce(TypeReducerKind kind, std::span<const double> yl, std::span<const double> yr,
+                    std::span<const double> lower, std::span<const double> upper);
+
+/// The crisp output: the midpoint of the interval (eq. 2); Nie–Tan's and Type1's value directly.
+double defuzzify(TypeReducerKind kind, std::span<const double> yl, std::span<const double> yr,
+                 std::span<const double> lower, std::span<const double> upper);
+
+}  // namespace sa

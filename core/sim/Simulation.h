@@ -1,0 +1,79 @@
+#pragma once
+/// @file Simulation.h
+/// The fixed-step loop: reference, controller, zero-order hold, plant, metrics, recorder.
+
+#include <memory>
+#include <string>
+
+#include "control/Controller.h"
+#include "dynamics/Plant.h"
+#include "sim/Metrics.h"
+#include "sim/Recorder.h"
+#include "sim/Scenario.h"
+
+namespace sa {
+
+/// Why a run stopped, if it did.
+enum class RunStatus { Running, Finished, Diverged };
+
+/// One run of a scenario. Owns the plant and the controller; not thread-safe:
+/// one thread steps it (the window's worker or the command line).
+class Simulation {
+public:
+    /// Validates s (throws ValidationError) and builds plant and controller.
+    explicit Simulation(const Scenario& s, std::size_t recordCap = Recorder::kDefaultCap);
+    ~Simulation();
+
+    /// Back to t = 0 at the initial state; applies every setting, including
+    /// those that need a reset (plant, initial state, rate).
+    void reset();
+
+    /// Takes a new scenario. Gains, switching, disturbance, reference, uncertainty,
+    /// torque limit and the fuzzy model act from the next step; plant kind, substeps,
+    /// initial state and rate wait for reset(). Throws ValidationError and keeps the
+    /// old settings when s is invalid.
+    void setScenario(const Scenario& s);
+    [[nodiscard]] const Scenario& scenario() const { return pending_; }
+
+    /// One control period; returns the sample recorded for it. Does nothing once
+    /// the run diverged. Does not stop at the scenario's duration: see finished().
+    const Sample& step();
+    /// Steps until the duration is reached or the run diverges.
+    RunStatus runToEnd();
+
+    [[nodiscard]] double time() const { return t_; }
+    [[nodiscard]] double dt() const { return dt_; }
+    [[nodiscard]] long stepCount() const { return steps_; }
+    /// Number of control steps in the scenario's duration.
+    [[nodiscard]] long totalSteps() const;
+    [[nodiscard]] bool finished() const { return steps_ >= totalSteps(); }
+    [[nodiscard]] RunStatus status() const;
+    /// When diverged: the time and the state, in words.
+    [[nodiscard]] const std::string& divergenceMessage() const { return message_; }
+
+    [[nodiscard]] ArmState state() const;
+    [[nodiscard]] const Controller& controller() const { return *controller_; }
+    [[nodiscard]] const NominalModel& nominalModel() const { return *model_; }
+    [[nodiscard]] const Metrics& metrics() const { return metrics_; }
+    [[nodiscard]] const Recorder& recorder() const { return recorder_; }
+    [[nodiscard]] const Sample& lastSample() const { return last_; }
+
+private:
+    void rebuildModelAndController();
+
+    Scenario active_;   // what the loop runs now
+    Scenario pending_;  // latest settings; reset-only fields move to active_ at reset()
+    std::unique_ptr<Plant> plant_;
+    std::shared_ptr<const NominalModel> model_;
+    std::unique_ptr<Controller> controller_;
+    Metrics metrics_;
+    Recorder recorder_;
+    Sample last_;
+    double t_ = 0.0;
+    double dt_ = 1e-3;
+    long steps_ = 0;
+    bool diverged_ = false;
+    std::string message_;
+};
+
+}  // namespace sa

@@ -1,0 +1,5 @@
+add_subdirectory(params)
+add_subdirectory(dynamics)
+add_subdirectory(fuzzy)
+add_subdirectory(control)
+add_subdirectory(sim)

@@ -1,0 +1,1 @@
+// The window arrives with issue 4.
