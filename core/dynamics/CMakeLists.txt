@@ -1,1 +1,1 @@
-target_sources(slidingarm_core PRIVATE ArmParams.cpp)
+target_sources(slidingarm_core PRIVATE ArmParams.cpp ArmModel.cpp)
