@@ -28,6 +28,7 @@ if(SLIDINGARM_BUILD_APP)
   qt_standard_project_setup()
   add_subdirectory(ui)
   add_subdirectory(app)
+  add_subdirectory(packaging)
 endif()
 
 if(SLIDINGARM_BUILD_TESTS)

@@ -1,0 +1,1 @@
+# Install rules, desktop integration and CPack (issue 7).
