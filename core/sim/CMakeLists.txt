@@ -1,1 +1,6 @@
-target_sources(slidingarm_core PRIVATE)
+target_sources(slidingarm_core PRIVATE
+  Disturbance.cpp
+  Metrics.cpp
+  Reference.cpp
+  Scenario.cpp
+  Simulation.cpp)

@@ -10,17 +10,17 @@ namespace sa {
 
 /// The figures of one joint.
 struct JointMetrics {
-    double rmsError = 0.0;        ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
-    double maxErrorAfter = 0.0;   ///< rad, max |e| for t ≥ settling window
-    double settlingTime = 0.0;    ///< s, last time |e| exceeded the tolerance (0 if never)
-    double torqueEnergy = 0.0;    ///< N²m²s, ∫ τ² dt
-    double chattering = 0.0;      ///< N·m/s, total variation of τ per second
-    double maxTorque = 0.0;       ///< N·m, max |τ|
+    double rmsError = 0.0;       ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
+    double maxErrorAfter = 0.0;  ///< rad, max |e| for t ≥ settling window
+    double settlingTime = 0.0;   ///< s, last time |e| exceeded the tolerance (0 if never)
+    double torqueEnergy = 0.0;   ///< N²m²s, ∫ τ² dt
+    double chattering = 0.0;     ///< N·m/s, total variation of τ per second
+    double maxTorque = 0.0;      ///< N·m, max |τ|
 };
 
 /// Accumulates JointMetrics over a run.
 class Metrics {
-public:
+  public:
     /// settleWindow: start of the window for maxErrorAfter; tolerance: rad, for settlingTime.
     Metrics(double settleWindow = 5.0, double tolerance = 0.01);
     void reset();
@@ -31,11 +31,12 @@ public:
     [[nodiscard]] double settleWindow() const { return window_; }
     [[nodiscard]] double tolerance() const { return tol_; }
 
-private:
+  private:
     double window_, tol_;
     long n_ = 0;
     double duration_ = 0.0;
-    std::array<double, 2> sumE2_{}, maxAfter_{}, lastOut_{}, energy_{}, tv_{}, maxTau_{}, prevTau_{};
+    std::array<double, 2> sumE2_{}, maxAfter_{}, lastOut_{}, energy_{}, tv_{}, maxTau_{},
+        prevTau_{};
     bool havePrev_ = false;
 };
 

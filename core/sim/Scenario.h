@@ -28,12 +28,12 @@ struct InitialState {
 
 /// The fixed-step loop and its metrics.
 struct LoopParams {
-    double duration = 20.0;        ///< s
-    double rate = 1000.0;          ///< Hz, control rate; the torque is held between steps
-    double torqueLimit = 0.0;      ///< N·m per joint; 0 means unlimited
-    double settleWindow = 5.0;     ///< s, start of the window for the max-error metric
-    double settleTolerance = 0.01; ///< rad, band for the settling time
-    double divergeLimit = 1.0e3;   ///< |q| (rad) or |q̇| (rad/s) beyond which the run is stopped
+    double duration = 20.0;         ///< s
+    double rate = 1000.0;           ///< Hz, control rate; the torque is held between steps
+    double torqueLimit = 0.0;       ///< N·m per joint; 0 means unlimited
+    double settleWindow = 5.0;      ///< s, start of the window for the max-error metric
+    double settleTolerance = 0.01;  ///< rad, band for the settling time
+    double divergeLimit = 1.0e3;    ///< |q| (rad) or |q̇| (rad/s) beyond which the run is stopped
 
     static std::span<const Field<LoopParams>> fields();
     static std::span<const ChoiceField<LoopParams>> choices() { return {}; }
@@ -46,8 +46,8 @@ inline constexpr double kMaxSteps = 1.0e8;
 
 /// One run: the arm, the plant, the controller and its gains, the reference and the disturbance.
 struct Scenario {
-    ArmParams arm;                 ///< nominal parameters (the controller's belief)
-    UncertaintyParams uncertainty; ///< how the plant differs from them
+    ArmParams arm;                  ///< nominal parameters (the controller's belief)
+    UncertaintyParams uncertainty;  ///< how the plant differs from them
     PlantParams plant;
     InitialState initial;
     ReferenceParams reference;

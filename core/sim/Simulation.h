@@ -19,7 +19,7 @@ enum class RunStatus { Running, Finished, Diverged };
 /// One run of a scenario. Owns the plant and the controller; not thread-safe:
 /// one thread steps it (the window's worker or the command line).
 class Simulation {
-public:
+  public:
     /// Validates s (throws ValidationError) and builds plant and controller.
     explicit Simulation(const Scenario& s, std::size_t recordCap = Recorder::kDefaultCap);
     ~Simulation();
@@ -58,7 +58,7 @@ public:
     [[nodiscard]] const Recorder& recorder() const { return recorder_; }
     [[nodiscard]] const Sample& lastSample() const { return last_; }
 
-private:
+  private:
     void rebuildModelAndController();
 
     Scenario active_;   // what the loop runs now

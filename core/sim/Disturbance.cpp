@@ -1,0 +1,32 @@
+#include "sim/Disturbance.h"
+
+#include <array>
+#include <cmath>
+
+namespace sa {
+
+std::span<const Field<DisturbanceParams>> DisturbanceParams::fields() {
+    static const std::array<Field<DisturbanceParams>, 2> table{{
+        field<&DisturbanceParams::amplitude>(
+            {"amplitude",
+             "A",
+             "",
+             {0.0, 1000.0},
+             "scale of Γ_ext = A (0.2 sin ωt + 0.1 sin 2ωt); 1 is the paper's, 0 turns it off"}),
+        field<&DisturbanceParams::frequency>({"frequency",
+                                              "ω",
+                                              "rad/s",
+                                              {0.0, 1000.0},
+                                              "angular frequency of Γ_ext; 1 is the paper's"}),
+    }};
+    return table;
+}
+
+Vec2 disturbance(const DisturbanceParams& p, double t) {
+    // Section V: Γ_ext(t) = 0.2 sin t + 0.1 sin 2t on each joint.
+    const double wt = p.frequency * t;
+    const double d = p.amplitude * (0.2 * std::sin(wt) + 0.1 * std::sin(2.0 * wt));
+    return {d, d};
+}
+
+}  // namespace sa

@@ -1,0 +1,46 @@
+#include "sim/Metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sa {
+
+Metrics::Metrics(double settleWindow, double tolerance) : window_(settleWindow), tol_(tolerance) {}
+
+void Metrics::reset() {
+    *this = Metrics(window_, tol_);
+}
+
+void Metrics::add(const Sample& s, double dt) {
+    ++n_;
+    duration_ += dt;
+    for (std::size_t j = 0; j < 2; ++j) {
+        const double e = std::abs(s.e[j]);
+        const double tau = s.tau[j];
+        sumE2_[j] += e * e;
+        if (s.t >= window_) maxAfter_[j] = std::max(maxAfter_[j], e);
+        if (e > tol_) lastOut_[j] = s.t;
+        // The torque is held for dt (zero-order hold), so ∫τ² dt is exact for it.
+        energy_[j] += tau * tau * dt;
+        if (havePrev_) tv_[j] += std::abs(tau - prevTau_[j]);
+        maxTau_[j] = std::max(maxTau_[j], std::abs(tau));
+        prevTau_[j] = tau;
+    }
+    havePrev_ = true;
+}
+
+std::array<JointMetrics, 2> Metrics::joints() const {
+    std::array<JointMetrics, 2> out{};
+    if (n_ == 0) return out;
+    for (std::size_t j = 0; j < 2; ++j) {
+        out[j].rmsError = std::sqrt(sumE2_[j] / static_cast<double>(n_));  // Table I's "MSTE"
+        out[j].maxErrorAfter = maxAfter_[j];
+        out[j].settlingTime = lastOut_[j];
+        out[j].torqueEnergy = energy_[j];
+        out[j].chattering = duration_ > 0.0 ? tv_[j] / duration_ : 0.0;
+        out[j].maxTorque = maxTau_[j];
+    }
+    return out;
+}
+
+}  // namespace sa

@@ -1,0 +1,153 @@
+#include "sim/Reference.h"
+
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "sim/Number.h"
+
+namespace sa {
+
+namespace {
+
+constexpr std::array<std::string_view, 4> kNames{"sine", "square", "step", "sines"};
+
+// Joint 2 of the sum of sines lags joint 1 by a quarter period, as cos lags sin in the
+// paper's sine reference, so the two joints do not move in lockstep.
+constexpr double kSinesPhase = std::numbers::pi / 2.0;
+
+// A (sin θ + ½ sin 2θ + ¼ sin 3θ) with θ = ωt + φ, and its time derivatives.
+void sumOfSines(double a, double w, double t, double phase, double& q, double& dq, double& ddq) {
+    q = dq = ddq = 0.0;
+    const std::array<double, 3> weight{1.0, 0.5, 0.25};
+    for (int k = 1; k <= 3; ++k) {
+        const double th = k * (w * t + phase);
+        const double c = a * weight[k - 1];
+        q += c * std::sin(th);
+        dq += c * k * w * std::cos(th);
+        ddq -= c * k * k * w * w * std::sin(th);
+    }
+}
+
+// The square wave of unit amplitude: a rising edge −1 → 1 on [kT, kT + rise], a falling
+// one 1 → −1 on [kT + T/2, kT + T/2 + rise]. Returns w, ẇ, ẅ.
+Smoothstep unitSquare(double period, double rise, double t) {
+    double tau = std::fmod(t, period);
+    if (tau < 0.0) tau += period;
+    const bool rising = tau < 0.5 * period;
+    const double sign = rising ? 1.0 : -1.0;
+    const Smoothstep e = smoothstep((rising ? tau : tau - 0.5 * period) / rise);
+    return {-sign + 2.0 * sign * e.s, 2.0 * sign * e.ds / rise, 2.0 * sign * e.dds / (rise * rise)};
+}
+
+}  // namespace
+
+std::string_view toString(ReferenceKind k) {
+    return kNames[static_cast<std::size_t>(k)];
+}
+
+bool parseReference(std::string_view s, ReferenceKind& out) {
+    for (std::size_t i = 0; i < kNames.size(); ++i) {
+        if (kNames[i] == s) {
+            out = static_cast<ReferenceKind>(i);
+            return true;
+        }
+    }
+    return false;
+}
+
+Smoothstep smoothstep(double u) {
+    if (u <= 0.0) return {0.0, 0.0, 0.0};
+    if (u >= 1.0) return {1.0, 0.0, 0.0};
+    const double u2 = u * u;
+    const double v = 1.0 - u;
+    return {u2 * u * (10.0 - 15.0 * u + 6.0 * u2), 30.0 * u2 * v * v,
+            60.0 * u * v * (1.0 - 2.0 * u)};
+}
+
+std::span<const Field<ReferenceParams>> ReferenceParams::fields() {
+    constexpr double pi = std::numbers::pi;
+    static const std::array<Field<ReferenceParams>, 6> table{{
+        field<&ReferenceParams::amplitude1>(
+            {"amplitude1", "A₁", "rad", {0.0, pi}, "amplitude of joint 1 (sine, square, sines)"}),
+        field<&ReferenceParams::amplitude2>(
+            {"amplitude2", "A₂", "rad", {0.0, pi}, "amplitude of joint 2 (sine, square, sines)"}),
+        field<&ReferenceParams::frequency>({"frequency",
+                                            "ω",
+                                            "rad/s",
+                                            {0.0, 100.0, true, false},
+                                            "angular frequency; the square's period is 2π/ω"}),
+        field<&ReferenceParams::riseTime>({"riseTime",
+                                           "",
+                                           "s",
+                                           {0.0, 100.0, true, false},
+                                           "duration of each quintic edge (square, step)"}),
+        field<&ReferenceParams::step1>({"step1", "", "rad", {-pi, pi}, "target of joint 1 (step)"}),
+        field<&ReferenceParams::step2>({"step2", "", "rad", {-pi, pi}, "target of joint 2 (step)"}),
+    }};
+    return table;
+}
+
+std::span<const ChoiceField<ReferenceParams>> ReferenceParams::choices() {
+    static const std::array<ChoiceField<ReferenceParams>, 1> table{{
+        {"kind", "the desired trajectory q_d(t)", kNames,
+         [](const ReferenceParams& p) { return toString(p.kind); },
+         [](ReferenceParams& p, std::string_view s) { return parseReference(s, p.kind); }},
+    }};
+    return table;
+}
+
+void ReferenceParams::check(std::string_view section) const {
+    // Two edges per period must not overlap, or the wave never reaches ±A.
+    const double halfPeriod = std::numbers::pi / frequency;
+    if (kind == ReferenceKind::Square && riseTime > halfPeriod) {
+        const std::string name = qualified(section, "riseTime");
+        std::string msg = name;
+        msg += " = ";
+        msg += detail::number(riseTime);
+        msg += ": must not exceed half the square's period, π/ω = ";
+        msg += detail::number(halfPeriod);
+        msg += " s";
+        throw ValidationError(name, msg);
+    }
+}
+
+ReferenceSample evaluateReference(const ReferenceParams& p, double t) {
+    return evaluateReference(p, t, Vec2::Zero());
+}
+
+ReferenceSample evaluateReference(const ReferenceParams& p, double t, const Vec2& start) {
+    ReferenceSample r;
+    const Vec2 amp(p.amplitude1, p.amplitude2);
+    const double w = p.frequency;
+    switch (p.kind) {
+        case ReferenceKind::PaperSine:  // section V: q1d = sin t, q2d = cos t
+            r.q = {amp[0] * std::sin(w * t), amp[1] * std::cos(w * t)};
+            r.dq = {amp[0] * w * std::cos(w * t), -amp[1] * w * std::sin(w * t)};
+            r.ddq = -w * w * r.q;
+            break;
+        case ReferenceKind::Square: {
+            const Smoothstep u = unitSquare(2.0 * std::numbers::pi / w, p.riseTime, t);
+            r.q = u.s * amp;
+            r.dq = u.ds * amp;
+            r.ddq = u.dds * amp;
+            break;
+        }
+        case ReferenceKind::Step: {
+            const Smoothstep u = smoothstep(t / p.riseTime);
+            const Vec2 jump = Vec2(p.step1, p.step2) - start;
+            r.q = start + u.s * jump;
+            r.dq = (u.ds / p.riseTime) * jump;
+            r.ddq = (u.dds / (p.riseTime * p.riseTime)) * jump;
+            break;
+        }
+        case ReferenceKind::SumOfSines:
+            sumOfSines(amp[0], w, t, 0.0, r.q[0], r.dq[0], r.ddq[0]);
+            sumOfSines(amp[1], w, t, kSinesPhase, r.q[1], r.dq[1], r.ddq[1]);
+            break;
+    }
+    return r;
+}
+
+}  // namespace sa

@@ -1,0 +1,195 @@
+#include "sim/Simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <type_traits>
+
+#include "fuzzy/FuzzyNominalModel.h"
+
+namespace sa {
+
+namespace {
+
+Vec2 startPose(const Scenario& s) {
+    return {s.initial.q1, s.initial.q2};
+}
+
+ArmState initialState(const Scenario& s) {
+    return {{s.initial.q1, s.initial.q2}, {s.initial.dq1, s.initial.dq2}};
+}
+
+// True when every field and choice of two parameter structs holds the same value.
+template <class T>
+bool sameValues(const T& a, const T& b) {
+    for (const auto& f : T::fields())
+        if (f.get(a) != f.get(b)) return false;
+    for (const auto& c : T::choices())
+        if (c.get(a) != c.get(b)) return false;
+    return true;
+}
+
+// Copies the fields of `from` whose table marks them needsReset into `to`.
+template <class T>
+void keepResetOnly(const T& from, T& to) {
+    for (const auto& f : T::fields())
+        if (f.info.needsReset) f.set(to, f.get(from));
+    for (const auto& c : T::choices())
+        if (c.needsReset) c.set(to, c.get(from));
+}
+
+// keepResetOnly over every section, matched by name (the tables decide what waits).
+void keepResetOnly(const Scenario& from, Scenario& to) {
+    forEachSection(to, [&](std::string_view name, auto& toSection) {
+        using T = std::remove_cvref_t<decltype(toSection)>;
+        forEachSection(from, [&](std::string_view fromName, const auto& fromSection) {
+            if constexpr (std::is_same_v<T, std::remove_cvref_t<decltype(fromSection)>>) {
+                if (fromName == name) keepResetOnly(fromSection, toSection);
+            }
+        });
+    });
+}
+
+bool stateOk(const ArmState& x, double limit) {
+    for (int j = 0; j < 2; ++j) {
+        // Written so that NaN fails too.
+        if (!(std::abs(x.q[j]) <= limit) || !(std::abs(x.dq[j]) <= limit)) return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& s, std::size_t recordCap)
+    : active_(s), pending_(s), recorder_(recordCap) {
+    validate(s);
+    reset();
+}
+
+Simulation::~Simulation() = default;
+
+long Simulation::totalSteps() const {
+    return std::lround(active_.loop.duration * active_.loop.rate);
+}
+
+RunStatus Simulation::status() const {
+    if (diverged_) return RunStatus::Diverged;
+    return finished() ? RunStatus::Finished : RunStatus::Running;
+}
+
+ArmState Simulation::state() const {
+    return plant_->state();
+}
+
+void Simulation::rebuildModelAndController() {
+    if (usesFuzzyModel(active_.control.controller.kind))
+        model_ = std::make_shared<FuzzyNominalModel>(active_.arm, active_.fuzzy);
+    else
+        model_ = std::make_shared<ExactNominalModel>(active_.arm);
+    controller_ = makeController(active_.control, model_);
+}
+
+void Simulation::reset() {
+    active_ = pending_;
+    dt_ = 1.0 / active_.loop.rate;
+    plant_ = makePlant(active_.plant, perturbed(active_.arm, active_.uncertainty));
+    plant_->reset(initialState(active_));
+    rebuildModelAndController();
+    metrics_ = Metrics(active_.loop.settleWindow, active_.loop.settleTolerance);
+    recorder_.clear();
+    recorder_.reserve(static_cast<std::size_t>(totalSteps()));
+    t_ = 0.0;
+    steps_ = 0;
+    diverged_ = false;
+    message_.clear();
+
+    // Before the first step, lastSample() shows the initial state against the reference.
+    last_ = Sample{};
+    const ArmState x = plant_->state();
+    const ReferenceSample r = evaluateReference(active_.reference, 0.0, startPose(active_));
+    for (int j = 0; j < 2; ++j) {
+        last_.q[j] = x.q[j];
+        last_.dq[j] = x.dq[j];
+        last_.qd[j] = r.q[j];
+        last_.dqd[j] = r.dq[j];
+        last_.e[j] = x.q[j] - r.q[j];
+        last_.de[j] = x.dq[j] - r.dq[j];
+    }
+}
+
+void Simulation::setScenario(const Scenario& s) {
+    validate(s);  // throws before anything changes
+
+    Scenario next = s;
+    keepResetOnly(active_, next);
+    // The plant is built only in reset(), whatever its table says.
+    next.plant = active_.plant;
+    next.initial = active_.initial;
+
+    const bool armChanged = !sameValues(next.arm, active_.arm);
+    const bool plantArmChanged = armChanged || !sameValues(next.uncertainty, active_.uncertainty);
+    const bool modelChanged = armChanged || !sameValues(next.fuzzy, active_.fuzzy) ||
+                              next.control.controller.kind != active_.control.controller.kind;
+
+    pending_ = s;
+    active_ = next;
+    if (plantArmChanged) plant_->setArm(perturbed(active_.arm, active_.uncertainty));
+    if (modelChanged)
+        rebuildModelAndController();
+    else
+        controller_->setParams(active_.control);
+}
+
+const Sample& Simulation::step() {
+    if (diverged_) return last_;
+
+    const ArmState x = plant_->state();
+    const ReferenceSample r = evaluateReference(active_.reference, t_, startPose(active_));
+    const ControlOutput out = controller_->compute(x, r, t_);
+    Vec2 tau = out.torque;
+    const double limit = active_.loop.torqueLimit;
+    if (limit > 0.0) tau = tau.cwiseMax(-limit).cwiseMin(limit);
+    const Vec2 d = disturbance(active_.disturbance, t_);
+
+    // Zero-order hold: τ + Γ_ext(t) acts on the plant for the whole control period.
+    plant_->advance(tau + d, dt_);
+
+    Sample& smp = last_;
+    smp.t = t_;
+    for (int j = 0; j < 2; ++j) {
+        smp.q[j] = x.q[j];
+        smp.dq[j] = x.dq[j];
+        smp.qd[j] = r.q[j];
+        smp.dqd[j] = r.dq[j];
+        smp.e[j] = x.q[j] - r.q[j];
+        smp.de[j] = x.dq[j] - r.dq[j];
+        smp.tau[j] = tau[j];
+        smp.tauEq[j] = out.equivalent[j];
+        smp.tauSw[j] = out.switching[j];
+        smp.s[j] = out.sliding[j];
+        smp.dist[j] = d[j];
+    }
+    recorder_.add(smp);
+    metrics_.add(smp, dt_);
+    ++steps_;
+    // From the step count, so that t does not drift by rounding over long runs.
+    t_ = static_cast<double>(steps_) * dt_;
+
+    const ArmState after = plant_->state();
+    if (!stateOk(after, active_.loop.divergeLimit)) {
+        diverged_ = true;
+        char buf[200];
+        std::snprintf(buf, sizeof buf,
+                      "diverged at t = %.3f s: q = (%.6g, %.6g), dq = (%.6g, %.6g)", t_, after.q[0],
+                      after.q[1], after.dq[0], after.dq[1]);
+        message_ = buf;
+    }
+    return last_;
+}
+
+RunStatus Simulation::runToEnd() {
+    while (!diverged_ && !finished()) step();
+    return status();
+}
+
+}  // namespace sa
