@@ -1,1 +1,1 @@
-target_sources(slidingarm_core PRIVATE)
+target_sources(slidingarm_core PRIVATE It2Set.cpp RuleBase.cpp TypeReducer.cpp FuzzyNominalModel.cpp)

@@ -32,7 +32,7 @@ inline constexpr int kMaxFuzzyRules = 49;
 
 /// M̂ and Ĝ blended from the local linear models at the rules' equilibrium points.
 class FuzzyNominalModel final : public NominalModel {
-public:
+  public:
     FuzzyNominalModel(const ArmParams& nominal, const FuzzyModelParams& params);
 
     [[nodiscard]] Mat2 inertia(const Vec2& q) const override;
@@ -47,7 +47,7 @@ public:
     /// Firing intervals of every rule at q (inputs clamped to the domain), for display.
     void firings(const Vec2& q, std::vector<Firing>& out) const;
 
-private:
+  private:
     ArmParams nominal_;
     FuzzyModelParams params_;
     GridRuleBase rules_;
@@ -60,10 +60,13 @@ private:
         Mat2 dG;
     };
     std::vector<LocalModel> local_;
+
+    void fireInto(const Vec2& q, std::span<double> lower, std::span<double> upper) const;
 };
 
 /// Approximation error of a nominal model against the exact one, over a grid on
-/// [−domain, domain]²: the largest and the RMS absolute error of each entry.
+/// [−domain, domain]² (gridPerAxis points per axis, ends included): the largest and
+/// the RMS absolute error over the entries (all four of M̂, both of Ĝ) and the grid.
 struct ModelError {
     double maxInertia = 0.0;  ///< max over entries and grid of |M̂ − M0|
     double rmsInertia = 0.0;
@@ -71,6 +74,8 @@ struct ModelError {
     double rmsGravity = 0.0;
     double maxRelInertia = 0.0;  ///< maxInertia / max |M0| entry
     double maxRelGravity = 0.0;  ///< maxGravity / max |G0| entry
+    double rmsRelInertia = 0.0;  ///< rmsInertia / max |M0| entry
+    double rmsRelGravity = 0.0;  ///< rmsGravity / max |G0| entry
 };
 ModelError approximationError(const NominalModel& model, const ArmParams& nominal, double domain,
                               int gridPerAxis = 61);

@@ -2,6 +2,7 @@
 /// @file RuleBase.h
 /// A grid rule base over two inputs with the product t-norm (paper, section II).
 
+#include <span>
 #include <vector>
 
 #include "fuzzy/It2Set.h"
@@ -20,7 +21,7 @@ std::vector<It2Set> uniformPartition(double lo, double hi, int n, double fou);
 /// All combinations of the sets of two inputs: rule (i, j) is
 /// "IF x1 is A_i and x2 is B_j"; index i * setsB + j.
 class GridRuleBase {
-public:
+  public:
     GridRuleBase(std::vector<It2Set> setsA, std::vector<It2Set> setsB);
 
     [[nodiscard]] int size() const { return static_cast<int>(a_.size() * b_.size()); }
@@ -29,8 +30,12 @@ public:
 
     /// Product t-norm: lower = Π lower MFs, upper = Π upper MFs; writes size() firings.
     void fire(double x1, double x2, std::vector<Firing>& out) const;
+    /// The same into caller-owned storage of at least size() entries (no allocation).
+    void fire(double x1, double x2, std::span<Firing> out) const;
+    /// The same as separate lower and upper firings, the layout typeReduce takes.
+    void fire(double x1, double x2, std::span<double> lower, std::span<double> upper) const;
 
-private:
+  private:
     std::vector<It2Set> a_, b_;
 };
 
