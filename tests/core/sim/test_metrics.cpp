@@ -1,0 +1,105 @@
+// Metrics against hand-computed values on synthetic samples.
+#include <QTest>
+
+#include <cmath>
+
+#include "Tolerance.h"
+#include "sim/Metrics.h"
+
+namespace {
+
+sa::Sample sample(double t, double e1, double tau1, double e2 = 0.0, double tau2 = 0.0) {
+    sa::Sample s;
+    s.t = t;
+    s.e = {e1, e2};
+    s.tau = {tau1, tau2};
+    return s;
+}
+
+}  // namespace
+
+class TestMetrics : public QObject {
+    Q_OBJECT
+  private slots:
+    void handComputed() {
+        // Window 1 s, tolerance 0.5 rad, dt = 0.5 s:
+        //   t    = 0, 0.5, 1, 1.5
+        //   e1   = 1, -2,  2, 0.25
+        //   tau1 = 0,  2, -1, 3
+        sa::Metrics m(1.0, 0.5);
+        const double dt = 0.5;
+        m.add(sample(0.0, 1.0, 0.0, 0.0, 4.0), dt);
+        m.add(sample(0.5, -2.0, 2.0, 0.0, 4.0), dt);
+        m.add(sample(1.0, 2.0, -1.0, 0.0, 4.0), dt);
+        m.add(sample(1.5, 0.25, 3.0, 0.0, 4.0), dt);
+        QCOMPARE(m.samples(), 4L);
+        const auto j = m.joints();
+        // sqrt((1 + 4 + 4 + 1/16) / 4)
+        SA_COMPARE_NEAR(j[0].rmsError, std::sqrt(9.0625 / 4.0), 1e-15);
+        QCOMPARE(j[0].maxErrorAfter, 2.0);  // max over t ≥ 1 of |e| = max(2, 0.25)
+        QCOMPARE(j[0].settlingTime, 1.0);   // last |e| > 0.5 at t = 1
+        // Total variation |2−0| + |−1−2| + |3+1| = 9 over 2 s.
+        SA_COMPARE_NEAR(j[0].chattering, 4.5, 1e-15);
+        // ∫τ² dt with the torque held: (0 + 4 + 1 + 9) × 0.5.
+        SA_COMPARE_NEAR(j[0].torqueEnergy, 7.0, 1e-15);
+        QCOMPARE(j[0].maxTorque, 3.0);
+        // Joint 2: no error ever, constant torque 4.
+        QCOMPARE(j[1].rmsError, 0.0);
+        QCOMPARE(j[1].settlingTime, 0.0);
+        QCOMPARE(j[1].maxErrorAfter, 0.0);
+        QCOMPARE(j[1].chattering, 0.0);
+        SA_COMPARE_NEAR(j[1].torqueEnergy, 16.0 * 2.0, 1e-15);
+        QCOMPARE(j[1].maxTorque, 4.0);
+    }
+
+    void rmsOfALongSequence() {
+        // e_k = k for k = 1..n: mean e² = (n + 1)(2n + 1) / 6.
+        const int n = 1000;
+        sa::Metrics m;
+        for (int k = 1; k <= n; ++k) m.add(sample(k * 1e-3, -k, 0.0, 0.5 * k, 0.0), 1e-3);
+        const double expected = std::sqrt((n + 1.0) * (2.0 * n + 1.0) / 6.0);
+        const auto j = m.joints();
+        SA_COMPARE_NEAR(j[0].rmsError, expected, 1e-12 * expected);
+        SA_COMPARE_NEAR(j[1].rmsError, 0.5 * expected, 1e-12 * expected);
+    }
+
+    void chatteringOfASquareTorque() {
+        // τ alternates ±1 every step for 1 s at 1 kHz: 999 jumps of 2 N·m in 1 s.
+        sa::Metrics m;
+        for (int k = 0; k < 1000; ++k) m.add(sample(k * 1e-3, 0.0, k % 2 ? 1.0 : -1.0), 1e-3);
+        SA_COMPARE_NEAR(m.joints()[0].chattering, 2.0 * 999 / 1.0, 1e-9);
+        SA_COMPARE_NEAR(m.joints()[0].torqueEnergy, 1.0, 1e-12);
+    }
+
+    void settlingTimeOfADecay() {
+        // e = exp(−t) leaves the 0.01 band for good at t = ln 100, sampled at 1 kHz.
+        sa::Metrics m(5.0, 0.01);
+        const double dt = 1e-3;
+        for (int k = 0; k < 10000; ++k) {
+            const double t = k * dt;
+            m.add(sample(t, std::exp(-t), 0.0), dt);
+        }
+        const double last = std::floor(std::log(100.0) / dt) * dt;  // last sample above 0.01
+        SA_COMPARE_NEAR(m.joints()[0].settlingTime, last, 1e-12);
+        SA_COMPARE_NEAR(m.joints()[0].maxErrorAfter, std::exp(-5.0), 1e-15);
+    }
+
+    void emptyAndReset() {
+        sa::Metrics m(2.0, 0.1);
+        QCOMPARE(m.joints()[0].rmsError, 0.0);
+        m.add(sample(0.0, 3.0, 1.0), 0.1);
+        QVERIFY(m.joints()[0].rmsError > 0.0);
+        m.reset();
+        QCOMPARE(m.samples(), 0L);
+        QCOMPARE(m.joints()[0].rmsError, 0.0);
+        QCOMPARE(m.joints()[0].maxTorque, 0.0);
+        QCOMPARE(m.settleWindow(), 2.0);
+        QCOMPARE(m.tolerance(), 0.1);
+        // The first sample after a reset adds no variation against the old torque.
+        m.add(sample(0.0, 0.0, 5.0), 0.1);
+        QCOMPARE(m.joints()[0].chattering, 0.0);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestMetrics)
+#include "test_metrics.moc"
