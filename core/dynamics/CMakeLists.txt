@@ -1,1 +1,6 @@
-target_sources(slidingarm_core PRIVATE ArmParams.cpp ArmModel.cpp)
+target_sources(slidingarm_core PRIVATE
+  ArmParams.cpp
+  ArmModel.cpp
+  Plant.cpp
+  AnalyticPlant.cpp
+  BulletPlant.cpp)

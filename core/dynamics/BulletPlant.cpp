@@ -1,0 +1,139 @@
+#include "dynamics/BulletPlant.h"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+
+namespace sa {
+
+namespace {
+// A point mass has no rotational inertia; a tiny positive one keeps Bullet's
+// articulated inertias well formed while changing M by ~1e-12 relative.
+constexpr btScalar kPointInertia = 1e-12;
+// Bullet clamps every joint rate to 100 rad/s by default (NOTES §2); the real arm has no such
+// limit.
+constexpr btScalar kNoVelocityLimit = BT_LARGE_FLOAT;
+// The arm swings in the x–y plane with y up. q is measured from the upward vertical with the tip
+// at (l sin q, l cos q): positive q turns +y towards +x, a rotation about −z.
+const btVector3 kJointAxis(0, 0, -1);
+}  // namespace
+
+struct BulletPlant::World {
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    btMultiBodyConstraintSolver solver;
+    btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+    std::unique_ptr<btMultiBody> body;
+    // Scratch space for computeAccelerationsArticulatedBodyAlgorithmMultiDof.
+    btAlignedObjectArray<btScalar> scratchR;
+    btAlignedObjectArray<btVector3> scratchV;
+    btAlignedObjectArray<btMatrix3x3> scratchM;
+
+    ~World() {
+        if (body) world.removeMultiBody(body.get());
+    }
+
+    void setState(const ArmState& x) {
+        // Bullet's revolute angles are relative: θ1 = q1, θ2 = q2 − q1 (NOTES §2).
+        body->setJointPos(0, x.q(0));
+        body->setJointPos(1, x.q(1) - x.q(0));
+        body->setJointVel(0, x.dq(0));
+        body->setJointVel(1, x.dq(1) - x.dq(0));
+    }
+
+    [[nodiscard]] ArmState state() const {
+        const double th1 = body->getJointPos(0), th2 = body->getJointPos(1);
+        const double w1 = body->getJointVel(0), w2 = body->getJointVel(1);
+        return {Vec2(th1, th1 + th2), Vec2(w1, w1 + w2)};
+    }
+
+    void applyTorque(const Vec2& torque) {
+        // Virtual work Γ·δq with q1 = θ1, q2 = θ1 + θ2: τ1 = Γ1 + Γ2, τ2 = Γ2.
+        body->addJointTorque(0, torque(0) + torque(1));
+        body->addJointTorque(1, torque(1));
+    }
+};
+
+BulletPlant::BulletPlant(const ArmParams& arm, int substeps)
+    : arm_(arm), substeps_(substeps), w_(std::make_unique<World>()) {
+    checkRange("plant", findField<PlantParams>("substeps")->info, substeps);
+    build();
+}
+
+BulletPlant::~BulletPlant() = default;
+
+void BulletPlant::build() {
+    if (w_->body) w_->world.removeMultiBody(w_->body.get());
+    w_->world.setGravity(btVector3(0, -arm_.g, 0));
+
+    // A fixed base at the shoulder; its mass and inertia play no part.
+    auto body = std::make_unique<btMultiBody>(2, 1.0, btVector3(1, 1, 1), true, false);
+    const btVector3 inertia(kPointInertia, kPointInertia, kPointInertia);
+    const btVector3 zero(0, 0, 0);
+    // Each link's COM is its tip mass, so the elbow pivot sits at link 1's COM and the
+    // pivot-to-COM offset is the link vector (pointing up at θ = 0).
+    body->setupRevolute(0, arm_.m1, inertia, -1, btQuaternion::getIdentity(), kJointAxis, zero,
+                        btVector3(0, arm_.l1, 0), true);
+    body->setupRevolute(1, arm_.m2, inertia, 0, btQuaternion::getIdentity(), kJointAxis, zero,
+                        btVector3(0, arm_.l2, 0), true);
+    body->finalizeMultiDof();
+    // Bullet's defaults that would bend the dynamics (NOTES §2).
+    body->setLinearDamping(0);
+    body->setAngularDamping(0);
+    body->setCanSleep(false);
+    body->setMaxCoordinateVelocity(kNoVelocityLimit);
+    body->setHasSelfCollision(false);
+
+    w_->body = std::move(body);
+    w_->world.addMultiBody(w_->body.get());
+}
+
+void BulletPlant::reset(const ArmState& x) {
+    w_->body->clearForcesAndTorques();
+    w_->setState(x);
+}
+
+void BulletPlant::advance(const Vec2& torque, double dt) {
+    const double h = dt / substeps_;
+    for (int i = 0; i < substeps_; ++i) {
+        // Joint torques are cleared after every internal step: apply them before each one.
+        w_->applyTorque(torque);
+        // maxSubSteps = 0: exactly one internal step of h (the defaults would step 1/60 s).
+        w_->world.stepSimulation(h, 0);
+    }
+}
+
+ArmState BulletPlant::state() const {
+    return w_->state();
+}
+
+void BulletPlant::setArm(const ArmParams& p) {
+    const ArmState x = state();
+    arm_ = p;
+    build();
+    w_->setState(x);
+}
+
+Vec2 BulletPlant::articulatedAcceleration(const ArmState& x, const Vec2& torque) {
+    const ArmState saved = state();
+    btMultiBody& b = *w_->body;
+    w_->setState(x);
+    w_->applyTorque(torque);
+    // The world adds gravity as a force on each link COM; do the same by hand here.
+    const btVector3 g = w_->world.getGravity();
+    for (int j = 0; j < b.getNumLinks(); ++j) b.addLinkForce(j, g * b.getLinkMass(j));
+    // dt = 0: compute q̈ only, leave the velocities alone.
+    b.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0, w_->scratchR, w_->scratchV,
+                                                           w_->scratchM, false, false, false);
+    // Output layout: Y (dofs), then 6 base accelerations, then the joint accelerations θ̈.
+    const btScalar* thdd = &w_->scratchR[b.getNumDofs() + 6];
+    const Vec2 qdd(thdd[0], thdd[0] + thdd[1]);
+    b.clearForcesAndTorques();
+    w_->setState(saved);
+    return qdd;
+}
+
+}  // namespace sa

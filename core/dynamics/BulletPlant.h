@@ -1,0 +1,51 @@
+#pragma once
+/// @file BulletPlant.h
+/// The arm simulated by Bullet's Featherstone multibody (btMultiBody, double precision).
+
+#include <memory>
+#include <string_view>
+
+#include "dynamics/ArmParams.h"
+#include "dynamics/Plant.h"
+
+namespace sa {
+
+/// Two revolute links with point masses at their tips in a btMultiBodyDynamicsWorld
+/// (NOTES §2). Bullet's joint angles are relative (θ1 = q1, θ2 = q2 − q1); this class
+/// converts to and from the paper's absolute coordinates. Bullet's integrator is
+/// semi-implicit Euler (first order); `substeps` internal steps are taken per advance().
+/// Bullet stays an implementation detail: this header includes none of it.
+class BulletPlant final : public Plant {
+  public:
+    /// Throws ValidationError ("plant.substeps") unless 1 ≤ substeps ≤ 100.
+    explicit BulletPlant(const ArmParams& arm, int substeps = 1);
+    ~BulletPlant() override;
+    BulletPlant(const BulletPlant&) = delete;
+    BulletPlant& operator=(const BulletPlant&) = delete;
+
+    void reset(const ArmState& x) override;
+    /// Applies the joint torques before every internal step (Bullet clears them after each).
+    void advance(const Vec2& torque, double dt) override;
+    [[nodiscard]] ArmState state() const override;
+    /// Rebuilds the multibody with the new parameters at the current state.
+    void setArm(const ArmParams& p) override;
+    [[nodiscard]] std::string_view name() const override { return "bullet"; }
+
+    /// Joint accelerations q̈ (absolute coordinates) that Bullet's articulated-body
+    /// algorithm gives at x under Γ, without integrating; the plant's state is unchanged.
+    /// For testing Bullet's dynamics against ArmModel::acceleration.
+    [[nodiscard]] Vec2 articulatedAcceleration(const ArmState& x, const Vec2& torque);
+
+    [[nodiscard]] const ArmParams& arm() const { return arm_; }
+    [[nodiscard]] int substeps() const { return substeps_; }
+
+  private:
+    struct World;
+    void build();
+
+    ArmParams arm_;
+    int substeps_;
+    std::unique_ptr<World> w_;
+};
+
+}  // namespace sa

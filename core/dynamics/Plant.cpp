@@ -1,0 +1,68 @@
+#include "dynamics/Plant.h"
+
+#include <array>
+
+#include "dynamics/AnalyticPlant.h"
+#include "dynamics/BulletPlant.h"
+
+namespace sa {
+
+namespace {
+constexpr std::array<std::string_view, 3> kKindNames{"bullet", "analytic", "paper"};
+}  // namespace
+
+std::string_view toString(PlantKind k) {
+    switch (k) {
+        case PlantKind::Bullet:
+            return kKindNames[0];
+        case PlantKind::Analytic:
+            return kKindNames[1];
+        case PlantKind::Paper:
+            return kKindNames[2];
+    }
+    return "?";
+}
+
+bool parsePlantKind(std::string_view s, PlantKind& out) {
+    for (PlantKind k : {PlantKind::Bullet, PlantKind::Analytic, PlantKind::Paper}) {
+        if (s == toString(k)) {
+            out = k;
+            return true;
+        }
+    }
+    return false;
+}
+
+std::span<const Field<PlantParams>> PlantParams::fields() {
+    static const std::array<Field<PlantParams>, 1> table{{
+        field<&PlantParams::substeps>(
+            {"substeps", "", "", {1.0, 100.0}, "integrator steps per control period", true, true}),
+    }};
+    return table;
+}
+
+std::span<const ChoiceField<PlantParams>> PlantParams::choices() {
+    static const std::array<ChoiceField<PlantParams>, 1> table{{
+        {"kind",
+         "simulator of the real arm: bullet (btMultiBody, semi-implicit Euler), analytic (RK4 on "
+         "the correct model), paper (RK4 on the paper's printed equations, wrong Coriolis sign)",
+         kKindNames, [](const PlantParams& p) { return toString(p.kind); },
+         [](PlantParams& p, std::string_view s) { return parsePlantKind(s, p.kind); }, true},
+    }};
+    return table;
+}
+
+std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm) {
+    validate(pp, "plant");
+    switch (pp.kind) {
+        case PlantKind::Bullet:
+            return std::make_unique<BulletPlant>(arm, pp.substeps);
+        case PlantKind::Analytic:
+            return std::make_unique<AnalyticPlant>(arm, CoriolisForm::Correct, pp.substeps);
+        case PlantKind::Paper:
+            return std::make_unique<AnalyticPlant>(arm, CoriolisForm::AsPrinted, pp.substeps);
+    }
+    return nullptr;
+}
+
+}  // namespace sa
