@@ -1,0 +1,28 @@
+# Each committed PNG must exist for every hicolor size and be that size: the
+# icon theme trusts the directory name.
+cmake_minimum_required(VERSION 3.25)
+set(sig "89504e470d0a1a0a") # PNG signature
+foreach(size 16 24 32 48 64 128 256)
+  set(png ${HICOLOR}/${size}x${size}/apps/${ID}.png)
+  if(NOT EXISTS ${png})
+    message(FATAL_ERROR "missing ${png}")
+  endif()
+  # Signature (8 bytes), IHDR length and tag (8), then width and height, big-endian.
+  file(READ ${png} head LIMIT 24 HEX)
+  string(SUBSTRING "${head}" 0 16 magic)
+  string(SUBSTRING "${head}" 24 8 tag)
+  string(SUBSTRING "${head}" 32 8 w)
+  string(SUBSTRING "${head}" 40 8 h)
+  if(NOT magic STREQUAL sig OR NOT tag STREQUAL "49484452")
+    message(FATAL_ERROR "${png}: not a PNG")
+  endif()
+  math(EXPR w "0x${w}")
+  math(EXPR h "0x${h}")
+  if(NOT w EQUAL size OR NOT h EQUAL size)
+    message(FATAL_ERROR "${png}: ${w}x${h}, expected ${size}x${size}")
+  endif()
+endforeach()
+file(READ ${HICOLOR}/scalable/apps/${ID}.svg svg)
+if(NOT svg MATCHES "<svg[^>]*viewBox=\"0 0 ([0-9.]+) ([0-9.]+)\"" OR NOT CMAKE_MATCH_1 STREQUAL CMAKE_MATCH_2)
+  message(FATAL_ERROR "${HICOLOR}/scalable/apps/${ID}.svg: the viewBox must be square")
+endif()
