@@ -57,8 +57,8 @@ struct BulletPlant::World {
     }
 };
 
-BulletPlant::BulletPlant(const ArmParams& arm, int substeps)
-    : arm_(arm), substeps_(substeps), w_(std::make_unique<World>()) {
+BulletPlant::BulletPlant(const ArmParams& arm, int substeps, bool rk4)
+    : arm_(arm), substeps_(substeps), rk4_(rk4), w_(std::make_unique<World>()) {
     checkRange("plant", findField<PlantParams>("substeps")->info, substeps);
     build();
 }
@@ -86,6 +86,9 @@ void BulletPlant::build() {
     body->setCanSleep(false);
     body->setMaxCoordinateVelocity(kNoVelocityLimit);
     body->setHasSelfCollision(false);
+    // Bullet 3.24's RK4 path (btMultiBodyDynamicsWorld::solveExternalForces) evaluates the
+    // articulated-body algorithm at the four stages; checked to fourth order against our RK4.
+    body->useRK4Integration(rk4_);
 
     w_->body = std::move(body);
     w_->world.addMultiBody(w_->body.get());
@@ -115,6 +118,13 @@ void BulletPlant::setArm(const ArmParams& p) {
     arm_ = p;
     build();
     w_->setState(x);
+}
+
+std::pair<Vec2, Vec2> BulletPlant::massPositions() const {
+    // Each link's COM is its tip mass; the link frames are cached at the current joint angles.
+    const btVector3 elbow = w_->body->localPosToWorld(0, btVector3(0, 0, 0));
+    const btVector3 tip = w_->body->localPosToWorld(1, btVector3(0, 0, 0));
+    return {Vec2(elbow.x(), elbow.y()), Vec2(tip.x(), tip.y())};
 }
 
 Vec2 BulletPlant::articulatedAcceleration(const ArmState& x, const Vec2& torque) {

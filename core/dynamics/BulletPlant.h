@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string_view>
+#include <utility>
 
 #include "dynamics/ArmParams.h"
 #include "dynamics/Plant.h"
@@ -13,12 +14,14 @@ namespace sa {
 /// Two revolute links with point masses at their tips in a btMultiBodyDynamicsWorld
 /// (NOTES §2). Bullet's joint angles are relative (θ1 = q1, θ2 = q2 − q1); this class
 /// converts to and from the paper's absolute coordinates. Bullet's integrator is
-/// semi-implicit Euler (first order); `substeps` internal steps are taken per advance().
+/// semi-implicit Euler (first order) unless `rk4` selects btMultiBody's own RK4 integration
+/// (useRK4Integration: fourth order, about ten times the cost per step); `substeps` internal
+/// steps are taken per advance().
 /// Bullet stays an implementation detail: this header includes none of it.
 class BulletPlant final : public Plant {
   public:
     /// Throws ValidationError ("plant.substeps") unless 1 ≤ substeps ≤ 100.
-    explicit BulletPlant(const ArmParams& arm, int substeps = 1);
+    explicit BulletPlant(const ArmParams& arm, int substeps = 1, bool rk4 = false);
     ~BulletPlant() override;
     BulletPlant(const BulletPlant&) = delete;
     BulletPlant& operator=(const BulletPlant&) = delete;
@@ -29,15 +32,23 @@ class BulletPlant final : public Plant {
     [[nodiscard]] ArmState state() const override;
     /// Rebuilds the multibody with the new parameters at the current state.
     void setArm(const ArmParams& p) override;
-    [[nodiscard]] std::string_view name() const override { return "bullet"; }
+    /// "bullet", or "bullet (RK4)" with Bullet's RK4 integration.
+    [[nodiscard]] std::string_view name() const override {
+        return rk4_ ? "bullet (RK4)" : "bullet";
+    }
 
     /// Joint accelerations q̈ (absolute coordinates) that Bullet's articulated-body
     /// algorithm gives at x under Γ, without integrating; the plant's state is unchanged.
     /// For testing Bullet's dynamics against ArmModel::acceleration.
     [[nodiscard]] Vec2 articulatedAcceleration(const ArmState& x, const Vec2& torque);
 
+    /// Where Bullet places the two point masses (elbow, tip) in the arm's x–y plane, m.
+    /// Joint-space dynamics are blind to a mirrored rotation sense; these positions are not.
+    [[nodiscard]] std::pair<Vec2, Vec2> massPositions() const;
+
     [[nodiscard]] const ArmParams& arm() const { return arm_; }
     [[nodiscard]] int substeps() const { return substeps_; }
+    [[nodiscard]] bool usesRK4() const { return rk4_; }
 
   private:
     struct World;
@@ -45,6 +56,7 @@ class BulletPlant final : public Plant {
 
     ArmParams arm_;
     int substeps_;
+    bool rk4_;
     std::unique_ptr<World> w_;
 };
 

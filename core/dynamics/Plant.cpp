@@ -34,9 +34,18 @@ bool parsePlantKind(std::string_view s, PlantKind& out) {
 }
 
 std::span<const Field<PlantParams>> PlantParams::fields() {
-    static const std::array<Field<PlantParams>, 1> table{{
+    static const std::array<Field<PlantParams>, 2> table{{
         field<&PlantParams::substeps>(
             {"substeps", "", "", {1.0, 100.0}, "integrator steps per control period", true, true}),
+        field<&PlantParams::bulletRK4>(
+            {"bulletRK4",
+             "",
+             "",
+             {0.0, 1.0},
+             "Bullet plant only: integrate with btMultiBody's RK4 (fourth order, ~10x the cost) "
+             "instead of its semi-implicit Euler (first order)",
+             true,
+             true}),
     }};
     return table;
 }
@@ -56,7 +65,7 @@ std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm) {
     validate(pp, "plant");
     switch (pp.kind) {
         case PlantKind::Bullet:
-            return std::make_unique<BulletPlant>(arm, pp.substeps);
+            return std::make_unique<BulletPlant>(arm, pp.substeps, pp.bulletRK4);
         case PlantKind::Analytic:
             return std::make_unique<AnalyticPlant>(arm, CoriolisForm::Correct, pp.substeps);
         case PlantKind::Paper:

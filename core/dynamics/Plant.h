@@ -26,7 +26,8 @@ bool parsePlantKind(std::string_view s, PlantKind& out);
 /// Settings of the plant.
 struct PlantParams {
     PlantKind kind = PlantKind::Bullet;
-    int substeps = 1;  ///< integrator steps per control period
+    int substeps = 1;        ///< integrator steps per control period
+    bool bulletRK4 = false;  ///< Bullet only: btMultiBody's RK4 instead of semi-implicit Euler
 
     static std::span<const Field<PlantParams>> fields();
     static std::span<const ChoiceField<PlantParams>> choices();

@@ -81,6 +81,24 @@ class TestBulletPlant : public QObject {
         compareAccelerations(other, ArmModel(unequal), rng);
     }
 
+    void massesSitWhereTheModelPutsThem() {
+        // The rotation sense: tip 1 at (l1 sin q1, l1 cos q1), y up. A mirrored joint axis gives
+        // the same joint-space dynamics, so only the Cartesian positions can tell.
+        const ArmParams unequal{1.3, 0.7, 0.8, 1.2, 9.81};
+        BulletPlant plant(unequal, 1);
+        const ArmModel model(unequal);
+        plant.reset({Vec2(0.2, 0.3), Vec2(1.0, -2.0)});
+        for (int k = 0; k < 300; ++k) {
+            plant.advance(Vec2(0.5, -0.3), kDt);
+            const auto [elbow, tip] = plant.massPositions();
+            const auto [elbowExact, tipExact] = model.forwardKinematics(plant.state().q);
+            SA_COMPARE_NEAR(elbow.x(), elbowExact.x(), 1e-12);
+            SA_COMPARE_NEAR(elbow.y(), elbowExact.y(), 1e-12);
+            SA_COMPARE_NEAR(tip.x(), tipExact.x(), 1e-12);
+            SA_COMPARE_NEAR(tip.y(), tipExact.y(), 1e-12);
+        }
+    }
+
     void accelerationQueryLeavesTheStateAlone() {
         BulletPlant plant(ArmParams{}, 1);
         const ArmState x0{Vec2(0.1, 0.3), Vec2(0.2, 0.1)};
@@ -118,6 +136,38 @@ class TestBulletPlant : public QObject {
         const double r1 = relativeEnergyDrift(1, rest), m1 = relativeEnergyDrift(1, moving);
         QVERIFY2(r1 < 0.10, std::to_string(r1).c_str());
         QVERIFY2(m1 < 0.15, std::to_string(m1).c_str());
+    }
+
+    void bulletRK4IsAccurate() {
+        // btMultiBody::useRK4Integration. Measured at 1 ms, from rest at q = (0.1, 0.3), 1 s:
+        // 3.0e-11 rad against our RK4 at 0.1 ms (the 1e-12 point inertia sets a ~5e-12 floor);
+        // energy drift over 10 s from q̇ = (1, −2): 7.5e-9, the same as our RK4 at 1 ms.
+        const ArmState x0{Vec2(0.1, 0.3), Vec2::Zero()};
+        BulletPlant bullet(ArmParams{}, 1, true);
+        AnalyticPlant reference(ArmParams{}, CoriolisForm::Correct, 10);
+        QVERIFY(bullet.usesRK4());
+        bullet.reset(x0);
+        reference.reset(x0);
+        for (int k = 0; k < 1000; ++k) {
+            bullet.advance(Vec2(0.2, -0.1), kDt);
+            reference.advance(Vec2(0.2, -0.1), kDt);
+        }
+        const double err = (bullet.state().q - reference.state().q).cwiseAbs().maxCoeff();
+        QVERIFY2(err < 1e-9, std::to_string(err).c_str());
+
+        BulletPlant free(ArmParams{}, 1, true);
+        const ArmModel m(ArmParams{});
+        const ArmState moving{Vec2(1.0, 1.5), Vec2(1.0, -2.0)};
+        free.reset(moving);
+        double worst = 0.0;
+        for (int k = 0; k < 10000; ++k) {
+            free.advance(Vec2::Zero(), kDt);
+            worst = std::max(worst, std::abs(m.energy(free.state()) - m.energy(moving)));
+        }
+        QVERIFY2(worst / m.energy(moving) < 1e-7, std::to_string(worst).c_str());
+        // setArm keeps the integrator choice.
+        free.setArm(ArmParams{1.1, 1.1, 1.0, 1.0, 9.8});
+        QVERIFY(free.usesRK4());
     }
 
     void resetPlacesTheArm() {
@@ -189,6 +239,8 @@ class TestBulletPlant : public QObject {
     void name() {
         const std::string_view n = BulletPlant(ArmParams{}).name();
         QCOMPARE(QString::fromUtf8(n.data(), qsizetype(n.size())), QString("bullet"));
+        const std::string_view r = BulletPlant(ArmParams{}, 1, true).name();
+        QCOMPARE(QString::fromUtf8(r.data(), qsizetype(r.size())), QString("bullet (RK4)"));
     }
 };
 

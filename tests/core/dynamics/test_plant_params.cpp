@@ -49,6 +49,20 @@ class TestPlantParams : public QObject {
         QCOMPARE(f->get(p), 7.0);
     }
 
+    void bulletRK4Row() {
+        const auto* f = sa::findField<sa::PlantParams>("bulletRK4");
+        QVERIFY(f != nullptr);
+        QVERIFY(f->isFlag());
+        QVERIFY(f->info.needsReset);
+        sa::PlantParams p;
+        QCOMPARE(f->get(p), 0.0);
+        f->set(p, 1.0);
+        QVERIFY(p.bulletRK4);
+        p.kind = sa::PlantKind::Bullet;
+        const auto plant = sa::makePlant(p, sa::ArmParams{});
+        QVERIFY(dynamic_cast<const sa::BulletPlant&>(*plant).usesRK4());
+    }
+
     void kindChoice() {
         const auto* c = sa::findChoice<sa::PlantParams>("kind");
         QVERIFY(c != nullptr);
@@ -89,6 +103,7 @@ class TestPlantParams : public QObject {
         const auto* b = dynamic_cast<const sa::BulletPlant*>(bullet.get());
         QVERIFY(b != nullptr);
         QCOMPARE(b->substeps(), 3);
+        QVERIFY(!b->usesRK4());
         QCOMPARE(b->arm().m1, 1.1);
         p.kind = sa::PlantKind::Analytic;
         auto analytic = sa::makePlant(p, arm);
