@@ -1,1 +1,12 @@
-target_sources(slidingarm_core PRIVATE)
+target_sources(slidingarm_core PRIVATE
+  ComputedTorque.cpp
+  ControlParams.cpp
+  ControllerFactory.cpp
+  FiniteTimeBound.cpp
+  Fsmc.cpp
+  Nftsmc.cpp
+  Ntsmc.cpp
+  ReachingLaw.cpp
+  Smc.cpp
+  SwitchingFunction.cpp
+  Tsmc.cpp)

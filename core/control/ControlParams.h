@@ -26,12 +26,17 @@ std::string_view toString(ControllerKind k);
 bool parseController(std::string_view s, ControllerKind& out);
 /// All controllers, in the order the comparison table lists them.
 std::span<const ControllerKind> allControllers();
+/// True for the law that runs on the type-2 fuzzy nominal model (nftsmc-t2); every
+/// other law runs on the exact nominal model.
+bool usesFuzzyModel(ControllerKind k);
 
 /// Which controller runs, and the switching function every sliding-mode law uses.
 struct ControllerChoice {
     ControllerKind kind = ControllerKind::NftsmcT2;
     SwitchingKind switching = SwitchingKind::Saturation;
-    double boundaryLayer = 0.05;  ///< φ of sat(S/φ) and tanh(S/φ); the fuzzy switching width of fsmc
+    /// φ of sat(S/φ) and tanh(S/φ), and the width of fsmc's fuzzy switching function;
+    /// in the unit of each law's own S (rad for nftsmc/ntsmc, rad/s for smc/fsmc/tsmc).
+    double boundaryLayer = 0.05;
 
     static std::span<const Field<ControllerChoice>> fields();
     static std::span<const ChoiceField<ControllerChoice>> choices();
@@ -40,6 +45,8 @@ struct ControllerChoice {
 
 /// The reaching law shared by every sliding-mode controller (eq. 18):
 /// Γs = −M̂ [k01 S + (k02 + a0 + a1‖q‖ + a2‖q̇‖²) sw(S)].
+/// The defaults bound the measured lumped uncertainty D of the paper's case (masses
+/// × 1.1 plus Γext) with a margin of about two: max |Dᵢ| / bound ≈ 0.4–0.6.
 struct ReachingParams {
     double k01 = 5.0;  ///< linear reaching gain k₀₁ (eq. 18)
     double k02 = 0.5;  ///< constant reaching gain k₀₂ (eq. 18)
@@ -53,11 +60,16 @@ struct ReachingParams {
 };
 
 /// The paper's surface (9): S = e + k1|e|^α sign(e) + k2|ė|^β sign(ė), 1 < β < 2, α > β.
+///
+/// Surface gains of all laws are matched on one figure: on the surface, the time to
+/// bring |e| from 0.2 rad (the paper's initial error) to 0.002 rad is ln(100)/λ =
+/// 0.92 s for λ = 5 /s; k2 here, b of tsmc and ntsmc and ω = √kp = kd/2 of ctc are
+/// chosen to give the same time (checked by test_closed_loop).
 struct NftsmcParams {
-    double k1 = 2.0;
-    double k2 = 0.5;
-    double alpha = 2.0;
-    double beta = 1.5;
+    double k1 = 2.0;     ///< k₁ (eq. 9)
+    double k2 = 0.6;     ///< k₂ (eq. 9)
+    double alpha = 2.0;  ///< α (eq. 9)
+    double beta = 1.5;   ///< β (eq. 9)
 
     static std::span<const Field<NftsmcParams>> fields();
     static std::span<const ChoiceField<NftsmcParams>> choices() { return {}; }
@@ -76,8 +88,8 @@ struct LinearSurfaceParams {
 
 /// Terminal surface s = ė + b |e|^γ sign(e), 0 < γ < 1.
 struct TsmcParams {
-    double b = 5.0;
-    double gamma = 0.6;  ///< γ = q/p, e.g. 3/5
+    double b = 1.2;             ///< rad^(1−γ)/s
+    double gamma = 0.6;         ///< γ = q/p, e.g. 3/5
     double maxSingular = 50.0;  ///< cap on |e|^(γ−1) so the singular term stays finite, 1/rad^(1−γ)
 
     static std::span<const Field<TsmcParams>> fields();
@@ -87,8 +99,8 @@ struct TsmcParams {
 
 /// Nonsingular terminal surface s = e + (1/b) |ė|^(p/q) sign(ė), 1 < p/q < 2.
 struct NtsmcParams {
-    double b = 2.0;
-    double pq = 1.5;  ///< p/q
+    double b = 1.35;        ///< (rad/s)^(p/q)/rad
+    double pq = 5.0 / 3.0;  ///< p/q, odd p and q as in Feng, Yu, Man
 
     static std::span<const Field<NtsmcParams>> fields();
     static std::span<const ChoiceField<NtsmcParams>> choices() { return {}; }
@@ -97,8 +109,8 @@ struct NtsmcParams {
 
 /// Computed torque Γ = M0 (q̈d − kd ė − kp e) + C0 q̇ + G0.
 struct CtcParams {
-    double kp = 25.0;  ///< 1/s²
-    double kd = 10.0;  ///< 1/s
+    double kp = 52.0;  ///< 1/s²; ω² with ω = 7.2 /s, critically damped
+    double kd = 14.4;  ///< 1/s; 2ω
 
     static std::span<const Field<CtcParams>> fields();
     static std::span<const ChoiceField<CtcParams>> choices() { return {}; }

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Fsmc.h
+/// Fuzzy sliding mode control (paper's ref. [2], Hamzaoui et al. 2004): a linear
+/// surface, the nominal model's equivalent control and a type-1 fuzzy switching function.
+
+#include <memory>
+
+#include "control/Controller.h"
+
+namespace sa {
+
+/// The type-1 fuzzy switching function of x = s/φ: rules N → −1, Z → 0, P → +1;
+/// triangular input sets N, Z, P peaked at −1, 0, +1 (N and P shouldered beyond ±1),
+/// output triangles of half-width 1 at −1, 0, +1, min implication, max aggregation and
+/// centre-of-gravity defuzzification (the paper's choice). Odd, monotone, equal to ±1
+/// for |x| ≥ 1; unlike sat(x) it is not linear inside the layer. Computed exactly.
+double fuzzySwitching(double x);
+
+/// FSMC: s = ė + λe, Γ = M̂(q̈d − λė) + Ĉq̇ + Ĝ − M̂[k₀₁ s + K fuzzy(s/φ)].
+class Fsmc final : public Controller {
+  public:
+    Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model);
+
+    [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
+                                        double t) const override;
+    void setParams(const ControlParams& p) override { params_ = p; }
+    [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Fsmc; }
+
+  private:
+    ControlParams params_;
+    std::shared_ptr<const NominalModel> model_;
+};
+
+}  // namespace sa

@@ -1,0 +1,56 @@
+#include "control/Nftsmc.h"
+
+#include <stdexcept>
+
+#include "control/ReachingLaw.h"
+
+namespace sa {
+
+Nftsmc::Nftsmc(ControllerKind kind, const ControlParams& p,
+               std::shared_ptr<const NominalModel> model)
+    : kind_(kind), params_(p), model_(std::move(model)) {
+    if (!model_) throw std::invalid_argument("Nftsmc: no nominal model");
+}
+
+void Nftsmc::setParams(const ControlParams& p) {
+    params_ = p;
+}
+
+double Nftsmc::slidingSurface(const NftsmcParams& p, double e, double de) {
+    return e + p.k1 * signedPow(e, p.alpha) + p.k2 * signedPow(de, p.beta);  // eq. (9)
+}
+
+double Nftsmc::surfaceRate(const NftsmcParams& p, double e, double de, double dde) {
+    // eq. (10): Ṡ = ė + αk₁|e|^(α−1) ė + βk₂|ė|^(β−1) ë
+    return de + p.alpha * p.k1 * std::pow(std::abs(e), p.alpha - 1.0) * de +
+           p.beta * p.k2 * std::pow(std::abs(de), p.beta - 1.0) * dde;
+}
+
+double Nftsmc::equivalentErrorAcceleration(const NftsmcParams& p, double e, double de) {
+    // Ṡ = 0 in eq. (10) with ė = |ė| sign(ė) divided by βk₂|ė|^(β−1): the bracket of eq. (12).
+    const double fast = 1.0 + p.alpha * p.k1 * std::pow(std::abs(e), p.alpha - 1.0);
+    return -signedPow(de, 2.0 - p.beta) * fast / (p.beta * p.k2);
+}
+
+ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
+    const NftsmcParams& s = params_.nftsmc;
+    const Vec2 e = x.q - r.q;
+    const Vec2 de = x.dq - r.dq;
+    ControlOutput out;
+    Vec2 ddeEq;
+    for (int i = 0; i < 2; ++i) {
+        out.sliding(i) = slidingSurface(s, e(i), de(i));
+        ddeEq(i) = equivalentErrorAcceleration(s, e(i), de(i));
+    }
+    const Mat2 M = model_->inertia(x.q);
+    // eq. (12): Γe = −g⁻¹[f + ...] with g = M̂⁻¹, f = −M̂⁻¹(Ĉq̇ + Ĝ) − q̈d (eq. 7)
+    out.equivalent =
+        M * (r.ddq + ddeEq) + model_->coriolisTimesVelocity(x.q, x.dq) + model_->gravity(x.q);
+    const Vec2 w = switchingVector(params_.controller.switching, out.sliding,
+                                   params_.controller.boundaryLayer);
+    out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);  // eq. (18)
+    out.torque = out.equivalent + out.switching;
+    return out;
+}
+
+}  // namespace sa

@@ -1,0 +1,29 @@
+#pragma once
+/// @file ReachingLaw.h
+/// The pieces every sliding-mode law shares: the signed power of the terminal
+/// surfaces and the reaching law of eq. (18). Sharing them keeps the comparison fair.
+
+#include <cmath>
+
+#include "control/ControlParams.h"
+#include "dynamics/Types.h"
+
+namespace sa {
+
+/// |x|^p sign(x), with 0 at x = 0 for every p > 0.
+inline double signedPow(double x, double p) {
+    if (x == 0.0) return 0.0;
+    return std::copysign(std::pow(std::abs(x), p), x);
+}
+
+/// The switching function sw applied to each joint's sliding variable.
+Vec2 switchingVector(SwitchingKind kind, const Vec2& S, double phi);
+
+/// The bracket of eq. (18), per joint: k₀₁ Sᵢ + (k₀₂ + a₀ + a₁‖q‖ + a₂‖q̇‖²) wᵢ, with w the
+/// switching function of S. The switching control is Γs = −M̂ times this.
+Vec2 reachingLaw(const ReachingParams& r, const Vec2& S, const Vec2& w, const ArmState& x);
+
+/// The reaching law's gain on w: k₀₂ + a₀ + a₁‖q‖ + a₂‖q̇‖² (eqs. 8, 18).
+double switchingGain(const ReachingParams& r, const ArmState& x);
+
+}  // namespace sa

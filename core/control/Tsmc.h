@@ -1,0 +1,34 @@
+#pragma once
+/// @file Tsmc.h
+/// Terminal sliding mode control, s = ė + b|e|^γ sign(e), 0 < γ < 1 (NOTES §4).
+
+#include <memory>
+
+#include "control/Controller.h"
+
+namespace sa {
+
+/// TSMC. Its equivalent control contains b γ |e|^(γ−1) ė, which is unbounded as e → 0
+/// with ė ≠ 0: the singularity the paper's nonsingular surface removes. Here
+/// |e|^(γ−1) is capped at maxSingular so the torque stays finite; the cap is a
+/// visible parameter, and a trajectory crossing e = 0 fast still gets a torque spike.
+class Tsmc final : public Controller {
+  public:
+    Tsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model);
+
+    [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
+                                        double t) const override;
+    void setParams(const ControlParams& p) override { params_ = p; }
+    [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Tsmc; }
+
+    /// s = ė + b|e|^γ sign(e) for one joint.
+    static double slidingSurface(const TsmcParams& p, double e, double de);
+    /// The error acceleration that keeps ṡ = 0: −b γ min(|e|^(γ−1), maxSingular) ė.
+    static double equivalentErrorAcceleration(const TsmcParams& p, double e, double de);
+
+  private:
+    ControlParams params_;
+    std::shared_ptr<const NominalModel> model_;
+};
+
+}  // namespace sa

@@ -1,0 +1,159 @@
+// Controller names and the gain tables: defaults valid, every refusal names its field.
+#include <QTest>
+
+#include "Tolerance.h"
+#include "control/ControlParams.h"
+#include "control/SwitchingFunction.h"
+#include "params/Param.h"
+
+namespace {
+
+/// Every field of T has a name, a symbol, a doc with an equation or a formula, and
+/// its default lies in its own range.
+template <class T>
+void checkTable(const char* section) {
+    const T defaults{};
+    QVERIFY(!T::fields().empty());
+    for (const auto& f : T::fields()) {
+        QVERIFY2(!f.info.name.empty(), section);
+        QVERIFY2(!f.info.doc.empty(), std::string(f.info.name).c_str());
+        QVERIFY2(f.info.range.contains(f.get(defaults)), std::string(f.info.name).c_str());
+    }
+    sa::validate(defaults, section);
+}
+
+}  // namespace
+
+class TestControlParams : public QObject {
+    Q_OBJECT
+  private slots:
+    void namesRoundTrip() {
+        const char* names[] = {"nftsmc-t2", "nftsmc", "fsmc", "tsmc", "ntsmc", "smc", "ctc"};
+        QCOMPARE(sa::allControllers().size(), std::size_t{7});
+        for (std::size_t i = 0; i < 7; ++i) {
+            const sa::ControllerKind k = sa::allControllers()[i];
+            QCOMPARE(QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size()),
+                     QString(names[i]));
+            sa::ControllerKind parsed = sa::ControllerKind::Ctc;
+            QVERIFY(sa::parseController(names[i], parsed));
+            QVERIFY(parsed == k);
+        }
+        sa::ControllerKind unchanged = sa::ControllerKind::Smc;
+        QVERIFY(!sa::parseController("NFTSMC", unchanged));
+        QVERIFY(!sa::parseController("", unchanged));
+        QVERIFY(unchanged == sa::ControllerKind::Smc);
+    }
+    void onlyTheType2LawUsesTheFuzzyModel() {
+        for (sa::ControllerKind k : sa::allControllers())
+            QCOMPARE(sa::usesFuzzyModel(k), k == sa::ControllerKind::NftsmcT2);
+    }
+    void switchingNamesRoundTrip() {
+        for (const char* n : {"sign", "sat", "tanh"}) {
+            sa::SwitchingKind k = sa::SwitchingKind::Sign;
+            QVERIFY(sa::parseSwitching(n, k));
+            QCOMPARE(QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size()), QString(n));
+        }
+        sa::SwitchingKind k = sa::SwitchingKind::Tanh;
+        QVERIFY(!sa::parseSwitching("saturation", k));
+        QVERIFY(k == sa::SwitchingKind::Tanh);
+    }
+    void choicesSetAndGet() {
+        sa::ControllerChoice c;
+        const auto* kind = sa::findChoice<sa::ControllerChoice>("kind");
+        const auto* sw = sa::findChoice<sa::ControllerChoice>("switching");
+        QVERIFY(kind && sw);
+        QCOMPARE(kind->options.size(), std::size_t{7});
+        QVERIFY(kind->set(c, "tsmc"));
+        QVERIFY(c.kind == sa::ControllerKind::Tsmc);
+        QVERIFY(kind->get(c) == "tsmc");
+        QVERIFY(!kind->set(c, "pid"));
+        QVERIFY(c.kind == sa::ControllerKind::Tsmc);
+        QVERIFY(sw->set(c, "tanh"));
+        QVERIFY(c.switching == sa::SwitchingKind::Tanh);
+        QVERIFY(!sw->set(c, "fuzzy"));
+    }
+    void tablesAndDefaults() {
+        checkTable<sa::ControllerChoice>("controller");
+        checkTable<sa::ReachingParams>("reaching");
+        checkTable<sa::NftsmcParams>("nftsmc");
+        checkTable<sa::LinearSurfaceParams>("linear");
+        checkTable<sa::TsmcParams>("tsmc");
+        checkTable<sa::NtsmcParams>("ntsmc");
+        checkTable<sa::CtcParams>("ctc");
+    }
+    void betaOutsideOneTwo() {
+        sa::NftsmcParams p;
+        p.beta = 2.3;
+        p.alpha = 3.0;
+        try {
+            sa::validate(p, "nftsmc");
+            QFAIL("beta = 2.3 accepted");
+        } catch (const sa::ValidationError& e) {
+            QCOMPARE(QString::fromStdString(e.field()), QString("nftsmc.beta"));
+            QCOMPARE(QString(e.what()), QString("nftsmc.beta = 2.3: must lie in (1, 2)"));
+        }
+        p.beta = 1.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(p, "nftsmc"), "nftsmc.beta");
+    }
+    void alphaNotAboveBeta() {
+        sa::NftsmcParams p;
+        p.alpha = 1.2;
+        p.beta = 1.5;
+        try {
+            sa::validate(p, "nftsmc");
+            QFAIL("alpha < beta accepted");
+        } catch (const sa::ValidationError& e) {
+            QCOMPARE(QString::fromStdString(e.field()), QString("nftsmc.alpha"));
+            QCOMPARE(QString(e.what()),
+                     QString("nftsmc.alpha = 1.2: must be greater than beta = 1.5"));
+        }
+        p.alpha = 1.5;  // equal is refused too: the surface needs α > β
+        SA_EXPECT_FIELD_ERROR(sa::validate(p, "nftsmc"), "nftsmc.alpha");
+    }
+    void negativeGainsRefused() {
+        sa::ReachingParams r;
+        r.k01 = -1.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(r, "reaching"), "reaching.k01");
+        r = {};
+        r.k02 = 0.0;  // finite-time reaching needs k02 > 0
+        SA_EXPECT_FIELD_ERROR(sa::validate(r, "reaching"), "reaching.k02");
+        r = {};
+        r.a2 = -0.1;
+        SA_EXPECT_FIELD_ERROR(sa::validate(r, "reaching"), "reaching.a2");
+        sa::NftsmcParams n;
+        n.k2 = -0.5;
+        SA_EXPECT_FIELD_ERROR(sa::validate(n, "nftsmc"), "nftsmc.k2");
+        sa::LinearSurfaceParams l;
+        l.lambda = 0.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(l, "linear"), "linear.lambda");
+        sa::CtcParams c;
+        c.kd = -3.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(c, "ctc"), "ctc.kd");
+    }
+    void exponentRanges() {
+        sa::TsmcParams t;
+        t.gamma = 1.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(t, "tsmc"), "tsmc.gamma");
+        t = {};
+        t.maxSingular = 0.5;
+        SA_EXPECT_FIELD_ERROR(sa::validate(t, "tsmc"), "tsmc.maxSingular");
+        sa::NtsmcParams n;
+        n.pq = 2.0;
+        SA_EXPECT_FIELD_ERROR(sa::validate(n, "ntsmc"), "ntsmc.pq");
+    }
+    void boundaryLayerMustBePositive() {
+        sa::ControllerChoice c;
+        c.boundaryLayer = 0.0;
+        try {
+            sa::validate(c, "controller");
+            QFAIL("boundaryLayer = 0 accepted");
+        } catch (const sa::ValidationError& e) {
+            QCOMPARE(QString::fromStdString(e.field()), QString("controller.boundaryLayer"));
+            QCOMPARE(QString(e.what()),
+                     QString("controller.boundaryLayer = 0: must lie in (0, 10]"));
+        }
+    }
+};
+
+QTEST_APPLESS_MAIN(TestControlParams)
+#include "test_control_params.moc"
