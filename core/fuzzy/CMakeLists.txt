@@ -1,1 +1,2 @@
-target_sources(slidingarm_core PRIVATE It2Set.cpp RuleBase.cpp TypeReducer.cpp FuzzyNominalModel.cpp)
+target_sources(
+    slidingarm_core PRIVATE It2Set.cpp RuleBase.cpp TypeReducer.cpp FuzzyNominalModel.cpp)

@@ -30,6 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -70,7 +71,7 @@ double candidate(const Sorted& s, int k, bool left) {
 }
 
 /// The extreme by scanning every switch point: a guard only, never reached in
-/// practice (KM and EKM converge in at most N iterations).
+/// the tests (KM and EKM converge in at most N iterations).
 double scan(const Sorted& s, bool left) {
     double best = candidate(s, 1, left);
     for (int k = 2; k < s.n; ++k) {
@@ -78,6 +79,15 @@ double scan(const Sorted& s, bool left) {
         best = left ? std::min(best, v) : std::max(best, v);
     }
     return best;
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Each KM/EKM step moves y_l down and y_r up (Mendel's monotonicity). Among tied
+/// consequents rounding can flip the switch point back and forth between values
+/// equal to the last bit, so a step that does not improve ends the iteration.
+bool improves(double v, double best, bool left) {
+    return left ? v < best : v > best;
 }
 
 /// Karnik–Mendel: start from the mid firings, move the switch point to where
@@ -90,8 +100,11 @@ double karnikMendel(const Sorted& s, bool left) {
         den += f;
     }
     int k = switchPoint(s, num / den);
+    double best = left ? kInf : -kInf;
     for (int it = 0; it <= s.n; ++it) {
         const double v = candidate(s, k, left);
+        if (!improves(v, best, left)) return best;
+        best = v;
         const int next = switchPoint(s, v);
         if (next == k) return v;
         k = next;
@@ -111,6 +124,7 @@ double enhancedKarnikMendel(const Sorted& s, bool left) {
         b += f;
     }
     double v = a / b;
+    double best = v;
     for (int it = 0; it <= s.n; ++it) {
         const int next = switchPoint(s, v);
         if (next == k) return v;
@@ -124,6 +138,8 @@ double enhancedKarnikMendel(const Sorted& s, bool left) {
         }
         k = next;
         v = a / b;
+        if (!improves(v, best, left)) return best;
+        best = v;
     }
     return scan(s, left);
 }
