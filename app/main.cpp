@@ -1,8 +1,36 @@
-#include <QCoreApplication>
-#include <cstdio>
+// slidingarm: dispatches to the window or to a headless subcommand (app/cli/).
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include "GuiMain.h"
+#include "cli/Commands.h"
+#include "cli/ExitCodes.h"
 
 int main(int argc, char** argv) {
-    QCoreApplication app(argc, argv);
-    std::printf("slidingarm %s\n", SLIDINGARM_VERSION);
-    return 0;
+    const std::string_view command = argc > 1 ? argv[1] : "gui";
+    if (command == "gui") {
+        // The window gets [program, arguments after "gui"] and makes its own QApplication.
+        std::vector<char*> guiArgv{argv[0]};
+        for (int i = 2; i < argc; ++i) guiArgv.push_back(argv[i]);
+        guiArgv.push_back(nullptr);
+        return sa::ui::guiMain(static_cast<int>(guiArgv.size()) - 1, guiArgv.data());
+    }
+    const auto app = sa::cli::makeApplication(argc, argv);
+    QStringList args = QCoreApplication::arguments();
+    args.removeAt(1);  // [program, options...] for the subcommand's parser
+    if (command == "run") return sa::cli::runCommand(args);
+    if (command == "compare") return sa::cli::compareCommand(args);
+    if (command == "presets") return sa::cli::presetsCommand(args);
+    if (command == "schema") return sa::cli::schemaCommand(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+        sa::cli::printUsage(false);
+        return sa::cli::kExitOk;
+    }
+    if (command == "--version") {
+        std::printf("slidingarm %s\n", SLIDINGARM_VERSION);
+        return sa::cli::kExitOk;
+    }
+    sa::cli::printUsage(true);
+    return sa::cli::kExitBadInput;
 }

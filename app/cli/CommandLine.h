@@ -1,0 +1,40 @@
+#pragma once
+/// @file CommandLine.h
+/// What every subcommand shares: parsing with --help/--version, the scenario with
+/// its command-line overrides, the output directory, the metrics table.
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+#include <span>
+#include <string>
+
+#include "cli/Runner.h"
+#include "io/ScenarioIo.h"
+
+namespace sa::cli {
+
+/// Parses args for subcommand `name`; on --help or --version prints and returns an
+/// exit code, on a usage error prints it and returns kExitBadInput; nullopt to go on.
+std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name);
+
+/// The options --plant, --duration (and --controller when withController).
+void addScenarioOptions(QCommandLineParser& p, bool withController);
+
+/// Loads the scenario spec and applies --plant, --controller, --duration; validates
+/// the result. Throws io::ScenarioError naming the file or the option.
+io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser& p);
+
+/// --out, or slidingarm-out/<scenario name>.
+QString outputDirectory(const QCommandLineParser& p, const QString& spec);
+
+/// Prints a message to stderr, one line.
+void printError(const QString& message);
+
+/// Rows of the metrics table: "label joint rms max|e| settle chatter max|τ| ∫τ²".
+std::string metricsHeader(int labelWidth);
+std::string metricsRow(const std::string& label, int labelWidth, int joint, const JointMetrics& m);
+
+}  // namespace sa::cli

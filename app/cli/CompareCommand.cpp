@@ -1,0 +1,173 @@
+// `slidingarm compare SCENARIO`: every controller on the same scenario, in parallel,
+// as a Table I-style table (paper, Table I: RMS error per joint).
+#include <QCommandLineParser>
+#include <QDir>
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+#include "cli/CommandLine.h"
+#include "cli/Commands.h"
+#include "cli/ExitCodes.h"
+#include "cli/MetricsJson.h"
+#include "io/AtomicFile.h"
+#include "io/Number.h"
+
+namespace sa::cli {
+
+namespace {
+
+// Runs one scenario per controller on up to hardware_concurrency threads. Each run
+// owns its plant and controller, so results do not depend on the schedule.
+std::vector<RunResult> runAll(const Scenario& base, const std::vector<ControllerKind>& kinds) {
+    std::vector<RunResult> results(kinds.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < kinds.size(); i = next++) {
+            Scenario s = base;
+            s.control.controller.kind = kinds[i];
+            results[i] = simulate(s);
+        }
+    };
+    const std::size_t n =
+        std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kinds.size());
+    std::vector<std::thread> threads;
+    for (std::size_t t = 1; t < n; ++t) threads.emplace_back(worker);
+    worker();
+    for (auto& t : threads) t.join();
+    return results;
+}
+
+QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
+    std::string out =
+        "controller,joint,status,rmsError,maxErrorAfter,settlingTime,chattering,maxTorque,"
+        "torqueEnergy\n";
+    for (const RunResult& r : rs)
+        for (int j = 0; j < 2; ++j) {
+            const JointMetrics& m = r.joints[j];
+            out += toString(r.scenario.control.controller.kind);
+            out += ',' + std::to_string(j + 1) + ',' + statusName(r.status);
+            for (const double v : {m.rmsError, m.maxErrorAfter, m.settlingTime, m.chattering,
+                                   m.maxTorque, m.torqueEnergy}) {
+                out += ',';
+                io::appendShortest(out, v);
+            }
+            out += '\n';
+        }
+    return QByteArray::fromStdString(out);
+}
+
+QByteArray comparisonMarkdown(const std::vector<RunResult>& rs, const QString& spec) {
+    const Scenario& s = rs.front().scenario;
+    std::string out =
+        "Comparison of `" + spec.toStdString() + "`: plant " + std::string(toString(s.plant.kind));
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  ", %g s at %g Hz, uncertainty %g %%, disturbance x%g; max|e| for t >= %g s, "
+                  "settling band %g rad.\n\n",
+                  s.loop.duration, s.loop.rate, s.uncertainty.percent, s.disturbance.amplitude,
+                  s.loop.settleWindow, s.loop.settleTolerance);
+    out += buf;
+    out +=
+        "| controller | joint | RMS e (rad) | max abs e late (rad) | settling (s) | "
+        "chattering (N·m/s) | max abs τ (N·m) | ∫τ² dt (N²·m²·s) | status |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+    for (const RunResult& r : rs)
+        for (int j = 0; j < 2; ++j) {
+            const JointMetrics& m = r.joints[j];
+            std::snprintf(buf, sizeof buf,
+                          "| %s | %d | %.4f | %.4f | %.3f | %.4g | %.4g | %.4g | %s |\n",
+                          toString(r.scenario.control.controller.kind).data(), j + 1, m.rmsError,
+                          m.maxErrorAfter, m.settlingTime, m.chattering, m.maxTorque,
+                          m.torqueEnergy, statusName(r.status));
+            out += buf;
+        }
+    return QByteArray::fromStdString(out);
+}
+
+}  // namespace
+
+int compareCommand(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Runs every controller (or the listed ones) on the same scenario, the same plant, "
+        "disturbance and initial state, in parallel across the cores, prints a Table I-style "
+        "table and writes DIR/comparison.csv and DIR/comparison.md.\n"
+        "Exit codes: 0 all finished, 1 output not written, 2 bad input, 3 a run diverged "
+        "(the table is still written)."));
+    p.addPositionalArgument(QStringLiteral("SCENARIO"),
+                            QStringLiteral("Scenario file, or :preset (e.g. :paper-table1)."));
+    p.addOption({QStringLiteral("out"),
+                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
+                 QStringLiteral("DIR")});
+    p.addOption({QStringLiteral("controllers"),
+                 QStringLiteral("Comma-separated controllers (default: all: nftsmc-t2, nftsmc, "
+                                "fsmc, tsmc, ntsmc, smc, ctc)."),
+                 QStringLiteral("a,b,...")});
+    addScenarioOptions(p, false);
+    if (const auto code = parseOrExit(p, args, "compare")) return *code;
+    if (p.positionalArguments().size() != 1) {
+        printError(QStringLiteral("compare: expects one SCENARIO (see slidingarm compare --help)"));
+        return kExitBadInput;
+    }
+    const QString spec = p.positionalArguments().front();
+
+    std::vector<ControllerKind> kinds(allControllers().begin(), allControllers().end());
+    if (p.isSet(QStringLiteral("controllers"))) {
+        kinds.clear();
+        for (const QString& name : p.value(QStringLiteral("controllers")).split(',')) {
+            ControllerKind k{};
+            if (!parseController(name.trimmed().toStdString(), k)) {
+                printError(QStringLiteral("command line: --controllers: unknown controller \"%1\"")
+                               .arg(name));
+                return kExitBadInput;
+            }
+            if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+        }
+    }
+    io::ScenarioFile file;
+    try {
+        file = loadWithOverrides(spec, p);
+    } catch (const io::ScenarioError& e) {
+        printError(QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+
+    const std::vector<RunResult> rs = runAll(file.scenario, kinds);
+    const QString dir = outputDirectory(p, spec);
+    QString error;
+    if (!io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("comparison.csv")),
+                                 comparisonCsv(rs), &error) ||
+        !io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("comparison.md")),
+                                 comparisonMarkdown(rs, spec), &error)) {
+        printError(error);
+        return kExitFailure;
+    }
+
+    const Scenario& s = file.scenario;
+    std::printf("slidingarm compare %s: plant %s, %g s at %g Hz, %zu controllers\n\n",
+                qPrintable(spec), toString(s.plant.kind).data(), s.loop.duration, s.loop.rate,
+                rs.size());
+    std::printf("%s\n", metricsHeader(10).c_str());
+    bool diverged = false;
+    for (const RunResult& r : rs) {
+        for (int j = 0; j < 2; ++j)
+            std::printf("%s\n",
+                        metricsRow(std::string(toString(r.scenario.control.controller.kind)), 10,
+                                   j + 1, r.joints[j])
+                            .c_str());
+        if (r.status == RunStatus::Diverged) {
+            diverged = true;
+            std::printf("%10s diverged: %s\n", "", r.message.c_str());
+        }
+    }
+    std::printf("\nwrote %s and %s\n",
+                qPrintable(QDir(dir).filePath(QStringLiteral("comparison.csv"))),
+                qPrintable(QDir(dir).filePath(QStringLiteral("comparison.md"))));
+    return diverged ? kExitDiverged : kExitOk;
+}
+
+}  // namespace sa::cli

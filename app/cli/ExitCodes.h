@@ -1,0 +1,12 @@
+#pragma once
+/// @file ExitCodes.h
+/// What `slidingarm` returns; documented in docs/cli.md and in each --help.
+
+namespace sa::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;   ///< could not write the output
+inline constexpr int kExitBadInput = 2;  ///< the message names the file, the field and why
+inline constexpr int kExitDiverged = 3;  ///< what was recorded until then is still written
+
+}  // namespace sa::cli

@@ -1,0 +1,118 @@
+// `slidingarm run SCENARIO`: one run, trajectory.csv and metrics.json, a summary.
+#include <QCommandLineParser>
+#include <QDir>
+
+#include <cstdio>
+#include <vector>
+
+#include "PlotExport.h"
+#include "cli/CommandLine.h"
+#include "cli/Commands.h"
+#include "cli/ExitCodes.h"
+#include "cli/MetricsJson.h"
+#include "io/AtomicFile.h"
+#include "io/TrajectoryCsv.h"
+
+namespace sa::cli {
+
+namespace {
+
+void printSummary(const RunResult& r, const QString& spec, const QString& dir) {
+    const Scenario& s = r.scenario;
+    std::printf("slidingarm run %s\n", qPrintable(spec));
+    std::printf("  controller %s, plant %s, %g s at %g Hz, %ld of %ld steps: %s\n",
+                toString(s.control.controller.kind).data(), toString(s.plant.kind).data(),
+                s.loop.duration, s.loop.rate, r.steps, r.totalSteps, statusName(r.status));
+    if (r.status == RunStatus::Diverged) std::printf("  %s\n", r.message.c_str());
+    std::printf("\n  %s\n", metricsHeader(10).c_str());
+    for (int j = 0; j < 2; ++j)
+        std::printf("  %s\n", metricsRow(std::string(toString(s.control.controller.kind)), 10,
+                                         j + 1, r.joints[j])
+                                  .c_str());
+    std::printf("\n  max|e| late: for t >= %g s; settle: last time |e| > %g rad\n",
+                s.loop.settleWindow, s.loop.settleTolerance);
+    for (int j = 0; j < 2; ++j) {
+        const FiniteTimeBound& b = r.bounds[j];
+        if (b.finite)
+            std::printf("  finite-time bound of the nftsmc surface, joint %d: tc <= %.4g s\n",
+                        j + 1, b.tc);
+        else
+            std::printf("  finite-time bound of the nftsmc surface, joint %d: none (%s)\n", j + 1,
+                        b.note.c_str());
+    }
+    std::printf("\n  wrote %s (%ld rows) and %s\n",
+                qPrintable(QDir(dir).filePath(QStringLiteral("trajectory.csv"))), r.steps,
+                qPrintable(QDir(dir).filePath(QStringLiteral("metrics.json"))));
+}
+
+}  // namespace
+
+int runCommand(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Runs one scenario headless and writes DIR/trajectory.csv (one row per control step, "
+        "full precision) and DIR/metrics.json (every metric per joint, the finite-time bound, "
+        "the status and the scenario as run).\n"
+        "SCENARIO is a JSON file or a preset as :name (see slidingarm presets).\n"
+        "Exit codes: 0 finished, 1 output not written, 2 bad input, 3 diverged (what was "
+        "recorded until then is still written)."));
+    p.addPositionalArgument(QStringLiteral("SCENARIO"),
+                            QStringLiteral("Scenario file, or :preset (e.g. :paper-sine)."));
+    p.addOption({QStringLiteral("out"),
+                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
+                 QStringLiteral("DIR")});
+    addScenarioOptions(p, true);
+    p.addOption({QStringLiteral("plots"),
+                 QStringLiteral("Also draws the charts as PNG and SVG into DIR."),
+                 QStringLiteral("DIR")});
+    if (const auto code = parseOrExit(p, args, "run")) return *code;
+    if (p.positionalArguments().size() != 1) {
+        printError(QStringLiteral("run: expects one SCENARIO (see slidingarm run --help)"));
+        return kExitBadInput;
+    }
+    const QString spec = p.positionalArguments().front();
+
+    io::ScenarioFile file;
+    try {
+        file = loadWithOverrides(spec, p);
+    } catch (const io::ScenarioError& e) {
+        printError(QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+
+    const QString dir = outputDirectory(p, spec);
+    QString error;
+    if (!io::makeDirectory(dir, &error)) {
+        printError(error);
+        return kExitFailure;
+    }
+    io::TrajectoryCsvWriter csv(QDir(dir).filePath(QStringLiteral("trajectory.csv")));
+    if (!csv.open(&error)) {
+        printError(error);
+        return kExitFailure;
+    }
+    const bool plots = p.isSet(QStringLiteral("plots"));
+    std::vector<Sample> samples;  // kept only for the charts
+    const RunResult r = simulate(file.scenario, [&](const Sample& s) {
+        csv.add(s);
+        if (plots) samples.push_back(s);
+    });
+    if (!csv.commit(&error) ||
+        !io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("metrics.json")),
+                                 metricsJson(r, spec, file.description), &error)) {
+        printError(error);
+        return kExitFailure;
+    }
+    printSummary(r, spec, dir);
+    if (plots && !ui::writePlots(samples, p.value(QStringLiteral("plots")), &error)) {
+        printError(QStringLiteral("--plots: ") + error);
+        return kExitFailure;
+    }
+    if (r.status == RunStatus::Diverged) {
+        printError(QStringLiteral("%1 diverged: %2").arg(spec, QString::fromStdString(r.message)));
+        return kExitDiverged;
+    }
+    return kExitOk;
+}
+
+}  // namespace sa::cli

@@ -1,0 +1,35 @@
+#include "cli/Runner.h"
+
+#include "sim/Reference.h"
+
+namespace sa::cli {
+
+RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample) {
+    // The CLI streams samples itself, so the core's recorder keeps none (cap 0):
+    // a long run costs no memory.
+    Simulation sim(s, 0);
+    RunResult r;
+    r.scenario = s;
+    r.totalSteps = sim.totalSteps();
+
+    const Vec2 q0{s.initial.q1, s.initial.q2}, dq0{s.initial.dq1, s.initial.dq2};
+    const ReferenceSample ref0 = evaluateReference(s.reference, 0.0, q0);
+    for (int j = 0; j < 2; ++j)
+        r.bounds[j] = finiteTimeBound(s.control.nftsmc, s.control.reaching, q0[j] - ref0.q[j],
+                                      dq0[j] - ref0.dq[j]);
+
+    while (!sim.finished()) {
+        const long before = sim.stepCount();
+        const Sample& sample = sim.step();
+        if (onSample && sim.stepCount() > before) onSample(sample);
+        if (sim.status() == RunStatus::Diverged || sim.stepCount() == before) break;
+    }
+    r.status = sim.status();
+    r.message = sim.divergenceMessage();
+    r.steps = sim.stepCount();
+    r.time = sim.time();
+    r.joints = sim.metrics().joints();
+    return r;
+}
+
+}  // namespace sa::cli

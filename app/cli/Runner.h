@@ -1,0 +1,32 @@
+#pragma once
+/// @file Runner.h
+/// One scenario run to its end, without a window; shared by `run` and `compare`.
+
+#include <array>
+#include <functional>
+#include <string>
+
+#include "control/FiniteTimeBound.h"
+#include "sim/Metrics.h"
+#include "sim/Simulation.h"
+
+namespace sa::cli {
+
+/// Everything a run reports.
+struct RunResult {
+    Scenario scenario;
+    RunStatus status = RunStatus::Running;
+    std::string message;  ///< divergence: time and state
+    long steps = 0;       ///< control steps taken (= rows written)
+    long totalSteps = 0;  ///< control steps in the scenario's duration
+    double time = 0.0;    ///< s, simulated time reached
+    std::array<JointMetrics, 2> joints{};
+    /// The NFTSMC reaching-time bound (eqs. 21–23) from the initial error, per joint.
+    std::array<FiniteTimeBound, 2> bounds{};
+};
+
+/// Runs s (already validated) to its duration or its divergence, handing every
+/// recorded sample to onSample when given. Deterministic: no clocks, no shared state.
+RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample = {});
+
+}  // namespace sa::cli

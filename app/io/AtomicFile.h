@@ -1,0 +1,17 @@
+#pragma once
+/// @file AtomicFile.h
+/// Whole files written atomically: readers see the old file or the new one, never half.
+
+#include <QByteArray>
+#include <QString>
+
+namespace sa::io {
+
+/// Writes bytes to path through QSaveFile, creating the parent directory.
+/// Returns false and sets *error ("path: reason") on failure.
+bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error);
+
+/// Creates dir and its parents; returns false and sets *error on failure.
+bool makeDirectory(const QString& dir, QString* error);
+
+}  // namespace sa::io

@@ -1,1 +1,0 @@
-// Scenario I/O arrives with issue 3.

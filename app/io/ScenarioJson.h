@@ -1,0 +1,14 @@
+#pragma once
+/// @file ScenarioJson.h
+/// A scenario's sections written into a JsonWriter, for scenario files and metrics.json.
+
+#include "io/JsonWriter.h"
+#include "sim/Scenario.h"
+
+namespace sa::io {
+
+/// Writes every section as "name": {fields...}, choices first, then the table's fields,
+/// into the object that is open in w.
+void writeSections(JsonWriter& w, const Scenario& s);
+
+}  // namespace sa::io
