@@ -34,8 +34,13 @@ set(CPACK_PACKAGE_NAME slidingarm)
 set(CPACK_PACKAGE_VENDOR "the slidingarm authors")
 set(CPACK_PACKAGE_CONTACT "the slidingarm authors <slidingarm@users.noreply.github.com>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-set(CPACK_PACKAGE_DESCRIPTION
-  "A desktop simulator of the Type-2 fuzzy nonsingular fast terminal sliding mode controller for a two-link arm, compared with FSMC and TSMC by RMS tracking error; with an interactive window and headless run and compare commands.")
+# Lines under 80 columns: dpkg shows the long description as written.
+string(JOIN "\n" CPACK_PACKAGE_DESCRIPTION
+  "A desktop simulator of the Type-2 fuzzy nonsingular fast terminal sliding"
+  "mode controller (NFTSMC) of a two-link robot arm, compared with fuzzy and"
+  "terminal sliding mode controllers by RMS tracking error. It has an"
+  "interactive window for tweaking gains on a running arm and headless run and"
+  "compare commands that write trajectories and metrics.")
 set(CPACK_PACKAGE_HOMEPAGE_URL "https://github.com/slidingarm/slidingarm")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_RESOURCE_FILE_README ${PROJECT_SOURCE_DIR}/README.md)
