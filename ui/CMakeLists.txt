@@ -1,8 +1,25 @@
 # The Qt Widgets window: panels, charts, the simulation worker.
 add_library(slidingarm_ui STATIC)
 slidingarm_target_settings(slidingarm_ui)
+set_target_properties(slidingarm_ui PROPERTIES AUTOMOC ON)
 target_include_directories(slidingarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_ui
   PUBLIC slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
   PRIVATE slidingarm_io)
-target_sources(slidingarm_ui PRIVATE UiPlaceholder.cpp)
+target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
+target_sources(slidingarm_ui PRIVATE
+  ArmView.cpp ArmView.h
+  ChartPanel.cpp ChartPanel.h
+  ControlPanel.cpp ControlPanel.h
+  Decimate.cpp Decimate.h
+  Export.cpp Export.h
+  FuzzyView.cpp FuzzyView.h
+  GuiMain.cpp GuiMain.h
+  MainActions.cpp
+  MainWindow.cpp MainWindow.h
+  PlotExport.cpp PlotExport.h
+  Plot.h QtChartsPlot.cpp
+  Profiling.cpp Profiling.h
+  RunHistory.cpp RunHistory.h
+  SampleBatch.h
+  SimulationWorker.cpp SimulationWorker.h)

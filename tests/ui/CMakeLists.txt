@@ -1,1 +1,5 @@
-# tests of ui/
+# tests of ui/ (offscreen; every Qt warning fails a test)
+slidingarm_add_test(test_ui_window SOURCES test_window.cpp
+  LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
+slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
+  LIBS slidingarm_ui LABELS ui)

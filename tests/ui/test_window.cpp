@@ -1,0 +1,197 @@
+// The window against its worker, offscreen. Every Qt warning fails the test.
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QImage>
+#include <QPointer>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include "ChartPanel.h"
+#include "ControlPanel.h"
+#include "Export.h"
+#include "MainWindow.h"
+#include "PlotExport.h"
+#include "Tolerance.h"
+#include "control/Controller.h"
+#include "sim/Reference.h"
+
+using namespace sa;
+using sa::ui::MainWindow;
+
+namespace {
+
+// A quick, exactly reproducible run: exact-model NFTSMC on the RK4 plant.
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Nftsmc;
+    s.plant.kind = PlantKind::Analytic;
+    return s;
+}
+
+// Lets every queued batch arrive.
+void settle() {
+    for (int i = 0; i < 10; ++i) QTest::qWait(20);
+}
+
+}  // namespace
+
+class TestWindow : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
+    }
+    void init() { QTest::failOnWarning(QRegularExpression(".*")); }
+
+    void gainSliderChangesTheRunningController() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.setRunning(true);
+        QTRY_VERIFY(w.history().samples().size() > 50);
+        const ControlParams before = w.applied().control;
+        auto* slider = w.controls().findChild<QSlider*>("reaching.k01/slider");
+        QVERIFY(slider);
+        slider->setValue(slider->value() + 200);
+        const double k01 = w.controls().scenario().control.reaching.k01;
+        QVERIFY(k01 != before.reaching.k01);
+        QTRY_VERIFY(w.appliedGeneration() >= w.lastPosted());
+        QCOMPARE(w.applied().control.reaching.k01, k01);  // the Simulation's settings
+        // The torque of the next step is the one the new gain gives, and not the old one's.
+        w.setRunning(false);
+        settle();
+        const std::size_t n = w.history().samples().size();
+        w.step();
+        QTRY_COMPARE(w.history().samples().size(), n + 1);
+        const Sample& s = w.history().samples().back();
+        auto model = std::make_shared<ExactNominalModel>(w.applied().arm);
+        ArmState x;
+        x.q = Vec2(s.q[0], s.q[1]);
+        x.dq = Vec2(s.dq[0], s.dq[1]);
+        const ReferenceSample r = evaluateReference(w.applied().reference, s.t);
+        const Vec2 now = makeController(w.applied().control, model)->compute(x, r, s.t).torque;
+        const Vec2 old = makeController(before, model)->compute(x, r, s.t).torque;
+        SA_COMPARE_NEAR(s.tau[0], now(0), 1e-12);
+        SA_COMPARE_NEAR(s.tau[1], now(1), 1e-12);
+        QVERIFY((old - now).norm() > 1e-6);
+    }
+
+    void refusedCombinationIsNamedAndUndone() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        auto* alpha = w.controls().findChild<QDoubleSpinBox*>("nftsmc.alpha");
+        QVERIFY(alpha);
+        const double beta = w.controls().scenario().control.nftsmc.beta;
+        const double was = alpha->value();
+        alpha->setValue(beta - 0.2);  // α ≤ β violates eq. (9)'s condition
+        QVERIFY2(w.controls().refusal().contains("nftsmc.alpha"),
+                 qPrintable(w.controls().refusal()));
+        QCOMPARE(alpha->value(), was);
+        QCOMPARE(w.controls().scenario().control.nftsmc.alpha, was);
+        alpha->setValue(was + 0.5);  // a valid value clears the message
+        QVERIFY(w.controls().refusal().isEmpty());
+    }
+
+    void chartsGrowWhileRunningNotWhilePaused() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.setRunning(true);
+        QTRY_VERIFY(w.history().samples().size() > 100);
+        w.refreshFrame();
+        const qsizetype first = w.charts().totalPoints();
+        QVERIFY(first > 0);
+        QTRY_VERIFY(w.history().samples().size() > 400);
+        w.refreshFrame();
+        QVERIFY(w.charts().totalPoints() > first);
+        w.setRunning(false);
+        settle();
+        w.refreshFrame();
+        const std::size_t n = w.history().samples().size();
+        const qsizetype points = w.charts().totalPoints();
+        const double t = w.simTime();
+        QTest::qWait(300);
+        w.refreshFrame();
+        QCOMPARE(w.history().samples().size(), n);
+        QCOMPARE(w.charts().totalPoints(), points);
+        QCOMPARE(w.simTime(), t);
+    }
+
+    void stepAdvancesExactlyOneControlPeriod() {
+        MainWindow w(false);
+        Scenario s = quickScenario();
+        s.loop.rate = 500.0;
+        w.useScenario(s);
+        settle();
+        for (int k = 1; k <= 3; ++k) {
+            const std::size_t n = w.history().samples().size();
+            const double t = w.simTime();
+            w.step();
+            QTRY_COMPARE(w.history().samples().size(), n + 1);
+            settle();
+            QCOMPARE(w.history().samples().size(), n + 1);
+            SA_COMPARE_NEAR(w.simTime() - t, 1.0 / 500.0, 1e-12);
+        }
+    }
+
+    void exportWritesCsvAndImages() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        settle();
+        for (int k = 0; k < 25; ++k) w.step();
+        QTRY_COMPARE(w.history().samples().size(), std::size_t(25));
+        QTemporaryDir dir;
+        QString error;
+        const QString csv = dir.filePath("run.csv");
+        QVERIFY2(ui::writeRunCsv(w.history().samples(), csv, &error), qPrintable(error));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 26);  // the header and one row per recorded sample
+        const qsizetype columns = lines[0].split(',').size();
+        for (int i = 1; i < lines.size(); ++i) {
+            const QStringList cells = lines[i].split(',');
+            QCOMPARE(cells.size(), columns);
+            bool ok = false;
+            QCOMPARE(cells[0].toDouble(&ok), w.history().samples()[i - 1].t);
+            QVERIFY(ok);
+        }
+        w.refreshFrame();
+        w.charts().resize(800, 600);
+        for (const char* type : {"png", "svg", "pdf"})
+            QVERIFY2(ui::writeWidgetImage(w.charts(), dir.filePath(QString("c.") + type), &error),
+                     qPrintable(error));
+        QImage png(dir.filePath("c.png"));
+        QCOMPARE(png.size(), QSize(800, 600));
+        QVERIFY(QSvgRenderer(dir.filePath("c.svg")).isValid());
+        QFile pdf(dir.filePath("c.pdf"));
+        QVERIFY(pdf.open(QIODevice::ReadOnly) && pdf.read(5) == "%PDF-");
+        QVERIFY(!ui::writeWidgetImage(w.charts(), dir.filePath("c.bmpx"), &error));
+        // writePlots: the same charts, one PNG and one SVG each.
+        const QString plots = dir.filePath("plots");
+        QVERIFY2(ui::writePlots(w.history().samples(), plots, &error), qPrintable(error));
+        for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+            const QString stem =
+                QDir(plots).filePath(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)));
+            QVERIFY2(!QImage(stem + ".png").isNull(), qPrintable(stem));
+            QVERIFY2(QSvgRenderer(stem + ".svg").isValid(), qPrintable(stem));
+        }
+    }
+
+    void closingMidRunEndsTheWorker() {
+        auto* w = new MainWindow(false);
+        w->useScenario(quickScenario());
+        w->setRunning(true);
+        QTRY_VERIFY(w->history().samples().size() > 50);
+        QPointer<ui::SimulationWorker> worker(&w->worker());
+        QVERIFY(w->close());
+        QVERIFY(worker.isNull());  // deleted in its thread, which has ended
+        delete w;
+    }
+};
+
+QTEST_MAIN(TestWindow)
+#include "test_window.moc"

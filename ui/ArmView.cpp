@@ -1,0 +1,127 @@
+#include "ArmView.h"
+
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace sa::ui {
+
+namespace {
+// Torque arcs span this many degrees per N·m, up to a full turn minus a gap.
+constexpr double kDegreesPerNm = 6.0;
+constexpr double kMaxArcDegrees = 330.0;
+const QColor kLink(0x33, 0x33, 0x33);
+const QColor kGhost(0x1f, 0x77, 0xb4, 90);
+const QColor kTrace(0x2c, 0xa0, 0x2c);
+const QColor kTorque(0xff, 0x7f, 0x0e);
+
+QPointF toPoint(const Vec2& v) {
+    return {v.x(), v.y()};
+}
+}  // namespace
+
+ArmView::ArmView(QWidget* parent) : QWidget(parent) {
+    setMinimumSize(200, 200);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
+}
+
+void ArmView::setArm(const ArmParams& arm) {
+    model_ = ArmModel(arm);
+    update();
+}
+
+void ArmView::setSample(const Sample& s) {
+    sample_ = s;
+    haveSample_ = true;
+    const auto [elbow, tip] = model_.forwardKinematics(Vec2(s.q[0], s.q[1]));
+    (void)elbow;
+    trace_.emplace_back(s.t, toPoint(tip));
+    while (!trace_.empty() && trace_.front().first < s.t - kTraceSeconds) trace_.pop_front();
+    update();
+}
+
+void ArmView::clearTrace() {
+    trace_.clear();
+    haveSample_ = false;
+    update();
+}
+
+void ArmView::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), palette().base());
+    const double reach = model_.params().l1 + model_.params().l2;
+    const double scale = 0.45 * std::min(width(), height()) / reach;  // px per m
+    const QPointF base(width() / 2.0, height() / 2.0);
+    // Arm coordinates: x right, y up (m); the screen's y points down.
+    auto px = [&](const QPointF& m) { return base + QPointF(m.x() * scale, -m.y() * scale); };
+
+    // The reachable disc and the upward vertical (q = 0) for orientation.
+    p.setPen(QPen(palette().mid().color(), 1, Qt::DotLine));
+    p.drawEllipse(base, reach * scale, reach * scale);
+    p.drawLine(base, px({0.0, reach}));
+    p.setPen(palette().text().color());
+    p.drawText(QRectF(0, 4, width() - 6, 20), Qt::AlignRight,
+               tr("t = %1 s").arg(sample_.t, 0, 'f', 2));
+    if (!haveSample_) return;
+
+    const auto [elbow, tip] = model_.forwardKinematics(Vec2(sample_.q[0], sample_.q[1]));
+    const auto [gElbow, gTip] = model_.forwardKinematics(Vec2(sample_.qd[0], sample_.qd[1]));
+    const double linkWidth = std::max(3.0, 0.04 * scale);
+
+    // Reference pose, as a ghost behind the arm.
+    p.setPen(QPen(kGhost, linkWidth, Qt::SolidLine, Qt::RoundCap));
+    p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(gElbow)), px(toPoint(gTip))});
+
+    // End-effector trace, fading with age.
+    for (std::size_t i = 1; i < trace_.size(); ++i) {
+        QColor c = kTrace;
+        c.setAlphaF(0.15 + 0.85 * double(i) / trace_.size());
+        p.setPen(QPen(c, 2));
+        p.drawLine(px(trace_[i - 1].second), px(trace_[i].second));
+    }
+
+    // The links and the point masses at their tips (section V).
+    p.setPen(QPen(kLink, linkWidth, Qt::SolidLine, Qt::RoundCap));
+    p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(elbow)), px(toPoint(tip))});
+    p.setBrush(kLink);
+    const double r = 1.8 * linkWidth;
+    p.drawEllipse(px(toPoint(elbow)), r, r);
+    p.drawEllipse(px(toPoint(tip)), r, r);
+    p.setBrush(palette().base());
+    p.drawRect(QRectF(base - QPointF(r, r), QSizeF(2 * r, 2 * r)));
+
+    // Torque arcs point the way the torque turns the link: q is measured from the
+    // upward vertical towards +x, so positive Γ turns clockwise on screen.
+    const QPointF joints[2] = {px({0, 0}), px(toPoint(elbow))};
+    for (int j = 0; j < 2; ++j) {
+        const double deg =
+            std::clamp(sample_.tau[j] * kDegreesPerNm, -kMaxArcDegrees, kMaxArcDegrees);
+        if (std::abs(deg) < 1.0) continue;
+        const double rad = 3.5 * r;
+        const QRectF box(joints[j] - QPointF(rad, rad), QSizeF(2 * rad, 2 * rad));
+        p.setPen(QPen(kTorque, 2.5));
+        p.setBrush(Qt::NoBrush);
+        const double start = 90.0;  // Qt angles: degrees counter-clockwise from 3 o'clock
+        const double sweep = -deg;  // Qt's positive sweep is counter-clockwise
+        p.drawArc(box, int(start * 16), int(sweep * 16));
+        const double end = (start + sweep) * std::numbers::pi / 180.0;
+        const QPointF tipPt = joints[j] + QPointF(rad * std::cos(end), -rad * std::sin(end));
+        const double dir = sweep > 0 ? 1.0 : -1.0;  // tangent of the arc at its end
+        const QPointF tangent(-std::sin(end) * dir, -std::cos(end) * dir);
+        const QPointF normal(tangent.y(), -tangent.x());
+        QPainterPath head;
+        head.moveTo(tipPt + 6 * tangent);
+        head.lineTo(tipPt - 4 * tangent + 4 * normal);
+        head.lineTo(tipPt - 4 * tangent - 4 * normal);
+        head.closeSubpath();
+        p.fillPath(head, kTorque);
+        p.setPen(kTorque);
+        p.drawText(joints[j] + QPointF(rad + 4, -rad),
+                   QString("Γ%1 = %2 N·m").arg(j + 1).arg(sample_.tau[j], 0, 'f', 2));
+    }
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,40 @@
+#pragma once
+/// @file ArmView.h
+/// The arm in its vertical plane: links, the reference pose as a ghost, torque
+/// arcs at the joints and the end-effector trace.
+
+#include <QPointF>
+#include <QWidget>
+#include <deque>
+
+#include "dynamics/ArmModel.h"
+#include "sim/Sample.h"
+
+namespace sa::ui {
+
+class ArmView : public QWidget {
+    Q_OBJECT
+  public:
+    /// How long the end-effector trace lasts, s of sim time.
+    static constexpr double kTraceSeconds = 3.0;
+
+    explicit ArmView(QWidget* parent = nullptr);
+
+    /// The drawn geometry (nominal link lengths).
+    void setArm(const ArmParams& arm);
+    /// The pose and torques of the latest sample; the trace grows with each call.
+    void setSample(const Sample& s);
+    void clearTrace();
+    [[nodiscard]] QSize sizeHint() const override { return {360, 360}; }
+
+  protected:
+    void paintEvent(QPaintEvent*) override;
+
+  private:
+    ArmModel model_;
+    Sample sample_;
+    bool haveSample_ = false;
+    std::deque<std::pair<double, QPointF>> trace_;  // (t, tip position in m)
+};
+
+}  // namespace sa::ui

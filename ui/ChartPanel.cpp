@@ -1,0 +1,130 @@
+#include "ChartPanel.h"
+
+#include <QGridLayout>
+#include <QPainter>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "Decimate.h"
+
+namespace sa::ui {
+
+namespace {
+
+const QColor kJoint1(0x1f, 0x77, 0xb4);
+const QColor kJoint2(0xd6, 0x27, 0x28);
+
+// Fits the y axis to the shown points with a small margin; a flat curve gets a unit span.
+void fitY(Plot& plot, const std::vector<QList<QPointF>>& curves, bool xToo) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double xlo = lo, xhi = -lo;
+    for (const auto& c : curves)
+        for (const QPointF& p : c) {
+            lo = std::min(lo, p.y());
+            hi = std::max(hi, p.y());
+            xlo = std::min(xlo, p.x());
+            xhi = std::max(xhi, p.x());
+        }
+    auto pad = [](double& a, double& b) {
+        if (!std::isfinite(a) || !std::isfinite(b)) {
+            a = -1.0;
+            b = 1.0;
+            return;
+        }
+        const double m = b - a > 1e-9 ? 0.05 * (b - a) : 0.5 * std::max(1e-3, std::abs(a));
+        a -= m;
+        b += m;
+    };
+    pad(lo, hi);
+    plot.setYRange(lo, hi);
+    if (xToo) {
+        pad(xlo, xhi);
+        plot.setXRange(xlo, xhi);
+    }
+}
+
+}  // namespace
+
+ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
+    auto* grid = new QGridLayout(this);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setSpacing(2);
+    const QString t = tr("t [s]");
+    plots_.push_back(makePlot(tr("Joint positions"), t, tr("q [rad]"), this));
+    plots_.push_back(makePlot(tr("Tracking errors"), t, tr("e [rad]"), this));
+    plots_.push_back(makePlot(tr("Torques"), t, tr("Γ [N·m]"), this));
+    plots_.push_back(makePlot(tr("Sliding variables"), t, tr("S"), this));
+    plots_.push_back(makePlot(tr("Phase plane"), tr("e [rad]"), tr("ė [rad/s]"), this));
+    Plot& q = *plots_[Positions];
+    q.addSeries("q₁", kJoint1);
+    q.addSeries("q₁d", kJoint1.lighter(150), true);
+    q.addSeries("q₂", kJoint2);
+    q.addSeries("q₂d", kJoint2.lighter(150), true);
+    for (Chart c : {Errors, Torques, Sliding, Phase}) {
+        plots_[c]->addSeries(c == Phase ? "joint 1" : "1", kJoint1);
+        plots_[c]->addSeries(c == Phase ? "joint 2" : "2", kJoint2);
+    }
+    for (int c = 0; c < ChartCount; ++c) grid->addWidget(plots_[c]->widget(), c / 2, c % 2);
+}
+
+ChartPanel::~ChartPanel() = default;
+
+const char* ChartPanel::stem(Chart c) {
+    static const char* names[] = {"positions", "errors", "torques", "sliding", "phase"};
+    return names[c];
+}
+
+void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double t1) {
+    // Two points per pixel column of the chart's widget.
+    const int columns = std::max(100, plots_[Positions]->widget()->width());
+    auto series = [&](SampleValue v) { return decimateMinMax(samples, v, t0, t1, columns); };
+    std::vector<QList<QPointF>> q{series([](const Sample& s) { return s.q[0]; }),
+                                  series([](const Sample& s) { return s.qd[0]; }),
+                                  series([](const Sample& s) { return s.q[1]; }),
+                                  series([](const Sample& s) { return s.qd[1]; })};
+    std::vector<QList<QPointF>> e{series([](const Sample& s) { return s.e[0]; }),
+                                  series([](const Sample& s) { return s.e[1]; })};
+    std::vector<QList<QPointF>> tau{series([](const Sample& s) { return s.tau[0]; }),
+                                    series([](const Sample& s) { return s.tau[1]; })};
+    std::vector<QList<QPointF>> S{series([](const Sample& s) { return s.s[0]; }),
+                                  series([](const Sample& s) { return s.s[1]; })};
+    const int phasePoints = 2 * std::max(100, plots_[Phase]->widget()->width());
+    std::vector<QList<QPointF>> ph{decimateStride(
+                                       samples, [](const Sample& s) { return s.e[0]; },
+                                       [](const Sample& s) { return s.de[0]; }, phasePoints),
+                                   decimateStride(
+                                       samples, [](const Sample& s) { return s.e[1]; },
+                                       [](const Sample& s) { return s.de[1]; }, phasePoints)};
+    const std::vector<QList<QPointF>>* data[] = {&q, &e, &tau, &S, &ph};
+    for (int c = 0; c < ChartCount; ++c) {
+        Plot& p = *plots_[c];
+        for (int i = 0; i < p.seriesCount(); ++i) p.setPoints(i, (*data[c])[i]);
+        if (c != Phase) p.setXRange(t0, t1);
+        fitY(p, *data[c], c == Phase);
+    }
+}
+
+void ChartPanel::clear() {
+    for (auto& p : plots_)
+        for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+}
+
+qsizetype ChartPanel::totalPoints() const {
+    qsizetype n = 0;
+    for (const auto& p : plots_)
+        for (int i = 0; i < p->seriesCount(); ++i) n += p->pointCount(i);
+    return n;
+}
+
+void ChartPanel::renderAll(QPainter& p, const QRect& target) {
+    const QSize own = size();
+    p.save();
+    p.translate(target.topLeft());
+    p.scale(double(target.width()) / std::max(1, own.width()),
+            double(target.height()) / std::max(1, own.height()));
+    render(&p, QPoint(), QRegion(), QWidget::DrawChildren);
+    p.restore();
+}
+
+}  // namespace sa::ui

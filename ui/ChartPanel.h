@@ -1,0 +1,44 @@
+#pragma once
+/// @file ChartPanel.h
+/// The charts of a run: positions with references, errors, torques, sliding
+/// variables S and the phase plane, in a grid. The window and `run --plots` share it.
+
+#include <QWidget>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "Plot.h"
+#include "sim/Sample.h"
+
+class QPainter;
+
+namespace sa::ui {
+
+class ChartPanel : public QWidget {
+    Q_OBJECT
+  public:
+    enum Chart { Positions, Errors, Torques, Sliding, Phase, ChartCount };
+
+    explicit ChartPanel(QWidget* parent = nullptr);
+    ~ChartPanel() override;
+
+    /// Shows the samples with t in [t0, t1] (the scrolling window, or a whole
+    /// run), decimated to about two points per pixel column. One replace() per series.
+    void showSamples(std::span<const Sample> samples, double t0, double t1);
+    void clear();
+
+    [[nodiscard]] Plot& plot(Chart c) const { return *plots_.at(c); }
+    /// File-name stem of a chart, e.g. "positions".
+    [[nodiscard]] static const char* stem(Chart c);
+    /// Total points currently shown, over every series of every chart.
+    [[nodiscard]] qsizetype totalPoints() const;
+
+    /// Draws the whole grid (exports of the window's charts).
+    void renderAll(QPainter& p, const QRect& target);
+
+  private:
+    std::vector<std::unique_ptr<Plot>> plots_;
+};
+
+}  // namespace sa::ui

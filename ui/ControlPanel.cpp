@@ -1,0 +1,259 @@
+#include "ControlPanel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+
+namespace sa::ui {
+
+namespace {
+
+/// The section of a scenario called `wanted`, found the way the scenario files find it.
+template <class T>
+T& sectionOf(Scenario& s, std::string_view wanted) {
+    T* out = nullptr;
+    forEachSection(s, [&](std::string_view n, auto& sec) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(sec)>, T>)
+            if (n == wanted) out = &sec;
+    });
+    return *out;
+}
+template <class T>
+const T& sectionOf(const Scenario& s, std::string_view wanted) {
+    return sectionOf<T>(const_cast<Scenario&>(s), wanted);
+}
+
+QString title(std::string_view section) {
+    static const std::map<std::string_view, const char*> titles{
+        {"arm", "Nominal arm (the controller's model)"},
+        {"uncertainty", "Uncertainty"},
+        {"plant", "Plant"},
+        {"initial", "Initial state"},
+        {"reference", "Reference"},
+        {"disturbance", "Disturbance Γ_ext"},
+        {"loop", "Loop"},
+        {"fuzzy", "Type-2 fuzzy nominal model"},
+        {"controller", "Controller"},
+        {"reaching", "Reaching law (eq. 18)"},
+        {"nftsmc", "NFTSMC surface (eq. 9)"},
+        {"linear", "Linear surface"},
+        {"tsmc", "Terminal surface (TSMC)"},
+        {"ntsmc", "Nonsingular terminal surface (NTSMC)"},
+        {"ctc", "Computed torque"}};
+    const auto it = titles.find(section);
+    return it == titles.end() ? QString::fromUtf8(section.data(), section.size())
+                              : QString::fromUtf8(it->second);
+}
+
+// The gain sections each law reads; the others are hidden while it runs.
+bool relevant(ControllerKind k, std::string_view section) {
+    using K = ControllerKind;
+    if (section == "reaching") return k != K::Ctc;
+    if (section == "nftsmc") return k == K::NftsmcT2 || k == K::Nftsmc;
+    if (section == "linear") return k == K::Fsmc || k == K::Smc;
+    if (section == "tsmc") return k == K::Tsmc;
+    if (section == "ntsmc") return k == K::Ntsmc;
+    if (section == "ctc") return k == K::Ctc;
+    if (section == "fuzzy") return k == K::NftsmcT2;
+    return true;
+}
+
+QString str(std::string_view s) {
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
+}  // namespace
+
+ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
+    layout_ = new QVBoxLayout(this);
+    message_ = new QLabel(this);
+    message_->setObjectName("refusal");
+    message_->setWordWrap(true);
+    message_->setStyleSheet("color: #b00020; font-weight: bold;");
+    message_->hide();
+    resetNote_ = new QLabel(tr("⟲ Some changes apply at the next reset."), this);
+    resetNote_->setObjectName("resetNote");
+    resetNote_->setStyleSheet("color: #8a6d00;");
+    resetNote_->hide();
+    layout_->addWidget(message_);
+    layout_->addWidget(resetNote_);
+    forEachSection(scenario_, [this](std::string_view name, auto& sec) {
+        addSection<std::decay_t<decltype(sec)>>(name);
+    });
+    layout_->addStretch(1);
+    refresh();
+}
+
+template <class T>
+void ControlPanel::addSection(std::string_view name) {
+    auto* box = new QGroupBox(title(name), this);
+    box->setObjectName(str(name));
+    auto* form = new QFormLayout(box);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    const std::string section(name);
+    for (const ChoiceField<T>& c : T::choices()) {
+        auto row = std::make_unique<ChoiceRow>();
+        row->key = qualified(section, c.name);
+        row->needsReset = c.needsReset;
+        row->get = [section, &c](const Scenario& s) { return c.get(sectionOf<T>(s, section)); };
+        row->set = [section, &c](Scenario& s, std::string_view v) {
+            return c.set(sectionOf<T>(s, section), v);
+        };
+        row->combo = new QComboBox(box);
+        row->combo->setObjectName(QString::fromStdString(row->key));
+        for (std::string_view o : c.options) row->combo->addItem(str(o));
+        row->combo->setToolTip(str(c.doc) +
+                               (c.needsReset ? tr("\nApplies at the next reset.") : ""));
+        ChoiceRow* r = row.get();
+        connect(r->combo, &QComboBox::currentTextChanged, this,
+                [this, r](const QString& o) { chosen(*r, o); });
+        form->addRow(str(c.name) + (c.needsReset ? " ⟲" : ""), r->combo);
+        choices_.push_back(std::move(row));
+    }
+    for (const Field<T>& f : T::fields()) {
+        auto row = std::make_unique<NumberRow>();
+        row->key = qualified(section, f.info.name);
+        row->info = f.info;
+        row->get = [section, &f](const Scenario& s) { return f.get(sectionOf<T>(s, section)); };
+        row->set = [section, &f](Scenario& s, double v) { f.set(sectionOf<T>(s, section), v); };
+        if (f.isFlag()) {
+            row->check = new QCheckBox(box);
+            row->check->setObjectName(QString::fromStdString(row->key));
+        }
+        buildNumber(*row, form);
+        numbers_.push_back(std::move(row));
+    }
+    layout_->addWidget(box);
+    sections_.emplace(section, box);
+}
+
+void ControlPanel::buildNumber(NumberRow& row, QFormLayout* form) {
+    const ParamInfo& in = row.info;
+    QString label = str(in.symbol.empty() ? in.name : in.symbol);
+    if (!in.symbol.empty() && in.symbol != in.name) label += " (" + str(in.name) + ")";
+    if (in.needsReset) label += " ⟲";
+    const QString tip = QString("<b>%1</b> %2<br>%3<br>range %4%5")
+                            .arg(str(in.symbol), in.unit.empty() ? "" : "[" + str(in.unit) + "]",
+                                 str(in.doc), str(in.range.describe()),
+                                 in.needsReset ? tr("<br>Applies at the next reset.") : "");
+    const QString key = QString::fromStdString(row.key);
+    NumberRow* r = &row;
+    if (row.check) {
+        row.check->setToolTip(tip);
+        connect(row.check, &QCheckBox::toggled, this,
+                [this, r](bool on) { edited(*r, on ? 1 : 0); });
+        form->addRow(label, row.check);
+        return;
+    }
+    // The slider spans the range, or a practical part of an unbounded one
+    // around the default value; the spin box accepts the whole range.
+    const double def = std::abs(row.get(Scenario{}));
+    const Range& rg = in.range;
+    row.lo = std::isfinite(rg.min) ? rg.min : -std::max(10.0, 10.0 * def);
+    row.hi = std::isfinite(rg.max) ? rg.max : std::max(row.lo + 10.0, 10.0 * std::max(def, 1.0));
+    row.spin = new QDoubleSpinBox;
+    row.spin->setObjectName(key);
+    row.spin->setDecimals(in.integer ? 0 : 4);
+    row.spin->setRange(std::isfinite(rg.min) ? rg.min : -1e9, std::isfinite(rg.max) ? rg.max : 1e9);
+    row.spin->setSingleStep(in.integer ? 1.0 : (row.hi - row.lo) / 100.0);
+    row.spin->setKeyboardTracking(false);
+    row.spin->setSuffix(in.unit.empty() ? "" : " " + str(in.unit));
+    row.spin->setToolTip(tip);
+    row.slider = new QSlider(Qt::Horizontal);
+    row.slider->setObjectName(key + "/slider");
+    row.slider->setRange(
+        0, in.integer ? int(std::min(row.hi - row.lo, double(kSliderSteps))) : kSliderSteps);
+    row.slider->setToolTip(tip);
+    connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, r](double v) { edited(*r, v); });
+    connect(row.slider, &QSlider::valueChanged, this, [r](int pos) {
+        const double v = r->lo + (r->hi - r->lo) * pos / std::max(1, r->slider->maximum());
+        r->spin->setValue(r->info.integer ? std::round(v) : v);
+    });
+    auto* line = new QHBoxLayout;
+    line->addWidget(row.slider, 3);
+    line->addWidget(row.spin, 2);
+    form->addRow(label, line);
+}
+
+void ControlPanel::edited(NumberRow& row, double v) {
+    Scenario candidate = scenario_;
+    row.set(candidate, v);
+    if (!accept(candidate, row.info.needsReset, row.key)) refresh();
+}
+
+void ControlPanel::chosen(ChoiceRow& row, const QString& option) {
+    Scenario candidate = scenario_;
+    if (!row.set(candidate, option.toStdString()) || !accept(candidate, row.needsReset, row.key))
+        refresh();
+}
+
+// Validates the whole scenario, so cross-field rules (α > β) are checked too;
+// a refused value is named in the panel and the previous one comes back.
+bool ControlPanel::accept(const Scenario& candidate, bool needsReset, const std::string& key) {
+    try {
+        validate(candidate);
+    } catch (const ValidationError& e) {
+        message_->setText(tr("Refused: %1").arg(QString::fromUtf8(e.what())));
+        message_->show();
+        return false;
+    }
+    (void)key;
+    message_->clear();
+    message_->hide();
+    const bool kindChanged = candidate.control.controller.kind != scenario_.control.controller.kind;
+    scenario_ = candidate;
+    if (needsReset) resetNote_->show();
+    if (kindChanged) showSectionsOf(scenario_.control.controller.kind);
+    refresh();
+    emit scenarioChanged(scenario_);
+    return true;
+}
+
+void ControlPanel::refresh() {
+    for (auto& r : numbers_) {
+        const double v = r->get(scenario_);
+        if (r->check) {
+            const QSignalBlocker b(r->check);
+            r->check->setChecked(v != 0.0);
+            continue;
+        }
+        const QSignalBlocker b1(r->spin), b2(r->slider);
+        r->spin->setValue(v);
+        const double u = std::clamp((v - r->lo) / (r->hi - r->lo), 0.0, 1.0);
+        r->slider->setValue(int(std::lround(u * r->slider->maximum())));
+    }
+    for (auto& c : choices_) {
+        const QSignalBlocker b(c->combo);
+        c->combo->setCurrentText(str(c->get(scenario_)));
+    }
+}
+
+void ControlPanel::showSectionsOf(ControllerKind k) {
+    for (auto& [name, box] : sections_) box->setVisible(relevant(k, name));
+}
+
+void ControlPanel::setScenario(const Scenario& s) {
+    scenario_ = s;
+    showSectionsOf(s.control.controller.kind);
+    refresh();
+}
+
+void ControlPanel::resetApplied() {
+    resetNote_->hide();
+}
+
+QString ControlPanel::refusal() const {
+    return message_->isHidden() ? QString() : message_->text();
+}
+
+}  // namespace sa::ui

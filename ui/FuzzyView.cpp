@@ -1,0 +1,130 @@
+#include "FuzzyView.h"
+
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+
+namespace sa::ui {
+
+namespace {
+const QColor kUpper(0x1f, 0x77, 0xb4);
+const QColor kFootprint(0x1f, 0x77, 0xb4, 50);
+const QColor kInput(0xd6, 0x27, 0x28);
+constexpr int kCurveSamples = 200;
+
+bool sameFuzzy(const FuzzyModelParams& a, const FuzzyModelParams& b) {
+    return a.setsPerJoint == b.setsPerJoint && a.footprint == b.footprint && a.domain == b.domain &&
+           a.reducer == b.reducer && a.exactCoriolis == b.exactCoriolis;
+}
+bool sameArm(const ArmParams& a, const ArmParams& b) {
+    return a.m1 == b.m1 && a.m2 == b.m2 && a.l1 == b.l1 && a.l2 == b.l2 && a.g == b.g;
+}
+}  // namespace
+
+FuzzyView::FuzzyView(QWidget* parent) : QWidget(parent) {
+    setMinimumSize(260, 240);
+    setModel({}, {});
+}
+
+FuzzyView::~FuzzyView() = default;
+
+void FuzzyView::setModel(const ArmParams& nominal, const FuzzyModelParams& params) {
+    if (model_ && sameArm(nominal, nominal_) && sameFuzzy(params, params_)) return;
+    nominal_ = nominal;
+    params_ = params;
+    model_ = std::make_unique<FuzzyNominalModel>(nominal, params);
+    error_ = approximationError(*model_, nominal, params.domain, 41);
+    setInputs(q1_, q2_);
+}
+
+void FuzzyView::setInputs(double q1, double q2) {
+    q1_ = q1;
+    q2_ = q2;
+    model_->firings(Vec2(q1, q2), firings_);
+    update();
+}
+
+void FuzzyView::drawInput(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets, double x,
+                          const QString& name) const {
+    const double d = params_.domain * 1.15;
+    auto px = [&](double u, double mu) {
+        return QPointF(r.left() + (u + d) / (2 * d) * r.width(), r.bottom() - mu * r.height());
+    };
+    p.setPen(palette().mid().color());
+    p.drawLine(px(-d, 0), px(d, 0));
+    for (const It2Set& s : sets) {
+        QPainterPath upper, lower;
+        for (int i = 0; i <= kCurveSamples; ++i) {
+            const double u = -d + 2 * d * i / kCurveSamples;
+            const QPointF a = px(u, s.mu_upper(u)), b = px(u, s.mu_lower(u));
+            if (i == 0) {
+                upper.moveTo(a);
+                lower.moveTo(b);
+            } else {
+                upper.lineTo(a);
+                lower.lineTo(b);
+            }
+        }
+        // The footprint of uncertainty: the area between the upper and the lower function.
+        QPainterPath fou = upper;
+        fou.connectPath(lower.toReversed());
+        fou.closeSubpath();
+        p.fillPath(fou, kFootprint);
+        p.strokePath(upper, QPen(kUpper, 1.5));
+        p.strokePath(lower, QPen(kUpper, 1.0, Qt::DashLine));
+    }
+    const double xc = std::clamp(x, -params_.domain, params_.domain);
+    p.setPen(QPen(kInput, 1.5));
+    p.drawLine(px(xc, 0), px(xc, 1.05));
+    p.setPen(palette().text().color());
+    p.drawText(QRectF(r.left(), r.top() - 16, r.width(), 16), Qt::AlignLeft,
+               tr("%1 = %2 rad  (upper solid, lower dashed)").arg(name).arg(x, 0, 'f', 3));
+}
+
+void FuzzyView::drawFirings(QPainter& p, const QRectF& r) const {
+    const int n = int(firings_.size());
+    if (n == 0) return;
+    const double w = r.width() / n;
+    p.setPen(palette().text().color());
+    p.drawText(QRectF(r.left(), r.top() - 16, r.width(), 16), Qt::AlignLeft,
+               tr("Firing intervals [f_lower, f_upper] of the %1 rules").arg(n));
+    p.setPen(palette().mid().color());
+    p.drawRect(r);
+    for (int i = 0; i < n; ++i) {
+        const Firing& f = firings_[i];
+        const double x = r.left() + (i + 0.2) * w;
+        const QRectF bar(x, r.bottom() - f.upper * r.height(), 0.6 * w,
+                         (f.upper - f.lower) * r.height());
+        p.fillRect(QRectF(x, r.bottom() - f.lower * r.height(), 0.6 * w, f.lower * r.height()),
+                   kUpper);
+        p.fillRect(bar, kFootprint.darker(110));
+    }
+}
+
+void FuzzyView::paintEvent(QPaintEvent*) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.fillRect(rect(), palette().base());
+    const double m = 8, h = (height() - 5 * 20 - 2 * m) / 3.0;
+    const double w = width() - 2 * m;
+    drawInput(p, QRectF(m, 20, w, h), model_->rules().setsA(), q1_, "q₁");
+    drawInput(p, QRectF(m, 2 * 20 + h, w, h), model_->rules().setsB(), q2_, "q₂");
+    drawFirings(p, QRectF(m, 3 * 20 + 2 * h, w, h));
+    // The model's error against the exact nominal one, here and over the domain.
+    const Vec2 q(q1_, q2_);
+    const ExactNominalModel exact(nominal_);
+    const double dM = (model_->inertia(q) - exact.inertia(q)).cwiseAbs().maxCoeff();
+    const double dG = (model_->gravity(q) - exact.gravity(q)).cwiseAbs().maxCoeff();
+    p.setPen(palette().text().color());
+    p.drawText(QRectF(m, 3 * 20 + 3 * h + 4, w, 40), Qt::AlignLeft | Qt::TextWordWrap,
+               tr("Here: |M̂−M₀| = %1, |Ĝ−G₀| = %2 N·m.  Over the domain: max %3 / %4 N·m, "
+                  "RMS %5 / %6 N·m")
+                   .arg(dM, 0, 'g', 3)
+                   .arg(dG, 0, 'g', 3)
+                   .arg(error_.maxInertia, 0, 'g', 3)
+                   .arg(error_.maxGravity, 0, 'g', 3)
+                   .arg(error_.rmsInertia, 0, 'g', 3)
+                   .arg(error_.rmsGravity, 0, 'g', 3));
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,221 @@
+#include "MainWindow.h"
+
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <algorithm>
+
+#include "ArmView.h"
+#include "ChartPanel.h"
+#include "ControlPanel.h"
+#include "FuzzyView.h"
+#include "io/ScenarioIo.h"
+
+namespace sa::ui {
+
+MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(parent) {
+    setWindowTitle(tr("slidingarm — type-2 fuzzy NFTSMC of a two-link arm"));
+    Scenario start;
+    if (restoreSettings) {
+        // The last settings, if they still parse; the default scenario otherwise.
+        const QByteArray json = QSettings().value("scenario/last").toByteArray();
+        if (!json.isEmpty()) try {
+                start = io::parseScenario(json, "settings").scenario;
+            } catch (const io::ScenarioError&) {
+            }
+    }
+    sim_ = std::make_unique<SimulationThread>(start);
+    applied_ = start;
+    connect(sim_->worker(), &SimulationWorker::batchReady, this, &MainWindow::take);
+    connect(sim_->worker(), &SimulationWorker::diverged, this, [this](const QString& m) {
+        alertLabel_->setText(tr("Diverged: %1 — paused; Reset to start again").arg(m));
+        alertLabel_->show();
+        setRunning(false);
+    });
+    connect(sim_->worker(), &SimulationWorker::settingsRefused, this, [this](const QString& m) {
+        statusBar()->showMessage(tr("Settings refused by the loop: %1").arg(m), 8000);
+    });
+    buildPanels();
+    buildActions();
+    controls_->setScenario(start);
+    arm_->setArm(start.arm);
+    fuzzy_->setModel(start.arm, start.fuzzy);
+    connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::post);
+    wall_.start();
+    frameTimer_.setInterval(kFrameMs);
+    connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
+    frameTimer_.start();
+    resize(1600, 960);
+    if (restoreSettings) restore();
+}
+
+// The thread ends (quit + wait) before the panels that its queued batches would reach.
+MainWindow::~MainWindow() {
+    sim_.reset();
+}
+
+void MainWindow::buildPanels() {
+    charts_ = new ChartPanel;
+    arm_ = new ArmView;
+    auto* split = new QSplitter(Qt::Horizontal);
+    split->addWidget(arm_);
+    split->addWidget(charts_);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 3);
+    setCentralWidget(split);
+
+    controls_ = new ControlPanel;
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(controls_);
+    scroll->setWidgetResizable(true);
+    scroll->setMinimumWidth(380);
+    auto* controlDock = new QDockWidget(tr("Settings"), this);
+    controlDock->setObjectName("settingsDock");
+    controlDock->setWidget(scroll);
+    addDockWidget(Qt::LeftDockWidgetArea, controlDock);
+
+    fuzzy_ = new FuzzyView;
+    auto* fuzzyDock = new QDockWidget(tr("Type-2 fuzzy model"), this);
+    fuzzyDock->setObjectName("fuzzyDock");
+    fuzzyDock->setWidget(fuzzy_);
+    addDockWidget(Qt::RightDockWidgetArea, fuzzyDock);
+
+    timeLabel_ = new QLabel;
+    rtfLabel_ = new QLabel;
+    rmsLabel_ = new QLabel;
+    alertLabel_ = new QLabel;
+    alertLabel_->setStyleSheet("color: #b00020; font-weight: bold;");
+    alertLabel_->hide();
+    statusBar()->addWidget(alertLabel_, 1);
+    for (QLabel* l : {timeLabel_, rtfLabel_, rmsLabel_}) statusBar()->addPermanentWidget(l);
+}
+
+void MainWindow::post(const Scenario& s) {
+    if (!sim_) return;
+    posted_ = worker().submit(s);
+    arm_->setArm(s.arm);
+    fuzzy_->setModel(s.arm, s.fuzzy);
+}
+
+void MainWindow::useScenario(const Scenario& s) {
+    controls_->setScenario(s);
+    post(s);
+    reset();
+}
+
+bool MainWindow::loadScenario(const QString& spec, QString* error) {
+    try {
+        useScenario(io::loadScenario(spec).scenario);
+        return true;
+    } catch (const io::ScenarioError& e) {
+        if (error) *error = QString::fromUtf8(e.what());
+        return false;
+    }
+}
+
+void MainWindow::setRunning(bool on) {
+    if (!sim_) return;
+    worker().setRunning(on);
+    if (runAction_->isChecked() != on) runAction_->setChecked(on);
+    runAction_->setText(on ? tr("Pause") : tr("Run"));
+    emit runningChanged(on);
+}
+
+void MainWindow::step() {
+    if (!sim_) return;
+    setRunning(false);
+    worker().requestStep();
+}
+
+void MainWindow::reset() {
+    if (!sim_) return;
+    alertLabel_->hide();
+    worker().requestReset();
+    controls_->resetApplied();
+}
+
+void MainWindow::setSpeed(double factor) {
+    if (sim_) worker().setSpeed(factor);
+}
+
+void MainWindow::setStopTime(double t) {
+    if (sim_) worker().setStopTime(t);
+}
+
+void MainWindow::take(const SampleBatch& b) {
+    if (!sim_) return;  // a batch still queued when the window closed
+    if (b.reset) {
+        history_.clear();
+        arm_->clearTrace();
+        pace_.clear();
+    }
+    history_.append(b.samples);
+    simTime_ = b.time;
+    metrics_ = b.metrics;
+    applied_ = b.applied;
+    appliedGen_ = b.generation;
+    pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
+    while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
+    dirty_ = true;
+    if (!worker().running() && runAction_->isChecked()) setRunning(false);  // stopped by itself
+    emit batchTaken(b.time, b.generation);
+}
+
+void MainWindow::refreshFrame() {
+    if (!dirty_) return;
+    QElapsedTimer frame;
+    frame.start();
+    dirty_ = false;
+    const double t1 = std::max(simTime_, windowSeconds_);
+    const double t0 = t1 - windowSeconds_;
+    charts_->showSamples(history_.since(t0), t0, t1);
+    if (!history_.empty()) {
+        const Sample& last = history_.samples().back();
+        arm_->setSample(last);
+        fuzzy_->setInputs(last.q[0], last.q[1]);
+    }
+    updateStatus();
+    if (synchronousFrames_) {
+        repaint();  // the charts, the views and the status bar, drawn now
+        frameMs_.push_back(frame.nsecsElapsed() * 1e-6);
+    }
+}
+
+void MainWindow::updateStatus() {
+    timeLabel_->setText(tr("t = %1 s").arg(simTime_, 0, 'f', 3));
+    double rtf = 0.0;
+    if (pace_.size() >= 2 && pace_.back().first > pace_.front().first)
+        rtf = (pace_.back().second - pace_.front().second) /
+              (pace_.back().first - pace_.front().first);
+    rtfLabel_->setText(tr("real-time factor %1×").arg(rtf, 0, 'f', 2));
+    rmsLabel_->setText(tr("RMS e₁ = %1 rad, e₂ = %2 rad")
+                           .arg(metrics_[0].rmsError, 0, 'e', 3)
+                           .arg(metrics_[1].rmsError, 0, 'e', 3));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    persist();
+    frameTimer_.stop();
+    sim_.reset();  // stop the worker before the window goes
+    e->accept();
+}
+
+void MainWindow::restore() {
+    QSettings s;
+    restoreGeometry(s.value("window/geometry").toByteArray());
+    restoreState(s.value("window/state").toByteArray());
+}
+
+void MainWindow::persist() {
+    QSettings s;
+    s.setValue("window/geometry", saveGeometry());
+    s.setValue("window/state", saveState());
+    s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
+    s.setValue("view/windowSeconds", windowSeconds_);
+}
+
+}  // namespace sa::ui

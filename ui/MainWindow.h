@@ -1,0 +1,121 @@
+#pragma once
+/// @file MainWindow.h
+/// The window: control panel, arm view, charts, fuzzy view, toolbar, status bar.
+/// It owns the simulation thread and the run's history; panels are widgets of their own.
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <QTimer>
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "RunHistory.h"
+#include "SampleBatch.h"
+#include "SimulationWorker.h"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+
+namespace sa::ui {
+
+class ArmView;
+class ChartPanel;
+class ControlPanel;
+class FuzzyView;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+  public:
+    /// Repaint interval of the charts and views: they follow a timer, not the samples.
+    static constexpr int kFrameMs = 16;
+    /// Default width of the scrolling time window, s.
+    static constexpr double kDefaultWindowSeconds = 10.0;
+
+    /// restoreSettings: take the last scenario and layout from QSettings.
+    explicit MainWindow(bool restoreSettings = true, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    /// Loads a scenario file or ":preset", resets the run; false and *error on failure.
+    bool loadScenario(const QString& spec, QString* error);
+    /// Takes s as the new settings and resets the run.
+    void useScenario(const Scenario& s);
+
+    void setRunning(bool on);
+    void step();
+    void reset();
+    /// Sim time per wall time; SimulationWorker::kAsFastAsPossible for no pacing.
+    void setSpeed(double factor);
+    /// The worker pauses by itself once sim time reaches t (scripted runs); < 0 for never.
+    void setStopTime(double t);
+    /// Brings the charts and views up to date now (also done by the frame timer).
+    void refreshFrame();
+    /// When on, each frame repaints synchronously so its full cost can be timed.
+    void setSynchronousFrames(bool on) { synchronousFrames_ = on; }
+    /// Wall time of each frame so far, ms (recorded only with synchronous frames).
+    [[nodiscard]] const std::vector<double>& frameTimes() const { return frameMs_; }
+
+    [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
+    [[nodiscard]] const RunHistory& history() const { return history_; }
+    [[nodiscard]] ChartPanel& charts() const { return *charts_; }
+    [[nodiscard]] ControlPanel& controls() const { return *controls_; }
+    /// The settings the loop reported with its latest batch.
+    [[nodiscard]] const Scenario& applied() const { return applied_; }
+    [[nodiscard]] double simTime() const { return simTime_; }
+    [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
+    [[nodiscard]] quint64 lastPosted() const { return posted_; }
+
+  signals:
+    /// After each batch from the worker has been taken in.
+    void batchTaken(double simTime, quint64 generation);
+    void runningChanged(bool running);
+
+  protected:
+    void closeEvent(QCloseEvent* e) override;
+
+  private:
+    void buildPanels();
+    void buildActions();
+    void take(const SampleBatch& b);
+    void post(const Scenario& s);
+    void updateStatus();
+    void openScenario();
+    void saveScenarioAs();
+    void exportCsv();
+    void exportCharts();
+    void about();
+    void restore();
+    void persist();
+
+    std::unique_ptr<SimulationThread> sim_;
+    RunHistory history_;
+    Scenario applied_;
+    double simTime_ = 0.0;
+    quint64 appliedGen_ = 0, posted_ = 0;
+    std::array<JointMetrics, 2> metrics_{};
+    bool dirty_ = true;
+    bool synchronousFrames_ = false;
+    std::vector<double> frameMs_;
+    double windowSeconds_ = kDefaultWindowSeconds;
+
+    // The measured real-time factor: (wall, sim) pairs over the last second.
+    QElapsedTimer wall_;
+    std::deque<std::pair<double, double>> pace_;
+
+    ControlPanel* controls_ = nullptr;
+    ArmView* arm_ = nullptr;
+    ChartPanel* charts_ = nullptr;
+    FuzzyView* fuzzy_ = nullptr;
+    QTimer frameTimer_;
+    QAction* runAction_ = nullptr;
+    QComboBox* speedBox_ = nullptr;
+    QDoubleSpinBox* windowBox_ = nullptr;
+    QLabel* timeLabel_ = nullptr;
+    QLabel* rtfLabel_ = nullptr;
+    QLabel* rmsLabel_ = nullptr;
+    QLabel* alertLabel_ = nullptr;
+};
+
+}  // namespace sa::ui

@@ -1,0 +1,40 @@
+#pragma once
+/// @file RunHistory.h
+/// The whole run as the window received it, for the charts and for export.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "sim/Sample.h"
+
+namespace sa::ui {
+
+/// Every sample since the last reset, up to a cap. A Sample is 168 bytes, so
+/// the default cap of 600,000 samples (10 simulated minutes at 1 kHz) is about
+/// 100 MB. Beyond the cap the oldest half is dropped, so the charts keep
+/// scrolling; truncated() then says the export no longer starts at t = 0.
+class RunHistory {
+  public:
+    static constexpr std::size_t kDefaultCap = 600'000;
+    explicit RunHistory(std::size_t cap = kDefaultCap) : cap_(cap < 2 ? 2 : cap) {}
+
+    void clear() {
+        samples_.clear();
+        truncated_ = false;
+    }
+    void append(std::span<const Sample> batch);
+    [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
+    [[nodiscard]] bool empty() const { return samples_.empty(); }
+    [[nodiscard]] bool truncated() const { return truncated_; }
+    [[nodiscard]] std::size_t cap() const { return cap_; }
+    /// The samples with t ≥ from (binary search; samples are in time order).
+    [[nodiscard]] std::span<const Sample> since(double from) const;
+
+  private:
+    std::size_t cap_;
+    std::vector<Sample> samples_;
+    bool truncated_ = false;
+};
+
+}  // namespace sa::ui

@@ -1,0 +1,29 @@
+#pragma once
+/// @file SampleBatch.h
+/// What the simulation worker publishes to the window: an immutable snapshot, by value.
+
+#include <QMetaType>
+#include <array>
+#include <vector>
+
+#include "sim/Metrics.h"
+#include "sim/Sample.h"
+#include "sim/Scenario.h"
+
+namespace sa::ui {
+
+/// The samples stepped since the last batch, with the state they leave behind.
+struct SampleBatch {
+    std::vector<Sample> samples;            ///< in time order; may be empty (e.g. after a reset)
+    bool reset = false;                     ///< the run restarted before these samples
+    double time = 0.0;                      ///< sim time after the last sample, s
+    long steps = 0;                         ///< control steps since the last reset
+    double dt = 1e-3;                       ///< control period, s
+    std::array<JointMetrics, 2> metrics{};  ///< since the last reset
+    Scenario applied;                       ///< the settings the loop runs now
+    quint64 generation = 0;                 ///< the last mailbox generation applied
+};
+
+}  // namespace sa::ui
+
+Q_DECLARE_METATYPE(sa::ui::SampleBatch)

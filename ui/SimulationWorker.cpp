@@ -1,0 +1,181 @@
+#include "SimulationWorker.h"
+
+#include "params/Param.h"
+
+namespace sa::ui {
+
+namespace {
+// The worker wakes this often while running: the loop then steps every control
+// period that wall time × speed says is due.
+constexpr int kRunningTickMs = 1;
+// While paused it only looks for Step and Reset requests.
+constexpr int kPausedTickMs = 10;
+// "As fast as possible" steps for this long, then returns to the event loop so
+// quit(), the mailbox and publishing stay responsive.
+constexpr auto kFastSlice = std::chrono::milliseconds(8);
+// A paced tick never steps for longer than this; the stall rule does the rest.
+constexpr auto kPacedBudget = std::chrono::milliseconds(20);
+}  // namespace
+
+// The Simulation records nothing itself (cap 0): the window keeps the whole run
+// in its RunHistory, so the samples are not held twice.
+SimulationWorker::SimulationWorker(const Scenario& s) : sim_(s, 0) {
+    qRegisterMetaType<sa::ui::SampleBatch>();
+    pending_.reset = true;
+}
+
+SimulationWorker::~SimulationWorker() = default;
+
+quint64 SimulationWorker::submit(const Scenario& s) {
+    std::lock_guard lock(mailboxMutex_);
+    mailbox_ = s;
+    const quint64 gen = posted_.load() + 1;
+    posted_.store(gen);
+    mailboxFull_.store(true, std::memory_order_release);
+    return gen;
+}
+
+void SimulationWorker::setRunning(bool on) {
+    running_.store(on);
+}
+
+void SimulationWorker::setSpeed(double factor) {
+    speed_.store(factor);
+}
+
+void SimulationWorker::requestStep() {
+    stepsRequested_.fetch_add(1);
+}
+
+void SimulationWorker::requestReset() {
+    resetRequested_.store(true);
+}
+
+std::optional<std::chrono::steady_clock::time_point> SimulationWorker::appliedAt(
+    quint64 gen) const {
+    if (appliedGen_.load() < gen) return std::nullopt;
+    return Clock::time_point(Clock::duration(appliedAtNs_.load()));
+}
+
+void SimulationWorker::start() {
+    timer_ = new QTimer(this);
+    timer_->setTimerType(Qt::PreciseTimer);
+    connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
+    timer_->start(kPausedTickMs);
+    lastPublish_ = Clock::now();
+    publish(true);  // the window learns t = 0 and the settings at once
+}
+
+void SimulationWorker::applyMailbox() {
+    std::optional<Scenario> s;
+    quint64 gen = 0;
+    {
+        std::lock_guard lock(mailboxMutex_);
+        s.swap(mailbox_);
+        mailboxFull_.store(false, std::memory_order_relaxed);
+        gen = posted_.load();
+    }
+    if (!s) return;
+    try {
+        sim_.setScenario(*s);
+    } catch (const ValidationError& e) {
+        emit settingsRefused(QString::fromUtf8(e.what()));
+    }
+    generation_ = gen;
+    appliedAtNs_.store(Clock::now().time_since_epoch().count());
+    appliedGen_.store(gen);
+}
+
+void SimulationWorker::stepOnce() {
+    if (sim_.status() == RunStatus::Diverged) return;
+    // Settings posted since the last step act from this one.
+    if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
+    pending_.samples.push_back(sim_.step());
+    const double stop = stopAt_.load();
+    if (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()) running_.store(false);
+    if (sim_.status() == RunStatus::Diverged) {
+        running_.store(false);
+        emit diverged(QString::fromStdString(sim_.divergenceMessage()));
+    }
+}
+
+void SimulationWorker::resync() {
+    anchorWall_ = Clock::now();
+    anchorSim_ = sim_.time();
+    anchorSpeed_ = speed_.load();
+}
+
+void SimulationWorker::publish(bool force) {
+    const auto now = Clock::now();
+    if (!force && (pending_.samples.empty() ||
+                   now - lastPublish_ < std::chrono::duration<double>(kPublishSeconds)))
+        return;
+    pending_.time = sim_.time();
+    pending_.steps = sim_.stepCount();
+    pending_.dt = sim_.dt();
+    pending_.metrics = sim_.metrics().joints();
+    pending_.applied = sim_.scenario();
+    pending_.generation = generation_;
+    emit batchReady(std::move(pending_));
+    pending_ = SampleBatch{};
+    lastPublish_ = now;
+}
+
+void SimulationWorker::tick() {
+    bool changed = false;
+    if (resetRequested_.exchange(false)) {
+        if (mailboxFull_.load()) applyMailbox();  // a reset applies the latest settings
+        sim_.reset();
+        pending_.samples.clear();
+        pending_.reset = true;
+        resync();
+        changed = true;
+    }
+    const bool run = running_.load();
+    timer_->setInterval(run ? kRunningTickMs : kPausedTickMs);
+    if (!run) {
+        wasRunning_ = false;
+        for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
+        if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
+        if (changed || !pending_.samples.empty() || generation_ != pending_.generation)
+            publish(true);
+        return;
+    }
+    stepsRequested_.store(0);
+    const double speed = speed_.load();
+    if (!wasRunning_ || speed != anchorSpeed_) resync();
+    wasRunning_ = true;
+
+    const auto start = Clock::now();
+    if (speed == kAsFastAsPossible) {
+        do {
+            for (int i = 0; i < 64 && running_.load(); ++i) stepOnce();
+        } while (running_.load() && Clock::now() - start < kFastSlice);
+    } else {
+        const double wall = std::chrono::duration<double>(start - anchorWall_).count();
+        const double target = anchorSim_ + speed * wall;
+        if ((target - sim_.time()) / speed > kStallSeconds) {
+            resync();  // drop the backlog: sim time follows wall time from here
+        } else {
+            while (running_.load() && sim_.time() + 0.5 * sim_.dt() <= target &&
+                   Clock::now() - start < kPacedBudget)
+                stepOnce();
+        }
+    }
+    publish(changed || !running_.load());
+}
+
+SimulationThread::SimulationThread(const Scenario& s) : worker_(new SimulationWorker(s)) {
+    thread_.setObjectName("simulation");
+    worker_->moveToThread(&thread_);
+    QObject::connect(&thread_, &QThread::started, worker_, &SimulationWorker::start);
+    QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    thread_.start();
+}
+
+SimulationThread::~SimulationThread() {
+    thread_.quit();
+    thread_.wait();
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,119 @@
+#pragma once
+/// @file SimulationWorker.h
+/// A thin QObject adapter that steps sa::Simulation on its own thread.
+
+#include <QObject>
+#include <QString>
+#include <QThread>
+#include <QTimer>
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <optional>
+
+#include "SampleBatch.h"
+#include "sim/Simulation.h"
+
+namespace sa::ui {
+
+/// Owns the Simulation (plant and controller) and paces it against wall time.
+/// The UI never touches the Simulation: it writes settings into a mailbox
+/// (latest wins, applied at the start of the next control step), sets atomic
+/// flags, and receives SampleBatch snapshots over queued signals at ≤ 60 Hz.
+/// Live in the worker's thread after moveToThread(); see SimulationThread.
+class SimulationWorker : public QObject {
+    Q_OBJECT
+  public:
+    /// Speed value meaning "as fast as possible".
+    static constexpr double kAsFastAsPossible = 0.0;
+    /// After the loop falls this far behind wall time (a stall, a debugger, a
+    /// slow step), it re-syncs instead of racing to catch up.
+    static constexpr double kStallSeconds = 0.1;
+    /// Shortest interval between two published batches (60 Hz).
+    static constexpr double kPublishSeconds = 1.0 / 60.0;
+
+    explicit SimulationWorker(const Scenario& s);
+    ~SimulationWorker() override;
+
+    // Thread-safe, called from the UI thread; none of them waits for a step.
+    /// Posts new settings; the latest posted wins. Returns its generation number.
+    quint64 submit(const Scenario& s);
+    void setRunning(bool on);
+    [[nodiscard]] bool running() const { return running_.load(); }
+    /// Sim time per wall time, 0.1 … 10, or kAsFastAsPossible.
+    void setSpeed(double factor);
+    [[nodiscard]] double speed() const { return speed_.load(); }
+    /// Advances exactly one control period while paused.
+    void requestStep();
+    /// Back to t = 0, applying the settings that need a reset.
+    void requestReset();
+    /// Pauses by itself once sim time reaches t (scripted runs); t < 0 for never.
+    void setStopTime(double t) { stopAt_.store(t); }
+    /// Wall time (steady clock, ns since epoch) at which generation `gen` was
+    /// applied to the loop, or nullopt if it has not been yet. For latency figures.
+    [[nodiscard]] std::optional<std::chrono::steady_clock::time_point> appliedAt(quint64 gen) const;
+
+  public slots:
+    /// Starts the pacing timer; call in the worker's thread (connect to QThread::started).
+    void start();
+
+  signals:
+    void batchReady(sa::ui::SampleBatch batch);
+    /// The run stopped on a non-finite or exploding state; the worker paused.
+    void diverged(QString message);
+    /// Posted settings were invalid for the loop and were not applied.
+    void settingsRefused(QString message);
+
+  private:
+    void tick();
+    void applyMailbox();
+    void stepOnce();
+    void publish(bool force);
+    void resync();
+
+    using Clock = std::chrono::steady_clock;
+
+    Simulation sim_;
+    QTimer* timer_ = nullptr;
+
+    // The mailbox: the mutex guards only these two members and is never held while stepping.
+    mutable std::mutex mailboxMutex_;
+    std::optional<Scenario> mailbox_;
+    std::atomic<quint64> posted_{0};
+    std::atomic<bool> mailboxFull_{false};
+
+    std::atomic<bool> running_{false};
+    std::atomic<double> speed_{1.0};
+    std::atomic<double> stopAt_{-1.0};
+    std::atomic<int> stepsRequested_{0};
+    std::atomic<bool> resetRequested_{false};
+    std::atomic<quint64> appliedGen_{0};
+    std::atomic<Clock::rep> appliedAtNs_{0};
+
+    // Worker-thread state only.
+    quint64 generation_ = 0;
+    Clock::time_point anchorWall_;
+    double anchorSim_ = 0.0;
+    double anchorSpeed_ = -1.0;
+    bool wasRunning_ = false;
+    Clock::time_point lastPublish_;
+    SampleBatch pending_;
+};
+
+/// Owns a SimulationWorker and the QThread it lives in; quit() + wait() on destruction.
+class SimulationThread {
+  public:
+    explicit SimulationThread(const Scenario& s);
+    ~SimulationThread();
+    SimulationThread(const SimulationThread&) = delete;
+    SimulationThread& operator=(const SimulationThread&) = delete;
+
+    [[nodiscard]] SimulationWorker* worker() const { return worker_; }
+
+  private:
+    QThread thread_;
+    SimulationWorker* worker_;
+};
+
+}  // namespace sa::ui
