@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return sa::cli::compareCommand(args);
     if (command == "presets") return sa::cli::presetsCommand(args);
     if (command == "schema") return sa::cli::schemaCommand(args);
+    if (command == "bench") return sa::cli::benchCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
         sa::cli::printUsage(false);
         return sa::cli::kExitOk;

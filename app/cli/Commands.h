@@ -13,6 +13,7 @@ int runCommand(const QStringList& args);
 int compareCommand(const QStringList& args);
 int presetsCommand(const QStringList& args);
 int schemaCommand(const QStringList& args);
+int benchCommand(const QStringList& args);
 
 /// The top-level usage text.
 void printUsage(bool toStderr);

@@ -109,7 +109,7 @@ int runCommand(const QStringList& args) {
         return kExitFailure;
     }
     if (r.status == RunStatus::Diverged) {
-        printError(QStringLiteral("%1 diverged: %2").arg(spec, QString::fromStdString(r.message)));
+        printError(QStringLiteral("%1: %2").arg(spec, QString::fromStdString(r.message)));
         return kExitDiverged;
     }
     return kExitOk;

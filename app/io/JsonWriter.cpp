@@ -72,9 +72,10 @@ void JsonWriter::beginObject() {
 
 void JsonWriter::endObject() {
     const bool empty = stack_.back().count == 0;
+    const bool object = stack_.back().object;
     stack_.pop_back();
     if (!empty) newline();
-    out_ += '}';
+    out_ += object ? '}' : ']';
 }
 
 void JsonWriter::beginArray() {

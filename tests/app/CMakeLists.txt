@@ -1,1 +1,10 @@
-# tests of app/
+# Tests of app/: the scenario reader and writer, and the command line as a user runs it.
+slidingarm_add_test(test_scenario_io SOURCES test_scenario_io.cpp LIBS slidingarm_io LABELS app)
+
+# Runs the built executable through QProcess.
+slidingarm_add_test(test_cli SOURCES test_cli.cpp LIBS slidingarm_io LABELS app TIMEOUT 600)
+add_dependencies(test_cli slidingarm)
+target_compile_definitions(test_cli PRIVATE
+  SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>"
+  SLIDINGARM_SCHEMA_FILE="${PROJECT_SOURCE_DIR}/resources/scenario.schema.json"
+  SLIDINGARM_VERSION="${PROJECT_VERSION}")

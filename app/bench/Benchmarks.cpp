@@ -1,0 +1,217 @@
+// The measurements of `slidingarm bench`. Every figure is the median (and p10/p90) over
+// timed batches of a fixed number of calls after untimed warm-up batches.
+#include "bench/Benchmarks.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "cli/Runner.h"
+#include "dynamics/BulletPlant.h"
+#include "fuzzy/FuzzyNominalModel.h"
+#include "sim/Reference.h"
+#include "sim/Simulation.h"
+
+namespace sa::bench {
+
+namespace {
+
+Plan plan(const Options& o, long batch) {
+    return o.quick ? Plan{1, 5, std::max(1L, batch / 4)} : Plan{3, 15, batch};
+}
+
+ArmState initialState(const Scenario& s) {
+    return {{s.initial.q1, s.initial.q2}, {s.initial.dq1, s.initial.dq2}};
+}
+
+// (a) One bare stepSimulation of the plant's own world: the same multibody, the same
+// settings (perturbed masses, substeps, integrator), without the torque mapping.
+Figure floorStep(const Scenario& s, const Options& o) {
+    BulletPlant plant(perturbed(s.arm, s.uncertainty), s.plant.substeps, s.plant.bulletRK4);
+    const double h = 1.0 / s.loop.rate / s.plant.substeps;
+    const Spread v = timeBatches(
+        plan(o, 10000), [&] { plant.reset(initialState(s)); },
+        [&](long) {
+            plant.stepWorld(h);
+            return 0.0;
+        });
+    return {"floor.bullet", "btMultiBodyDynamicsWorld::stepSimulation, bare", "ns", v};
+}
+
+// (b), (c) One Simulation::step: reference, controller, plant, metrics and recording.
+// The run is long enough that the recorder (reserved at reset) keeps every sample.
+Figure simulationStep(Scenario s, PlantKind kind, const Options& o, long batch) {
+    s.plant.kind = kind;
+    const Plan p = plan(o, batch);
+    const long steps = static_cast<long>(p.warmup + p.reps) * p.batch;
+    s.loop.duration = static_cast<double>(steps + 1) / s.loop.rate;
+    Simulation sim(s, static_cast<std::size_t>(steps + 1));
+    const Spread v = timeBatches(
+        p, [] {}, [&](long) { return sim.step().tau[0]; });
+    const std::string plant(toString(kind));
+    return {"step." + plant,
+            "Simulation::step, " + plant + " plant, " +
+                std::string(toString(s.control.controller.kind)) + ", metrics, recording",
+            "ns", v};
+}
+
+// Controller inputs along a real closed-loop run (the analytic plant, nftsmc-t2), so
+// every law sees realistic errors rather than one repeated state.
+struct Input {
+    ArmState x;
+    ReferenceSample r;
+    double t;
+};
+
+std::vector<Input> recordInputs(Scenario s, int n) {
+    s.plant.kind = PlantKind::Analytic;
+    s.loop.duration = static_cast<double>(n) / s.loop.rate;
+    Simulation sim(s, static_cast<std::size_t>(n));
+    sim.runToEnd();
+    const Vec2 start(s.initial.q1, s.initial.q2);
+    std::vector<Input> in;
+    in.reserve(sim.recorder().samples().size());
+    for (const Sample& smp : sim.recorder().samples())
+        in.push_back({{{smp.q[0], smp.q[1]}, {smp.dq[0], smp.dq[1]}},
+                      evaluateReference(s.reference, smp.t, start),
+                      smp.t});
+    return in;
+}
+
+std::shared_ptr<const NominalModel> nominalModel(const Scenario& s, ControllerKind k) {
+    if (usesFuzzyModel(k)) return std::make_shared<FuzzyNominalModel>(s.arm, s.fuzzy);
+    return std::make_shared<ExactNominalModel>(s.arm);
+}
+
+// (d) Each controller's compute() alone, over the recorded inputs.
+void controllers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
+    const std::vector<Input> in = recordInputs(s, 1000);
+    for (ControllerKind k : allControllers()) {
+        ControlParams cp = s.control;
+        cp.controller.kind = k;
+        const auto c = makeController(cp, nominalModel(s, k));
+        const Spread v = timeBatches(
+            plan(o, 20000), [] {},
+            [&](long i) {
+                const Input& u = in[static_cast<std::size_t>(i) % in.size()];
+                return c->compute(u.x, u.r, u.t).torque(0);
+            });
+        const std::string name(toString(k));
+        out.push_back({"compute." + name, name + " compute()", "ns", v});
+    }
+}
+
+// (e) Each type reducer on the 9- and 49-rule bases of the fuzzy nominal model: firings at
+// the recorded poses, crisp consequents G1(q_i) at the rules' equilibria as the model has
+// them; then the model's whole evaluation M̂(q), Ĝ(q) with that reducer.
+void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
+    const std::vector<Input> in = recordInputs(s, 1000);
+    constexpr std::array<TypeReducerKind, 6> kinds{
+        TypeReducerKind::Paper, TypeReducerKind::KarnikMendel, TypeReducerKind::EnhancedKM,
+        TypeReducerKind::Eiasc, TypeReducerKind::NieTan,       TypeReducerKind::Type1};
+    const ArmModel exact(s.arm);
+    for (int sets : {3, 7}) {
+        FuzzyModelParams fp = s.fuzzy;
+        fp.setsPerJoint = sets;
+        const FuzzyNominalModel base(s.arm, fp);
+        const std::size_t n = base.equilibria().size();
+        std::vector<double> y(n);
+        for (std::size_t i = 0; i < n; ++i) y[i] = exact.gravity(base.equilibria()[i])(0);
+        // Firings per input, laid out as typeReduce takes them.
+        std::vector<double> lo(in.size() * n), up(in.size() * n);
+        std::vector<Firing> f;
+        for (std::size_t j = 0; j < in.size(); ++j) {
+            base.firings(in[j].x.q, f);
+            for (std::size_t i = 0; i < n; ++i) {
+                lo[j * n + i] = f[i].lower;
+                up[j * n + i] = f[i].upper;
+            }
+        }
+        const std::string rules = std::to_string(n) + " rules";
+        for (TypeReducerKind k : kinds) {
+            const std::string name(toString(k));
+            const Spread v = timeBatches(
+                plan(o, 20000), [] {},
+                [&](long i) {
+                    const std::size_t j = static_cast<std::size_t>(i) % in.size();
+                    const std::span<const double> Y(y), L(&lo[j * n], n), U(&up[j * n], n);
+                    return defuzzify(k, Y, Y, L, U);
+                });
+            out.push_back({"reduce." + name + "." + std::to_string(n),
+                           "typeReduce " + name + ", " + rules, "ns", v});
+            fp.reducer = k;
+            const FuzzyNominalModel model(s.arm, fp);
+            const Spread m = timeBatches(
+                plan(o, 20000), [] {},
+                [&](long i) {
+                    const Vec2& q = in[static_cast<std::size_t>(i) % in.size()].x.q;
+                    return model.inertia(q)(0, 1) + model.gravity(q)(0);
+                });
+            out.push_back({"model." + name + "." + std::to_string(n),
+                           "fuzzy model M̂(q) + Ĝ(q), " + name + ", " + rules, "ns", m});
+        }
+    }
+}
+
+// The work of `slidingarm compare`: every controller, one thread per core, each run with
+// its own plant and controller, as CompareCommand's runAll does (without file output).
+Figure compareWall(const Scenario& s, const Options& o) {
+    const auto kinds = allControllers();
+    const auto once = [&] {
+        std::vector<cli::RunResult> results(kinds.size());
+        std::atomic<std::size_t> next{0};
+        auto worker = [&] {
+            for (std::size_t i = next++; i < kinds.size(); i = next++) {
+                Scenario run = s;
+                run.control.controller.kind = kinds[i];
+                results[i] = cli::simulate(run);
+            }
+        };
+        const std::size_t n =
+            std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kinds.size());
+        std::vector<std::thread> threads;
+        for (std::size_t t = 1; t < n; ++t) threads.emplace_back(worker);
+        worker();
+        for (auto& t : threads) t.join();
+        return results.front().joints[0].rmsError;
+    };
+    // One run per batch: the sample is the wall time of one whole compare, in ns.
+    const Plan p = o.quick ? Plan{0, 1, 1} : Plan{1, 5, 1};
+    Spread v = timeBatches(
+        p, [] {}, [&](long) { return once(); });
+    for (double* x : {&v.median, &v.p10, &v.p90}) *x *= 1e-9;
+    return {"compare.wall",
+            "compare work (" + std::to_string(kinds.size()) + " controllers, " +
+                std::to_string(static_cast<long>(s.loop.duration * s.loop.rate)) + " steps each, " +
+                std::string(toString(s.plant.kind)) + "), in-process",
+            "s", v};
+}
+
+}  // namespace
+
+bool Options::wants(const std::string& group) const {
+    return only.empty() || std::find(only.begin(), only.end(), group) != only.end();
+}
+
+std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o) {
+    std::vector<Figure> out;
+    if (o.wants("floor")) out.push_back(floorStep(s, o));
+    if (o.wants("step") || o.wants("step-bullet"))
+        out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000));
+    if (o.wants("step") || o.wants("step-analytic"))
+        out.push_back(simulationStep(s, PlantKind::Analytic, o, 20000));
+    if (o.wants("controllers")) controllers(s, o, out);
+    if (o.wants("reducers")) reducers(s, o, out);
+    if (o.wants("compare")) out.push_back(compareWall(s, o));
+    return out;
+}
+
+const Figure* find(const std::vector<Figure>& figures, const std::string& key) {
+    for (const Figure& f : figures)
+        if (f.key == key) return &f;
+    return nullptr;
+}
+
+}  // namespace sa::bench

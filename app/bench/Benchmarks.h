@@ -1,0 +1,39 @@
+#pragma once
+/// @file Benchmarks.h
+/// The measurements of `slidingarm bench` (issue 5): the physics floor, the full control
+/// step on both plants, each controller and each type reducer alone, and a whole compare.
+/// Qt-free: everything here runs on the core (and the command line's runner).
+
+#include <string>
+#include <vector>
+
+#include "bench/Sampler.h"
+#include "sim/Scenario.h"
+
+namespace sa::bench {
+
+/// One measured figure: ns per call (or s per run for the compare).
+struct Figure {
+    std::string key;    ///< stable id, e.g. "step.bullet"
+    std::string label;  ///< what was measured, in words
+    std::string unit;   ///< "ns" or "s"
+    Spread value;
+};
+
+/// Which groups to measure and how hard.
+struct Options {
+    bool quick = false;  ///< fewer and shorter batches (for a smoke run)
+    /// Groups to run: "floor", "step" (or one plant: "step-bullet", "step-analytic"),
+    /// "controllers", "reducers", "compare"; empty = all.
+    std::vector<std::string> only;
+    [[nodiscard]] bool wants(const std::string& group) const;
+};
+
+/// Runs the chosen groups on scenario `s` (the paper's Table I case), appending figures.
+/// Batch sizes are fixed, so the work (and its instruction count) is repeatable.
+std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o);
+
+/// The figure with this key, or nullptr.
+const Figure* find(const std::vector<Figure>& figures, const std::string& key);
+
+}  // namespace sa::bench

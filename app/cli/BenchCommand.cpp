@@ -1,0 +1,209 @@
+// `slidingarm bench`: the speed figures of issue 5, measured in one run on this machine.
+#include <QCommandLineParser>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "bench/Benchmarks.h"
+#include "bench/Machine.h"
+#include "cli/CommandLine.h"
+#include "cli/Commands.h"
+#include "cli/ExitCodes.h"
+#include "io/JsonWriter.h"
+#include "io/ScenarioIo.h"
+
+namespace sa::cli {
+
+namespace {
+
+// A figure derived from the medians, with its target when it has one.
+struct Derived {
+    std::string key, label;
+    double value;
+    std::string target;  // e.g. "<= 1.3"; empty when none
+    bool met;
+};
+
+std::vector<Derived> derive(const std::vector<bench::Figure>& fs, double rate) {
+    std::vector<Derived> d;
+    const auto* a = bench::find(fs, "floor.bullet");
+    const auto* b = bench::find(fs, "step.bullet");
+    const auto* c = bench::find(fs, "step.analytic");
+    const auto* w = bench::find(fs, "compare.wall");
+    const double period = 1e9 / rate;  // ns of simulated time per control step
+    if (b)
+        d.push_back(
+            {"rtf.bullet", "real-time factor (b), bullet", period / b->value.median, "", true});
+    if (c) {
+        const double rtf = period / c->value.median;
+        d.push_back(
+            {"rtf.analytic", "real-time factor (c), analytic", rtf, ">= 5000", rtf >= 5000});
+    }
+    if (a && b) {
+        const double r = b->value.median / a->value.median;
+        d.push_back({"ratio.step_over_floor", "(b)/(a): full step over bare Bullet step", r,
+                     "<= 1.3", r <= 1.3});
+    }
+    if (w)
+        d.push_back({"compare.wall", "compare wall time, s", w->value.median, "<= 1.0",
+                     w->value.median <= 1.0});
+    return d;
+}
+
+QByteArray toJson(const bench::Machine& m, const QString& spec, bool quick,
+                  const std::vector<bench::Figure>& fs, const std::vector<Derived>& ds) {
+    io::JsonWriter j;
+    j.beginObject();
+    j.key("scenario");
+    j.value(spec.toStdString());
+    j.key("quick");
+    j.value(quick);
+    j.key("machine");
+    j.beginObject();
+    j.key("cpu");
+    j.value(m.cpu);
+    j.key("cores");
+    j.value(m.cores);
+    for (const auto& [name, load] :
+         {std::pair{"loadBefore", m.loadBefore}, std::pair{"loadAfter", m.loadAfter}}) {
+        j.key(name);
+        j.beginArray();
+        for (double v : load) j.value(v);
+        j.endArray();
+    }
+    j.endObject();
+    j.key("figures");
+    j.beginArray();
+    for (const bench::Figure& f : fs) {
+        j.beginObject();
+        j.key("key");
+        j.value(f.key);
+        j.key("label");
+        j.value(f.label);
+        j.key("unit");
+        j.value(f.unit);
+        j.key("median");
+        j.value(f.value.median);
+        j.key("p10");
+        j.value(f.value.p10);
+        j.key("p90");
+        j.value(f.value.p90);
+        j.key("samples");
+        j.value(f.value.samples);
+        j.endObject();
+    }
+    j.endArray();
+    j.key("derived");
+    j.beginArray();
+    for (const Derived& d : ds) {
+        j.beginObject();
+        j.key("key");
+        j.value(d.key);
+        j.key("label");
+        j.value(d.label);
+        j.key("value");
+        j.value(d.value);
+        if (!d.target.empty()) {
+            j.key("target");
+            j.value(d.target);
+            j.key("met");
+            j.value(d.met);
+        }
+        j.endObject();
+    }
+    j.endArray();
+    j.endObject();
+    return j.bytes();
+}
+
+void printText(const bench::Machine& m, const QString& spec, const std::vector<bench::Figure>& fs,
+               const std::vector<Derived>& ds) {
+    std::printf("slidingarm bench %s: %s, %d cores, load %.2f %.2f %.2f -> %.2f %.2f %.2f\n\n",
+                qPrintable(spec), m.cpu.c_str(), m.cores, m.loadBefore[0], m.loadBefore[1],
+                m.loadBefore[2], m.loadAfter[0], m.loadAfter[1], m.loadAfter[2]);
+    std::printf("%-24s %12s %12s %12s  %s\n", "figure", "median", "p10", "p90", "what");
+    for (const bench::Figure& f : fs) {
+        const char* fmt = f.unit == "s" ? "%-24s %10.3f s %10.3f s %10.3f s  %s (n=%d)\n"
+                                        : "%-24s %9.1f ns %9.1f ns %9.1f ns  %s (n=%d)\n";
+        std::printf(fmt, f.key.c_str(), f.value.median, f.value.p10, f.value.p90, f.label.c_str(),
+                    f.value.samples);
+    }
+    std::printf("\n");
+    for (const Derived& d : ds) {
+        std::string verdict;
+        if (!d.target.empty())
+            verdict.append("  target ").append(d.target).append(d.met ? ": met" : ": NOT met");
+        std::printf("%-24s %12.4g  %s%s\n", d.key.c_str(), d.value, d.label.c_str(),
+                    verdict.c_str());
+    }
+}
+
+}  // namespace
+
+int benchCommand(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Measures the speed of the core on this machine, in one run: (a) one bare Bullet "
+        "stepSimulation, (b) one full control step on the Bullet plant, (c) the same on the "
+        "analytic plant, (d) each controller's compute(), (e) each type reducer on 9 and 49 "
+        "rules, and the work of a whole compare. Median and p10/p90 over timed batches after "
+        "warm-up. Wall-time figures depend on the machine's load: the load average is reported."));
+    p.addPositionalArgument(QStringLiteral("SCENARIO"),
+                            QStringLiteral("Scenario file or :preset (default :paper-table1)."),
+                            QStringLiteral("[SCENARIO]"));
+    p.addOption({QStringLiteral("json"), QStringLiteral("Print JSON instead of a table.")});
+    p.addOption({QStringLiteral("quick"), QStringLiteral("Fewer, shorter batches (a smoke run).")});
+    p.addOption(
+        {QStringLiteral("only"),
+         QStringLiteral("Comma-separated groups: floor, step (or step-bullet, step-analytic), "
+                        "controllers, reducers, compare (default: all)."),
+         QStringLiteral("a,b,...")});
+    if (const auto code = parseOrExit(p, args, "bench")) return *code;
+    if (p.positionalArguments().size() > 1) {
+        printError(QStringLiteral("bench: expects at most one SCENARIO"));
+        return kExitBadInput;
+    }
+    const QString spec = p.positionalArguments().isEmpty() ? QStringLiteral(":paper-table1")
+                                                           : p.positionalArguments().front();
+    bench::Options o;
+    o.quick = p.isSet(QStringLiteral("quick"));
+    if (p.isSet(QStringLiteral("only"))) {
+        for (const QString& g : p.value(QStringLiteral("only")).split(',')) {
+            const std::string name = g.trimmed().toStdString();
+            static const std::vector<std::string> kGroups{
+                "floor",       "step",     "step-bullet", "step-analytic",
+                "controllers", "reducers", "compare"};
+            if (std::find(kGroups.begin(), kGroups.end(), name) == kGroups.end()) {
+                printError(QStringLiteral("command line: --only: unknown group \"%1\"").arg(g));
+                return kExitBadInput;
+            }
+            o.only.push_back(name);
+        }
+    }
+    io::ScenarioFile file;
+    try {
+        file = io::loadScenario(spec);
+    } catch (const io::ScenarioError& e) {
+        printError(QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+    if (file.scenario.plant.kind != PlantKind::Bullet && o.wants("floor")) {
+        printError(QStringLiteral("bench: the floor (a) needs a scenario with the bullet plant"));
+        return kExitBadInput;
+    }
+
+    bench::Machine m = bench::describeMachine();
+    const std::vector<bench::Figure> fs = bench::runBenchmarks(file.scenario, o);
+    m.loadAfter = bench::loadAverage();
+    const std::vector<Derived> ds = derive(fs, file.scenario.loop.rate);
+    if (p.isSet(QStringLiteral("json"))) {
+        const QByteArray json = toJson(m, spec, o.quick, fs, ds);
+        std::fwrite(json.constData(), 1, static_cast<std::size_t>(json.size()), stdout);
+    } else {
+        printText(m, spec, fs, ds);
+    }
+    return kExitOk;
+}
+
+}  // namespace sa::cli

@@ -1,0 +1,327 @@
+// The command line as a user runs it: the built `slidingarm` through QProcess.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+
+#include "ScenarioCompare.h"
+#include "Tolerance.h"
+#include "io/ScenarioIo.h"
+
+namespace {
+
+struct Result {
+    int code = -1;
+    QString out, err;
+};
+
+Result slidingarm(const QStringList& args, const QString& workDir = {}) {
+    QProcess p;
+    if (!workDir.isEmpty()) p.setWorkingDirectory(workDir);
+    p.start(QStringLiteral(SLIDINGARM_EXE), args);
+    if (!p.waitForFinished(300'000)) return {};
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QJsonObject readJson(const QString& path) {
+    return QJsonDocument::fromJson(readAll(path)).object();
+}
+
+QString writeScenario(const QTemporaryDir& dir, const char* name, const QByteArray& json) {
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    f.open(QIODevice::WriteOnly);
+    f.write(json);
+    return path;
+}
+
+// The CSV as columns of numbers, by header name.
+struct Csv {
+    QStringList header;
+    std::vector<std::vector<double>> rows;
+    [[nodiscard]] std::vector<double> column(const QString& name) const {
+        const auto i = header.indexOf(name);
+        std::vector<double> c;
+        for (const auto& r : rows) c.push_back(r.at(i));
+        return c;
+    }
+};
+
+Csv readCsv(const QString& path) {
+    Csv csv;
+    const QList<QByteArray> lines = readAll(path).split('\n');
+    csv.header = QString::fromUtf8(lines.value(0)).split(',');
+    for (qsizetype i = 1; i < lines.size(); ++i) {
+        if (lines[i].isEmpty()) continue;
+        std::vector<double> row;
+        for (const QByteArray& cell : lines[i].split(',')) row.push_back(cell.toDouble());
+        csv.rows.push_back(row);
+    }
+    return csv;
+}
+
+const QStringList kPromised =
+    QStringLiteral("t,q1,q2,dq1,dq2,qd1,qd2,e1,e2,tau1,tau2,s1,s2").split(',');
+
+}  // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+  private slots:
+    void versionAndHelp() {
+        const Result v = slidingarm({"--version"});
+        QCOMPARE(v.code, 0);
+        QCOMPARE(v.out.trimmed(), QStringLiteral("slidingarm " SLIDINGARM_VERSION));
+        for (const char* cmd : {"run", "compare", "presets", "schema"}) {
+            const Result h = slidingarm({cmd, "--help"});
+            QCOMPARE(h.code, 0);
+            QVERIFY2(h.out.startsWith(QStringLiteral("Usage: slidingarm ") + cmd),
+                     qPrintable(h.out));
+            QCOMPARE(slidingarm({cmd, "--version"}).out.trimmed(),
+                     QStringLiteral("slidingarm " SLIDINGARM_VERSION));
+        }
+        QVERIFY(slidingarm({"run", "--help"}).out.contains("slidingarm-out/<scenario"));
+        QCOMPARE(slidingarm({"--help"}).code, 0);
+        QCOMPARE(slidingarm({"frobnicate"}).code, 2);
+    }
+
+    void presetsAreListed() {
+        const Result r = slidingarm({"presets"});
+        QCOMPARE(r.code, 0);
+        for (const char* name : {":paper-sine ", ":paper-square ", ":paper-table1 "})
+            QVERIFY2(r.out.contains(name), qPrintable(r.out));
+        QCOMPARE(r.out.count('\n'), 3);
+    }
+
+    void shippedSchemaIsTheGeneratedOne() {
+        const Result r = slidingarm({"schema"});
+        QCOMPARE(r.code, 0);
+        const QByteArray shipped = readAll(SLIDINGARM_SCHEMA_FILE);
+        QVERIFY2(!shipped.isEmpty(), SLIDINGARM_SCHEMA_FILE);
+        // Regenerate with: slidingarm schema > resources/scenario.schema.json
+        QVERIFY2(r.out.toUtf8() == shipped, "resources/scenario.schema.json is stale");
+        QVERIFY(QJsonDocument::fromJson(shipped).isObject());
+    }
+
+    void runWritesWhatItPromises_data() {
+        QTest::addColumn<QString>("preset");
+        for (const char* p : {":paper-sine", ":paper-square", ":paper-table1"})
+            QTest::newRow(p) << p;
+    }
+    void runWritesWhatItPromises() {
+        QFETCH(QString, preset);
+        QTemporaryDir dir;
+        const Result r = slidingarm({"run", preset, "--duration", "0.25", "--out", dir.path()});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(r.out.contains("finished"));
+
+        const Csv csv = readCsv(dir.filePath("trajectory.csv"));
+        QCOMPARE(csv.header.mid(0, kPromised.size()), kPromised);
+        const QJsonObject m = readJson(dir.filePath("metrics.json"));
+        const QJsonObject sc = m["scenario"].toObject();
+        const double rate = sc["loop"].toObject()["rate"].toDouble();
+        const long steps = std::lround(0.25 * rate);
+        QCOMPARE(long(csv.rows.size()), steps);
+        QCOMPARE(m["steps"].toInteger(), qint64(steps));
+        QCOMPARE(m["totalSteps"].toInteger(), qint64(steps));
+        QCOMPARE(m["status"].toString(), QString("finished"));
+        const auto t = csv.column("t");
+        for (std::size_t k = 0; k < t.size(); ++k) SA_COMPARE_NEAR(t[k], k / rate, 1e-12);
+
+        // The scenario as run is a complete scenario file: the preset with the override.
+        sa::Scenario expected = sa::io::loadScenario(preset).scenario;
+        expected.loop.duration = 0.25;
+        const sa::Scenario asRun =
+            sa::io::parseScenario(QJsonDocument(sc).toJson(), "metrics.json").scenario;
+        QCOMPARE(QString::fromStdString(sa::test::firstDifference(asRun, expected)), QString());
+        QCOMPARE(m["controller"].toString(), QString("nftsmc-t2"));
+        QCOMPARE(m["finiteTimeBound"].toObject()["joints"].toArray().size(), 2);
+    }
+
+    void metricsMatchTheCsv() {
+        // A recomputation of every metric from the CSV, by the definitions in
+        // core/sim/Metrics.h; a window and a band that the short run crosses.
+        QTemporaryDir dir;
+        const QString file = writeScenario(
+            dir, "m.json",
+            R"({"loop": {"duration": 0.6, "settleWindow": 0.3, "settleTolerance": 0.05}})");
+        const Result r = slidingarm({"run", file, "--out", dir.path()});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Csv csv = readCsv(dir.filePath("trajectory.csv"));
+        const QJsonObject m = readJson(dir.filePath("metrics.json"));
+        const double dt = 1.0 / 1000.0;
+        const auto t = csv.column("t");
+        const std::size_t n = t.size();
+        QCOMPARE(n, std::size_t(600));
+        for (int j = 1; j <= 2; ++j) {
+            const auto e = csv.column(QString("e%1").arg(j));
+            const auto tau = csv.column(QString("tau%1").arg(j));
+            double sumE2 = 0, maxLate = 0, settle = 0, energy = 0, tv = 0, maxTau = 0;
+            for (std::size_t k = 0; k < n; ++k) {
+                sumE2 += e[k] * e[k];
+                if (t[k] >= 0.3) maxLate = std::max(maxLate, std::abs(e[k]));
+                if (std::abs(e[k]) > 0.05) settle = t[k];
+                energy += tau[k] * tau[k] * dt;
+                if (k > 0) tv += std::abs(tau[k] - tau[k - 1]);
+                maxTau = std::max(maxTau, std::abs(tau[k]));
+            }
+            const QJsonObject jm = m["joints"].toArray()[j - 1].toObject();
+            QCOMPARE(jm["joint"].toInt(), j);
+            SA_COMPARE_NEAR(jm["rmsError"].toDouble(), std::sqrt(sumE2 / n), 1e-12);
+            SA_COMPARE_NEAR(jm["maxErrorAfter"].toDouble(), maxLate, 1e-15);
+            SA_COMPARE_NEAR(jm["settlingTime"].toDouble(), settle, 1e-15);
+            SA_COMPARE_NEAR(jm["torqueEnergy"].toDouble(), energy, 1e-9 * energy);
+            SA_COMPARE_NEAR(jm["chattering"].toDouble(), tv / (n * dt), 1e-9 * tv / (n * dt));
+            SA_COMPARE_NEAR(jm["maxTorque"].toDouble(), maxTau, 1e-15);
+            QVERIFY(maxLate > 0 && maxTau > 0 && tv > 0);
+        }
+    }
+
+    void compareListsEveryControllerAndMatchesSingleRuns() {
+        QTemporaryDir dir;
+        const Result r = slidingarm(
+            {"compare", ":paper-table1", "--duration", "0.2", "--out", dir.filePath("cmp")});
+        QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
+        const QList<QByteArray> lines = readAll(dir.filePath("cmp/comparison.csv")).split('\n');
+        const QByteArray md = readAll(dir.filePath("cmp/comparison.md"));
+        QCOMPARE(lines.value(0), QByteArray("controller,joint,status,rmsError,maxErrorAfter,"
+                                            "settlingTime,chattering,maxTorque,torqueEnergy"));
+        int row = 1;
+        for (const sa::ControllerKind k : sa::allControllers()) {
+            const QString name = QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size());
+            QVERIFY2(r.out.contains(name + ' '), qPrintable(name));
+            QVERIFY2(md.contains(("| " + name + " | 1 |").toUtf8()), qPrintable(name));
+            // Run in parallel, each result equals the same controller run alone.
+            const QString single = dir.filePath(name);
+            QCOMPARE(slidingarm({"run", ":paper-table1", "--duration", "0.2", "--controller", name,
+                                 "--out", single})
+                         .code,
+                     0);
+            const QJsonArray joints = readJson(single + "/metrics.json")["joints"].toArray();
+            for (int j = 0; j < 2; ++j, ++row) {
+                const QList<QByteArray> cells = lines.value(row).split(',');
+                QCOMPARE(cells.value(0), name.toUtf8());
+                QCOMPARE(cells.value(1).toInt(), j + 1);
+                QCOMPARE(cells.value(2), QByteArray("finished"));
+                const QJsonObject jm = joints[j].toObject();
+                int c = 3;
+                for (const char* key : {"rmsError", "maxErrorAfter", "settlingTime", "chattering",
+                                        "maxTorque", "torqueEnergy"})
+                    QCOMPARE(cells.value(c++).toDouble(), jm[key].toDouble());
+            }
+        }
+        QCOMPARE(lines.size(), row + 1);  // a final newline, nothing more
+        // --controllers picks a subset, in the given order.
+        const Result two = slidingarm({"compare", ":paper-table1", "--duration", "0.05",
+                                       "--controllers", "ctc,fsmc", "--out", dir.filePath("two")});
+        QCOMPARE(two.code, 0);
+        const QList<QByteArray> l2 = readAll(dir.filePath("two/comparison.csv")).split('\n');
+        QCOMPARE(l2.size(), 6);
+        QVERIFY(l2[1].startsWith("ctc,1,") && l2[3].startsWith("fsmc,1,"));
+    }
+
+    void sameScenarioSameBytes() {
+        QTemporaryDir dir;
+        for (const char* out : {"a", "b"})
+            QCOMPARE(
+                slidingarm({"run", ":paper-sine", "--duration", "1", "--out", dir.filePath(out)})
+                    .code,
+                0);
+        const QByteArray a = readAll(dir.filePath("a/trajectory.csv"));
+        QVERIFY(a.size() > 1000);
+        QVERIFY(a == readAll(dir.filePath("b/trajectory.csv")));
+        QVERIFY(readAll(dir.filePath("a/metrics.json")) == readAll(dir.filePath("b/metrics.json")));
+    }
+
+    void defaultOutputDirectory() {
+        QTemporaryDir dir;
+        QCOMPARE(slidingarm({"run", ":paper-square", "--duration", "0.01"}, dir.path()).code, 0);
+        QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/trajectory.csv")));
+        QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/metrics.json")));
+    }
+
+    void badInputExitsWith2_data() {
+        QTest::addColumn<QByteArray>("json");  // empty: use `spec` as the scenario
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<QString>("named");
+        const QStringList none;
+        QTest::newRow("malformed") << QByteArray("{\"arm\": ") << none << "not valid JSON";
+        QTest::newRow("out of range") << QByteArray(R"({"nftsmc": {"beta": 2.3}})") << none
+                                      << "nftsmc.beta = 2.3: must lie in (1, 2)";
+        QTest::newRow("unknown field")
+            << QByteArray(R"({"arm": {"mass": 1}})") << none << "arm.mass: unknown field";
+        QTest::newRow("wrong type") << QByteArray(R"({"loop": {"rate": "fast"}})") << none
+                                    << "loop.rate = \"fast\": must be a number";
+        QTest::newRow("negative duration")
+            << QByteArray("{}") << QStringList{"--duration", "-1"} << "loop.duration = -1";
+        QTest::newRow("duration not a number")
+            << QByteArray("{}") << QStringList{"--duration", "abc"} << "--duration";
+        QTest::newRow("unknown controller")
+            << QByteArray("{}") << QStringList{"--controller", "pid"} << "--controller pid";
+        QTest::newRow("unknown plant")
+            << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant ode";
+        QTest::newRow("unknown option")
+            << QByteArray("{}") << QStringList{"--frobnicate"} << "frobnicate";
+    }
+    void badInputExitsWith2() {
+        QFETCH(QByteArray, json);
+        QFETCH(QStringList, extra);
+        QFETCH(QString, named);
+        QTemporaryDir dir;
+        const QString file = writeScenario(dir, "bad.json", json);
+        const Result r = slidingarm(QStringList{"run", file, "--out", dir.path()} + extra);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(named), qPrintable(r.err));
+        if (extra.isEmpty()) QVERIFY2(r.err.contains(file + ": "), qPrintable(r.err));
+        QVERIFY(!QFile::exists(dir.filePath("trajectory.csv")));
+        QCOMPARE(r.err.count('\n'), 1);  // one line
+    }
+    void otherBadInput() {
+        QCOMPARE(slidingarm({"run"}).code, 2);
+        QCOMPARE(slidingarm({"run", "/nonexistent.json"}).code, 2);
+        const Result p = slidingarm({"run", ":nope"});
+        QCOMPARE(p.code, 2);
+        QVERIFY2(p.err.contains(":paper-table1"), qPrintable(p.err));
+        const Result c = slidingarm({"compare", ":paper-sine", "--controllers", "fsmc,pid"});
+        QCOMPARE(c.code, 2);
+        QVERIFY2(c.err.contains("pid"), qPrintable(c.err));
+    }
+
+    void divergenceExitsWith3AndKeepsTheRecord() {
+        // Computed torque with stiff gains sampled at 5 Hz: the discrete loop is unstable
+        // and the state grows past loop.divergeLimit.
+        QTemporaryDir dir;
+        const QString file =
+            writeScenario(dir, "diverge.json",
+                          R"({"controller": {"kind": "ctc"}, "ctc": {"kp": 400, "kd": 40},
+                "loop": {"rate": 5, "duration": 60, "divergeLimit": 100}})");
+        const Result r = slidingarm({"run", file, "--out", dir.path()});
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("diverged at t = ") && r.err.contains("q = ("), qPrintable(r.err));
+        const QJsonObject m = readJson(dir.filePath("metrics.json"));
+        QCOMPARE(m["status"].toString(), QString("diverged"));
+        const qint64 steps = m["steps"].toInteger();
+        QVERIFY(steps >= 1 && steps < m["totalSteps"].toInteger());
+        QCOMPARE(qint64(readCsv(dir.filePath("trajectory.csv")).rows.size()), steps);
+        // compare reports the same and still writes its table.
+        const Result c = slidingarm({"compare", file, "--controllers", "ctc", "--out", dir.path()});
+        QCOMPARE(c.code, 3);
+        QVERIFY(readAll(dir.filePath("comparison.csv")).contains("ctc,1,diverged"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCli)
+#include "test_cli.moc"
