@@ -109,6 +109,10 @@ void BulletPlant::advance(const Vec2& torque, double dt) {
     }
 }
 
+void BulletPlant::stepWorld(double h) {
+    w_->world.stepSimulation(h, 0);
+}
+
 ArmState BulletPlant::state() const {
     return w_->state();
 }

@@ -46,6 +46,10 @@ class BulletPlant final : public Plant {
     /// Joint-space dynamics are blind to a mirrored rotation sense; these positions are not.
     [[nodiscard]] std::pair<Vec2, Vec2> massPositions() const;
 
+    /// One bare btMultiBodyDynamicsWorld::stepSimulation(h, 0) of this world, no torque
+    /// applied: the physics engine's own cost per step, the floor `slidingarm bench` measures.
+    void stepWorld(double h);
+
     [[nodiscard]] const ArmParams& arm() const { return arm_; }
     [[nodiscard]] int substeps() const { return substeps_; }
     [[nodiscard]] bool usesRK4() const { return rk4_; }
