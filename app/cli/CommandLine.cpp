@@ -13,6 +13,11 @@ namespace {
 const QString kDurationOption = QStringLiteral("duration");
 const QString kPlantOption = QStringLiteral("plant");
 const QString kControllerOption = QStringLiteral("controller");
+
+// isSet() warns about options a subcommand does not define; compare has no --controller.
+bool given(const QCommandLineParser& p, const QString& name) {
+    return p.optionNames().contains(name);
+}
 }  // namespace
 
 void printError(const QString& message) {
@@ -64,13 +69,13 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     io::ScenarioFile f = io::loadScenario(spec);
     Scenario& s = f.scenario;
     const QString cmdline = QStringLiteral("command line");
-    if (p.isSet(kPlantOption)) {
+    if (given(p, kPlantOption)) {
         const std::string v = p.value(kPlantOption).toStdString();
         if (!parsePlantKind(v, s.plant.kind))
             throw io::ScenarioError(cmdline, "--plant",
                                     "--plant " + v + ": must be bullet, analytic or paper");
     }
-    if (p.isSet(kControllerOption)) {
+    if (given(p, kControllerOption)) {
         const std::string v = p.value(kControllerOption).toStdString();
         if (!parseController(v, s.control.controller.kind)) {
             std::string names;
@@ -82,7 +87,7 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
                                     "--controller " + v + ": must be one of " + names);
         }
     }
-    if (p.isSet(kDurationOption)) {
+    if (given(p, kDurationOption)) {
         bool ok = false;
         const double d = p.value(kDurationOption).toDouble(&ok);
         if (!ok)
