@@ -23,7 +23,7 @@ QPointF toPoint(const Vec2& v) {
 }  // namespace
 
 ArmView::ArmView(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(200, 200);
+    setMinimumSize(300, 260);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 

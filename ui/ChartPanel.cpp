@@ -40,7 +40,7 @@ void fitY(Plot& plot, const std::vector<QList<QPointF>>& curves, bool xToo) {
     plot.setYRange(lo, hi);
     if (xToo) {
         pad(xlo, xhi);
-        plot.setXRange(xlo, xhi);
+        plot.setXRange(xlo, xhi, true);
     }
 }
 
@@ -65,7 +65,10 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
         plots_[c]->addSeries(c == Phase ? "joint 1" : "1", kJoint1);
         plots_[c]->addSeries(c == Phase ? "joint 2" : "2", kJoint2);
     }
-    for (int c = 0; c < ChartCount; ++c) grid->addWidget(plots_[c]->widget(), c / 2, c % 2);
+    // Positions across the top; errors, torques, S and the phase plane below.
+    grid->addWidget(plots_[Positions]->widget(), 0, 0, 1, 2);
+    for (int c = Errors; c < ChartCount; ++c)
+        grid->addWidget(plots_[c]->widget(), 1 + (c - Errors) / 2, (c - Errors) % 2);
 }
 
 ChartPanel::~ChartPanel() = default;
@@ -76,8 +79,9 @@ const char* ChartPanel::stem(Chart c) {
 }
 
 void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double t1) {
-    // Two points per pixel column of the chart's widget.
-    const int columns = std::max(100, plots_[Positions]->widget()->width());
+    // A min/max pair per column of 2 px: as many points as the line has pixels,
+    // which is what Qt Charts can replace and draw at 30+ frames per second.
+    const int columns = std::max(100, plots_[Positions]->widget()->width() / 2);
     auto series = [&](SampleValue v) { return decimateMinMax(samples, v, t0, t1, columns); };
     std::vector<QList<QPointF>> q{series([](const Sample& s) { return s.q[0]; }),
                                   series([](const Sample& s) { return s.qd[0]; }),
@@ -89,7 +93,7 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
                                     series([](const Sample& s) { return s.tau[1]; })};
     std::vector<QList<QPointF>> S{series([](const Sample& s) { return s.s[0]; }),
                                   series([](const Sample& s) { return s.s[1]; })};
-    const int phasePoints = 2 * std::max(100, plots_[Phase]->widget()->width());
+    const int phasePoints = std::max(200, plots_[Phase]->widget()->width());
     std::vector<QList<QPointF>> ph{decimateStride(
                                        samples, [](const Sample& s) { return s.e[0]; },
                                        [](const Sample& s) { return s.de[0]; }, phasePoints),
@@ -99,9 +103,11 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
     const std::vector<QList<QPointF>>* data[] = {&q, &e, &tau, &S, &ph};
     for (int c = 0; c < ChartCount; ++c) {
         Plot& p = *plots_[c];
-        for (int i = 0; i < p.seriesCount(); ++i) p.setPoints(i, (*data[c])[i]);
+        // Axes first, then the points: Qt Charts recomputes a series' geometry on
+        // every change, so this order computes the new points once per frame.
         if (c != Phase) p.setXRange(t0, t1);
         fitY(p, *data[c], c == Phase);
+        for (int i = 0; i < p.seriesCount(); ++i) p.setPoints(i, (*data[c])[i]);
     }
 }
 

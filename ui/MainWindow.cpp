@@ -50,6 +50,8 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
     frameTimer_.start();
     resize(1600, 960);
+    resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
+                {400, 330}, Qt::Horizontal);
     if (restoreSettings) restore();
 }
 
@@ -64,8 +66,8 @@ void MainWindow::buildPanels() {
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(arm_);
     split->addWidget(charts_);
-    split->setStretchFactor(0, 1);
-    split->setStretchFactor(1, 3);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 5);
     setCentralWidget(split);
 
     controls_ = new ControlPanel;
@@ -180,7 +182,10 @@ void MainWindow::refreshFrame() {
     }
     updateStatus();
     if (synchronousFrames_) {
-        repaint();  // the charts, the views and the status bar, drawn now
+        // What a frame changes, drawn now: the charts, the views and the status bar.
+        for (QWidget* w : {static_cast<QWidget*>(charts_), static_cast<QWidget*>(arm_),
+                           static_cast<QWidget*>(fuzzy_), static_cast<QWidget*>(statusBar())})
+            w->repaint();
         frameMs_.push_back(frame.nsecsElapsed() * 1e-6);
     }
 }

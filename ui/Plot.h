@@ -22,7 +22,8 @@ class Plot {
     virtual int addSeries(const QString& name, const QColor& color, bool dashed = false) = 0;
     /// Replaces the whole curve at once (one replace() per frame).
     virtual void setPoints(int series, const QList<QPointF>& points) = 0;
-    virtual void setXRange(double min, double max) = 0;
+    /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis).
+    virtual void setXRange(double min, double max, bool nice = false) = 0;
     virtual void setYRange(double min, double max) = 0;
     [[nodiscard]] virtual qsizetype pointCount(int series) const = 0;
     [[nodiscard]] virtual int seriesCount() const = 0;

@@ -19,17 +19,18 @@ class QtChartsPlot final : public Plot {
         : chart_(new QChart), view_(new QChartView(chart_, parent)) {
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
-        chart_->legend()->setAlignment(Qt::AlignRight);
+        chart_->legend()->setAlignment(Qt::AlignTop);
         chart_->setMargins(QMargins(4, 4, 4, 4));
         x_ = new QValueAxis;
         y_ = new QValueAxis;
         x_->setTitleText(xLabel);
         y_->setTitleText(yLabel);
-        x_->setLabelFormat("%.3g");
-        y_->setLabelFormat("%.3g");
+        x_->setLabelFormat("%g");
+        y_->setLabelFormat("%g");
         chart_->addAxis(x_, Qt::AlignBottom);
         chart_->addAxis(y_, Qt::AlignLeft);
-        view_->setRenderHint(QPainter::Antialiasing, true);
+        // Antialiased lines cost several times more to draw; live charts need the frames.
+        view_->setRenderHint(QPainter::Antialiasing, false);
         view_->setMinimumSize(240, 160);
     }
 
@@ -49,8 +50,14 @@ class QtChartsPlot final : public Plot {
     }
 
     void setPoints(int i, const QList<QPointF>& points) override { series_.at(i)->replace(points); }
-    void setXRange(double min, double max) override { x_->setRange(min, max); }
-    void setYRange(double min, double max) override { y_->setRange(min, max); }
+    void setXRange(double min, double max, bool nice) override {
+        x_->setRange(min, max);
+        if (nice) x_->applyNiceNumbers();
+    }
+    void setYRange(double min, double max) override {
+        y_->setRange(min, max);
+        y_->applyNiceNumbers();  // round tick labels
+    }
     [[nodiscard]] qsizetype pointCount(int i) const override { return series_.at(i)->count(); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }

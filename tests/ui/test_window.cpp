@@ -100,11 +100,12 @@ class TestWindow : public QObject {
         MainWindow w(false);
         w.useScenario(quickScenario());
         w.setRunning(true);
-        QTRY_VERIFY(w.history().samples().size() > 100);
+        // Below the decimation cap (200 columns' min/max pairs per series) every sample is a point.
+        QTRY_VERIFY(w.history().samples().size() > 20);
         w.refreshFrame();
         const qsizetype first = w.charts().totalPoints();
         QVERIFY(first > 0);
-        QTRY_VERIFY(w.history().samples().size() > 400);
+        QTRY_VERIFY(w.history().samples().size() > 100);
         w.refreshFrame();
         QVERIFY(w.charts().totalPoints() > first);
         w.setRunning(false);
