@@ -31,7 +31,7 @@ ArmState initialState(const Scenario& s) {
 Figure floorStep(const Scenario& s, const Options& o) {
     BulletPlant plant(perturbed(s.arm, s.uncertainty), s.plant.substeps, s.plant.bulletRK4);
     const double h = 1.0 / s.loop.rate / s.plant.substeps;
-    const Spread v = timeBatches(
+    const Timing v = timeBatches(
         plan(o, 10000), [&] { plant.reset(initialState(s)); },
         [&](long) {
             plant.stepWorld(h);
@@ -48,7 +48,7 @@ Figure simulationStep(Scenario s, PlantKind kind, const Options& o, long batch) 
     const long steps = static_cast<long>(p.warmup + p.reps) * p.batch;
     s.loop.duration = static_cast<double>(steps + 1) / s.loop.rate;
     Simulation sim(s, static_cast<std::size_t>(steps + 1));
-    const Spread v = timeBatches(
+    const Timing v = timeBatches(
         p, [] {}, [&](long) { return sim.step().tau[0]; });
     const std::string plant(toString(kind));
     return {"step." + plant,
@@ -92,7 +92,7 @@ void controllers(const Scenario& s, const Options& o, std::vector<Figure>& out) 
         ControlParams cp = s.control;
         cp.controller.kind = k;
         const auto c = makeController(cp, nominalModel(s, k));
-        const Spread v = timeBatches(
+        const Timing v = timeBatches(
             plan(o, 20000), [] {},
             [&](long i) {
                 const Input& u = in[static_cast<std::size_t>(i) % in.size()];
@@ -132,7 +132,7 @@ void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
         const std::string rules = std::to_string(n) + " rules";
         for (TypeReducerKind k : kinds) {
             const std::string name(toString(k));
-            const Spread v = timeBatches(
+            const Timing v = timeBatches(
                 plan(o, 20000), [] {},
                 [&](long i) {
                     const std::size_t j = static_cast<std::size_t>(i) % in.size();
@@ -143,7 +143,7 @@ void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
                            "typeReduce " + name + ", " + rules, "ns", v});
             fp.reducer = k;
             const FuzzyNominalModel model(s.arm, fp);
-            const Spread m = timeBatches(
+            const Timing m = timeBatches(
                 plan(o, 20000), [] {},
                 [&](long i) {
                     const Vec2& q = in[static_cast<std::size_t>(i) % in.size()].x.q;
@@ -177,11 +177,20 @@ Figure compareWall(const Scenario& s, const Options& o) {
         for (auto& t : threads) t.join();
         return results.front().joints[0].rmsError;
     };
-    // One run per batch: the sample is the wall time of one whole compare, in ns.
-    const Plan p = o.quick ? Plan{0, 1, 1} : Plan{1, 5, 1};
-    Spread v = timeBatches(
-        p, [] {}, [&](long) { return once(); });
-    for (double* x : {&v.median, &v.p10, &v.p90}) *x *= 1e-9;
+    // One whole compare per sample, in s: wall time, and CPU time of every thread.
+    const int warmup = o.quick ? 0 : 1, reps = o.quick ? 1 : 5;
+    std::vector<double> cpu, wall;
+    for (int rep = 0; rep < warmup + reps; ++rep) {
+        const double c0 = processCpuNs();
+        const auto t0 = std::chrono::steady_clock::now();
+        keep(once());
+        const auto t1 = std::chrono::steady_clock::now();
+        const double c1 = processCpuNs();
+        if (rep < warmup) continue;
+        cpu.push_back((c1 - c0) * 1e-9);
+        wall.push_back(std::chrono::duration<double>(t1 - t0).count());
+    }
+    const Timing v{spread(cpu), spread(wall)};
     return {"compare.wall",
             "compare work (" + std::to_string(kinds.size()) + " controllers, " +
                 std::to_string(static_cast<long>(s.loop.duration * s.loop.rate)) + " steps each, " +

@@ -12,12 +12,13 @@
 
 namespace sa::bench {
 
-/// One measured figure: ns per call (or s per run for the compare).
+/// One measured figure: ns per call (or s per run for the compare), by the thread's CPU
+/// time (the process's, over all threads, for the compare) and by the wall clock.
 struct Figure {
     std::string key;    ///< stable id, e.g. "step.bullet"
     std::string label;  ///< what was measured, in words
     std::string unit;   ///< "ns" or "s"
-    Spread value;
+    Timing value;
 };
 
 /// Which groups to measure and how hard.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 namespace sa::bench {
 
@@ -20,6 +21,22 @@ double percentile(const std::vector<double>& sorted, double p) {
 
 void keep(double v) {
     gSink = gSink + v;
+}
+
+namespace {
+double clockNs(clockid_t id) {
+    timespec ts{};
+    clock_gettime(id, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e9 + static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
+double threadCpuNs() {
+    return clockNs(CLOCK_THREAD_CPUTIME_ID);
+}
+
+double processCpuNs() {
+    return clockNs(CLOCK_PROCESS_CPUTIME_ID);
 }
 
 Spread spread(std::vector<double> samples) {

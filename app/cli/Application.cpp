@@ -1,6 +1,6 @@
 // The Qt application object and the top-level usage.
+#include <QApplication>
 #include <QCoreApplication>
-#include <QGuiApplication>
 
 #include <cstdio>
 #include <cstring>
@@ -19,7 +19,7 @@ std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
     if (plots) {
         // Charts are drawn offscreen; a headless machine has no display to open.
         if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-        app = std::make_unique<QGuiApplication>(argc, argv);
+        app = std::make_unique<QApplication>(argc, argv);  // Qt Charts draws with widgets
     } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
     }

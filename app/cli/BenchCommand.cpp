@@ -25,6 +25,8 @@ struct Derived {
     bool met;
 };
 
+// Ratios and real-time factors from the CPU-time medians (the wall clock counts the time a
+// loaded machine kept the thread waiting); the compare's target is on its wall time.
 std::vector<Derived> derive(const std::vector<bench::Figure>& fs, double rate) {
     std::vector<Derived> d;
     const auto* a = bench::find(fs, "floor.bullet");
@@ -33,22 +35,39 @@ std::vector<Derived> derive(const std::vector<bench::Figure>& fs, double rate) {
     const auto* w = bench::find(fs, "compare.wall");
     const double period = 1e9 / rate;  // ns of simulated time per control step
     if (b)
-        d.push_back(
-            {"rtf.bullet", "real-time factor (b), bullet", period / b->value.median, "", true});
+        d.push_back({"rtf.bullet", "real-time factor of (b), bullet plant",
+                     period / b->value.cpu.median, "", true});
     if (c) {
-        const double rtf = period / c->value.median;
-        d.push_back(
-            {"rtf.analytic", "real-time factor (c), analytic", rtf, ">= 5000", rtf >= 5000});
+        const double rtf = period / c->value.cpu.median;
+        d.push_back({"rtf.analytic", "real-time factor of (c), analytic plant", rtf, ">= 5000",
+                     rtf >= 5000});
     }
     if (a && b) {
-        const double r = b->value.median / a->value.median;
-        d.push_back({"ratio.step_over_floor", "(b)/(a): full step over bare Bullet step", r,
+        const double r = b->value.cpu.median / a->value.cpu.median;
+        d.push_back({"ratio.step_over_floor", "(b)/(a): full step over the bare Bullet step", r,
                      "<= 1.3", r <= 1.3});
     }
-    if (w)
-        d.push_back({"compare.wall", "compare wall time, s", w->value.median, "<= 1.0",
-                     w->value.median <= 1.0});
+    if (w) {
+        d.push_back({"compare.wall", "compare, wall time (s)", w->value.wall.median, "<= 1.0",
+                     w->value.wall.median <= 1.0});
+        d.push_back(
+            {"compare.cpu", "compare, CPU time of all threads (s)", w->value.cpu.median, "", true});
+    }
     return d;
+}
+
+void spreadJson(io::JsonWriter& j, const char* name, const bench::Spread& s) {
+    j.key(name);
+    j.beginObject();
+    j.key("median");
+    j.value(s.median);
+    j.key("p10");
+    j.value(s.p10);
+    j.key("p90");
+    j.value(s.p90);
+    j.key("samples");
+    j.value(s.samples);
+    j.endObject();
 }
 
 QByteArray toJson(const bench::Machine& m, const QString& spec, bool quick,
@@ -83,14 +102,8 @@ QByteArray toJson(const bench::Machine& m, const QString& spec, bool quick,
         j.value(f.label);
         j.key("unit");
         j.value(f.unit);
-        j.key("median");
-        j.value(f.value.median);
-        j.key("p10");
-        j.value(f.value.p10);
-        j.key("p90");
-        j.value(f.value.p90);
-        j.key("samples");
-        j.value(f.value.samples);
+        spreadJson(j, "cpu", f.value.cpu);
+        spreadJson(j, "wall", f.value.wall);
         j.endObject();
     }
     j.endArray();
@@ -122,13 +135,20 @@ void printText(const bench::Machine& m, const QString& spec, const std::vector<b
     std::printf("slidingarm bench %s: %s, %d cores, load %.2f %.2f %.2f -> %.2f %.2f %.2f\n\n",
                 qPrintable(spec), m.cpu.c_str(), m.cores, m.loadBefore[0], m.loadBefore[1],
                 m.loadBefore[2], m.loadAfter[0], m.loadAfter[1], m.loadAfter[2]);
-    std::printf("%-24s %12s %12s %12s  %s\n", "figure", "median", "p10", "p90", "what");
+    std::printf("%-22s %23s %23s  %s\n", "", "CPU time: median", "wall: median", "");
+    std::printf("%-22s %23s %23s  %s\n", "figure", "[p10, p90]", "[p10, p90]", "what");
     for (const bench::Figure& f : fs) {
-        const char* fmt = f.unit == "s" ? "%-24s %10.3f s %10.3f s %10.3f s  %s (n=%d)\n"
-                                        : "%-24s %9.1f ns %9.1f ns %9.1f ns  %s (n=%d)\n";
-        std::printf(fmt, f.key.c_str(), f.value.median, f.value.p10, f.value.p90, f.label.c_str(),
-                    f.value.samples);
+        const bool s = f.unit == "s";
+        const auto cell = [s](const bench::Spread& v) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, s ? "%.3f [%.3f, %.3f] s" : "%.1f [%.1f, %.1f]",
+                          v.median, v.p10, v.p90);
+            return std::string(buf);
+        };
+        std::printf("%-22s %23s %23s  %s (n=%d)\n", f.key.c_str(), cell(f.value.cpu).c_str(),
+                    cell(f.value.wall).c_str(), f.label.c_str(), f.value.cpu.samples);
     }
+    std::printf("(ns per call unless marked s)\n");
     std::printf("\n");
     for (const Derived& d : ds) {
         std::string verdict;

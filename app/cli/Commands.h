@@ -18,7 +18,7 @@ int benchCommand(const QStringList& args);
 /// The top-level usage text.
 void printUsage(bool toStderr);
 
-/// The Qt application object the subcommand needs: a QGuiApplication (offscreen when
+/// The Qt application object the subcommand needs: a QApplication (offscreen when
 /// no platform is set) for `run --plots`, a QCoreApplication otherwise.
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv);
 

@@ -1,6 +1,7 @@
 // The command line as a user runs it: the built `slidingarm` through QProcess.
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -251,6 +252,15 @@ class TestCli : public QObject {
         QCOMPARE(slidingarm({"run", ":paper-square", "--duration", "0.01"}, dir.path()).code, 0);
         QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/trajectory.csv")));
         QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/metrics.json")));
+    }
+
+    void plotsAreDrawnOffscreen() {
+        QTemporaryDir dir;
+        const Result r = slidingarm({"run", ":paper-sine", "--duration", "0.2", "--out", dir.path(),
+                                     "--plots", dir.filePath("plots")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY(QFileInfo(dir.filePath("plots/positions.png")).size() > 0);
+        QVERIFY(QFileInfo(dir.filePath("plots/positions.svg")).size() > 0);
     }
 
     void badInputExitsWith2_data() {
