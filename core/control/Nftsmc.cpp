@@ -22,13 +22,13 @@ double Nftsmc::slidingSurface(const NftsmcParams& p, double e, double de) {
 
 double Nftsmc::surfaceRate(const NftsmcParams& p, double e, double de, double dde) {
     // eq. (10): Ṡ = ė + αk₁|e|^(α−1) ė + βk₂|ė|^(β−1) ë
-    return de + p.alpha * p.k1 * std::pow(std::abs(e), p.alpha - 1.0) * de +
-           p.beta * p.k2 * std::pow(std::abs(de), p.beta - 1.0) * dde;
+    return de + p.alpha * p.k1 * absPow(std::abs(e), p.alpha - 1.0) * de +
+           p.beta * p.k2 * absPow(std::abs(de), p.beta - 1.0) * dde;
 }
 
 double Nftsmc::equivalentErrorAcceleration(const NftsmcParams& p, double e, double de) {
     // Ṡ = 0 in eq. (10) with ė = |ė| sign(ė) divided by βk₂|ė|^(β−1): the bracket of eq. (12).
-    const double fast = 1.0 + p.alpha * p.k1 * std::pow(std::abs(e), p.alpha - 1.0);
+    const double fast = 1.0 + p.alpha * p.k1 * absPow(std::abs(e), p.alpha - 1.0);
     return -signedPow(de, 2.0 - p.beta) * fast / (p.beta * p.k2);
 }
 
@@ -42,10 +42,10 @@ ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, doubl
         out.sliding(i) = slidingSurface(s, e(i), de(i));
         ddeEq(i) = equivalentErrorAcceleration(s, e(i), de(i));
     }
-    const Mat2 M = model_->inertia(x.q);
+    const NominalTerms m = model_->evaluate(x.q, x.dq);
+    const Mat2& M = m.inertia;
     // eq. (12): Γe = −g⁻¹[f + ...] with g = M̂⁻¹, f = −M̂⁻¹(Ĉq̇ + Ĝ) − q̈d (eq. 7)
-    out.equivalent =
-        M * (r.ddq + ddeEq) + model_->coriolisTimesVelocity(x.q, x.dq) + model_->gravity(x.q);
+    out.equivalent = M * (r.ddq + ddeEq) + m.coriolis + m.gravity;
     const Vec2 w = switchingVector(params_.controller.switching, out.sliding,
                                    params_.controller.boundaryLayer);
     out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);  // eq. (18)

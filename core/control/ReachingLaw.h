@@ -10,10 +10,21 @@
 
 namespace sa {
 
+/// a^p for a ≥ 0. The exponents the default gains produce (α = 2, β = 3/2: 1, 2, 1/2,
+/// 3/2) take a product or a square root, equal to std::pow up to rounding and several
+/// times cheaper; every other exponent goes to std::pow.
+inline double absPow(double a, double p) {
+    if (p == 1.0) return a;
+    if (p == 2.0) return a * a;
+    if (p == 0.5) return std::sqrt(a);
+    if (p == 1.5) return a * std::sqrt(a);
+    return std::pow(a, p);
+}
+
 /// |x|^p sign(x), with 0 at x = 0 for every p > 0.
 inline double signedPow(double x, double p) {
     if (x == 0.0) return 0.0;
-    return std::copysign(std::pow(std::abs(x), p), x);
+    return std::copysign(absPow(std::abs(x), p), x);
 }
 
 /// The switching function sw applied to each joint's sliding variable.

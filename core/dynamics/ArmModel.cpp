@@ -33,19 +33,27 @@ Vec2 ArmModel::gravity(const Vec2& q) const {
 }
 
 Vec2 ArmModel::acceleration(const ArmState& x, const Vec2& torque) const {
-    const Vec2 rhs = torque - coriolis(x.q, x.dq) * x.dq - gravity(x.q);
+    // inertia(), coriolis() and gravity() written out: RK4 calls this four times per step,
+    // and cos(q1 − q2), sin(q1 − q2) of one argument compile to one sincos. The values are
+    // the same: sin(q2 − q1) = −sin(q1 − q2) exactly, and C11 = C22 = 0.
+    const double a = p_.m2 * p_.l1 * p_.l2;
+    const double d = x.q(0) - x.q(1);
+    const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * std::cos(d);
+    const double m22 = p_.m2 * p_.l2 * p_.l2;
+    const double s = a * -std::sin(d);  // a sin(q2 − q1)
+    const double c21 = (form_ == CoriolisForm::Correct ? s : -s) * x.dq(0);
+    const Vec2 cdq(-s * x.dq(1) * x.dq(1), c21 * x.dq(0));
+    const Vec2 rhs = torque - cdq - gravity(x.q);
     // M is 2×2 symmetric positive definite: solve by its explicit inverse.
-    const Mat2 M = inertia(x.q);
-    const double det = M(0, 0) * M(1, 1) - M(0, 1) * M(1, 0);
-    return {(M(1, 1) * rhs(0) - M(0, 1) * rhs(1)) / det,
-            (M(0, 0) * rhs(1) - M(1, 0) * rhs(0)) / det};
+    const double det = m11 * m22 - m12 * m12;
+    return {(m22 * rhs(0) - m12 * rhs(1)) / det, (m11 * rhs(1) - m12 * rhs(0)) / det};
 }
 
 double ArmModel::energy(const ArmState& x) const {
     const double kinetic = 0.5 * x.dq.dot(inertia(x.q) * x.dq);
     // Heights of the tips above the shoulder: y = l cos q (q from the upward vertical).
-    const double potential = p_.g * ((p_.m1 + p_.m2) * p_.l1 * std::cos(x.q(0)) +
-                                     p_.m2 * p_.l2 * std::cos(x.q(1)));
+    const double potential =
+        p_.g * ((p_.m1 + p_.m2) * p_.l1 * std::cos(x.q(0)) + p_.m2 * p_.l2 * std::cos(x.q(1)));
     return kinetic + potential;
 }
 

@@ -9,11 +9,24 @@
 
 namespace sa {
 
+/// M̂, Ĉq̇ and Ĝ at one state, as a control law needs them in every step.
+struct NominalTerms {
+    Mat2 inertia;   ///< M̂(q)
+    Vec2 coriolis;  ///< Ĉ(q, q̇) q̇
+    Vec2 gravity;   ///< Ĝ(q)
+};
+
 /// The nominal dynamics used by a model-based control law. Implementations are
 /// immutable after construction and cheap to evaluate (no allocation).
 class NominalModel {
-public:
+  public:
     virtual ~NominalModel() = default;
+    /// All three terms at once, equal to the three functions below up to rounding. The
+    /// default calls them; a model that shares work between them overrides it (the fuzzy
+    /// model fires its rule base once instead of once per entry).
+    [[nodiscard]] virtual NominalTerms evaluate(const Vec2& q, const Vec2& dq) const {
+        return {inertia(q), coriolisTimesVelocity(q, dq), gravity(q)};
+    }
     /// M̂(q)
     [[nodiscard]] virtual Mat2 inertia(const Vec2& q) const = 0;
     /// Ĉ(q, q̇) q̇
@@ -25,7 +38,7 @@ public:
 
 /// The exact analytic model with the nominal parameters (the correct Coriolis form).
 class ExactNominalModel final : public NominalModel {
-public:
+  public:
     explicit ExactNominalModel(const ArmParams& nominal) : model_(nominal) {}
     [[nodiscard]] Mat2 inertia(const Vec2& q) const override { return model_.inertia(q); }
     [[nodiscard]] Vec2 coriolisTimesVelocity(const Vec2& q, const Vec2& dq) const override {
@@ -34,7 +47,7 @@ public:
     [[nodiscard]] Vec2 gravity(const Vec2& q) const override { return model_.gravity(q); }
     [[nodiscard]] std::string_view name() const override { return "exact"; }
 
-private:
+  private:
     ArmModel model_;
 };
 

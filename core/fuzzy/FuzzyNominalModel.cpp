@@ -154,6 +154,57 @@ Vec2 FuzzyNominalModel::gravity(const Vec2& q) const {
     return {defuzzify(params_.reducer, G1, G1, L, U), defuzzify(params_.reducer, G2, G2, L, U)};
 }
 
+NominalTerms FuzzyNominalModel::evaluate(const Vec2& q, const Vec2& dq) const {
+    const std::size_t n = local_.size();
+    std::array<double, kMaxFuzzyRules> lo, up, w;
+    fireInto(q, lo, up);
+    const auto L = std::span<const double>(lo.data(), n);
+    const auto U = std::span<const double>(up.data(), n);
+    // The local models' values at q, as in inertia() and gravity().
+    const auto g1At = [&](std::size_t i) {
+        return local_[i].g0(0) + local_[i].dG(0, 0) * (q(0) - equilibria_[i](0));
+    };
+    const auto g2At = [&](std::size_t i) {
+        return local_[i].g0(1) + local_[i].dG(1, 1) * (q(1) - equilibria_[i](1));
+    };
+    double m11 = 0.0, m12 = 0.0, m22 = 0.0, g1 = 0.0, g2 = 0.0;
+    if (linearWeights(params_.reducer, L, U, w)) {
+        // Σ w_i y_i for every entry: the rule base is reduced once, not five times.
+        for (std::size_t i = 0; i < n; ++i) {
+            m11 += w[i] * local_[i].m11;
+            m12 += w[i] * local_[i].m12;
+            m22 += w[i] * local_[i].m22;
+            g1 += w[i] * g1At(i);
+            g2 += w[i] * g2At(i);
+        }
+    } else {
+        // The exact reducers sort by consequent: one reduction per entry. M11 and M22 are
+        // the same in every rule, so their convex combination is that value.
+        std::array<double, kMaxFuzzyRules> y12, y1, y2;
+        bool fired = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            y12[i] = local_[i].m12;
+            y1[i] = g1At(i);
+            y2[i] = g2At(i);
+            fired = fired || up[i] > 0.0;
+        }
+        const auto reduce = [&](const std::array<double, kMaxFuzzyRules>& y) {
+            const auto Y = std::span<const double>(y.data(), n);
+            return defuzzify(params_.reducer, Y, Y, L, U);
+        };
+        m11 = fired ? local_[0].m11 : 0.0;
+        m22 = fired ? local_[0].m22 : 0.0;
+        m12 = reduce(y12);
+        g1 = reduce(y1);
+        g2 = reduce(y2);
+    }
+    NominalTerms t;
+    t.inertia << m11, m12, m12, m22;
+    t.coriolis = coriolisTimesVelocity(q, dq);
+    t.gravity = Vec2(g1, g2);
+    return t;
+}
+
 Vec2 FuzzyNominalModel::coriolisTimesVelocity(const Vec2& q, const Vec2& dq) const {
     if (!params_.exactCoriolis) return Vec2::Zero();  // first order at rest: none
     return exact_.coriolis(q, dq) * dq;

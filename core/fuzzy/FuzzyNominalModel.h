@@ -38,6 +38,9 @@ class FuzzyNominalModel final : public NominalModel {
     [[nodiscard]] Mat2 inertia(const Vec2& q) const override;
     [[nodiscard]] Vec2 coriolisTimesVelocity(const Vec2& q, const Vec2& dq) const override;
     [[nodiscard]] Vec2 gravity(const Vec2& q) const override;
+    /// M̂, Ĉq̇ and Ĝ from one firing of the rule base; for the reducers linear in the
+    /// consequents (paper, nie-tan, type1) one set of normalised weights serves all entries.
+    [[nodiscard]] NominalTerms evaluate(const Vec2& q, const Vec2& dq) const override;
     [[nodiscard]] std::string_view name() const override { return "type-2 fuzzy"; }
 
     [[nodiscard]] const GridRuleBase& rules() const { return rules_; }

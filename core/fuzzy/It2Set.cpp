@@ -2,22 +2,6 @@
 
 namespace sa {
 
-double Triangle::operator()(double x) const {
-    // A foot that coincides with the apex is a shoulder too: the slope formula
-    // would divide by zero there, and a vertical edge means "full membership".
-    if (x < peak) {
-        if (leftShoulder || !(left < peak)) return height;
-        if (x <= left) return 0.0;
-        return height * (x - left) / (peak - left);
-    }
-    if (x > peak) {
-        if (rightShoulder || !(peak < right)) return height;
-        if (x >= right) return 0.0;
-        return height * (right - x) / (right - peak);
-    }
-    return height;
-}
-
 It2Set makeIt2Triangle(double c, double w, double fou) {
     // Same apex and height for both: with the lower support inside the upper
     // one, lower(x) <= upper(x) holds everywhere (Fig. 2's footprint).

@@ -15,7 +15,22 @@ struct Triangle {
     bool leftShoulder = false;   ///< membership stays at height for x < peak
     bool rightShoulder = false;  ///< membership stays at height for x > peak
 
-    [[nodiscard]] double operator()(double x) const;
+    [[nodiscard]] double operator()(double x) const {
+        // Inline: the rule base evaluates it for every set at every control step.
+        // A foot that coincides with the apex is a shoulder too: the slope formula
+        // would divide by zero there, and a vertical edge means "full membership".
+        if (x < peak) {
+            if (leftShoulder || !(left < peak)) return height;
+            if (x <= left) return 0.0;
+            return height * (x - left) / (peak - left);
+        }
+        if (x > peak) {
+            if (rightShoulder || !(peak < right)) return height;
+            if (x >= right) return 0.0;
+            return height * (right - x) / (right - peak);
+        }
+        return height;
+    }
 };
 
 /// An interval type-2 set: the footprint of uncertainty between a lower and an

@@ -1,5 +1,6 @@
 #include "fuzzy/RuleBase.h"
 
+#include <array>
 #include <cassert>
 #include <stdexcept>
 
@@ -47,6 +48,31 @@ void GridRuleBase::fire(double x1, double x2, std::span<double> lower,
                         std::span<double> upper) const {
     assert(lower.size() >= static_cast<std::size_t>(size()));
     assert(upper.size() >= static_cast<std::size_t>(size()));
+    // The second input's memberships once, not once per set of the first (the control
+    // step's path; at most kMaxSets sets per input take the stack buffer).
+    constexpr std::size_t kMaxSets = 16;
+    std::array<double, kMaxSets> lb, ub;
+    if (b_.size() > kMaxSets) {
+        fireSlow(x1, x2, lower, upper);
+        return;
+    }
+    for (std::size_t j = 0; j < b_.size(); ++j) {
+        lb[j] = b_[j].mu_lower(x2);
+        ub[j] = b_[j].mu_upper(x2);
+    }
+    std::size_t k = 0;
+    for (const It2Set& a : a_) {
+        const double la = a.mu_lower(x1), ua = a.mu_upper(x1);
+        for (std::size_t j = 0; j < b_.size(); ++j) {
+            lower[k] = la * lb[j];  // product t-norm
+            upper[k] = ua * ub[j];
+            ++k;
+        }
+    }
+}
+
+void GridRuleBase::fireSlow(double x1, double x2, std::span<double> lower,
+                            std::span<double> upper) const {
     std::size_t k = 0;
     for (const It2Set& a : a_) {
         const double la = a.mu_lower(x1), ua = a.mu_upper(x1);

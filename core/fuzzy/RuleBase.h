@@ -36,6 +36,7 @@ class GridRuleBase {
     void fire(double x1, double x2, std::span<double> lower, std::span<double> upper) const;
 
   private:
+    void fireSlow(double x1, double x2, std::span<double> lower, std::span<double> upper) const;
     std::vector<It2Set> a_, b_;
 };
 

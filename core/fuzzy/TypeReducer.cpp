@@ -293,4 +293,39 @@ double defuzzify(TypeReducerKind kind, std::span<const double> yl, std::span<con
     return typeReduce(kind, yl, yr, lower, upper).mid();  // eq. (2)
 }
 
+bool linearWeights(TypeReducerKind kind, std::span<const double> lower,
+                   std::span<const double> upper, std::span<double> w) {
+    const std::size_t n = lower.size();
+    if (upper.size() != n || w.size() < n)
+        throw std::invalid_argument("linearWeights: firings and weights differ in length");
+    double sumL = 0.0, sumU = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        sumL += lower[i];
+        sumU += upper[i];
+    }
+    // w = a lower + b upper; the coefficients follow typeReduce's cases above.
+    double a = 0.0, b = 0.0;
+    switch (kind) {
+        case TypeReducerKind::Paper:
+            // eq. (1)-(2): (Σ y lower / Σ lower + Σ y upper / Σ upper) / 2, with the same
+            // fallback to the upper firings when every lower firing is zero.
+            a = sumL > 0.0 ? 0.5 / sumL : 0.0;
+            b = sumL > 0.0 ? 0.5 / sumU : 1.0 / sumU;
+            break;
+        case TypeReducerKind::NieTan:
+            a = b = 1.0 / (sumL + sumU);
+            break;
+        case TypeReducerKind::Type1:
+            b = 1.0 / sumU;
+            break;
+        case TypeReducerKind::KarnikMendel:
+        case TypeReducerKind::EnhancedKM:
+        case TypeReducerKind::Eiasc:
+            return false;
+    }
+    if (!(sumU > 0.0)) a = b = 0.0;  // no rule fires: the output is 0 by definition
+    for (std::size_t i = 0; i < n; ++i) w[i] = a * lower[i] + b * upper[i];
+    return true;
+}
+
 }  // namespace sa

@@ -42,4 +42,12 @@ Interval typeReduce(TypeReducerKind kind, std::span<const double> yl, std::span<
 double defuzzify(TypeReducerKind kind, std::span<const double> yl, std::span<const double> yr,
                  std::span<const double> lower, std::span<const double> upper);
 
+/// For the reducers whose crisp output is linear in crisp consequents (yl = yr = y): the
+/// paper's eq. (1)–(2), Nie–Tan and Type1. Writes weights w (lower.size() of them) with
+/// defuzzify(kind, y, y, lower, upper) = Σ w_i y_i for every y, up to rounding, so a rule
+/// base fired once serves every output; all zero when no rule fires. Returns false and
+/// leaves w alone for KM, EKM and EIASC, whose switch points depend on y.
+bool linearWeights(TypeReducerKind kind, std::span<const double> lower,
+                   std::span<const double> upper, std::span<double> w);
+
 }  // namespace sa
