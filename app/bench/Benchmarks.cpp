@@ -42,18 +42,21 @@ Figure floorStep(const Scenario& s, const Options& o) {
 
 // (b), (c) One Simulation::step: reference, controller, plant, metrics and recording.
 // The run is long enough that the recorder (reserved at reset) keeps every sample.
-Figure simulationStep(Scenario s, PlantKind kind, const Options& o, long batch) {
+// Without recording (cap 0, as `run` and `compare` use it) the figure shows what the
+// recorder's writes into fresh memory cost.
+Figure simulationStep(Scenario s, PlantKind kind, const Options& o, long batch, bool record) {
     s.plant.kind = kind;
     const Plan p = plan(o, batch);
     const long steps = static_cast<long>(p.warmup + p.reps) * p.batch;
     s.loop.duration = static_cast<double>(steps + 1) / s.loop.rate;
-    Simulation sim(s, static_cast<std::size_t>(steps + 1));
+    Simulation sim(s, record ? static_cast<std::size_t>(steps + 1) : 0);
     const Timing v = timeBatches(
         p, [] {}, [&](long) { return sim.step().tau[0]; });
     const std::string plant(toString(kind));
-    return {"step." + plant,
+    return {"step." + plant + (record ? "" : ".norecord"),
             "Simulation::step, " + plant + " plant, " +
-                std::string(toString(s.control.controller.kind)) + ", metrics, recording",
+                std::string(toString(s.control.controller.kind)) + ", metrics, " +
+                (record ? "recording" : "no recording"),
             "ns", v};
 }
 
@@ -105,7 +108,7 @@ void controllers(const Scenario& s, const Options& o, std::vector<Figure>& out) 
 
 // (e) Each type reducer on the 9- and 49-rule bases of the fuzzy nominal model: firings at
 // the recorded poses, crisp consequents G1(q_i) at the rules' equilibria as the model has
-// them; then the model's whole evaluation M̂(q), Ĝ(q) with that reducer.
+// them; then the model's evaluate() with that reducer, as the controller calls it.
 void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
     const std::vector<Input> in = recordInputs(s, 1000);
     constexpr std::array<TypeReducerKind, 6> kinds{
@@ -146,11 +149,12 @@ void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
             const Timing m = timeBatches(
                 plan(o, 20000), [] {},
                 [&](long i) {
-                    const Vec2& q = in[static_cast<std::size_t>(i) % in.size()].x.q;
-                    return model.inertia(q)(0, 1) + model.gravity(q)(0);
+                    const ArmState& x = in[static_cast<std::size_t>(i) % in.size()].x;
+                    const NominalTerms t = model.evaluate(x.q, x.dq);
+                    return t.inertia(0, 1) + t.gravity(0);
                 });
             out.push_back({"model." + name + "." + std::to_string(n),
-                           "fuzzy model M̂(q) + Ĝ(q), " + name + ", " + rules, "ns", m});
+                           "fuzzy model evaluate() (M̂, Ĉq̇, Ĝ), " + name + ", " + rules, "ns", m});
         }
     }
 }
@@ -207,10 +211,12 @@ bool Options::wants(const std::string& group) const {
 std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o) {
     std::vector<Figure> out;
     if (o.wants("floor")) out.push_back(floorStep(s, o));
-    if (o.wants("step") || o.wants("step-bullet"))
-        out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000));
-    if (o.wants("step") || o.wants("step-analytic"))
-        out.push_back(simulationStep(s, PlantKind::Analytic, o, 20000));
+    for (bool record : {true, false}) {
+        if (o.wants("step") || o.wants("step-bullet"))
+            out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000, record));
+        if (o.wants("step") || o.wants("step-analytic"))
+            out.push_back(simulationStep(s, PlantKind::Analytic, o, 20000, record));
+    }
     if (o.wants("controllers")) controllers(s, o, out);
     if (o.wants("reducers")) reducers(s, o, out);
     if (o.wants("compare")) out.push_back(compareWall(s, o));
