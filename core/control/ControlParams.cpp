@@ -53,11 +53,12 @@ std::span<const Field<ControllerChoice>> ControllerChoice::fields() {
         field<&ControllerChoice::boundaryLayer>(
             {"boundaryLayer",
              "φ",
-             "[S]",
-             {0.0, 10.0, true, false},
-             "width of the boundary layer of sat(S/φ) and tanh(S/φ), and of fsmc's fuzzy "
-             "switching function; in the unit of the law's sliding variable (rad for nftsmc and "
-             "ntsmc, rad/s for smc, fsmc and tsmc); replaces sign(S) of eq. (18)"}),
+             "rad",
+             {0.0, 2.0, true, false},
+             "boundary layer of sat and tanh (and fsmc's fuzzy switching), given as the band of "
+             "position error it allows: each law uses its own S at e = φ, ė = 0 as the layer "
+             "width (φ + k₁φ^α for nftsmc, λφ for smc and fsmc, bφ^γ for tsmc, φ for ntsmc), so "
+             "every law gets the same band; replaces sign(S) of eq. (18)"}),
     }};
     return table;
 }

@@ -34,9 +34,10 @@ bool usesFuzzyModel(ControllerKind k);
 struct ControllerChoice {
     ControllerKind kind = ControllerKind::NftsmcT2;
     SwitchingKind switching = SwitchingKind::Saturation;
-    /// φ of sat(S/φ) and tanh(S/φ), and the width of fsmc's fuzzy switching function;
-    /// in the unit of each law's own S (rad for nftsmc/ntsmc, rad/s for smc/fsmc/tsmc).
-    double boundaryLayer = 0.05;
+    /// φ, rad: the band of position error the boundary layer of sat and tanh (and fsmc's
+    /// fuzzy switching) allows. Each law turns it into a width in its own S, the value of
+    /// S at e = φ, ė = 0, so that the comparison gives every law the same band.
+    double boundaryLayer = 0.01;
 
     static std::span<const Field<ControllerChoice>> fields();
     static std::span<const ChoiceField<ControllerChoice>> choices();

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "control/ReachingLaw.h"
+#include "control/Smc.h"
 
 namespace sa {
 
@@ -49,19 +50,14 @@ Fsmc::Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
 
 ControlOutput Fsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     const double lambda = params_.linear.lambda;
-    const double phi = params_.controller.boundaryLayer;
-    const Vec2 e = x.q - r.q;
     const Vec2 de = x.dq - r.dq;
-    ControlOutput out;
-    out.sliding = de + lambda * e;
-    const Mat2 M = model_->inertia(x.q);
+    const Vec2 S = de + lambda * (x.q - r.q);
+    // The same layer as smc: s = ė + λe at e = φ, ė = 0.
+    const double phi = Smc::layerWidth(params_);
+    const Vec2 w(fuzzySwitching(S(0) / phi), fuzzySwitching(S(1) / phi));
     // ṡ = ë + λė = 0 gives ë = −λė.
-    out.equivalent =
-        M * (r.ddq - lambda * de) + model_->coriolisTimesVelocity(x.q, x.dq) + model_->gravity(x.q);
-    const Vec2 w(fuzzySwitching(out.sliding(0) / phi), fuzzySwitching(out.sliding(1) / phi));
-    out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);
-    out.torque = out.equivalent + out.switching;
-    return out;
+    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, -lambda * de,
+                              w);
 }
 
 }  // namespace sa

@@ -32,25 +32,20 @@ double Nftsmc::equivalentErrorAcceleration(const NftsmcParams& p, double e, doub
     return -signedPow(de, 2.0 - p.beta) * fast / (p.beta * p.k2);
 }
 
+double Nftsmc::layerWidth(const ControlParams& p) {
+    return slidingSurface(p.nftsmc, p.controller.boundaryLayer, 0.0);
+}
+
 ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     const NftsmcParams& s = params_.nftsmc;
-    const Vec2 e = x.q - r.q;
-    const Vec2 de = x.dq - r.dq;
-    ControlOutput out;
-    Vec2 ddeEq;
+    Vec2 S, ddeEq;
     for (int i = 0; i < 2; ++i) {
-        out.sliding(i) = slidingSurface(s, e(i), de(i));
-        ddeEq(i) = equivalentErrorAcceleration(s, e(i), de(i));
+        const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
+        S(i) = slidingSurface(s, e, de);
+        ddeEq(i) = equivalentErrorAcceleration(s, e, de);  // eq. (12)
     }
-    const NominalTerms m = model_->evaluate(x.q, x.dq);
-    const Mat2& M = m.inertia;
-    // eq. (12): Γe = −g⁻¹[f + ...] with g = M̂⁻¹, f = −M̂⁻¹(Ĉq̇ + Ĝ) − q̈d (eq. 7)
-    out.equivalent = M * (r.ddq + ddeEq) + m.coriolis + m.gravity;
-    const Vec2 w = switchingVector(params_.controller.switching, out.sliding,
-                                   params_.controller.boundaryLayer);
-    out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);  // eq. (18)
-    out.torque = out.equivalent + out.switching;
-    return out;
+    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
+    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, ddeEq, w);
 }
 
 }  // namespace sa

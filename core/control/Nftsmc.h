@@ -25,6 +25,9 @@ class Nftsmc final : public Controller {
     /// The error acceleration that keeps Ṡ = 0 (eq. 10 solved for ë):
     /// −(βk₂)⁻¹ |ė|^(2−β) (1 + αk₁|e|^(α−1)) sign(ė); finite everywhere since 2 − β > 0.
     static double equivalentErrorAcceleration(const NftsmcParams& p, double e, double de);
+    /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
+    /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
+    static double layerWidth(const ControlParams& p);
 
   private:
     ControllerKind kind_;

@@ -20,24 +20,20 @@ double Ntsmc::equivalentErrorAcceleration(const NtsmcParams& p, double, double d
     return -p.b / p.pq * signedPow(de, 2.0 - p.pq);
 }
 
+double Ntsmc::layerWidth(const ControlParams& p) {
+    return slidingSurface(p.ntsmc, p.controller.boundaryLayer, 0.0);
+}
+
 ControlOutput Ntsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     const NtsmcParams& s = params_.ntsmc;
-    const Vec2 e = x.q - r.q;
-    const Vec2 de = x.dq - r.dq;
-    ControlOutput out;
-    Vec2 ddeEq;
+    Vec2 S, ddeEq;
     for (int i = 0; i < 2; ++i) {
-        out.sliding(i) = slidingSurface(s, e(i), de(i));
-        ddeEq(i) = equivalentErrorAcceleration(s, e(i), de(i));
+        const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
+        S(i) = slidingSurface(s, e, de);
+        ddeEq(i) = equivalentErrorAcceleration(s, e, de);
     }
-    const Mat2 M = model_->inertia(x.q);
-    out.equivalent =
-        M * (r.ddq + ddeEq) + model_->coriolisTimesVelocity(x.q, x.dq) + model_->gravity(x.q);
-    const Vec2 w = switchingVector(params_.controller.switching, out.sliding,
-                                   params_.controller.boundaryLayer);
-    out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);
-    out.torque = out.equivalent + out.switching;
-    return out;
+    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
+    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, ddeEq, w);
 }
 
 }  // namespace sa

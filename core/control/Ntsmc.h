@@ -23,6 +23,9 @@ class Ntsmc final : public Controller {
     static double slidingSurface(const NtsmcParams& p, double e, double de);
     /// The error acceleration that keeps ṡ = 0: −b (q/p)|ė|^(2−p/q) sign(ė).
     static double equivalentErrorAcceleration(const NtsmcParams& p, double e, double de);
+    /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
+    /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
+    static double layerWidth(const ControlParams& p);
 
   private:
     ControlParams params_;

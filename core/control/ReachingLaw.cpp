@@ -17,4 +17,15 @@ Vec2 reachingLaw(const ReachingParams& r, const Vec2& S, const Vec2& w, const Ar
     return r.k01 * S + switchingGain(r, x) * w;
 }
 
+ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r, const ArmState& x,
+                                 const ReferenceSample& ref, const Vec2& S, const Vec2& ddeEq,
+                                 const Vec2& w) {
+    ControlOutput out;
+    out.sliding = S;
+    out.equivalent = m.inertia * (ref.ddq + ddeEq) + m.coriolis + m.gravity;
+    out.switching = -m.inertia * reachingLaw(r, S, w, x);
+    out.torque = out.equivalent + out.switching;
+    return out;
+}
+
 }  // namespace sa

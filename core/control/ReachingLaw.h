@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "control/ControlParams.h"
+#include "control/Controller.h"
 #include "dynamics/Types.h"
 
 namespace sa {
@@ -33,6 +34,13 @@ Vec2 switchingVector(SwitchingKind kind, const Vec2& S, double phi);
 /// The bracket of eq. (18), per joint: k₀₁ Sᵢ + (k₀₂ + a₀ + a₁‖q‖ + a₂‖q̇‖²) wᵢ, with w the
 /// switching function of S. The switching control is Γs = −M̂ times this.
 Vec2 reachingLaw(const ReachingParams& r, const Vec2& S, const Vec2& w, const ArmState& x);
+
+/// What every sliding-mode law computes once it has its sliding variable S and the
+/// error acceleration ë_eq that keeps Ṡ = 0: Γe = M̂(q̈d + ë_eq) + Ĉq̇ + Ĝ (the equivalent
+/// control, eq. 12 for the NFTSMC) and Γs = −M̂[k₀₁ S + K w] (eq. 18), w = sw(S).
+ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r,
+                                 const ArmState& x, const ReferenceSample& ref, const Vec2& S,
+                                 const Vec2& ddeEq, const Vec2& w);
 
 /// The reaching law's gain on w: k₀₂ + a₀ + a₁‖q‖ + a₂‖q̇‖² (eqs. 8, 18).
 double switchingGain(const ReachingParams& r, const ArmState& x);

@@ -11,21 +11,18 @@ Smc::Smc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
     if (!model_) throw std::invalid_argument("Smc: no nominal model");
 }
 
+double Smc::layerWidth(const ControlParams& p) {
+    return p.linear.lambda * p.controller.boundaryLayer;  // s = ė + λe at e = φ, ė = 0
+}
+
 ControlOutput Smc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     const double lambda = params_.linear.lambda;
-    const Vec2 e = x.q - r.q;
     const Vec2 de = x.dq - r.dq;
-    ControlOutput out;
-    out.sliding = de + lambda * e;
-    const Mat2 M = model_->inertia(x.q);
+    const Vec2 S = de + lambda * (x.q - r.q);
     // ṡ = ë + λė = 0 gives ë = −λė.
-    out.equivalent =
-        M * (r.ddq - lambda * de) + model_->coriolisTimesVelocity(x.q, x.dq) + model_->gravity(x.q);
-    const Vec2 w = switchingVector(params_.controller.switching, out.sliding,
-                                   params_.controller.boundaryLayer);
-    out.switching = -M * reachingLaw(params_.reaching, out.sliding, w, x);
-    out.torque = out.equivalent + out.switching;
-    return out;
+    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
+    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, -lambda * de,
+                              w);
 }
 
 }  // namespace sa

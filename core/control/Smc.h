@@ -18,6 +18,10 @@ class Smc final : public Controller {
     void setParams(const ControlParams& p) override { params_ = p; }
     [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Smc; }
 
+    /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
+    /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
+    static double layerWidth(const ControlParams& p);
+
   private:
     ControlParams params_;
     std::shared_ptr<const NominalModel> model_;

@@ -25,6 +25,9 @@ class Tsmc final : public Controller {
     static double slidingSurface(const TsmcParams& p, double e, double de);
     /// The error acceleration that keeps ṡ = 0: −b γ min(|e|^(γ−1), maxSingular) ė.
     static double equivalentErrorAcceleration(const TsmcParams& p, double e, double de);
+    /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
+    /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
+    static double layerWidth(const ControlParams& p);
 
   private:
     ControlParams params_;

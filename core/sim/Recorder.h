@@ -28,7 +28,16 @@ class Recorder {
         else
             truncated_ = true;
     }
-    void reserve(std::size_t n) { samples_.reserve(n < cap_ ? n : cap_); }
+    /// Makes room for n samples (at most the cap) and touches the memory now: on
+    /// some machines the first write to a fresh page costs ~10 µs, which would
+    /// otherwise land on a control step every 24 samples.
+    void reserve(std::size_t n) {
+        n = n < cap_ ? n : cap_;
+        if (samples_.capacity() >= n) return;
+        const std::size_t kept = samples_.size();
+        samples_.resize(n);
+        samples_.resize(kept);
+    }
     [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
     [[nodiscard]] bool truncated() const { return truncated_; }
     [[nodiscard]] std::size_t cap() const { return cap_; }

@@ -124,8 +124,10 @@ class TestControlLaws : public QObject {
         const sa::ControlOutput out = c.compute(kState, r, kTime);
         const sa::Vec2 dde = kArm.acceleration(kState, out.torque) - r.ddq;
         const sa::Vec2 e = kState.q - r.q, de = kState.dq - r.dq;
-        const sa::Vec2 w(std::tanh(out.sliding(0) / p.controller.boundaryLayer),
-                         std::tanh(out.sliding(1) / p.controller.boundaryLayer));
+        const double layer = p.controller.boundaryLayer +
+                             p.nftsmc.k1 * std::pow(p.controller.boundaryLayer, p.nftsmc.alpha);
+        SA_COMPARE_NEAR(sa::Nftsmc::layerWidth(p), layer, 1e-15);
+        const sa::Vec2 w(std::tanh(out.sliding(0) / layer), std::tanh(out.sliding(1) / layer));
         const sa::Vec2 bracket = reaching(p.reaching, out.sliding, w, kState);
         for (int i = 0; i < 2; ++i) {
             const double gain =
@@ -148,11 +150,12 @@ class TestControlLaws : public QObject {
     void linearLawsReachAsDesigned() {
         // smc and fsmc: ṡ = ë + λė = −k01 s − K w(s) on the exact model.
         sa::ControlParams p;
-        p.controller.boundaryLayer = 10.0;  // keep s inside the layer, where w is not ±1
+        p.controller.boundaryLayer = 2.0;  // keep s inside the layer, where w is not ±1
         const sa::ReferenceSample r = sa::test::paperSine(kTime);
         const sa::Vec2 e = kState.q - r.q, de = kState.dq - r.dq;
         const sa::Vec2 s = de + p.linear.lambda * e;
-        const double phi = p.controller.boundaryLayer;
+        const double phi = p.linear.lambda * p.controller.boundaryLayer;  // λφ
+        SA_COMPARE_NEAR(sa::Smc::layerWidth(p), phi, 1e-15);
         QVERIFY(s.cwiseAbs().maxCoeff() < phi);
         const sa::Smc smc(p, exactModel());
         const sa::Fsmc fsmc(p, exactModel());
@@ -186,7 +189,8 @@ class TestControlLaws : public QObject {
             SA_COMPARE_NEAR(out.sliding(i), s, 1e-15);
             const double sdot =
                 dde(i) + t.b * t.gamma * std::pow(std::abs(e(i)), t.gamma - 1) * de(i);
-            const double w = sa::switching(p.controller.switching, s, p.controller.boundaryLayer);
+            const double layer = t.b * std::pow(p.controller.boundaryLayer, t.gamma);  // bφ^γ
+            const double w = sa::switching(p.controller.switching, s, layer);
             const double K = p.reaching.k02 + p.reaching.a0 + p.reaching.a1 * kState.q.norm() +
                              p.reaching.a2 * kState.dq.squaredNorm();
             SA_COMPARE_NEAR(sdot, -p.reaching.k01 * s - K * w, 1e-11);
@@ -218,7 +222,8 @@ class TestControlLaws : public QObject {
             const double s = e(i) + std::copysign(std::pow(std::abs(de(i)), n.pq), de(i)) / n.b;
             SA_COMPARE_NEAR(out.sliding(i), s, 1e-15);
             const double g = n.pq / n.b * std::pow(std::abs(de(i)), n.pq - 1);
-            const double w = sa::switching(p.controller.switching, s, p.controller.boundaryLayer);
+            const double w =
+                sa::switching(p.controller.switching, s, p.controller.boundaryLayer);  // φ
             const double K = p.reaching.k02 + p.reaching.a0 + p.reaching.a1 * kState.q.norm() +
                              p.reaching.a2 * kState.dq.squaredNorm();
             SA_COMPARE_NEAR(de(i) + g * dde(i), g * (-p.reaching.k01 * s - K * w), 1e-11);

@@ -150,7 +150,7 @@ class TestControlParams : public QObject {
         } catch (const sa::ValidationError& e) {
             QCOMPARE(QString::fromStdString(e.field()), QString("controller.boundaryLayer"));
             QCOMPARE(QString(e.what()),
-                     QString("controller.boundaryLayer = 0: must lie in (0, 10]"));
+                     QString("controller.boundaryLayer = 0: must lie in (0, 2]"));
         }
     }
 };
