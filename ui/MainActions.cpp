@@ -83,7 +83,8 @@ void MainWindow::buildActions() {
     bar->addWidget(new QLabel(tr("  Time window ")));
     windowBox_ = new QDoubleSpinBox;
     windowBox_->setObjectName("timeWindow");
-    windowBox_->setRange(0.5, 600.0);
+    // The charts draw from the run's history, which keeps at least 60 s after its cap.
+    windowBox_->setRange(0.5, 60.0);
     windowBox_->setSuffix(" s");
     windowBox_->setValue(QSettings().value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
     windowSeconds_ = windowBox_->value();

@@ -155,7 +155,15 @@ void MainWindow::take(const SampleBatch& b) {
         arm_->clearTrace();
         pace_.clear();
     }
+    const bool wasTruncated = history_.truncated();
     history_.append(b.samples);
+    if (history_.truncated() && !wasTruncated)
+        statusBar()->showMessage(
+            tr("The run's history reached its cap of %1 samples: the oldest are being dropped, "
+               "so an export no longer starts at t = 0 (`slidingarm run` records runs of any "
+               "length).")
+                .arg(history_.cap()),
+            15000);
     simTime_ = b.time;
     metrics_ = b.metrics;
     applied_ = b.applied;

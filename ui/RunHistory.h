@@ -11,12 +11,14 @@
 namespace sa::ui {
 
 /// Every sample since the last reset, up to a cap. A Sample is 168 bytes, so
-/// the default cap of 600,000 samples (10 simulated minutes at 1 kHz) is about
-/// 100 MB. Beyond the cap the oldest half is dropped, so the charts keep
-/// scrolling; truncated() then says the export no longer starts at t = 0.
+/// the default cap of 120,000 samples (2 simulated minutes at 1 kHz) is about
+/// 20 MB: a run of any length keeps the window's memory bounded. Beyond the cap
+/// the oldest half is dropped, so the charts keep scrolling; truncated() then
+/// says the export no longer starts at t = 0 (the window says so once, in the
+/// status bar). For longer complete records use `slidingarm run`, which streams.
 class RunHistory {
   public:
-    static constexpr std::size_t kDefaultCap = 600'000;
+    static constexpr std::size_t kDefaultCap = 120'000;
     explicit RunHistory(std::size_t cap = kDefaultCap) : cap_(cap < 2 ? 2 : cap) {}
 
     void clear() {
