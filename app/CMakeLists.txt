@@ -25,6 +25,7 @@ add_executable(slidingarm main.cpp
   cli/Application.cpp
   cli/CommandLine.cpp
   cli/CompareCommand.cpp
+  cli/Interrupt.cpp
   cli/MetricsJson.cpp
   cli/PresetsCommand.cpp
   cli/RunCommand.cpp

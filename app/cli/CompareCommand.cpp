@@ -12,6 +12,7 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
+#include "cli/Interrupt.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/Number.h"
@@ -41,6 +42,11 @@ std::vector<RunResult> runAll(const Scenario& base, const std::vector<Controller
     return results;
 }
 
+// A run an interruption kept from starting.
+bool notRun(const RunResult& r) {
+    return r.interruptedBy != 0 && r.steps == 0;
+}
+
 QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
     std::string out =
         "controller,joint,status,rmsError,maxErrorAfter,settlingTime,chattering,maxTorque,"
@@ -49,7 +55,11 @@ QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
         for (int j = 0; j < 2; ++j) {
             const JointMetrics& m = r.joints[j];
             out += toString(r.scenario.control.controller.kind);
-            out += ',' + std::to_string(j + 1) + ',' + statusName(r.status);
+            if (notRun(r)) {  // empty cells, not zeros that would read as a perfect run
+                out += ',' + std::to_string(j + 1) + ",not-run,,,,,,\n";
+                continue;
+            }
+            out += ',' + std::to_string(j + 1) + ',' + statusName(r);
             for (const double v : {m.rmsError, m.maxErrorAfter, m.settlingTime, m.chattering,
                                    m.maxTorque, m.torqueEnergy}) {
                 out += ',';
@@ -78,11 +88,17 @@ QByteArray comparisonMarkdown(const std::vector<RunResult>& rs, const QString& s
     for (const RunResult& r : rs)
         for (int j = 0; j < 2; ++j) {
             const JointMetrics& m = r.joints[j];
+            if (notRun(r)) {
+                std::snprintf(buf, sizeof buf, "| %s | %d | – | – | – | – | – | – | not run |\n",
+                              toString(r.scenario.control.controller.kind).data(), j + 1);
+                out += buf;
+                continue;
+            }
             std::snprintf(buf, sizeof buf,
                           "| %s | %d | %.4f | %.4f | %.3f | %.4g | %.4g | %.4g | %s |\n",
                           toString(r.scenario.control.controller.kind).data(), j + 1, m.rmsError,
                           m.maxErrorAfter, m.settlingTime, m.chattering, m.maxTorque,
-                          m.torqueEnergy, statusName(r.status));
+                          m.torqueEnergy, statusName(r));
             out += buf;
         }
     return QByteArray::fromStdString(out);
@@ -97,7 +113,8 @@ int compareCommand(const QStringList& args) {
         "disturbance and initial state, in parallel across the cores, prints a Table I-style "
         "table and writes DIR/comparison.csv and DIR/comparison.md.\n"
         "Exit codes: 0 all finished, 1 output not written, 2 bad input, 3 a run diverged "
-        "(the table is still written)."));
+        "(the table is still written), 130/143 interrupted by SIGINT/SIGTERM (nothing "
+        "written unless --keep-partial)."));
     p.addPositionalArgument(QStringLiteral("SCENARIO"),
                             QStringLiteral("Scenario file, or :preset (e.g. :paper-table1)."));
     p.addOption({QStringLiteral("out"),
@@ -108,6 +125,10 @@ int compareCommand(const QStringList& args) {
                                 "fsmc, tsmc, ntsmc, smc, ctc)."),
                  QStringLiteral("a,b,...")});
     addScenarioOptions(p, false);
+    p.addOption({QStringLiteral("keep-partial"),
+                 QStringLiteral("When interrupted (SIGINT, SIGTERM), writes the table of what was "
+                                "computed as DIR/comparison.partial.csv and .md (status "
+                                "\"partial\" for the runs cut short); by default nothing.")});
     if (const auto code = parseOrExit(p, args, "compare")) return *code;
     if (p.positionalArguments().size() != 1) {
         printError(QStringLiteral("compare: expects one SCENARIO (see slidingarm compare --help)"));
@@ -136,21 +157,33 @@ int compareCommand(const QStringList& args) {
         return kExitBadInput;
     }
 
+    installInterruptHandlers();  // before the first line, which tells a caller the runs started
+    const Scenario& s = file.scenario;
+    std::printf("slidingarm compare %s: plant %s, %g s at %g Hz, %zu controllers\n\n",
+                qPrintable(spec), toString(s.plant.kind).data(), s.loop.duration, s.loop.rate,
+                kinds.size());
+    std::fflush(stdout);
     const std::vector<RunResult> rs = runAll(file.scenario, kinds);
     const QString dir = outputDirectory(p, spec);
+    const int signal = interruptSignal();
+    if (signal != 0 && !p.isSet(QStringLiteral("keep-partial"))) {
+        printError(QStringLiteral("%1: interrupted by %2; nothing written (--keep-partial keeps "
+                                  "what was computed)")
+                       .arg(spec, QString::fromUtf8(signalName(signal))));
+        return interruptedExitCode(signal);
+    }
+    // A partial table gets names of its own, so it cannot replace or pass for a whole one.
+    const QString stem =
+        signal != 0 ? QStringLiteral("comparison.partial") : QStringLiteral("comparison");
     QString error;
-    if (!io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("comparison.csv")),
+    if (!io::writeFileAtomically(QDir(dir).filePath(stem + QStringLiteral(".csv")),
                                  comparisonCsv(rs), &error) ||
-        !io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("comparison.md")),
+        !io::writeFileAtomically(QDir(dir).filePath(stem + QStringLiteral(".md")),
                                  comparisonMarkdown(rs, spec), &error)) {
         printError(error);
         return kExitFailure;
     }
 
-    const Scenario& s = file.scenario;
-    std::printf("slidingarm compare %s: plant %s, %g s at %g Hz, %zu controllers\n\n",
-                qPrintable(spec), toString(s.plant.kind).data(), s.loop.duration, s.loop.rate,
-                rs.size());
     std::printf("%s\n", metricsHeader(10).c_str());
     bool diverged = false;
     for (const RunResult& r : rs) {
@@ -162,11 +195,18 @@ int compareCommand(const QStringList& args) {
         if (r.status == RunStatus::Diverged) {
             diverged = true;
             std::printf("%10s diverged: %s\n", "", r.message.c_str());
+        } else if (r.interruptedBy != 0) {
+            std::printf("%10s partial: %s\n", "", r.message.c_str());
         }
     }
     std::printf("\nwrote %s and %s\n",
-                qPrintable(QDir(dir).filePath(QStringLiteral("comparison.csv"))),
-                qPrintable(QDir(dir).filePath(QStringLiteral("comparison.md"))));
+                qPrintable(QDir(dir).filePath(stem + QStringLiteral(".csv"))),
+                qPrintable(QDir(dir).filePath(stem + QStringLiteral(".md"))));
+    if (signal != 0) {
+        printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.md")
+                       .arg(spec, QString::fromUtf8(signalName(signal)), stem));
+        return interruptedExitCode(signal);
+    }
     return diverged ? kExitDiverged : kExitOk;
 }
 

@@ -18,6 +18,11 @@ const char* statusName(RunStatus s) {
     return "running";
 }
 
+const char* statusName(const RunResult& r) {
+    return r.interruptedBy != 0 && r.status == RunStatus::Running ? "partial"
+                                                                  : statusName(r.status);
+}
+
 QByteArray metricsJson(const RunResult& r, const QString& origin, const QString& description) {
     io::JsonWriter w;
     w.beginObject();
@@ -26,7 +31,7 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
     w.key("source");
     w.value(origin.toStdString());
     w.key("status");
-    w.value(statusName(r.status));
+    w.value(statusName(r));
     w.key("message");
     w.value(r.message);
     w.key("controller");

@@ -9,6 +9,7 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
+#include "cli/Interrupt.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/TrajectoryCsv.h"
@@ -17,13 +18,13 @@ namespace sa::cli {
 
 namespace {
 
-void printSummary(const RunResult& r, const QString& spec, const QString& dir) {
+void printSummary(const RunResult& r, const QString& dir, const QString& csvName,
+                  const QString& metricsName) {
     const Scenario& s = r.scenario;
-    std::printf("slidingarm run %s\n", qPrintable(spec));
     std::printf("  controller %s, plant %s, %g s at %g Hz, %ld of %ld steps: %s\n",
                 toString(s.control.controller.kind).data(), toString(s.plant.kind).data(),
-                s.loop.duration, s.loop.rate, r.steps, r.totalSteps, statusName(r.status));
-    if (r.status == RunStatus::Diverged) std::printf("  %s\n", r.message.c_str());
+                s.loop.duration, s.loop.rate, r.steps, r.totalSteps, statusName(r));
+    if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
     std::printf("\n  %s\n", metricsHeader(10).c_str());
     for (int j = 0; j < 2; ++j)
         std::printf("  %s\n", metricsRow(std::string(toString(s.control.controller.kind)), 10,
@@ -40,9 +41,8 @@ void printSummary(const RunResult& r, const QString& spec, const QString& dir) {
             std::printf("  finite-time bound of the nftsmc surface, joint %d: none (%s)\n", j + 1,
                         b.note.c_str());
     }
-    std::printf("\n  wrote %s (%ld rows) and %s\n",
-                qPrintable(QDir(dir).filePath(QStringLiteral("trajectory.csv"))), r.steps,
-                qPrintable(QDir(dir).filePath(QStringLiteral("metrics.json"))));
+    std::printf("\n  wrote %s (%ld rows) and %s\n", qPrintable(QDir(dir).filePath(csvName)),
+                r.steps, qPrintable(QDir(dir).filePath(metricsName)));
 }
 
 }  // namespace
@@ -55,13 +55,19 @@ int runCommand(const QStringList& args) {
         "the status and the scenario as run).\n"
         "SCENARIO is a JSON file or a preset as :name (see slidingarm presets).\n"
         "Exit codes: 0 finished, 1 output not written, 2 bad input, 3 diverged (what was "
-        "recorded until then is still written)."));
+        "recorded until then is still written), 130/143 interrupted by SIGINT/SIGTERM "
+        "(nothing written unless --keep-partial)."));
     p.addPositionalArgument(QStringLiteral("SCENARIO"),
                             QStringLiteral("Scenario file, or :preset (e.g. :paper-sine)."));
     p.addOption({QStringLiteral("out"),
                  QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
                  QStringLiteral("DIR")});
     addScenarioOptions(p, true);
+    p.addOption({QStringLiteral("keep-partial"),
+                 QStringLiteral("When interrupted (SIGINT, SIGTERM), writes what was computed as "
+                                "DIR/trajectory.partial.csv and DIR/metrics.partial.json "
+                                "(status \"partial\"); by default an interrupted run writes "
+                                "nothing.")});
     p.addOption({QStringLiteral("plots"),
                  QStringLiteral("Also draws the charts as PNG and SVG into DIR."),
                  QStringLiteral("DIR")});
@@ -81,6 +87,7 @@ int runCommand(const QStringList& args) {
     }
 
     const QString dir = outputDirectory(p, spec);
+    installInterruptHandlers();  // before the CSV's temporary file exists
     QString error;
     if (!io::makeDirectory(dir, &error)) {
         printError(error);
@@ -92,18 +99,45 @@ int runCommand(const QStringList& args) {
         return kExitFailure;
     }
     const bool plots = p.isSet(QStringLiteral("plots"));
+    std::printf("slidingarm run %s\n", qPrintable(spec));
+    std::fflush(stdout);          // a caller sees the run has started (tests send signals then)
     std::vector<Sample> samples;  // kept only for the charts
     const RunResult r = simulate(file.scenario, [&](const Sample& s) {
         csv.add(s);
         if (plots) samples.push_back(s);
     });
-    if (!csv.commit(&error) ||
-        !io::writeFileAtomically(QDir(dir).filePath(QStringLiteral("metrics.json")),
+
+    const bool interrupted = r.interruptedBy != 0;
+    if (interrupted && !p.isSet(QStringLiteral("keep-partial"))) {
+        // csv's temporary file goes with it; files of an earlier run stay as they were.
+        printError(QStringLiteral("%1: %2 (%3 of %4 steps); nothing written "
+                                  "(--keep-partial keeps what was computed)")
+                       .arg(spec, QString::fromStdString(r.message))
+                       .arg(r.steps)
+                       .arg(r.totalSteps));
+        return interruptedExitCode(r.interruptedBy);
+    }
+    // A partial run gets names of its own: it cannot be taken for a whole one,
+    // nor replace a whole one written before.
+    const QString csvName =
+        interrupted ? QStringLiteral("trajectory.partial.csv") : QStringLiteral("trajectory.csv");
+    const QString metricsName =
+        interrupted ? QStringLiteral("metrics.partial.json") : QStringLiteral("metrics.json");
+    if (!csv.commitAs(QDir(dir).filePath(csvName), &error) ||
+        !io::writeFileAtomically(QDir(dir).filePath(metricsName),
                                  metricsJson(r, spec, file.description), &error)) {
         printError(error);
         return kExitFailure;
     }
-    printSummary(r, spec, dir);
+    printSummary(r, dir, csvName, metricsName);
+    if (interrupted) {
+        printError(QStringLiteral("%1: %2 (%3 of %4 steps); wrote %5 and %6")
+                       .arg(spec, QString::fromStdString(r.message))
+                       .arg(r.steps)
+                       .arg(r.totalSteps)
+                       .arg(csvName, metricsName));
+        return interruptedExitCode(r.interruptedBy);
+    }
     if (plots && !ui::writePlots(samples, p.value(QStringLiteral("plots")), &error)) {
         printError(QStringLiteral("--plots: ") + error);
         return kExitFailure;

@@ -1,5 +1,8 @@
 #include "cli/Runner.h"
 
+#include <cstdio>
+
+#include "cli/Interrupt.h"
 #include "sim/Reference.h"
 
 namespace sa::cli {
@@ -19,6 +22,10 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
                                       dq0[j] - ref0.dq[j]);
 
     while (!sim.finished()) {
+        if (const int sig = interruptSignal()) {
+            r.interruptedBy = sig;
+            break;
+        }
         const long before = sim.stepCount();
         const Sample& sample = sim.step();
         if (onSample && sim.stepCount() > before) onSample(sample);
@@ -26,6 +33,12 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     }
     r.status = sim.status();
     r.message = sim.divergenceMessage();
+    if (r.interruptedBy != 0) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "interrupted by %s at t = %g s", signalName(r.interruptedBy),
+                      sim.time());
+        r.message = buf;
+    }
     r.steps = sim.stepCount();
     r.time = sim.time();
     r.joints = sim.metrics().joints();

@@ -15,8 +15,11 @@ namespace sa::cli {
 /// Everything a run reports.
 struct RunResult {
     Scenario scenario;
+    /// Running when interrupted (interruptedBy != 0): the metrics cover [0, time) only.
     RunStatus status = RunStatus::Running;
-    std::string message;  ///< divergence: time and state
+    std::string message;  ///< divergence: time and state; interruption: the signal and time
+    /// The signal (SIGINT, SIGTERM) that stopped the run before its end, or 0.
+    int interruptedBy = 0;
     long steps = 0;       ///< control steps taken (= rows written)
     long totalSteps = 0;  ///< control steps in the scenario's duration
     double time = 0.0;    ///< s, simulated time reached
@@ -27,6 +30,7 @@ struct RunResult {
 
 /// Runs s (already validated) to its duration or its divergence, handing every
 /// recorded sample to onSample when given. Deterministic: no clocks, no shared state.
+/// Stops early, with interruptedBy set, once a signal was caught (cli/Interrupt.h).
 RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample = {});
 
 }  // namespace sa::cli

@@ -10,6 +10,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdio>
 
 #include "io/AtomicFile.h"
 #include "io/JsonWriter.h"
@@ -41,12 +42,40 @@ std::string describeJson(const QJsonValue& v) {
     }
 }
 
+// A key as a message shows it: as written when it is a plain short name, else
+// quoted with escapes and cut, so a message stays one short line whatever the file holds.
+std::string shownKey(const QString& key) {
+    constexpr qsizetype kLongest = 40;
+    bool plain = key.size() <= kLongest && !key.isEmpty();
+    for (const QChar c : key) plain = plain && c.isPrint() && c != u'"';
+    if (plain) return key.toStdString();
+    std::string out = jsonQuoted(key.left(kLongest).toStdString());
+    if (key.size() > kLongest) out += "...";
+    return out;
+}
+
+// One line: control characters (a newline in a file name) are escaped.
+std::string oneLine(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        if (static_cast<unsigned char>(c) >= 0x20 && c != 0x7f) {
+            out += c;
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned char>(c));
+            out += buf;
+        }
+    }
+    return out;
+}
+
 // Reads one section through its tables: every key must be a field or a choice of T.
 template <class T>
 void readSection(const QJsonObject& obj, std::string_view section, T& s, const QString& origin) {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
         const std::string name = it.key().toStdString();
-        const std::string full = qualified(section, name);
+        const std::string full = qualified(section, shownKey(it.key()));
         const QJsonValue v = it.value();
         auto refuse = [&](const std::string& why) {
             throw ScenarioError(origin, full, full + " = " + describeJson(v) + ": " + why);
@@ -107,7 +136,7 @@ std::string position(const QByteArray& json, int offset) {
 }  // namespace
 
 ScenarioError::ScenarioError(const QString& file, std::string field, const std::string& message)
-    : std::runtime_error(file.toStdString() + ": " + message),
+    : std::runtime_error(oneLine(file.toStdString() + ": " + message)),
       file_(file),
       field_(std::move(field)) {}
 
@@ -127,7 +156,7 @@ ScenarioFile parseScenario(const QByteArray& json, const QString& origin) {
     ScenarioFile out;
     const QJsonObject root = doc.object();
     for (auto it = root.begin(); it != root.end(); ++it) {
-        const std::string key = it.key().toStdString();
+        const std::string key = shownKey(it.key());
         const QJsonValue v = it.value();
         if (key == "schema") {
             if (!v.isDouble() || v.toDouble() != kSchemaVersion)

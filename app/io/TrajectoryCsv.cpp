@@ -3,6 +3,12 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include <unistd.h>
+
 #include "io/Number.h"
 
 namespace sa::io {
@@ -24,12 +30,28 @@ void appendCsvRow(std::string& out, const Sample& s) {
     out += '\n';
 }
 
-TrajectoryCsvWriter::TrajectoryCsvWriter(const QString& path) : file_(path) {}
+// QSaveFile cannot choose its final name at commit, and `run --keep-partial`
+// must: so a QTemporaryFile (removed unless committed) and rename(2).
+TrajectoryCsvWriter::TrajectoryCsvWriter(const QString& path)
+    : path_(path),
+      file_(QDir(QFileInfo(path).absolutePath())
+                .filePath(QStringLiteral(".") + QFileInfo(path).fileName() +
+                          QStringLiteral(".XXXXXX"))) {}
+
+TrajectoryCsvWriter::~TrajectoryCsvWriter() = default;  // removes an uncommitted file
+
+bool TrajectoryCsvWriter::fail(const QString& path, const QString& why, QString* error) {
+    if (error) *error = path + QStringLiteral(": ") + why;
+    file_.close();
+    file_.remove();
+    ok_ = false;
+    return false;
+}
 
 bool TrajectoryCsvWriter::open(QString* error) {
-    QDir().mkpath(QFileInfo(file_.fileName()).absolutePath());
-    if (!file_.open(QIODevice::WriteOnly)) {
-        if (error) *error = file_.fileName() + QStringLiteral(": ") + file_.errorString();
+    QDir().mkpath(QFileInfo(path_).absolutePath());
+    if (!file_.open()) {
+        if (error) *error = path_ + QStringLiteral(": ") + file_.errorString();
         return false;
     }
     buffer_ = trajectoryCsvHeader();
@@ -44,18 +66,36 @@ void TrajectoryCsvWriter::add(const Sample& s) {
 }
 
 bool TrajectoryCsvWriter::flush() {
+    if (!ok_ || !file_.isOpen()) {
+        buffer_.clear();
+        return false;
+    }
     const auto n = static_cast<qint64>(buffer_.size());
-    const bool ok = file_.write(buffer_.data(), n) == n;
+    errno = 0;
+    const bool ok = file_.write(buffer_.data(), n) == n && file_.flush();
     buffer_.clear();
+    // QFileDevice may report a short write as "Unknown error"; errno says why.
+    if (!ok && why_.isEmpty())
+        why_ = errno != 0 ? QString::fromLocal8Bit(std::strerror(errno)) : file_.errorString();
     return ok;
 }
 
-bool TrajectoryCsvWriter::commit(QString* error) {
+bool TrajectoryCsvWriter::commitAs(const QString& path, QString* error) {
+    if (!file_.isOpen()) return fail(path, QStringLiteral("not open"), error);
     ok_ = flush() && ok_;
-    if (!ok_ || !file_.commit()) {
-        if (error) *error = file_.fileName() + QStringLiteral(": ") + file_.errorString();
-        return false;
-    }
+    if (!ok_) return fail(path, why_.isEmpty() ? file_.errorString() : why_, error);
+    // The data reaches the disk before the name does, so a crash cannot leave
+    // a whole-looking file with missing rows.
+    if (::fsync(file_.handle()) != 0)
+        return fail(path, QString::fromLocal8Bit(std::strerror(errno)), error);
+    file_.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup |
+                         QFileDevice::ReadOther);
+    const QByteArray from = QFile::encodeName(file_.fileName());
+    const QByteArray to = QFile::encodeName(QFileInfo(path).absoluteFilePath());
+    file_.close();
+    if (std::rename(from.constData(), to.constData()) != 0)  // atomic, replaces an old file
+        return fail(path, QString::fromLocal8Bit(std::strerror(errno)), error);
+    file_.setAutoRemove(false);
     return true;
 }
 

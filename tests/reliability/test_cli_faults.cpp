@@ -1,0 +1,270 @@
+// Faults of a headless run, through the built `slidingarm`: SIGINT and SIGTERM
+// mid-run (nothing written by default, files of an earlier run untouched;
+// --keep-partial writes what it has under names marked partial), and outputs
+// that cannot be written (full disk, read-only folder, a folder that cannot be
+// made): exit code 1, a message, the existing files intact.
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <csignal>
+
+#include <sys/mount.h>
+#include <unistd.h>
+
+namespace {
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+void writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    QCOMPARE(f.write(bytes), bytes.size());
+}
+
+// Every entry of dir, hidden ones too: a leftover temporary file shows here.
+QStringList entries(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+// A scenario that runs for minutes: a signal surely lands mid-run.
+const QByteArray kLong = R"({"loop": {"duration": 20000}, "plant": {"kind": "analytic"},
+                            "controller": {"kind": "nftsmc"}})";
+
+struct Outcome {
+    QProcess::ExitStatus status = QProcess::CrashExit;
+    int code = -1;
+    QString out, err;
+};
+
+// Starts `slidingarm args`, waits for its first line (printed once the run
+// started and the handlers are in place), sends `sig`, waits for the end.
+Outcome interrupt(const QStringList& args, int sig) {
+    QProcess p;
+    p.start(QStringLiteral(SLIDINGARM_EXE), args);
+    Outcome o;
+    if (!p.waitForStarted()) return o;
+    while (!p.canReadLine())
+        if (!p.waitForReadyRead(60'000)) return o;
+    ::kill(static_cast<pid_t>(p.processId()), sig);
+    if (!p.waitForFinished(60'000)) {
+        p.kill();
+        p.waitForFinished();
+        return o;
+    }
+    o.status = p.exitStatus();
+    o.code = p.exitCode();
+    o.out = QString::fromUtf8(p.readAllStandardOutput());
+    o.err = QString::fromUtf8(p.readAllStandardError());
+    return o;
+}
+
+Outcome runToEnd(const QStringList& args) {
+    QProcess p;
+    p.start(QStringLiteral(SLIDINGARM_EXE), args);
+    Outcome o;
+    if (!p.waitForFinished(300'000)) return o;
+    o.status = p.exitStatus();
+    o.code = p.exitCode();
+    o.out = QString::fromUtf8(p.readAllStandardOutput());
+    o.err = QString::fromUtf8(p.readAllStandardError());
+    return o;
+}
+
+// A tmpfs of `kib` KiB mounted on a fresh directory for the test's lifetime.
+// Needs CAP_SYS_ADMIN (root); otherwise valid() is false and the test skips.
+class TinyDisk {
+  public:
+    explicit TinyDisk(int kib) {
+        const QByteArray opts = "size=" + QByteArray::number(kib) + "k,mode=0777";
+        mounted_ = dir_.isValid() && ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(),
+                                             "tmpfs", 0, opts.constData()) == 0;
+    }
+    ~TinyDisk() {
+        if (mounted_) ::umount2(QFile::encodeName(dir_.path()).constData(), MNT_DETACH);
+    }
+    TinyDisk(const TinyDisk&) = delete;
+    TinyDisk& operator=(const TinyDisk&) = delete;
+    [[nodiscard]] bool valid() const { return mounted_; }
+    [[nodiscard]] QString path() const { return dir_.path(); }
+    bool makeReadOnly() {
+        return ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs",
+                       MS_REMOUNT | MS_RDONLY, nullptr) == 0;
+    }
+
+  private:
+    QTemporaryDir dir_;
+    bool mounted_ = false;
+};
+
+}  // namespace
+
+class TestCliFaults : public QObject {
+    Q_OBJECT
+  private slots:
+    void interruptedRunWritesNothing_data() {
+        QTest::addColumn<int>("sig");
+        QTest::newRow("SIGINT") << SIGINT;
+        QTest::newRow("SIGTERM") << SIGTERM;
+    }
+    void interruptedRunWritesNothing() {
+        QFETCH(int, sig);
+        QTemporaryDir dir;
+        writeFile(dir.filePath("long.json"), kLong);
+        // An earlier, whole run's files: an interrupted run must not touch them.
+        QVERIFY(QDir(dir.path()).mkdir("out"));
+        writeFile(dir.filePath("out/trajectory.csv"), "earlier run\n");
+        writeFile(dir.filePath("out/metrics.json"), "{\"earlier\": true}\n");
+        const Outcome o =
+            interrupt({"run", dir.filePath("long.json"), "--out", dir.filePath("out")}, sig);
+        QCOMPARE(o.status, QProcess::NormalExit);  // ended by itself, not by the signal
+        QCOMPARE(o.code, 128 + sig);
+        QVERIFY2(o.err.contains(sig == SIGINT ? "interrupted by SIGINT at t = "
+                                              : "interrupted by SIGTERM at t = "),
+                 qPrintable(o.err));
+        QVERIFY2(o.err.contains("nothing written"), qPrintable(o.err));
+        QCOMPARE(o.err.count('\n'), 1);
+        QCOMPARE(entries(dir.filePath("out")), QStringList({"metrics.json", "trajectory.csv"}));
+        QCOMPARE(readAll(dir.filePath("out/trajectory.csv")), QByteArray("earlier run\n"));
+        QCOMPARE(readAll(dir.filePath("out/metrics.json")), QByteArray("{\"earlier\": true}\n"));
+    }
+
+    void keepPartialWritesMarkedFiles() {
+        QTemporaryDir dir;
+        writeFile(dir.filePath("long.json"), kLong);
+        QVERIFY(QDir(dir.path()).mkdir("out"));
+        writeFile(dir.filePath("out/trajectory.csv"), "earlier run\n");
+        const Outcome o = interrupt(
+            {"run", dir.filePath("long.json"), "--out", dir.filePath("out"), "--keep-partial"},
+            SIGINT);
+        QCOMPARE(o.status, QProcess::NormalExit);
+        QCOMPARE(o.code, 130);
+        QVERIFY2(o.err.contains("wrote trajectory.partial.csv and metrics.partial.json"),
+                 qPrintable(o.err));
+        QCOMPARE(entries(dir.filePath("out")),
+                 QStringList({"metrics.partial.json", "trajectory.csv", "trajectory.partial.csv"}));
+        QCOMPARE(readAll(dir.filePath("out/trajectory.csv")), QByteArray("earlier run\n"));
+
+        const QJsonObject m =
+            QJsonDocument::fromJson(readAll(dir.filePath("out/metrics.partial.json"))).object();
+        QCOMPARE(m["status"].toString(), QString("partial"));
+        QVERIFY2(m["message"].toString().startsWith("interrupted by SIGINT at t = "),
+                 qPrintable(m["message"].toString()));
+        const qint64 steps = m["steps"].toInteger();
+        QVERIFY(steps >= 0 && steps < m["totalSteps"].toInteger());
+        // Every row the metrics count is in the CSV, whole: 23 cells, the last
+        // row's time one period before the time reached.
+        const QList<QByteArray> lines =
+            readAll(dir.filePath("out/trajectory.partial.csv")).split('\n');
+        QVERIFY(lines.size() >= 2);
+        QCOMPARE(lines.back(), QByteArray());  // ends with a newline
+        QCOMPARE(qint64(lines.size()) - 2, steps);
+        if (steps > 0) {
+            const QList<QByteArray> last = lines[lines.size() - 2].split(',');
+            QCOMPARE(last.size(), 23);
+            QVERIFY(qAbs(last[0].toDouble() + 1e-3 - m["time"].toDouble()) < 1e-9);
+        }
+    }
+
+    void interruptedCompare() {
+        QTemporaryDir dir;
+        writeFile(dir.filePath("long.json"), kLong);
+        const QString out = dir.filePath("out");
+        const Outcome o = interrupt({"compare", dir.filePath("long.json"), "--out", out}, SIGINT);
+        QCOMPARE(o.status, QProcess::NormalExit);
+        QCOMPARE(o.code, 130);
+        QVERIFY2(o.err.contains("nothing written"), qPrintable(o.err));
+        QVERIFY(entries(out).isEmpty());
+
+        const Outcome k = interrupt(
+            {"compare", dir.filePath("long.json"), "--out", out, "--keep-partial"}, SIGTERM);
+        QCOMPARE(k.status, QProcess::NormalExit);
+        QCOMPARE(k.code, 143);
+        QCOMPARE(entries(out), QStringList({"comparison.partial.csv", "comparison.partial.md"}));
+        const QList<QByteArray> rows = readAll(out + "/comparison.partial.csv").split('\n');
+        QCOMPARE(rows.size(), 1 + 14 + 1);  // header, 7 controllers x 2 joints, final newline
+        for (qsizetype i = 1; i <= 14; ++i) {
+            const QByteArray status = rows[i].split(',').value(2);
+            // Cut short, or never started (empty cells): never "finished".
+            QVERIFY2(status == "partial" || status == "not-run", rows[i].constData());
+            if (status == "not-run") QVERIFY(rows[i].endsWith(",,,,,,"));
+        }
+    }
+
+    void fullDiskLeavesTheOldFilesIntact() {
+        TinyDisk disk(64);  // a 20 s run's CSV is about 9 MB
+        if (!disk.valid()) QSKIP("mounting a tmpfs needs root");
+        const QString out = disk.path() + "/out";
+        QVERIFY(QDir().mkpath(out));
+        writeFile(out + "/trajectory.csv", "earlier run\n");
+        writeFile(out + "/metrics.json", "{\"earlier\": true}\n");
+        const Outcome o = runToEnd({"run", ":paper-sine", "--out", out});
+        QCOMPARE(o.status, QProcess::NormalExit);
+        QCOMPARE(o.code, 1);
+        QVERIFY2(o.err.contains(out + "/trajectory.csv: "), qPrintable(o.err));
+        QVERIFY2(o.err.contains("No space left on device"), qPrintable(o.err));
+        QCOMPARE(entries(out), QStringList({"metrics.json", "trajectory.csv"}));  // no leftovers
+        QCOMPARE(readAll(out + "/trajectory.csv"), QByteArray("earlier run\n"));
+        QCOMPARE(readAll(out + "/metrics.json"), QByteArray("{\"earlier\": true}\n"));
+
+        // compare's table is small: fill the disk first so it cannot be written either.
+        const Outcome c0 =
+            runToEnd({"compare", ":paper-sine", "--controllers", "fsmc", "--out", out});
+        QCOMPARE(c0.code, 0);
+        const QByteArray table = readAll(out + "/comparison.csv");
+        QFile filler(disk.path() + "/filler");
+        QVERIFY(filler.open(QIODevice::WriteOnly));
+        while (filler.write(QByteArray(4096, 'x')) == 4096 && filler.flush()) {
+        }
+        filler.close();
+        const Outcome c =
+            runToEnd({"compare", ":paper-sine", "--controllers", "smc", "--out", out});
+        QCOMPARE(c.code, 1);
+        QVERIFY2(c.err.contains("comparison.csv: "), qPrintable(c.err));
+        QCOMPARE(readAll(out + "/comparison.csv"), table);  // still the fsmc table
+    }
+
+    void readOnlyFolderLeavesTheOldFilesIntact() {
+        TinyDisk disk(1024);
+        if (!disk.valid()) QSKIP("mounting a tmpfs needs root");  // root ignores chmod
+        writeFile(disk.path() + "/trajectory.csv", "earlier run\n");
+        QVERIFY(disk.makeReadOnly());
+        const Outcome o = runToEnd({"run", ":paper-sine", "--out", disk.path()});
+        QCOMPARE(o.code, 1);
+        QVERIFY2(o.err.contains("Read-only file system"), qPrintable(o.err));
+        QCOMPARE(o.err.count('\n'), 1);
+        QCOMPARE(readAll(disk.path() + "/trajectory.csv"), QByteArray("earlier run\n"));
+        const Outcome c =
+            runToEnd({"compare", ":paper-sine", "--controllers", "smc", "--out", disk.path()});
+        QCOMPARE(c.code, 1);
+        QCOMPARE(entries(disk.path()), QStringList({"trajectory.csv"}));
+    }
+
+    void folderThatCannotBeMade() {
+        QTemporaryDir dir;
+        writeFile(dir.filePath("file"), "a file, not a folder\n");
+        const QString out = dir.filePath("file/out");
+        const Outcome o = runToEnd({"run", ":paper-sine", "--out", out});
+        QCOMPARE(o.code, 1);
+        QVERIFY2(o.err.contains(out + ": cannot create the directory"), qPrintable(o.err));
+        const Outcome c =
+            runToEnd({"compare", ":paper-sine", "--controllers", "smc", "--out", out});
+        QCOMPARE(c.code, 1);
+        QVERIFY2(c.err.contains(out + ": cannot create the directory"), qPrintable(c.err));
+        const Outcome p =
+            runToEnd({"run", ":paper-sine", "--out", dir.filePath("ok"), "--plots", out});
+        QCOMPARE(p.code, 1);
+        QVERIFY2(p.err.contains("--plots: "), qPrintable(p.err));
+        QCOMPARE(readAll(dir.filePath("file")), QByteArray("a file, not a folder\n"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliFaults)
+#include "test_cli_faults.moc"

@@ -1,0 +1,214 @@
+// Every writer of the app against a full disk and a read-only folder: it reports
+// an error naming the file and leaves the file that was there intact, with no
+// temporary file left behind. The writers: scenario files (io::saveScenario),
+// whole files (io::writeFileAtomically: metrics, comparison tables, plots), the
+// run CSV (io::TrajectoryCsvWriter, the window's Export run), chart images.
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QWidget>
+
+#include <functional>
+#include <vector>
+
+#include <sys/mount.h>
+
+#include "Export.h"
+#include "io/AtomicFile.h"
+#include "io/ScenarioIo.h"
+#include "io/TrajectoryCsv.h"
+
+namespace {
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QStringList entries(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
+}
+
+// A tmpfs of `kib` KiB (root only; the tests skip otherwise).
+class TinyDisk {
+  public:
+    explicit TinyDisk(int kib) {
+        const QByteArray opts = "size=" + QByteArray::number(kib) + "k";
+        mounted_ = ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs", 0,
+                           opts.constData()) == 0;
+    }
+    ~TinyDisk() {
+        if (mounted_) ::umount2(QFile::encodeName(dir_.path()).constData(), MNT_DETACH);
+    }
+    TinyDisk(const TinyDisk&) = delete;
+    TinyDisk& operator=(const TinyDisk&) = delete;
+    [[nodiscard]] bool valid() const { return mounted_; }
+    [[nodiscard]] QString path() const { return dir_.path(); }
+    bool makeReadOnly() {
+        return ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs",
+                       MS_REMOUNT | MS_RDONLY, nullptr) == 0;
+    }
+
+  private:
+    QTemporaryDir dir_;
+    bool mounted_ = false;
+};
+
+// One writer: writes `name` in `dir`, false and *error on failure.
+using Writer = std::function<bool(const QString& path, QString* error)>;
+
+std::vector<sa::Sample> manySamples(std::size_t n) {
+    std::vector<sa::Sample> v(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        v[i].t = 1e-3 * double(i);
+        v[i].q = {0.1234567890123 * double(i), -0.987654321 * double(i)};
+    }
+    return v;
+}
+
+struct Named {
+    const char* name;  // the file's name
+    Writer write;
+};
+
+// Each writer with output larger than the tiny disk (256 KiB).
+std::vector<Named> writers(QWidget& widget) {
+    return {
+        {"scenario.json",
+         [](const QString& p, QString* e) {
+             return sa::io::saveScenario(p, sa::Scenario{}, QString(300'000, 'd'), e);
+         }},
+        {"metrics.json",
+         [](const QString& p, QString* e) {
+             return sa::io::writeFileAtomically(p, QByteArray(400'000, 'm'), e);
+         }},
+        {"trajectory.csv",
+         [](const QString& p, QString* e) {
+             return sa::ui::writeRunCsv(manySamples(20'000), p, e);
+         }},
+        {"charts.svg",
+         [&widget](const QString& p, QString* e) {
+             widget.resize(4000, 4000);
+             return sa::ui::writeWidgetImage(widget, p, e);
+         }},
+    };
+}
+
+}  // namespace
+
+class TestWriteFaults : public QObject {
+    Q_OBJECT
+  private slots:
+    void fullDisk() {
+        TinyDisk disk(256);
+        if (!disk.valid()) QSKIP("mounting a tmpfs needs root");
+        QWidget widget;
+        for (const Named& w : writers(widget)) {
+            const QString path = disk.path() + '/' + w.name;
+            {
+                QFile f(path);
+                QVERIFY(f.open(QIODevice::WriteOnly));
+                f.write("earlier\n");
+            }
+            // Fill what is left so even a small file cannot be written.
+            QFile filler(disk.path() + "/filler");
+            QVERIFY(filler.open(QIODevice::WriteOnly));
+            while (filler.write(QByteArray(4096, 'x')) == 4096 && filler.flush()) {
+            }
+            filler.close();
+            QString error;
+            QVERIFY2(!w.write(path, &error),
+                     qPrintable(
+                         QString("%1 written: %2 bytes").arg(w.name).arg(QFileInfo(path).size())));
+            QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
+            QCOMPARE(readAll(path), QByteArray("earlier\n"));
+            QStringList expected{"filler", w.name};  // and no temporary file
+            expected.sort();
+            QCOMPARE(entries(disk.path()), expected);
+            QVERIFY(QFile::remove(path));
+            QVERIFY(QFile::remove(filler.fileName()));
+        }
+    }
+
+    void readOnlyFolder() {
+        TinyDisk disk(1024);
+        if (!disk.valid()) QSKIP("mounting a tmpfs needs root");  // root ignores chmod
+        QWidget widget;
+        const auto ws = writers(widget);
+        for (const Named& w : ws) {
+            QFile f(disk.path() + '/' + w.name);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("earlier\n");
+        }
+        QVERIFY(disk.makeReadOnly());
+        for (const Named& w : ws) {
+            const QString path = disk.path() + '/' + w.name;
+            QString error;
+            QVERIFY2(!w.write(path, &error), w.name);
+            QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
+            QCOMPARE(readAll(path), QByteArray("earlier\n"));
+        }
+        QCOMPARE(entries(disk.path()).size(), qsizetype(ws.size()));
+    }
+
+    void folderThatCannotBeMade() {
+        QTemporaryDir dir;
+        {
+            QFile f(dir.filePath("file"));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+        }
+        QWidget widget;
+        for (const Named& w : writers(widget)) {
+            QString error;
+            QVERIFY2(!w.write(dir.filePath("file/sub/") + w.name, &error), w.name);
+            QVERIFY2(error.startsWith(dir.filePath("file/sub")), qPrintable(error));
+        }
+        QCOMPARE(entries(dir.path()), QStringList({"file"}));
+    }
+
+    // A missing folder is made: the writers create their parent directories.
+    void missingFolderIsMade() {
+        QTemporaryDir dir;
+        QWidget widget;
+        for (const Named& w : writers(widget)) {
+            const QString path = dir.filePath(QStringLiteral("a/b/") + w.name);
+            QString error;
+            QVERIFY2(w.write(path, &error), qPrintable(error));
+            QVERIFY(QFileInfo(path).size() > 0);
+        }
+    }
+
+    // A CSV writer that is never committed (a run that failed or was interrupted)
+    // leaves nothing: neither a file under the name nor a temporary one.
+    void uncommittedCsvLeavesNothing() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("trajectory.csv");
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("earlier\n");
+        }
+        {
+            sa::io::TrajectoryCsvWriter w(path);
+            QString error;
+            QVERIFY2(w.open(&error), qPrintable(error));
+            for (const sa::Sample& s : manySamples(10'000)) w.add(s);  // past the 1 MiB flush
+        }
+        QCOMPARE(entries(dir.path()), QStringList({"trajectory.csv"}));
+        QCOMPARE(readAll(path), QByteArray("earlier\n"));
+        // commitAs() writes the other name and leaves the old file.
+        sa::io::TrajectoryCsvWriter w(path);
+        QString error;
+        QVERIFY(w.open(&error));
+        w.add(sa::Sample{});
+        QVERIFY2(w.commitAs(dir.filePath("trajectory.partial.csv"), &error), qPrintable(error));
+        QCOMPARE(entries(dir.path()), QStringList({"trajectory.csv", "trajectory.partial.csv"}));
+        QCOMPARE(readAll(dir.filePath("trajectory.partial.csv")).count('\n'), 2);
+        QCOMPARE(readAll(path), QByteArray("earlier\n"));
+    }
+};
+
+QTEST_MAIN(TestWriteFaults)
+#include "test_write_faults.moc"
