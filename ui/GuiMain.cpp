@@ -56,14 +56,20 @@ int guiMain(int argc, char** argv) {
          "Change a gain this many times while running and print the latency "
          "to the applied torque.",
          "COUNT"},
+        {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
         {"fresh", "Ignore the settings and layout saved last time."},
     });
     args.process(app);
 
-    double runFor = 0.0, profileSeconds = 0.0;
+    double runFor = 0.0, profileSeconds = 0.0, timeWindow = 0.0;
     if (!positiveNumber(args, "run-for", runFor) ||
-        !positiveNumber(args, "profile-frames", profileSeconds))
+        !positiveNumber(args, "profile-frames", profileSeconds) ||
+        !positiveNumber(args, "time-window", timeWindow))
         return 2;
+    if (timeWindow > 0.0 && (timeWindow < 0.5 || timeWindow > 60.0)) {
+        fail("--time-window = " + args.value("time-window") + ": must lie in [0.5, 60]");
+        return 2;
+    }
     bool ok = false;
     const double speed = args.value("speed").toDouble(&ok);
     if (!ok || speed < 0.0 || (speed > 0.0 && (speed < 0.1 || speed > 10.0))) {
@@ -78,6 +84,7 @@ int guiMain(int argc, char** argv) {
     // Scripted runs start from the given scenario, never from last session's settings.
     MainWindow window(!scripted && !args.isSet("fresh"));
     window.setSpeed(speed);
+    if (timeWindow > 0.0) window.setTimeWindow(timeWindow);
     if (args.isSet("scenario")) {
         QString error;
         if (!window.loadScenario(args.value("scenario"), &error)) {

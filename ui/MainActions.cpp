@@ -148,4 +148,8 @@ void MainWindow::about() {
             .arg(SLIDINGARM_VERSION, qVersion()));
 }
 
+void MainWindow::setTimeWindow(double seconds) {
+    windowBox_->setValue(seconds);
+}
+
 }  // namespace sa::ui

@@ -50,6 +50,8 @@ class MainWindow : public QMainWindow {
     void setSpeed(double factor);
     /// The worker pauses by itself once sim time reaches t (scripted runs); < 0 for never.
     void setStopTime(double t);
+    /// The charts' scrolling time window, s (clamped to what the time-window box allows).
+    void setTimeWindow(double seconds);
     /// Brings the charts and views up to date now (also done by the frame timer).
     void refreshFrame();
     /// When on, each frame repaints synchronously so its full cost can be timed.
