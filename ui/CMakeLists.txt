@@ -23,3 +23,9 @@ target_sources(slidingarm_ui PRIVATE
   RunHistory.cpp RunHistory.h
   SampleBatch.h
   SimulationWorker.cpp SimulationWorker.h)
+
+# The application icon, from the packaging's scalable source, for the window and About.
+qt_add_resources(slidingarm_ui "ui_icons"
+  PREFIX "/icons"
+  BASE "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps"
+  FILES "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps/io.github.slidingarm.slidingarm.svg")

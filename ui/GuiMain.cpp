@@ -3,6 +3,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 #include <QTimer>
 #include <cstdio>
 
@@ -41,6 +42,9 @@ int guiMain(int argc, char** argv) {
     QApplication::setOrganizationName("slidingarm");
     QApplication::setApplicationName("slidingarm");
     QApplication::setApplicationVersion(SLIDINGARM_VERSION);
+    // Matches the installed .desktop file, so desktops pair the window with its menu entry.
+    QGuiApplication::setDesktopFileName("io.github.slidingarm.slidingarm");
+    QApplication::setWindowIcon(QIcon(":/icons/io.github.slidingarm.slidingarm.svg"));
 
     QCommandLineParser args;
     args.setApplicationDescription("The interactive window: watch the arm, change gains live.");

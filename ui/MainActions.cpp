@@ -144,7 +144,11 @@ void MainWindow::about() {
         tr("<h3>slidingarm %1</h3><p>A two-link arm simulated with Bullet under the type-2 "
            "fuzzy nonsingular fast terminal sliding mode controller of <i>Nonsingular Fast "
            "Terminal Sliding Mode Controller for a Robotic System: A Fuzzy Approach</i>, with "
-           "FSMC, TSMC and other laws for comparison.</p><p>Qt %2</p>")
+           "FSMC, TSMC and other laws for comparison.</p>"
+           "<p>Cite: L. Alnufaie, \"Nonsingular Fast Terminal Sliding Mode Controller for a "
+           "Robotic System: A Fuzzy Approach\", <i>IEEE Access</i>, vol. 11, pp. 75522–75527, "
+           "2023, doi:10.1109/ACCESS.2023.3288000.</p>"
+           "<p>Licence: MIT (the slidingarm authors). Built with Qt %2, Bullet and Eigen.</p>")
             .arg(SLIDINGARM_VERSION, qVersion()));
 }
 

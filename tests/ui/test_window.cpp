@@ -192,6 +192,12 @@ class TestWindow : public QObject {
         QVERIFY(worker.isNull());  // deleted in its thread, which has ended
         delete w;
     }
+    void applicationIconIsEmbedded() {
+        // The window's icon is the packaging's SVG, compiled into the binary.
+        QSvgRenderer svg(QStringLiteral(":/icons/io.github.slidingarm.slidingarm.svg"));
+        QVERIFY(svg.isValid());
+        QVERIFY(svg.defaultSize().width() > 0);
+    }
 };
 
 QTEST_MAIN(TestWindow)
