@@ -45,6 +45,11 @@ bool writePlots(const std::vector<Sample>& samples, const QString& dir, QString*
     }
     QCoreApplication::processEvents();
     panel.showSamples(samples, 0.0, t1);
+    // A figure of a whole run, not a scrolling window: round the time axis to tick-friendly
+    // numbers (0, 5, 10, ... rather than 4.99975, 9.9995, ...).
+    for (int c = 0; c < ChartPanel::ChartCount; ++c)
+        if (ChartPanel::Chart(c) != ChartPanel::Phase)
+            panel.plot(ChartPanel::Chart(c)).setXRange(0.0, t1, true);
     QCoreApplication::processEvents();
     bool ok = true;
     for (int c = 0; c < ChartPanel::ChartCount && ok; ++c) {
