@@ -37,15 +37,8 @@ double Nftsmc::layerWidth(const ControlParams& p) {
 }
 
 ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    const NftsmcParams& s = params_.nftsmc;
-    Vec2 S, ddeEq;
-    for (int i = 0; i < 2; ++i) {
-        const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
-        S(i) = slidingSurface(s, e, de);
-        ddeEq(i) = equivalentErrorAcceleration(s, e, de);  // eq. (12)
-    }
-    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
-    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, ddeEq, w);
+    // S of eq. (9), ë_eq of eq. (12), Γs of eq. (18)
+    return perJointSlidingMode<Nftsmc>(params_.nftsmc, params_, *model_, x, r);
 }
 
 }  // namespace sa

@@ -42,6 +42,23 @@ ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r,
                                  const ArmState& x, const ReferenceSample& ref, const Vec2& S,
                                  const Vec2& ddeEq, const Vec2& w);
 
+/// compute() of a law whose S and ë_eq are per-joint functions of (e, ė): Law provides
+/// static slidingSurface(surface, e, ė), equivalentErrorAcceleration(surface, e, ė) and
+/// layerWidth(p). The nftsmc, tsmc and ntsmc laws differ only in those three.
+template <class Law, class Surface>
+ControlOutput perJointSlidingMode(const Surface& surface, const ControlParams& p,
+                                  const NominalModel& model, const ArmState& x,
+                                  const ReferenceSample& r) {
+    Vec2 S, ddeEq;
+    for (int i = 0; i < 2; ++i) {
+        const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
+        S(i) = Law::slidingSurface(surface, e, de);
+        ddeEq(i) = Law::equivalentErrorAcceleration(surface, e, de);
+    }
+    const Vec2 w = switchingVector(p.controller.switching, S, Law::layerWidth(p));
+    return slidingModeControl(model.evaluate(x.q, x.dq), p.reaching, x, r, S, ddeEq, w);
+}
+
 /// The reaching law's gain on w: k₀₂ + a₀ + a₁‖q‖ + a₂‖q̇‖² (eqs. 8, 18).
 double switchingGain(const ReachingParams& r, const ArmState& x);
 

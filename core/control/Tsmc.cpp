@@ -28,15 +28,7 @@ double Tsmc::layerWidth(const ControlParams& p) {
 }
 
 ControlOutput Tsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    const TsmcParams& s = params_.tsmc;
-    Vec2 S, ddeEq;
-    for (int i = 0; i < 2; ++i) {
-        const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
-        S(i) = slidingSurface(s, e, de);
-        ddeEq(i) = equivalentErrorAcceleration(s, e, de);
-    }
-    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
-    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, ddeEq, w);
+    return perJointSlidingMode<Tsmc>(params_.tsmc, params_, *model_, x, r);
 }
 
 }  // namespace sa

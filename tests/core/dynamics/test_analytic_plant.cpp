@@ -7,26 +7,9 @@
 #include <cstdlib>
 #include <new>
 
+#include "AllocationCounter.h"
 #include "Tolerance.h"
 #include "dynamics/AnalyticPlant.h"
-
-namespace {
-// Counts every operator new in this executable while `g_counting` is set.
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-    if (g_counting) ++g_allocations;
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
 
 namespace {
 
@@ -95,17 +78,15 @@ class TestAnalyticPlant : public QObject {
     void noAllocationPerStep() {
         AnalyticPlant plant(ArmParams{}, CoriolisForm::Correct, 10);
         plant.reset({Vec2(0.1, 0.3), Vec2::Zero()});
-        g_allocations = 0;
-        g_counting = true;
+        const long before = sa::test::allocationCount();
         for (int k = 0; k < 1000; ++k) plant.advance(Vec2(0.5, -0.2), kDt);
-        g_counting = false;
-        QCOMPARE(g_allocations.load(), 0L);
+        QCOMPARE(sa::test::allocationCount() - before, 0L);
         // The counter does count: one new, one allocation.
-        g_counting = true;
+        const long beforeProbe = sa::test::allocationCount();
         auto* probe = new double(1.0);
-        g_counting = false;
+        const long afterProbe = sa::test::allocationCount();
         delete probe;
-        QCOMPARE(g_allocations.load(), 1L);
+        QCOMPARE(afterProbe - beforeProbe, 1L);
     }
 
     void rk4IsFourthOrder() {

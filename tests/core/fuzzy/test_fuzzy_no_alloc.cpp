@@ -8,23 +8,10 @@
 #include <new>
 #include <vector>
 
+#include "AllocationCounter.h"
 #include "fuzzy/FuzzyNominalModel.h"
 
-namespace {
-std::atomic<long> gAllocations{0};
-}
-
-void* operator new(std::size_t n) {
-    ++gAllocations;
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
+using sa::test::allocationCount;
 
 class TestFuzzyNoAlloc : public QObject {
     Q_OBJECT
@@ -37,14 +24,14 @@ class TestFuzzyNoAlloc : public QObject {
                 p.reducer = static_cast<sa::TypeReducerKind>(k);
                 p.exactCoriolis = true;
                 const sa::FuzzyNominalModel model(sa::ArmParams{}, p);
-                const long before = gAllocations.load();
+                const long before = allocationCount();
                 double sink = 0.0;
                 for (int i = 0; i < 100; ++i) {
                     const sa::Vec2 q(-1.5 + 0.03 * i, 1.2 - 0.025 * i), dq(0.3, -0.2);
                     sink += model.inertia(q).sum() + model.gravity(q).sum() +
                             model.coriolisTimesVelocity(q, dq).sum();
                 }
-                QCOMPARE(gAllocations.load() - before, 0L);
+                QCOMPARE(allocationCount() - before, 0L);
                 QVERIFY(std::isfinite(sink));
             }
         }
@@ -52,13 +39,13 @@ class TestFuzzyNoAlloc : public QObject {
     void countingWorks() {
         // The counter must see the library's allocations, or the test above proves
         // nothing: building the model fills its vectors of rules and local models.
-        const long before = gAllocations.load();
+        const long before = allocationCount();
         const sa::FuzzyNominalModel model(sa::ArmParams{}, sa::FuzzyModelParams{});
-        QVERIFY(gAllocations.load() > before);
+        QVERIFY(allocationCount() > before);
         std::vector<sa::Firing> f;
-        const long beforeFirings = gAllocations.load();
+        const long beforeFirings = allocationCount();
         model.firings(sa::Vec2(0.1, 0.2), f);  // the display path may allocate: it does once
-        QVERIFY(gAllocations.load() > beforeFirings);
+        QVERIFY(allocationCount() > beforeFirings);
         QCOMPARE(int(f.size()), 9);
     }
 };

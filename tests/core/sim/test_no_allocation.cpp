@@ -5,23 +5,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "AllocationCounter.h"
 #include "sim/Simulation.h"
 
-namespace {
-std::atomic<long> gAllocations{0};
-}  // namespace
-
-void* operator new(std::size_t n) {
-    ++gAllocations;
-    if (void* p = std::malloc(n ? n : 1)) return p;
-    throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-    std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-    std::free(p);
-}
+using sa::test::allocationCount;
 
 class TestNoAllocation : public QObject {
     Q_OBJECT
@@ -42,12 +29,12 @@ class TestNoAllocation : public QObject {
         s.control.controller.kind = static_cast<sa::ControllerKind>(controller);
         s.plant.kind = static_cast<sa::PlantKind>(plant);
         s.loop.duration = 1.0;
-        const long atStart = gAllocations.load();
-        sa::Simulation sim(s);                   // reset() reserves the recorder for the whole run
-        QVERIFY(gAllocations.load() > atStart);  // the counting operator new is in use
-        const long before = gAllocations.load();
+        const long atStart = allocationCount();
+        sa::Simulation sim(s);                 // reset() reserves the recorder for the whole run
+        QVERIFY(allocationCount() > atStart);  // the counting operator new is in use
+        const long before = allocationCount();
         sim.runToEnd();
-        const long during = gAllocations.load() - before;
+        const long during = allocationCount() - before;
         QCOMPARE(sim.stepCount(), 1000L);
         QCOMPARE(during, 0L);
     }
