@@ -86,7 +86,7 @@ void MainWindow::buildActions() {
     // The charts draw from the run's history, which keeps at least 60 s after its cap.
     windowBox_->setRange(0.5, 60.0);
     windowBox_->setSuffix(" s");
-    windowBox_->setValue(QSettings().value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
+    windowBox_->setValue(kDefaultWindowSeconds);
     windowSeconds_ = windowBox_->value();
     connect(windowBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
         windowSeconds_ = v;

@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
 #include <QCloseEvent>
+#include <QComboBox>
+#include <QSignalBlocker>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
@@ -142,6 +144,12 @@ void MainWindow::reset() {
 
 void MainWindow::setSpeed(double factor) {
     if (sim_) worker().setSpeed(factor);
+    // Keep the toolbar truthful when the speed comes from the command line or the settings.
+    const int i = speedBox_ ? speedBox_->findData(factor) : -1;
+    if (i >= 0 && i != speedBox_->currentIndex()) {
+        const QSignalBlocker block(speedBox_);
+        speedBox_->setCurrentIndex(i);
+    }
 }
 
 void MainWindow::setStopTime(double t) {
@@ -221,6 +229,10 @@ void MainWindow::restore() {
     QSettings s;
     restoreGeometry(s.value("window/geometry").toByteArray());
     restoreState(s.value("window/state").toByteArray());
+    setTimeWindow(s.value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
+    bool ok = false;
+    const double speed = s.value("view/speed").toDouble(&ok);
+    if (ok && speedBox_->findData(speed) >= 0) setSpeed(speed);
 }
 
 void MainWindow::persist() {
@@ -229,6 +241,7 @@ void MainWindow::persist() {
     s.setValue("window/state", saveState());
     s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
     s.setValue("view/windowSeconds", windowSeconds_);
+    s.setValue("view/speed", speedBox_->currentData().toDouble());
 }
 
 }  // namespace sa::ui

@@ -26,6 +26,8 @@ class Plot {
     virtual void setXRange(double min, double max, bool nice = false) = 0;
     virtual void setYRange(double min, double max) = 0;
     [[nodiscard]] virtual qsizetype pointCount(int series) const = 0;
+    /// The curve as last set (tests compare what a frame plotted).
+    [[nodiscard]] virtual QList<QPointF> points(int series) const = 0;
     [[nodiscard]] virtual int seriesCount() const = 0;
     [[nodiscard]] virtual QString title() const = 0;
     /// The widget that shows the chart; owned by the Plot's parent.

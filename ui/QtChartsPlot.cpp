@@ -59,6 +59,7 @@ class QtChartsPlot final : public Plot {
         y_->applyNiceNumbers();  // round tick labels
     }
     [[nodiscard]] qsizetype pointCount(int i) const override { return series_.at(i)->count(); }
+    [[nodiscard]] QList<QPointF> points(int i) const override { return series_.at(i)->points(); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }
     [[nodiscard]] QWidget* widget() override { return view_; }
