@@ -6,6 +6,7 @@
 #include <QIcon>
 #include <QTimer>
 #include <cstdio>
+#include <string_view>
 
 #include "Export.h"
 #include "MainWindow.h"
@@ -35,18 +36,8 @@ bool positiveNumber(QCommandLineParser& args, const QString& name, double& out) 
     return true;
 }
 
-}  // namespace
-
-int guiMain(int argc, char** argv) {
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName("slidingarm");
-    QApplication::setApplicationName("slidingarm");
-    QApplication::setApplicationVersion(SLIDINGARM_VERSION);
-    // Matches the installed .desktop file, so desktops pair the window with its menu entry.
-    QGuiApplication::setDesktopFileName("io.github.slidingarm.slidingarm");
-    QApplication::setWindowIcon(QIcon(":/icons/io.github.slidingarm.slidingarm.svg"));
-
-    QCommandLineParser args;
+// The gui subcommand's options, shared by the window and by a display-less --help.
+void describeOptions(QCommandLineParser& args) {
     args.setApplicationDescription("The interactive window: watch the arm, change gains live.");
     args.addHelpOption();
     args.addOptions({
@@ -63,6 +54,38 @@ int guiMain(int argc, char** argv) {
         {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
         {"fresh", "Ignore the settings and layout saved last time."},
     });
+}
+
+// True when the arguments ask only for help, which must work without a display.
+bool wantsHelp(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view a = argv[i];
+        if (a == "-h" || a == "--help" || a == "--help-all") return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+int guiMain(int argc, char** argv) {
+    if (wantsHelp(argc, argv)) {
+        QCoreApplication help(argc, argv);
+        QCoreApplication::setApplicationVersion(SLIDINGARM_VERSION);
+        QCommandLineParser args;
+        describeOptions(args);
+        args.process(help);  // prints the help and exits
+        return 0;
+    }
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName("slidingarm");
+    QApplication::setApplicationName("slidingarm");
+    QApplication::setApplicationVersion(SLIDINGARM_VERSION);
+    // Matches the installed .desktop file, so desktops pair the window with its menu entry.
+    QGuiApplication::setDesktopFileName("io.github.slidingarm.slidingarm");
+    QApplication::setWindowIcon(QIcon(":/icons/io.github.slidingarm.slidingarm.svg"));
+
+    QCommandLineParser args;
+    describeOptions(args);
     args.process(app);
 
     double runFor = 0.0, profileSeconds = 0.0, timeWindow = 0.0;

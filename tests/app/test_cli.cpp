@@ -82,6 +82,20 @@ const QStringList kPromised =
 class TestCli : public QObject {
     Q_OBJECT
   private slots:
+    void guiHelpNeedsNoDisplay() {
+        // `slidingarm gui --help` on a machine without a display (no X, no offscreen).
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.remove("QT_QPA_PLATFORM");
+        p.setProcessEnvironment(env);
+        p.start(QStringLiteral(SLIDINGARM_EXE), {"gui", "--help"});
+        QVERIFY(p.waitForFinished(60'000));
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 0);
+        QVERIFY(QString::fromUtf8(p.readAllStandardOutput()).contains("--screenshot"));
+    }
     void versionAndHelp() {
         const Result v = slidingarm({"--version"});
         QCOMPARE(v.code, 0);
