@@ -9,6 +9,8 @@
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
+#include <limits>
 
 #include "ChartPanel.h"
 #include "ControlPanel.h"
@@ -35,6 +37,24 @@ Scenario quickScenario() {
 // Lets every queued batch arrive.
 void settle() {
     for (int i = 0; i < 10; ++i) QTest::qWait(20);
+}
+
+// Every curve of every chart, as the last frame plotted it.
+std::vector<QList<QPointF>> plotted(const ui::ChartPanel& charts) {
+    std::vector<QList<QPointF>> curves;
+    for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+        const ui::Plot& p = charts.plot(ui::ChartPanel::Chart(c));
+        for (int i = 0; i < p.seriesCount(); ++i) curves.push_back(p.points(i));
+    }
+    return curves;
+}
+
+// The latest time on the positions chart's q₁ curve; -inf when it is empty.
+double newestPlotted(const ui::ChartPanel& charts) {
+    double t = -std::numeric_limits<double>::infinity();
+    for (const QPointF& p : charts.plot(ui::ChartPanel::Positions).points(0))
+        t = std::max(t, p.x());
+    return t;
 }
 
 }  // namespace
@@ -100,24 +120,35 @@ class TestWindow : public QObject {
         MainWindow w(false);
         w.useScenario(quickScenario());
         w.setRunning(true);
-        // Below the decimation cap (200 columns' min/max pairs per series) every sample is a point.
         QTRY_VERIFY(w.history().samples().size() > 20);
         w.refreshFrame();
-        const qsizetype first = w.charts().totalPoints();
-        QVERIFY(first > 0);
-        QTRY_VERIFY(w.history().samples().size() > 100);
+        QVERIFY(w.charts().totalPoints() > 0);
+        const double first = newestPlotted(w.charts());
+        QVERIFY(first >= 0.0 && first <= w.history().samples().back().t);
+        // Not a point count: once a run fills the decimation's columns the count stays
+        // near its cap, however late a batch arrives. What must grow is the plotted time.
+        // ChartPanel keeps at least 100 columns over the window, so once the run is one
+        // such column past the first frame's newest point, the last column (always
+        // plotted: its min and max) holds only samples the first frame did not have.
+        const double column = MainWindow::kDefaultWindowSeconds / 100.0;
+        QTRY_VERIFY(w.history().samples().back().t > first + column);
         w.refreshFrame();
-        QVERIFY(w.charts().totalPoints() > first);
+        const double second = newestPlotted(w.charts());
+        QVERIFY2(second > first, qPrintable(QString("newest plotted t %1 s, then %2 s")
+                                                .arg(first, 0, 'g', 17)
+                                                .arg(second, 0, 'g', 17)));
+        QVERIFY(second <= w.history().samples().back().t);
+        // Paused: no sample, no time and no chart point changes.
         w.setRunning(false);
         settle();
         w.refreshFrame();
         const std::size_t n = w.history().samples().size();
-        const qsizetype points = w.charts().totalPoints();
+        const std::vector<QList<QPointF>> curves = plotted(w.charts());
         const double t = w.simTime();
         QTest::qWait(300);
         w.refreshFrame();
         QCOMPARE(w.history().samples().size(), n);
-        QCOMPARE(w.charts().totalPoints(), points);
+        QVERIFY(plotted(w.charts()) == curves);
         QCOMPARE(w.simTime(), t);
     }
 
