@@ -13,14 +13,15 @@
 #include <functional>
 #include <vector>
 
-#include <sys/mount.h>
-
 #include "Export.h"
+#include "TinyDisk.h"
 #include "io/AtomicFile.h"
 #include "io/ScenarioIo.h"
 #include "io/TrajectoryCsv.h"
 
 namespace {
+
+using sa::test::TinyDisk;
 
 QByteArray readAll(const QString& path) {
     QFile f(path);
@@ -30,31 +31,6 @@ QByteArray readAll(const QString& path) {
 QStringList entries(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
 }
-
-// A tmpfs of `kib` KiB (root only; the tests skip otherwise).
-class TinyDisk {
-  public:
-    explicit TinyDisk(int kib) {
-        const QByteArray opts = "size=" + QByteArray::number(kib) + "k";
-        mounted_ = ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs", 0,
-                           opts.constData()) == 0;
-    }
-    ~TinyDisk() {
-        if (mounted_) ::umount2(QFile::encodeName(dir_.path()).constData(), MNT_DETACH);
-    }
-    TinyDisk(const TinyDisk&) = delete;
-    TinyDisk& operator=(const TinyDisk&) = delete;
-    [[nodiscard]] bool valid() const { return mounted_; }
-    [[nodiscard]] QString path() const { return dir_.path(); }
-    bool makeReadOnly() {
-        return ::mount("tmpfs", QFile::encodeName(dir_.path()).constData(), "tmpfs",
-                       MS_REMOUNT | MS_RDONLY, nullptr) == 0;
-    }
-
-  private:
-    QTemporaryDir dir_;
-    bool mounted_ = false;
-};
 
 // One writer: writes `name` in `dir`, false and *error on failure.
 using Writer = std::function<bool(const QString& path, QString* error)>;
