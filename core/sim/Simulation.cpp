@@ -58,6 +58,18 @@ bool stateOk(const ArmState& x, double limit) {
     return true;
 }
 
+// The state the controller saw and the reference it tracked, with e = q − q_d.
+void recordState(Sample& smp, const ArmState& x, const ReferenceSample& r) {
+    for (int j = 0; j < 2; ++j) {
+        smp.q[j] = x.q[j];
+        smp.dq[j] = x.dq[j];
+        smp.qd[j] = r.q[j];
+        smp.dqd[j] = r.dq[j];
+        smp.e[j] = x.q[j] - r.q[j];
+        smp.de[j] = x.dq[j] - r.dq[j];
+    }
+}
+
 }  // namespace
 
 Simulation::Simulation(const Scenario& s, std::size_t recordCap)
@@ -107,14 +119,7 @@ void Simulation::reset() {
     last_ = Sample{};
     const ArmState x = plant_->state();
     const ReferenceSample r = evaluateReference(active_.reference, 0.0, startPose(active_));
-    for (int j = 0; j < 2; ++j) {
-        last_.q[j] = x.q[j];
-        last_.dq[j] = x.dq[j];
-        last_.qd[j] = r.q[j];
-        last_.dqd[j] = r.dq[j];
-        last_.e[j] = x.q[j] - r.q[j];
-        last_.de[j] = x.dq[j] - r.dq[j];
-    }
+    recordState(last_, x, r);
 }
 
 void Simulation::setScenario(const Scenario& s) {
@@ -156,13 +161,8 @@ const Sample& Simulation::step() {
 
     Sample& smp = last_;
     smp.t = t_;
+    recordState(smp, x, r);
     for (int j = 0; j < 2; ++j) {
-        smp.q[j] = x.q[j];
-        smp.dq[j] = x.dq[j];
-        smp.qd[j] = r.q[j];
-        smp.dqd[j] = r.dq[j];
-        smp.e[j] = x.q[j] - r.q[j];
-        smp.de[j] = x.dq[j] - r.dq[j];
         smp.tau[j] = tau[j];
         smp.tauEq[j] = out.equivalent[j];
         smp.tauSw[j] = out.switching[j];
