@@ -9,18 +9,22 @@ AnalyticPlant::AnalyticPlant(const ArmParams& arm, CoriolisForm form, int subste
 
 void AnalyticPlant::advance(const Vec2& torque, double dt) {
     const double h = dt / substeps_;
-    // The state derivative of ẋ = (q̇, q̈(x, Γ)); Γ is held constant over the period.
-    const auto f = [&](const ArmState& x) {
-        return ArmState{x.dq, model_.acceleration(x, torque)};
-    };
-    const auto along = [](const ArmState& x, const ArmState& d, double s) {
-        return ArmState{x.q + s * d.q, x.dq + s * d.dq};
-    };
     for (int i = 0; i < substeps_; ++i) {
-        const ArmState k1 = f(x_);
-        const ArmState k2 = f(along(x_, k1, 0.5 * h));
-        const ArmState k3 = f(along(x_, k2, 0.5 * h));
-        const ArmState k4 = f(along(x_, k3, h));
+        // The state derivative of ẋ = (q̇, q̈(x, Γ)); Γ is held constant over the period.
+        // The stages lie within h |q̇| of the start: their sines are the start's, shifted.
+        const JointTrig trig = JointTrig::of(x_.q);
+        const auto f = [&](const ArmState& x, const JointTrig& tr) {
+            return ArmState{x.dq, model_.acceleration(x, tr, torque)};
+        };
+        const auto stage = [&](const ArmState& d, double s) {
+            const Vec2 dq = s * d.q;
+            const ArmState x{x_.q + dq, x_.dq + s * d.dq};
+            return f(x, trig.shifted(x_.q, dq));
+        };
+        const ArmState k1 = f(x_, trig);
+        const ArmState k2 = stage(k1, 0.5 * h);
+        const ArmState k3 = stage(k2, 0.5 * h);
+        const ArmState k4 = stage(k3, h);
         x_.q += (h / 6.0) * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
         x_.dq += (h / 6.0) * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
     }

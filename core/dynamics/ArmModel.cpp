@@ -33,20 +33,23 @@ Vec2 ArmModel::gravity(const Vec2& q) const {
 }
 
 Vec2 ArmModel::acceleration(const ArmState& x, const Vec2& torque) const {
-    // inertia(), coriolis() and gravity() written out: RK4 calls this four times per step,
-    // and cos(q1 − q2), sin(q1 − q2) of one argument compile to one sincos. The values are
-    // the same: sin(q2 − q1) = −sin(q1 − q2) exactly, and C11 = C22 = 0.
+    return acceleration(x, JointTrig::of(x.q), torque);
+}
+
+Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig, const Vec2& torque) const {
+    // inertia(), coriolis() and gravity() written out on the given sines: RK4 calls this
+    // four times per step. C11 = C22 = 0.
     const double a = p_.m2 * p_.l1 * p_.l2;
-    const double d = x.q(0) - x.q(1);
-    const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * std::cos(d);
+    const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * trig.cosDiff();
     const double m22 = p_.m2 * p_.l2 * p_.l2;
-    const double s = a * -std::sin(d);  // a sin(q2 − q1)
+    const double s = a * -trig.sinDiff();  // a sin(q2 − q1)
     const double c21 = (form_ == CoriolisForm::Correct ? s : -s) * x.dq(0);
     const Vec2 cdq(-s * x.dq(1) * x.dq(1), c21 * x.dq(0));
-    const Vec2 rhs = torque - cdq - gravity(x.q);
+    const Vec2 g(-(p_.m1 + p_.m2) * p_.l1 * p_.g * trig.q1.s, -p_.m2 * p_.l2 * p_.g * trig.q2.s);
+    const Vec2 rhs = torque - cdq - g;
     // M is 2×2 symmetric positive definite: solve by its explicit inverse.
-    const double det = m11 * m22 - m12 * m12;
-    return {(m22 * rhs(0) - m12 * rhs(1)) / det, (m11 * rhs(1) - m12 * rhs(0)) / det};
+    const double invDet = 1.0 / (m11 * m22 - m12 * m12);
+    return {(m22 * rhs(0) - m12 * rhs(1)) * invDet, (m11 * rhs(1) - m12 * rhs(0)) * invDet};
 }
 
 double ArmModel::energy(const ArmState& x) const {

@@ -24,8 +24,10 @@ std::span<const Field<DisturbanceParams>> DisturbanceParams::fields() {
 
 Vec2 disturbance(const DisturbanceParams& p, double t) {
     // Section V: Γ_ext(t) = 0.2 sin t + 0.1 sin 2t on each joint.
+    // 0.1 sin 2ωt = 0.2 sin ωt cos ωt: one sincos instead of two sines.
     const double wt = p.frequency * t;
-    const double d = p.amplitude * (0.2 * std::sin(wt) + 0.1 * std::sin(2.0 * wt));
+    const double s = std::sin(wt), c = std::cos(wt);
+    const double d = p.amplitude * 0.2 * s * (1.0 + c);
     return {d, d};
 }
 
