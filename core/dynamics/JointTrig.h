@@ -1,44 +1,14 @@
 #pragma once
 /// @file JointTrig.h
-/// sin and cos of both joint angles, and how to carry them to a nearby angle without
-/// calling the library's sine again. RK4 evaluates the dynamics at four states that
-/// differ from the step's start by a few milliradians; moving the start's sines by the
-/// angle-addition formulas costs a handful of multiplications instead of six calls.
+/// sin and cos of both joint angles, as the dynamics use them. RK4 evaluates the dynamics
+/// at four states that differ from the step's start by a few milliradians; moving the
+/// start's sines by the angle-addition formulas (SinCos::shifted) costs a handful of
+/// multiplications instead of three more sine evaluations per stage.
 
-#include <cmath>
-
+#include "dynamics/SinCos.h"
 #include "dynamics/Types.h"
 
 namespace sa {
-
-/// sin θ and cos θ of one angle.
-struct SinCos {
-    double s = 0.0;
-    double c = 1.0;
-
-    /// From the library's sin and cos (one sincos call for the pair).
-    static SinCos of(double theta) { return {std::sin(theta), std::cos(theta)}; }
-
-    /// Largest |δ| that shifted() handles by its series; larger steps call the library.
-    static constexpr double kSeriesLimit = 0.0625;
-
-    /// sin and cos of θ + δ given those of θ: sin δ and cos δ by their Taylor series,
-    /// then the angle-addition formulas. For |δ| ≤ 1/16 the series' remainders are below
-    /// 3e-19 (δ¹¹/11! and δ¹⁰/10!), so the result differs from the library's sin and cos
-    /// of θ + δ by a few units in the last place: the rounding of this arithmetic.
-    [[nodiscard]] SinCos shifted(double theta, double delta) const {
-        if (!(std::abs(delta) <= kSeriesLimit)) return of(theta + delta);
-        // sin δ = δ (1 − δ²/3! + δ⁴/5! − δ⁶/7! + δ⁸/9!) and
-        // cos δ − 1 = −δ²/2! + δ⁴/4! − δ⁶/6! + δ⁸/8!, summed in pairs of terms (Estrin's
-        // scheme) so the multiplications do not wait on one another.
-        const double d2 = delta * delta, d4 = d2 * d2, d8 = d4 * d4;
-        const double sd = delta * ((1.0 - d2 * (1.0 / 6)) + d4 * (1.0 / 120 - d2 * (1.0 / 5040)) +
-                                   d8 * (1.0 / 362880));
-        const double cdm1 = d2 * -0.5 + d4 * (1.0 / 24 - d2 * (1.0 / 720)) + d8 * (1.0 / 40320);
-        // cos δ − 1 rather than cos δ keeps the small correction separate from the 1.
-        return {s + (s * cdm1 + c * sd), c + (c * cdm1 - s * sd)};
-    }
-};
 
 /// sin and cos of q1 and q2, with the difference angle's the model needs.
 struct JointTrig {

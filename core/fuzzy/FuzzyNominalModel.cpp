@@ -100,6 +100,13 @@ FuzzyNominalModel::FuzzyNominalModel(const ArmParams& nominal, const FuzzyModelP
             dG(0, 0) = -(a.m1 + a.m2) * a.l1 * a.g * std::cos(qi(0));
             dG(1, 1) = -a.m2 * a.l2 * a.g * std::cos(qi(1));
             local_.push_back(LocalModel{M(0, 0), M(0, 1), M(1, 1), exact_.gravity(qi), dG});
+            const std::size_t k = local_.size() - 1;
+            const Vec2 g0 = local_[k].g0;
+            lines_.m12[k] = M(0, 1);
+            lines_.g1Offset[k] = g0(0) - dG(0, 0) * qi(0);
+            lines_.g1Slope[k] = dG(0, 0);
+            lines_.g2Offset[k] = g0(1) - dG(1, 1) * qi(1);
+            lines_.g2Slope[k] = dG(1, 1);
         }
     }
 }
@@ -160,23 +167,24 @@ NominalTerms FuzzyNominalModel::evaluate(const Vec2& q, const Vec2& dq) const {
     fireInto(q, lo, up);
     const auto L = std::span<const double>(lo.data(), n);
     const auto U = std::span<const double>(up.data(), n);
-    // The local models' values at q, as in inertia() and gravity().
-    const auto g1At = [&](std::size_t i) {
-        return local_[i].g0(0) + local_[i].dG(0, 0) * (q(0) - equilibria_[i](0));
-    };
-    const auto g2At = [&](std::size_t i) {
-        return local_[i].g0(1) + local_[i].dG(1, 1) * (q(1) - equilibria_[i](1));
-    };
     double m11 = 0.0, m12 = 0.0, m22 = 0.0, g1 = 0.0, g2 = 0.0;
     if (linearWeights(params_.reducer, L, U, w)) {
-        // Σ w_i y_i for every entry: the rule base is reduced once, not five times.
+        // Σ w_i y_i for every entry: the rule base is reduced once, not five times. M11 and
+        // M22 are the same in every rule; a gravity line's weighted sum is the line of the
+        // weighted offsets and slopes.
+        double sum = 0.0, off1 = 0.0, slope1 = 0.0, off2 = 0.0, slope2 = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
-            m11 += w[i] * local_[i].m11;
-            m12 += w[i] * local_[i].m12;
-            m22 += w[i] * local_[i].m22;
-            g1 += w[i] * g1At(i);
-            g2 += w[i] * g2At(i);
+            sum += w[i];
+            m12 += w[i] * lines_.m12[i];
+            off1 += w[i] * lines_.g1Offset[i];
+            slope1 += w[i] * lines_.g1Slope[i];
+            off2 += w[i] * lines_.g2Offset[i];
+            slope2 += w[i] * lines_.g2Slope[i];
         }
+        m11 = sum * local_[0].m11;
+        m22 = sum * local_[0].m22;
+        g1 = off1 + slope1 * q(0);
+        g2 = off2 + slope2 * q(1);
     } else {
         // The exact reducers sort by consequent: one reduction per entry. M11 and M22 are
         // the same in every rule, so their convex combination is that value.
@@ -184,8 +192,8 @@ NominalTerms FuzzyNominalModel::evaluate(const Vec2& q, const Vec2& dq) const {
         bool fired = false;
         for (std::size_t i = 0; i < n; ++i) {
             y12[i] = local_[i].m12;
-            y1[i] = g1At(i);
-            y2[i] = g2At(i);
+            y1[i] = lines_.g1Offset[i] + lines_.g1Slope[i] * q(0);
+            y2[i] = lines_.g2Offset[i] + lines_.g2Slope[i] * q(1);
             fired = fired || up[i] > 0.0;
         }
         const auto reduce = [&](const std::array<double, kMaxFuzzyRules>& y) {

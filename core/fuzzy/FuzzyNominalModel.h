@@ -3,6 +3,7 @@
 /// The paper's Type-2 fuzzy nominal model built from local linear models
 /// (section V). The derivation is written out in FuzzyNominalModel.cpp and the README.
 
+#include <array>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -63,6 +64,11 @@ class FuzzyNominalModel final : public NominalModel {
         Mat2 dG;
     };
     std::vector<LocalModel> local_;
+    // The same consequents laid out for evaluate()'s weighted sums: M̂12 per rule, and each
+    // local gravity line Ĝk = G(q_i)k + ∂Gk/∂qk (qk − q_ik) as offset + slope qk.
+    struct Lines {
+        std::array<double, kMaxFuzzyRules> m12{}, g1Offset{}, g1Slope{}, g2Offset{}, g2Slope{};
+    } lines_;
 
     void fireInto(const Vec2& q, std::span<double> lower, std::span<double> upper) const;
 };

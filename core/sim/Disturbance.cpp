@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "dynamics/SinCos.h"
+
 namespace sa {
 
 std::span<const Field<DisturbanceParams>> DisturbanceParams::fields() {
@@ -26,8 +28,8 @@ Vec2 disturbance(const DisturbanceParams& p, double t) {
     // Section V: Γ_ext(t) = 0.2 sin t + 0.1 sin 2t on each joint.
     // 0.1 sin 2ωt = 0.2 sin ωt cos ωt: one sincos instead of two sines.
     const double wt = p.frequency * t;
-    const double s = std::sin(wt), c = std::cos(wt);
-    const double d = p.amplitude * 0.2 * s * (1.0 + c);
+    const SinCos sc = SinCos::of(wt);
+    const double d = p.amplitude * 0.2 * sc.s * (1.0 + sc.c);
     return {d, d};
 }
 

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <string>
 
+#include "dynamics/SinCos.h"
 #include "sim/Number.h"
 
 namespace sa {
@@ -24,9 +25,10 @@ void sumOfSines(double a, double w, double t, double phase, double& q, double& d
     for (int k = 1; k <= 3; ++k) {
         const double th = k * (w * t + phase);
         const double c = a * weight[k - 1];
-        q += c * std::sin(th);
-        dq += c * k * w * std::cos(th);
-        ddq -= c * k * k * w * w * std::sin(th);
+        const SinCos sc = SinCos::of(th);
+        q += c * sc.s;
+        dq += c * k * w * sc.c;
+        ddq -= c * k * k * w * w * sc.s;
     }
 }
 
@@ -123,10 +125,13 @@ ReferenceSample evaluateReference(const ReferenceParams& p, double t, const Vec2
     const double w = p.frequency;
     switch (p.kind) {
         case ReferenceKind::PaperSine:  // section V: q1d = sin t, q2d = cos t
-            r.q = {amp[0] * std::sin(w * t), amp[1] * std::cos(w * t)};
-            r.dq = {amp[0] * w * std::cos(w * t), -amp[1] * w * std::sin(w * t)};
+        {
+            const SinCos sc = SinCos::of(w * t);
+            r.q = {amp[0] * sc.s, amp[1] * sc.c};
+            r.dq = {amp[0] * w * sc.c, -amp[1] * w * sc.s};
             r.ddq = -w * w * r.q;
             break;
+        }
         case ReferenceKind::Square: {
             const Smoothstep u = unitSquare(2.0 * std::numbers::pi / w, p.riseTime, t);
             r.q = u.s * amp;

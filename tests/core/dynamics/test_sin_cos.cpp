@@ -1,11 +1,12 @@
-// SinCos::shifted and JointTrig against the library's sin and cos of the shifted angle:
-// over a dense grid of θ and δ the series and angle-addition formulas agree to a few
-// units in the last place, the fallback beyond the series' range is the library itself,
-// and the RK4 plant that uses them follows an RK4 that calls the library at every stage.
+// SinCos and JointTrig against the C library's sin and cos: of() within 2 units in the last
+// place over dense grids and random angles up to its reduction limit, and the library
+// itself beyond; shifted() within a few units in the last place of the library's value at
+// θ + δ; and the RK4 plant that uses them steps like an RK4 that calls the library.
 #include <QTest>
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <string>
 
 #include "dynamics/AnalyticPlant.h"
@@ -18,6 +19,28 @@ using sa::SinCos;
 using sa::Vec2;
 
 constexpr double kUlpOfOne = 2.220446049250313e-16;  // spacing of doubles in [1, 2)
+// SinCos::of's 2 ulps plus the library's own error (glibc documents < 1 ulp, not exact
+// rounding, and picks its implementation by CPU).
+constexpr double kOfBound = 3.0;
+
+// |got − want| in units of the last place of want (the spacing of doubles at |want|).
+double ulps(double got, double want) {
+    const double a = std::abs(want);
+    const double spacing = std::nextafter(a, INFINITY) - a;
+    return std::abs(got - want) / spacing;
+}
+
+// Largest error of SinCos::of in ulps of the library's value, over n angles from gen.
+template <class Gen>
+double worstOfError(int n, Gen gen) {
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = gen(i);
+        const SinCos sc = SinCos::of(x);
+        worst = std::max({worst, ulps(sc.s, std::sin(x)), ulps(sc.c, std::cos(x))});
+    }
+    return worst;
+}
 
 std::string show(double v) {
     char buf[32];
@@ -30,7 +53,7 @@ double worstShiftError(double thetaMax, double deltaMax, int n) {
     double worst = 0.0;
     for (int i = 0; i <= n; ++i) {
         const double theta = -thetaMax + 2.0 * thetaMax * i / n;
-        const SinCos at = SinCos::of(theta);
+        const SinCos at = SinCos::library(theta);
         for (int j = 0; j <= n; ++j) {
             const double delta = -deltaMax + 2.0 * deltaMax * j / n;
             const SinCos got = at.shifted(theta, delta);
@@ -46,14 +69,52 @@ double worstShiftError(double thetaMax, double deltaMax, int n) {
 
 }  // namespace
 
-class TestJointTrig : public QObject {
+class TestSinCos : public QObject {
     Q_OBJECT
   private slots:
-    void ofIsTheLibrary() {
-        for (double x : {-7.0, -1.0, 0.0, 0.3, 2.5, 100.0}) {
+    void ofAgreesWithTheLibraryOnAGrid() {
+        // 2·10⁶ angles over |θ| ≤ 20 (the joints, the disturbance's ωt early in a run),
+        // relative to each value, so the zeros of sin and cos are checked too. Measured: 2
+        // against glibc 2.36's sin and cos; the bound allows the oracle its own last place.
+        const double worst = worstOfError(2000000, [](int i) { return -20.0 + 2e-5 * i; });
+        QVERIFY2(worst <= kOfBound, show(worst).c_str());
+    }
+
+    void ofAgreesWithTheLibraryUpToItsLimit() {
+        // Random angles of every size up to the reduction limit (an hour at 100 rad/s is
+        // 3.6·10⁵ rad), log-uniform in |θ| and of both signs. Measured: 2 (as above).
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> lg(-30.0, std::log2(SinCos::kReduceLimit));
+        const double worst = worstOfError(1000000, [&](int i) {
+            const double x = std::exp2(lg(rng));
+            return i % 2 ? x : -x;
+        });
+        QVERIFY2(worst <= kOfBound, show(worst).c_str());
+    }
+
+    void ofSpecialValues() {
+        // Exact where the arithmetic is: θ = 0 and tiny θ, where r = θ and the series end in
+        // terms far below θ's last place; and the multiples of π/2 to within their rounding.
+        QCOMPARE(SinCos::of(0.0).s, 0.0);
+        QCOMPARE(SinCos::of(0.0).c, 1.0);
+        QCOMPARE(SinCos::of(1e-200).s, 1e-200);
+        QCOMPARE(SinCos::of(-1e-9).s, std::sin(-1e-9));
+        QCOMPARE(SinCos::of(-1e-9).c, 1.0);
+        for (int k = -8; k <= 8; ++k) {
+            const double x = k * 1.5707963267948966;
+            QVERIFY(ulps(SinCos::of(x).s, std::sin(x)) <= kOfBound);
+            QVERIFY(ulps(SinCos::of(x).c, std::cos(x)) <= kOfBound);
+        }
+    }
+
+    void ofBeyondItsLimitIsTheLibrary() {
+        for (double x : {std::nextafter(SinCos::kReduceLimit, INFINITY), -3e6, 1e300, -1e17}) {
+            QCOMPARE(SinCos::of(x).s, std::sin(x));
+            QCOMPARE(SinCos::of(x).c, std::cos(x));
+        }
+        for (double x : {std::nan(""), double(INFINITY), -double(INFINITY)}) {
             const SinCos sc = SinCos::of(x);
-            QCOMPARE(sc.s, std::sin(x));
-            QCOMPARE(sc.c, std::cos(x));
+            QVERIFY(std::isnan(sc.s) && std::isnan(sc.c));
         }
     }
 
@@ -64,27 +125,28 @@ class TestJointTrig : public QObject {
     }
 
     void shiftedIsExactForSmallSteps() {
-        // The RK4 stages' typical offsets, |δ| ≤ 1e-3: measured 1.5 ulps.
+        // The RK4 stages' typical offsets, |δ| ≤ 1e-3: measured 1.5 ulps, as for all |δ|
+        // (the bound of 3 leaves the library its own last place, as kOfBound does).
         const double worst = worstShiftError(3.5, 1e-3, 400);
-        QVERIFY2(worst <= 2.0, show(worst).c_str());
+        QVERIFY2(worst <= 3.0, show(worst).c_str());
     }
 
     void zeroShiftChangesNothing() {
         for (double x : {-2.0, 0.0, 0.7, 3.0}) {
-            const SinCos at = SinCos::of(x), same = at.shifted(x, 0.0);
+            const SinCos at = SinCos::library(x), same = at.shifted(x, 0.0);
             QCOMPARE(same.s, at.s);
             QCOMPARE(same.c, at.c);
         }
     }
 
-    void largeStepsFallBackToTheLibrary() {
-        // Beyond the series' range (and for a non-finite δ) shifted() is the library's.
+    void largeStepsFallBackToOf() {
+        // Beyond the series' range (and for a non-finite δ) shifted() is of(θ + δ).
         const double theta = 0.4;
         const SinCos at = SinCos::of(theta);
         for (double delta : {0.0626, -0.5, 3.0}) {
-            const SinCos got = at.shifted(theta, delta);
-            QCOMPARE(got.s, std::sin(theta + delta));
-            QCOMPARE(got.c, std::cos(theta + delta));
+            const SinCos got = at.shifted(theta, delta), want = SinCos::of(theta + delta);
+            QCOMPARE(got.s, want.s);
+            QCOMPARE(got.c, want.c);
         }
         const SinCos nan = at.shifted(theta, std::nan(""));
         QVERIFY(std::isnan(nan.s) && std::isnan(nan.c));
@@ -102,8 +164,8 @@ class TestJointTrig : public QObject {
     }
 
     void plantStepsLikeAnRk4OnTheLibrarySines() {
-        // An independent RK4 step written here on ArmModel::acceleration(x, Γ), which takes
-        // the library's sines at every stage, against one plant step, which shifts them, from
+        // An independent RK4 step written here that takes the C library's sines at every
+        // stage, against one plant step, which shifts its own (SinCos::of) ones, from
         // each state of 10 s at 1 kHz under a torque that swings the arm fast. One step at a
         // time: over a whole run the arm's chaotic motion would grow rounding exponentially.
         // Measured: max |Δq| 0, |Δq̇| 1.8e-15 rad/s (one ulp at 15 rad/s): rounding only.
@@ -137,5 +199,5 @@ class TestJointTrig : public QObject {
     }
 };
 
-QTEST_APPLESS_MAIN(TestJointTrig)
-#include "test_joint_trig.moc"
+QTEST_APPLESS_MAIN(TestSinCos)
+#include "test_sin_cos.moc"
