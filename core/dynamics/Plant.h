@@ -36,7 +36,7 @@ struct PlantParams {
 
 /// Advances the arm's state under a generalized force in the paper's absolute coordinates.
 class Plant {
-public:
+  public:
     virtual ~Plant() = default;
     /// Places the arm at x, at rest in the integrator's memory.
     virtual void reset(const ArmState& x) = 0;
