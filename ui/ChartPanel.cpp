@@ -15,8 +15,11 @@ namespace {
 const QColor kJoint1(0x1f, 0x77, 0xb4);
 const QColor kJoint2(0xd6, 0x27, 0x28);
 
-// Fits the y axis to the shown points with a small margin; a flat curve gets a unit span.
-void fitY(Plot& plot, const std::vector<QList<QPointF>>& curves, bool xToo) {
+// Pixels per min/max column of the time charts.
+constexpr int kColumnPixels = 2;
+
+// The padded extent of the curves' y (and x) values; a flat curve gets a small span.
+AxisRanges fit(const std::vector<QList<QPointF>>& curves) {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     double xlo = lo, xhi = -lo;
     for (const auto& c : curves)
@@ -37,11 +40,8 @@ void fitY(Plot& plot, const std::vector<QList<QPointF>>& curves, bool xToo) {
         b += m;
     };
     pad(lo, hi);
-    plot.setYRange(lo, hi);
-    if (xToo) {
-        pad(xlo, xhi);
-        plot.setXRange(xlo, xhi, true);
-    }
+    pad(xlo, xhi);
+    return {xlo, xhi, lo, hi};
 }
 
 }  // namespace
@@ -79,41 +79,46 @@ const char* ChartPanel::stem(Chart c) {
 }
 
 void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double t1) {
-    // A min/max pair per column of 2 px: as many points as the line has pixels,
-    // which is what Qt Charts can replace and draw at 30+ frames per second.
-    const int columns = std::max(100, plots_[Positions]->widget()->width() / 2);
-    auto series = [&](SampleValue v) { return decimateMinMax(samples, v, t0, t1, columns); };
-    std::vector<QList<QPointF>> q{series([](const Sample& s) { return s.q[0]; }),
-                                  series([](const Sample& s) { return s.qd[0]; }),
-                                  series([](const Sample& s) { return s.q[1]; }),
-                                  series([](const Sample& s) { return s.qd[1]; })};
-    std::vector<QList<QPointF>> e{series([](const Sample& s) { return s.e[0]; }),
-                                  series([](const Sample& s) { return s.e[1]; })};
-    std::vector<QList<QPointF>> tau{series([](const Sample& s) { return s.tau[0]; }),
-                                    series([](const Sample& s) { return s.tau[1]; })};
-    std::vector<QList<QPointF>> S{series([](const Sample& s) { return s.s[0]; }),
-                                  series([](const Sample& s) { return s.s[1]; })};
+    // A min/max pair per 2-px column of each chart's plot area: as many points as
+    // the line has pixels, which is what Qt Charts can replace and draw at 30+
+    // frames per second, and every column's extremes stay visible.
+    auto columns = [&](Chart c) { return std::max(100, plots_[c]->plotWidth() / kColumnPixels); };
+    static constexpr SampleValue kPositions[] = {
+        [](const Sample& s) { return s.q[0]; }, [](const Sample& s) { return s.qd[0]; },
+        [](const Sample& s) { return s.q[1]; }, [](const Sample& s) { return s.qd[1]; }};
+    // Errors, torques and S: the three small charts share a width, so one pass
+    // over the samples serves their six curves.
+    static constexpr SampleValue kSmall[] = {
+        [](const Sample& s) { return s.e[0]; },   [](const Sample& s) { return s.e[1]; },
+        [](const Sample& s) { return s.tau[0]; }, [](const Sample& s) { return s.tau[1]; },
+        [](const Sample& s) { return s.s[0]; },   [](const Sample& s) { return s.s[1]; }};
+    std::vector<QList<QPointF>> data[ChartCount];
+    data[Positions] = decimateMinMax(samples, kPositions, t0, t1, columns(Positions));
+    const int small = std::min({columns(Errors), columns(Torques), columns(Sliding)});
+    std::vector<QList<QPointF>> six = decimateMinMax(samples, kSmall, t0, t1, small);
+    for (int c = Errors, k = 0; c <= Sliding; ++c, k += 2)
+        data[c] = {std::move(six[k]), std::move(six[k + 1])};
     const int phasePoints = std::max(200, plots_[Phase]->widget()->width());
-    std::vector<QList<QPointF>> ph{decimateStride(
-                                       samples, [](const Sample& s) { return s.e[0]; },
-                                       [](const Sample& s) { return s.de[0]; }, phasePoints),
-                                   decimateStride(
-                                       samples, [](const Sample& s) { return s.e[1]; },
-                                       [](const Sample& s) { return s.de[1]; }, phasePoints)};
-    const std::vector<QList<QPointF>>* data[] = {&q, &e, &tau, &S, &ph};
+    data[Phase] = {decimateStride(
+                       samples, [](const Sample& s) { return s.e[0]; },
+                       [](const Sample& s) { return s.de[0]; }, phasePoints),
+                   decimateStride(
+                       samples, [](const Sample& s) { return s.e[1]; },
+                       [](const Sample& s) { return s.de[1]; }, phasePoints)};
     for (int c = 0; c < ChartCount; ++c) {
-        Plot& p = *plots_[c];
-        // Axes first, then the points: Qt Charts recomputes a series' geometry on
-        // every change, so this order computes the new points once per frame.
-        if (c != Phase) p.setXRange(t0, t1);
-        fitY(p, *data[c], c == Phase);
-        for (int i = 0; i < p.seriesCount(); ++i) p.setPoints(i, (*data[c])[i]);
+        AxisRanges r = fit(data[c]);
+        if (c != Phase) r.x0 = t0, r.x1 = t1;
+        plots_[c]->setFrame(data[c], r, c == Phase);
     }
 }
 
 void ChartPanel::clear() {
     for (auto& p : plots_)
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+}
+
+void ChartPanel::flushChanges() {
+    for (auto& p : plots_) p->flushChanges();
 }
 
 qsizetype ChartPanel::totalPoints() const {

@@ -27,6 +27,9 @@ class ChartPanel : public QWidget {
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
     void clear();
+    /// Hands every chart's queued changes to its widget now, so that a synchronous
+    /// paint right after draws them (the window's timed frames).
+    void flushChanges();
 
     [[nodiscard]] Plot& plot(Chart c) const { return *plots_.at(c); }
     /// File-name stem of a chart, e.g. "positions".

@@ -5,6 +5,7 @@
 #include <QList>
 #include <QPointF>
 #include <span>
+#include <vector>
 
 #include "sim/Sample.h"
 
@@ -13,10 +14,19 @@ namespace sa::ui {
 /// Reads one value of a sample, e.g. [](const Sample& s) { return s.e[0]; }.
 using SampleValue = double (*)(const Sample&);
 
-/// Min/max per pixel column: the samples in [t0, t1] are split into `columns`
-/// equal time buckets and each bucket contributes its smallest and largest
-/// value, in time order, so spikes (chattering) survive decimation.
-/// At most 2 × columns points; every sample when there are fewer than that.
+/// Min/max per pixel column, for several values of the same samples in one pass
+/// over them. A column is (t1 − t0) / columns seconds wide and columns sit on a
+/// fixed time grid, column k = ⌊t · (columns / (t1 − t0))⌋, so a scrolling window
+/// keeps its columns from frame to frame and the curve does not shimmer. Each
+/// column contributes its smallest and largest value, in time order, so spikes
+/// (chattering) survive decimation. The samples with t in [t0, t1] touch at most
+/// columns + 1 columns: at most 2 × (columns + 1) points per value, and every
+/// sample when there are no more than 2 × columns of them.
+std::vector<QList<QPointF>> decimateMinMax(std::span<const Sample> samples,
+                                           std::span<const SampleValue> values, double t0,
+                                           double t1, int columns);
+
+/// The same for one value.
 QList<QPointF> decimateMinMax(std::span<const Sample> samples, SampleValue value, double t0,
                               double t1, int columns);
 

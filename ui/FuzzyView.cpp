@@ -1,5 +1,6 @@
 #include "FuzzyView.h"
 
+#include <QEvent>
 #include <QPainter>
 #include <QPainterPath>
 #include <algorithm>
@@ -11,6 +12,12 @@ const QColor kUpper(0x1f, 0x77, 0xb4);
 const QColor kFootprint(0x1f, 0x77, 0xb4, 50);
 const QColor kInput(0xd6, 0x27, 0x28);
 constexpr int kCurveSamples = 200;
+
+// Where u (rad) and a membership grade mu fall in the rectangle of an input.
+QPointF toPixel(const QRectF& r, double domain, double u, double mu) {
+    const double d = domain * 1.15;
+    return {r.left() + (u + d) / (2 * d) * r.width(), r.bottom() - mu * r.height()};
+}
 
 bool sameFuzzy(const FuzzyModelParams& a, const FuzzyModelParams& b) {
     return a.setsPerJoint == b.setsPerJoint && a.footprint == b.footprint && a.domain == b.domain &&
@@ -34,6 +41,7 @@ void FuzzyView::setModel(const ArmParams& nominal, const FuzzyModelParams& param
     params_ = params;
     model_ = std::make_unique<FuzzyNominalModel>(nominal, params);
     error_ = approximationError(*model_, nominal, params.domain, 41);
+    sets_ = QPixmap();
     setInputs(q1_, q2_);
 }
 
@@ -44,12 +52,9 @@ void FuzzyView::setInputs(double q1, double q2) {
     update();
 }
 
-void FuzzyView::drawInput(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets, double x,
-                          const QString& name) const {
+void FuzzyView::drawSets(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets) const {
     const double d = params_.domain * 1.15;
-    auto px = [&](double u, double mu) {
-        return QPointF(r.left() + (u + d) / (2 * d) * r.width(), r.bottom() - mu * r.height());
-    };
+    auto px = [&](double u, double mu) { return toPixel(r, params_.domain, u, mu); };
     p.setPen(palette().mid().color());
     p.drawLine(px(-d, 0), px(d, 0));
     for (const It2Set& s : sets) {
@@ -73,9 +78,12 @@ void FuzzyView::drawInput(QPainter& p, const QRectF& r, const std::vector<It2Set
         p.strokePath(upper, QPen(kUpper, 1.5));
         p.strokePath(lower, QPen(kUpper, 1.0, Qt::DashLine));
     }
+}
+
+void FuzzyView::drawInput(QPainter& p, const QRectF& r, double x, const QString& name) const {
     const double xc = std::clamp(x, -params_.domain, params_.domain);
     p.setPen(QPen(kInput, 1.5));
-    p.drawLine(px(xc, 0), px(xc, 1.05));
+    p.drawLine(toPixel(r, params_.domain, xc, 0), toPixel(r, params_.domain, xc, 1.05));
     p.setPen(palette().text().color());
     p.drawText(QRectF(r.left(), r.top() - 16, r.width(), 16), Qt::AlignLeft,
                tr("%1 = %2 rad  (upper solid, lower dashed)").arg(name).arg(x, 0, 'f', 3));
@@ -101,14 +109,30 @@ void FuzzyView::drawFirings(QPainter& p, const QRectF& r) const {
     }
 }
 
+void FuzzyView::changeEvent(QEvent* e) {
+    if (e->type() == QEvent::PaletteChange || e->type() == QEvent::StyleChange) sets_ = QPixmap();
+    QWidget::changeEvent(e);
+}
+
 void FuzzyView::paintEvent(QPaintEvent*) {
-    QPainter p(this);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.fillRect(rect(), palette().base());
     const double m = 8, h = (height() - 5 * 20 - 2 * m) / 3.0;
     const double w = width() - 2 * m;
-    drawInput(p, QRectF(m, 20, w, h), model_->rules().setsA(), q1_, "q₁");
-    drawInput(p, QRectF(m, 2 * 20 + h, w, h), model_->rules().setsB(), q2_, "q₂");
+    const QRectF in1(m, 20, w, h), in2(m, 2 * 20 + h, w, h);
+    const qreal dpr = devicePixelRatioF();
+    if (sets_.size() != size() * dpr || sets_.devicePixelRatio() != dpr) {
+        sets_ = QPixmap(size() * dpr);
+        sets_.setDevicePixelRatio(dpr);
+        sets_.fill(palette().base().color());
+        QPainter bg(&sets_);
+        bg.setRenderHint(QPainter::Antialiasing);
+        drawSets(bg, in1, model_->rules().setsA());
+        drawSets(bg, in2, model_->rules().setsB());
+    }
+    QPainter p(this);
+    p.drawPixmap(0, 0, sets_);
+    p.setRenderHint(QPainter::Antialiasing);
+    drawInput(p, in1, q1_, "q₁");
+    drawInput(p, in2, q2_, "q₂");
     drawFirings(p, QRectF(m, 3 * 20 + 2 * h, w, h));
     // The model's error against the exact nominal one, here and over the domain.
     const Vec2 q(q1_, q2_);

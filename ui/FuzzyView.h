@@ -4,6 +4,7 @@
 /// inputs with the footprint of uncertainty shaded, the current inputs, each
 /// rule's firing interval, and the model's error against the exact one.
 
+#include <QPixmap>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -26,10 +27,11 @@ class FuzzyView : public QWidget {
 
   protected:
     void paintEvent(QPaintEvent*) override;
+    void changeEvent(QEvent* e) override;
 
   private:
-    void drawInput(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets, double x,
-                   const QString& name) const;
+    void drawSets(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets) const;
+    void drawInput(QPainter& p, const QRectF& r, double x, const QString& name) const;
     void drawFirings(QPainter& p, const QRectF& r) const;
 
     ArmParams nominal_;
@@ -38,6 +40,9 @@ class FuzzyView : public QWidget {
     ModelError error_;
     double q1_ = 0.0, q2_ = 0.0;
     std::vector<Firing> firings_;
+    // The membership functions do not move while the arm does: drawn once per
+    // model and size, then copied under each frame's inputs and firings.
+    QPixmap sets_;
 };
 
 }  // namespace sa::ui

@@ -2,11 +2,12 @@
 
 #include <QCloseEvent>
 #include <QComboBox>
-#include <QSignalBlocker>
+#include <QCoreApplication>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
@@ -198,12 +199,31 @@ void MainWindow::refreshFrame() {
     }
     updateStatus();
     if (synchronousFrames_) {
-        // What a frame changes, drawn now: the charts, the views and the status bar.
-        for (QWidget* w : {static_cast<QWidget*>(charts_), static_cast<QWidget*>(arm_),
-                           static_cast<QWidget*>(fuzzy_), static_cast<QWidget*>(statusBar())})
-            w->repaint();
+        // What a frame changed, laid out, drawn and timed now: pending layouts (the
+        // status bar's), then the charts hand their queued changes to their views (a
+        // chart scene's repaint is otherwise queued past this point, and went untimed),
+        // then the update request Qt would send at its next paint draws the window's
+        // whole dirty region -- the charts, the arm, the fuzzy view, the status bar --
+        // each once.
+        inFrame_ = true;
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        charts_->flushChanges();
+        QEvent paint(QEvent::UpdateRequest);
+        QCoreApplication::sendEvent(this, &paint);
+        inFrame_ = false;
         frameMs_.push_back(frame.nsecsElapsed() * 1e-6);
     }
+}
+
+bool MainWindow::event(QEvent* e) {
+    // refreshFrame() sends an UpdateRequest of its own: that one is the frame's.
+    if (!synchronousFrames_ || inFrame_ || e->type() != QEvent::UpdateRequest)
+        return QMainWindow::event(e);
+    QElapsedTimer paint;
+    paint.start();
+    const bool done = QMainWindow::event(e);
+    deferredMs_.push_back(paint.nsecsElapsed() * 1e-6);
+    return done;
 }
 
 void MainWindow::updateStatus() {

@@ -58,6 +58,10 @@ class MainWindow : public QMainWindow {
     void setSynchronousFrames(bool on) { synchronousFrames_ = on; }
     /// Wall time of each frame so far, ms (recorded only with synchronous frames).
     [[nodiscard]] const std::vector<double>& frameTimes() const { return frameMs_; }
+    /// Wall time of each deferred repaint between frames (Qt's queued updates, e.g. a
+    /// chart scene's own), ms; recorded only with synchronous frames. Part of the
+    /// window's painting cost that frameTimes() does not see.
+    [[nodiscard]] const std::vector<double>& deferredPaintTimes() const { return deferredMs_; }
 
     [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
     [[nodiscard]] const RunHistory& history() const { return history_; }
@@ -76,6 +80,7 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* e) override;
+    bool event(QEvent* e) override;
 
   private:
     void buildPanels();
@@ -99,7 +104,8 @@ class MainWindow : public QMainWindow {
     std::array<JointMetrics, 2> metrics_{};
     bool dirty_ = true;
     bool synchronousFrames_ = false;
-    std::vector<double> frameMs_;
+    bool inFrame_ = false;
+    std::vector<double> frameMs_, deferredMs_;
     double windowSeconds_ = kDefaultWindowSeconds;
 
     // The measured real-time factor: (wall, sim) pairs over the last second.

@@ -8,10 +8,16 @@
 #include <QPointF>
 #include <QString>
 #include <memory>
+#include <span>
 
 class QWidget;
 
 namespace sa::ui {
+
+/// The ranges of a chart's axes.
+struct AxisRanges {
+    double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+};
 
 /// A chart of a few named curves with linear axes. Drawn by raster painting,
 /// never OpenGL, so offscreen runs and exports work.
@@ -22,9 +28,22 @@ class Plot {
     virtual int addSeries(const QString& name, const QColor& color, bool dashed = false) = 0;
     /// Replaces the whole curve at once (one replace() per frame).
     virtual void setPoints(int series, const QList<QPointF>& points) = 0;
-    /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis).
+    /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis,
+    /// whose ticks stay at round times while the range slides).
     virtual void setXRange(double min, double max, bool nice = false) = 0;
+    /// Rounded to tick-friendly ends; the axis is only laid out again when those change.
     virtual void setYRange(double min, double max) = 0;
+    /// One frame: both ranges, then every curve (curves[i] for series i), so each
+    /// curve's geometry is computed once per frame rather than once per change.
+    virtual void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
+                          bool niceX = false) = 0;
+    /// The axes' ranges as shown (after rounding).
+    [[nodiscard]] virtual AxisRanges ranges() const = 0;
+    /// Hands the chart's queued changes (layout, scene updates) to its widget now,
+    /// so that a synchronous paint right after draws them.
+    virtual void flushChanges() = 0;
+    /// Width of the area the curves are drawn in, px (the widget's before the first layout).
+    [[nodiscard]] virtual int plotWidth() const = 0;
     [[nodiscard]] virtual qsizetype pointCount(int series) const = 0;
     /// The curve as last set (tests compare what a frame plotted).
     [[nodiscard]] virtual QList<QPointF> points(int series) const = 0;

@@ -48,12 +48,14 @@ FrameProfile profileFrames(MainWindow& w, double seconds) {
     w.setRunning(false);
     p.simSeconds = w.simTime() - t0;
     p.frameMs = w.frameTimes();
+    p.deferredPaintMs = w.deferredPaintTimes();
     w.setSynchronousFrames(false);
     return p;
 }
 
 void printFrameProfile(const FrameProfile& p) {
     printStats("frame time", p.frameMs);
+    printStats("deferred repaints between frames", p.deferredPaintMs);
     std::printf("frames per second: %.1f over %.2f s wall (%.2f s simulated)\n",
                 double(p.frameMs.size()) / std::max(p.wallSeconds, 1e-9), p.wallSeconds,
                 p.simSeconds);

@@ -12,6 +12,7 @@ class MainWindow;
 /// Frame statistics, ms; fps = frames / wall seconds.
 struct FrameProfile {
     std::vector<double> frameMs;
+    std::vector<double> deferredPaintMs;  ///< Qt's queued repaints outside the frames
     double wallSeconds = 0.0;
     double simSeconds = 0.0;
 };
