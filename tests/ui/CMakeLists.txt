@@ -3,3 +3,5 @@ slidingarm_add_test(test_ui_window SOURCES test_window.cpp
   LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
 slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_charts SOURCES test_charts.cpp
+  LIBS slidingarm_ui LABELS ui)
