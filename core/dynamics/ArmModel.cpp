@@ -36,22 +36,6 @@ Vec2 ArmModel::acceleration(const ArmState& x, const Vec2& torque) const {
     return acceleration(x, JointTrig::of(x.q), torque);
 }
 
-Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig, const Vec2& torque) const {
-    // inertia(), coriolis() and gravity() written out on the given sines: RK4 calls this
-    // four times per step. C11 = C22 = 0.
-    const double a = p_.m2 * p_.l1 * p_.l2;
-    const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * trig.cosDiff();
-    const double m22 = p_.m2 * p_.l2 * p_.l2;
-    const double s = a * -trig.sinDiff();  // a sin(q2 − q1)
-    const double c21 = (form_ == CoriolisForm::Correct ? s : -s) * x.dq(0);
-    const Vec2 cdq(-s * x.dq(1) * x.dq(1), c21 * x.dq(0));
-    const Vec2 g(-(p_.m1 + p_.m2) * p_.l1 * p_.g * trig.q1.s, -p_.m2 * p_.l2 * p_.g * trig.q2.s);
-    const Vec2 rhs = torque - cdq - g;
-    // M is 2×2 symmetric positive definite: solve by its explicit inverse.
-    const double invDet = 1.0 / (m11 * m22 - m12 * m12);
-    return {(m22 * rhs(0) - m12 * rhs(1)) * invDet, (m11 * rhs(1) - m12 * rhs(0)) * invDet};
-}
-
 double ArmModel::energy(const ArmState& x) const {
     const double kinetic = 0.5 * x.dq.dot(inertia(x.q) * x.dq);
     // Heights of the tips above the shoulder: y = l cos q (q from the upward vertical).

@@ -43,4 +43,26 @@ class ArmModel {
     CoriolisForm form_;
 };
 
+inline Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig,
+                                   const Vec2& torque) const {
+    // q̈ = M⁻¹ (Γ − G − C q̇) with inertia(), coriolis() and gravity() written out on the
+    // given sines. Inline: RK4 calls it four times per step, each stage waiting on the last.
+    // C11 = C22 = 0 and C q̇ = (−s q̇2², ±s q̇1²), s = a sin(q2 − q1) (± by the Coriolis form),
+    // so q̈ = M⁻¹ (Γ − G) + s M⁻¹ (q̇2², ∓q̇1²): everything but the squares of q̇ comes from q
+    // alone, and the stages' chain through q̇ is a few operations long.
+    const double a = p_.m2 * p_.l1 * p_.l2;
+    const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * trig.cosDiff();
+    const double m22 = p_.m2 * p_.l2 * p_.l2;
+    const double s = a * -trig.sinDiff();                                      // a sin(q2 − q1)
+    const double sign = form_ == CoriolisForm::Correct ? 1.0 : -1.0;           // of C21 (NOTES §1)
+    const double r0 = torque(0) + (p_.m1 + p_.m2) * p_.l1 * p_.g * trig.q1.s;  // Γ1 − G1
+    const double r1 = torque(1) + p_.m2 * p_.l2 * p_.g * trig.q2.s;            // Γ2 − G2
+    // M is 2×2 symmetric positive definite: its explicit inverse.
+    const double invDet = 1.0 / (m11 * m22 - m12 * m12);
+    const double ks = invDet * s;
+    const double w0 = x.dq(0) * x.dq(0), w1 = x.dq(1) * x.dq(1);
+    return {invDet * (m22 * r0 - m12 * r1) + (ks * m22 * w1 + ks * sign * m12 * w0),
+            invDet * (m11 * r1 - m12 * r0) - (ks * sign * m11 * w0 + ks * m12 * w1)};
+}
+
 }  // namespace sa

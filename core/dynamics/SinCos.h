@@ -65,19 +65,30 @@ struct SinCos {
 
     /// Largest |δ| that shifted() handles by its series; larger steps call of(θ + δ).
     static constexpr double kSeriesLimit = 0.0625;
+    /// Up to this |δ| (the RK4 stages' offsets below ~8 rad/s at 1 kHz) shorter series do.
+    static constexpr double kShortSeriesLimit = 0.0078125;
 
     /// sin and cos of θ + δ given those of θ: sin δ and cos δ by their Taylor series,
-    /// then the angle-addition formulas. For |δ| ≤ 1/16 the series' remainders are below
-    /// 3e-19 (δ¹¹/11! and δ¹⁰/10!), so the result differs from the library's sin and cos
-    /// of θ + δ by a few units in the last place: the rounding of this arithmetic.
+    /// then the angle-addition formulas. The series stop where their remainders fall below
+    /// 4e-19: δ⁷/7! and δ⁸/8! for |δ| ≤ 2⁻⁷, δ¹¹/11! and δ¹⁰/10! for |δ| ≤ 1/16. So the
+    /// result differs from the library's sin and cos of θ + δ by a few units in the last
+    /// place: the rounding of this arithmetic.
     [[nodiscard]] SinCos shifted(double theta, double delta) const {
-        if (!(std::abs(delta) <= kSeriesLimit)) return of(theta + delta);
-        // sin δ = δ (1 − δ²/3! + δ⁴/5! − δ⁶/7! + δ⁸/9!) and
-        // cos δ − 1 = −δ²/2! + δ⁴/4! − δ⁶/6! + δ⁸/8!, in Estrin's scheme as above.
-        const double d2 = delta * delta, d4 = d2 * d2, d8 = d4 * d4;
-        const double sd = delta * ((1.0 - d2 * (1.0 / 6)) + d4 * (1.0 / 120 - d2 * (1.0 / 5040)) +
-                                   d8 * (1.0 / 362880));
-        const double cdm1 = d2 * -0.5 + d4 * (1.0 / 24 - d2 * (1.0 / 720)) + d8 * (1.0 / 40320);
+        const double d2 = delta * delta, d4 = d2 * d2;
+        double sd = 0.0, cdm1 = 0.0;  // sin δ and cos δ − 1, in Estrin's scheme as above
+        if (std::abs(delta) <= kShortSeriesLimit) {
+            // sin δ = δ (1 − δ²/3! + δ⁴/5!),  cos δ − 1 = −δ²/2! + δ⁴/4! − δ⁶/6!
+            sd = delta * ((1.0 - d2 * (1.0 / 6)) + d4 * (1.0 / 120));
+            cdm1 = d2 * -0.5 + d4 * (1.0 / 24 - d2 * (1.0 / 720));
+        } else if (std::abs(delta) <= kSeriesLimit) {
+            // two terms more of each: + δ⁸/9! − δ⁶/7! (sin), + δ⁸/8! (cos)
+            const double d8 = d4 * d4;
+            sd = delta * ((1.0 - d2 * (1.0 / 6)) + d4 * (1.0 / 120 - d2 * (1.0 / 5040)) +
+                          d8 * (1.0 / 362880));
+            cdm1 = d2 * -0.5 + d4 * (1.0 / 24 - d2 * (1.0 / 720)) + d8 * (1.0 / 40320);
+        } else {
+            return of(theta + delta);  // a large or non-finite step
+        }
         // cos δ − 1 rather than cos δ keeps the small correction separate from the 1.
         return {s + (s * cdm1 + c * sd), c + (c * cdm1 - s * sd)};
     }

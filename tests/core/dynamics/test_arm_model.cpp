@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Cholesky>
+
 #include "Tolerance.h"
 #include "dynamics/ArmModel.h"
 
@@ -125,6 +127,25 @@ class TestArmModel : public QObject {
             SA_COMPARE_NEAR(energyRate(good, x, torque), power, 1e-6);
             const double gain = 2.0 * a * std::sin(x.q(1) - x.q(0)) * x.dq(0) * x.dq(0) * x.dq(1);
             SA_COMPARE_NEAR(energyRate(printed, x, torque), power + gain, 1e-6);
+        }
+    }
+
+    void accelerationSolvesTheEquationOfMotion() {
+        // The hot path's written-out q̈ against M(q) q̈ = Γ − C(q, q̇) q̇ − G(q) solved by
+        // Eigen from inertia(), coriolis() and gravity(), for both Coriolis forms.
+        for (CoriolisForm form : {CoriolisForm::Correct, CoriolisForm::AsPrinted}) {
+            const ArmModel m(unequalArm(), form);
+            std::mt19937 rng(11);
+            std::uniform_real_distribution<double> u(-4.0, 4.0);
+            for (int i = 0; i < 200; ++i) {
+                const ArmState x{Vec2(u(rng), u(rng)), Vec2(3.0 * u(rng), 3.0 * u(rng))};
+                const Vec2 torque(5.0 * u(rng), 5.0 * u(rng));
+                const Vec2 rhs = torque - m.coriolis(x.q, x.dq) * x.dq - m.gravity(x.q);
+                const Vec2 want = m.inertia(x.q).ldlt().solve(rhs);
+                const Vec2 got = m.acceleration(x, torque);
+                for (int j = 0; j < 2; ++j)
+                    SA_COMPARE_NEAR(got(j), want(j), 1e-12 * (1.0 + want.cwiseAbs().maxCoeff()));
+            }
         }
     }
 };
