@@ -6,7 +6,10 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
 #include <thread>
+
+#include "bench/Machine.h"
 
 #include "cli/Runner.h"
 #include "dynamics/BulletPlant.h"
@@ -208,17 +211,25 @@ bool Options::wants(const std::string& group) const {
     return only.empty() || std::find(only.begin(), only.end(), group) != only.end();
 }
 
-std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o) {
+std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o, int* cpuUsed) {
     std::vector<Figure> out;
-    if (o.wants("floor")) out.push_back(floorStep(s, o));
-    for (bool record : {true, false}) {
-        if (o.wants("step") || o.wants("step-bullet"))
-            out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000, record));
-        if (o.wants("step") || o.wants("step-analytic"))
-            out.push_back(simulationStep(s, PlantKind::Analytic, o, 20000, record));
+    {
+        const CpuPin pin(o.cpu);
+        if (o.cpu >= 0 && pin.cpu() != o.cpu)
+            throw std::invalid_argument("--cpu = " + std::to_string(o.cpu) +
+                                        ": not a CPU this process may run on");
+        if (cpuUsed) *cpuUsed = pin.cpu();
+        if (o.wants("floor")) out.push_back(floorStep(s, o));
+        for (bool record : {true, false}) {
+            if (o.wants("step") || o.wants("step-bullet"))
+                out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000, record));
+            if (o.wants("step") || o.wants("step-analytic"))
+                out.push_back(simulationStep(s, PlantKind::Analytic, o, 20000, record));
+        }
+        if (o.wants("controllers")) controllers(s, o, out);
+        if (o.wants("reducers")) reducers(s, o, out);
     }
-    if (o.wants("controllers")) controllers(s, o, out);
-    if (o.wants("reducers")) reducers(s, o, out);
+    // After the pin: the compare's threads inherit the affinity of the thread that starts them.
     if (o.wants("compare")) out.push_back(compareWall(s, o));
     return out;
 }

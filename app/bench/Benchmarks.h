@@ -27,12 +27,17 @@ struct Options {
     /// Groups to run: "floor", "step" (or one plant: "step-bullet", "step-analytic"),
     /// "controllers", "reducers", "compare"; empty = all.
     std::vector<std::string> only;
+    /// The CPU for the single-thread figures; −1: the one the bench starts on.
+    int cpu = -1;
     [[nodiscard]] bool wants(const std::string& group) const;
 };
 
 /// Runs the chosen groups on scenario `s` (the paper's Table I case), appending figures.
-/// Batch sizes are fixed, so the work (and its instruction count) is repeatable.
-std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o);
+/// Batch sizes are fixed, so the work (and its instruction count) is repeatable. Every
+/// figure but the compare runs pinned to one CPU (CpuPin), whose number goes to *cpuUsed
+/// (−1 if it could not be pinned); the compare runs on all of them. Throws
+/// std::invalid_argument when o.cpu names a CPU this process may not run on.
+std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o, int* cpuUsed = nullptr);
 
 /// The figure with this key, or nullptr.
 const Figure* find(const std::vector<Figure>& figures, const std::string& key);

@@ -1,7 +1,12 @@
 #include "bench/Machine.h"
 
+#include <cstring>
 #include <fstream>
 #include <thread>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
 
 namespace sa::bench {
 
@@ -28,5 +33,30 @@ Machine describeMachine() {
     m.loadBefore = loadAverage();
     return m;
 }
+
+#ifdef __linux__
+CpuPin::CpuPin(int cpu) {
+    static_assert(sizeof(cpu_set_t) <= sizeof old_, "old_ holds a cpu_set_t");
+    cpu_set_t old;
+    if (sched_getaffinity(0, sizeof old, &old) != 0) return;
+    std::memcpy(old_, &old, sizeof old);
+    const int target = cpu >= 0 ? cpu : sched_getcpu();
+    if (target < 0 || target >= CPU_SETSIZE) return;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(target, &one);
+    if (sched_setaffinity(0, sizeof one, &one) == 0) cpu_ = target;
+}
+
+CpuPin::~CpuPin() {
+    if (cpu_ < 0) return;
+    cpu_set_t old;
+    std::memcpy(&old, old_, sizeof old);
+    sched_setaffinity(0, sizeof old, &old);
+}
+#else
+CpuPin::CpuPin(int) {}
+CpuPin::~CpuPin() = default;
+#endif
 
 }  // namespace sa::bench

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 #include "bench/Benchmarks.h"
@@ -84,6 +85,8 @@ QByteArray toJson(const bench::Machine& m, const QString& spec, bool quick,
     j.value(m.cpu);
     j.key("cores");
     j.value(m.cores);
+    j.key("pinnedCpu");
+    j.value(m.pinnedCpu);
     for (const auto& [name, load] :
          {std::pair{"loadBefore", m.loadBefore}, std::pair{"loadAfter", m.loadAfter}}) {
         j.key(name);
@@ -132,9 +135,14 @@ QByteArray toJson(const bench::Machine& m, const QString& spec, bool quick,
 
 void printText(const bench::Machine& m, const QString& spec, const std::vector<bench::Figure>& fs,
                const std::vector<Derived>& ds) {
-    std::printf("slidingarm bench %s: %s, %d cores, load %.2f %.2f %.2f -> %.2f %.2f %.2f\n\n",
+    std::printf("slidingarm bench %s: %s, %d cores, load %.2f %.2f %.2f -> %.2f %.2f %.2f\n",
                 qPrintable(spec), m.cpu.c_str(), m.cores, m.loadBefore[0], m.loadBefore[1],
                 m.loadBefore[2], m.loadAfter[0], m.loadAfter[1], m.loadAfter[2]);
+    if (m.pinnedCpu >= 0)
+        std::printf("single-thread figures pinned to CPU %d; the compare uses every CPU\n\n",
+                    m.pinnedCpu);
+    else
+        std::printf("single-thread figures not pinned to one CPU\n\n");
     std::printf("%-22s %23s %23s  %s\n", "", "CPU time: median", "wall: median", "");
     std::printf("%-22s %23s %23s  %s\n", "figure", "[p10, p90]", "[p10, p90]", "what");
     for (const bench::Figure& f : fs) {
@@ -179,6 +187,10 @@ int benchCommand(const QStringList& args) {
          QStringLiteral("Comma-separated groups: floor, step (or step-bullet, step-analytic), "
                         "controllers, reducers, compare (default: all)."),
          QStringLiteral("a,b,...")});
+    p.addOption({QStringLiteral("cpu"),
+                 QStringLiteral("Run every figure but the compare on this CPU (default: the "
+                                "one the bench starts on; the CPUs of a VM can differ in speed)."),
+                 QStringLiteral("N")});
     if (const auto code = parseOrExit(p, args, "bench")) return *code;
     if (p.positionalArguments().size() > 1) {
         printError(QStringLiteral("bench: expects at most one SCENARIO"));
@@ -201,6 +213,16 @@ int benchCommand(const QStringList& args) {
             o.only.push_back(name);
         }
     }
+    if (p.isSet(QStringLiteral("cpu"))) {
+        bool ok = false;
+        o.cpu = p.value(QStringLiteral("cpu")).toInt(&ok);
+        if (!ok || o.cpu < 0) {
+            printError(
+                QStringLiteral("command line: --cpu = \"%1\": must be a CPU number, 0 or more")
+                    .arg(p.value(QStringLiteral("cpu"))));
+            return kExitBadInput;
+        }
+    }
     io::ScenarioFile file;
     try {
         file = io::loadScenario(spec);
@@ -214,7 +236,13 @@ int benchCommand(const QStringList& args) {
     }
 
     bench::Machine m = bench::describeMachine();
-    const std::vector<bench::Figure> fs = bench::runBenchmarks(file.scenario, o);
+    std::vector<bench::Figure> fs;
+    try {
+        fs = bench::runBenchmarks(file.scenario, o, &m.pinnedCpu);
+    } catch (const std::invalid_argument& e) {
+        printError(QStringLiteral("command line: %1").arg(QString::fromStdString(e.what())));
+        return kExitBadInput;
+    }
     m.loadAfter = bench::loadAverage();
     const std::vector<Derived> ds = derive(fs, file.scenario.loop.rate);
     if (p.isSet(QStringLiteral("json"))) {

@@ -8,3 +8,8 @@ target_compile_definitions(test_cli PRIVATE
   SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>"
   SLIDINGARM_SCHEMA_FILE="${PROJECT_SOURCE_DIR}/resources/scenario.schema.json"
   SLIDINGARM_VERSION="${PROJECT_VERSION}")
+
+# `slidingarm bench`, functionally (no timing is asserted).
+slidingarm_add_test(test_bench_cli SOURCES test_bench_cli.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_bench_cli slidingarm)
+target_compile_definitions(test_bench_cli PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
