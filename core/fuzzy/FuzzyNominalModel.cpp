@@ -188,10 +188,9 @@ NominalTerms FuzzyNominalModel::evaluate(const Vec2& q, const Vec2& dq) const {
     } else {
         // The exact reducers sort by consequent: one reduction per entry. M11 and M22 are
         // the same in every rule, so their convex combination is that value.
-        std::array<double, kMaxFuzzyRules> y12, y1, y2;
+        std::array<double, kMaxFuzzyRules> y1, y2;
         bool fired = false;
         for (std::size_t i = 0; i < n; ++i) {
-            y12[i] = local_[i].m12;
             y1[i] = lines_.g1Offset[i] + lines_.g1Slope[i] * q(0);
             y2[i] = lines_.g2Offset[i] + lines_.g2Slope[i] * q(1);
             fired = fired || up[i] > 0.0;
@@ -202,7 +201,7 @@ NominalTerms FuzzyNominalModel::evaluate(const Vec2& q, const Vec2& dq) const {
         };
         m11 = fired ? local_[0].m11 : 0.0;
         m22 = fired ? local_[0].m22 : 0.0;
-        m12 = reduce(y12);
+        m12 = reduce(lines_.m12);  // the rules' M12, already laid out as an array
         g1 = reduce(y1);
         g2 = reduce(y2);
     }
