@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <stdexcept>
-#include <thread>
 
 #include "bench/Machine.h"
 
-#include "cli/Runner.h"
+#include "run/ParallelRunner.h"
 #include "dynamics/BulletPlant.h"
 #include "fuzzy/FuzzyNominalModel.h"
 #include "sim/Reference.h"
@@ -163,27 +161,12 @@ void reducers(const Scenario& s, const Options& o, std::vector<Figure>& out) {
 }
 
 // The work of `slidingarm compare`: every controller, one thread per core, each run with
-// its own plant and controller, as CompareCommand's runAll does (without file output).
+// its own plant and controller, through the same parallel runner (without file output).
 Figure compareWall(const Scenario& s, const Options& o) {
     const auto kinds = allControllers();
-    const auto once = [&] {
-        std::vector<cli::RunResult> results(kinds.size());
-        std::atomic<std::size_t> next{0};
-        auto worker = [&] {
-            for (std::size_t i = next++; i < kinds.size(); i = next++) {
-                Scenario run = s;
-                run.control.controller.kind = kinds[i];
-                results[i] = cli::simulate(run);
-            }
-        };
-        const std::size_t n =
-            std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kinds.size());
-        std::vector<std::thread> threads;
-        for (std::size_t t = 1; t < n; ++t) threads.emplace_back(worker);
-        worker();
-        for (auto& t : threads) t.join();
-        return results.front().joints[0].rmsError;
-    };
+    std::vector<Scenario> scenarios(kinds.size(), s);
+    for (std::size_t i = 0; i < kinds.size(); ++i) scenarios[i].control.controller.kind = kinds[i];
+    const auto once = [&] { return runAll(scenarios).front().joints[0].rmsError; };
     // One whole compare per sample, in s: wall time, and CPU time of every thread.
     const int warmup = o.quick ? 0 : 1, reps = o.quick ? 1 : 5;
     std::vector<double> cpu, wall;

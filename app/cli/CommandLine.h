@@ -11,7 +11,7 @@
 #include <span>
 #include <string>
 
-#include "cli/Runner.h"
+#include "run/Runner.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::cli {

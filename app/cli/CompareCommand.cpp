@@ -4,15 +4,14 @@
 #include <QDir>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdio>
-#include <thread>
 #include <vector>
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "cli/Interrupt.h"
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/Number.h"
@@ -21,25 +20,11 @@ namespace sa::cli {
 
 namespace {
 
-// Runs one scenario per controller on up to hardware_concurrency threads. Each run
-// owns its plant and controller, so results do not depend on the schedule.
+// One scenario per controller, run on every core (run/ParallelRunner.h).
 std::vector<RunResult> runAll(const Scenario& base, const std::vector<ControllerKind>& kinds) {
-    std::vector<RunResult> results(kinds.size());
-    std::atomic<std::size_t> next{0};
-    auto worker = [&] {
-        for (std::size_t i = next++; i < kinds.size(); i = next++) {
-            Scenario s = base;
-            s.control.controller.kind = kinds[i];
-            results[i] = simulate(s);
-        }
-    };
-    const std::size_t n =
-        std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1, kinds.size());
-    std::vector<std::thread> threads;
-    for (std::size_t t = 1; t < n; ++t) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
-    return results;
+    std::vector<Scenario> scenarios(kinds.size(), base);
+    for (std::size_t i = 0; i < kinds.size(); ++i) scenarios[i].control.controller.kind = kinds[i];
+    return sa::runAll(scenarios);
 }
 
 // A run an interruption kept from starting.

@@ -6,7 +6,7 @@
 #include <QByteArray>
 #include <QString>
 
-#include "cli/Runner.h"
+#include "run/Runner.h"
 
 namespace sa::cli {
 

@@ -9,7 +9,7 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "cli/Interrupt.h"
+#include "run/Interrupt.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/TrajectoryCsv.h"

@@ -3,7 +3,7 @@
 /// The analytic model M(q) q̈ + C(q, q̇) q̇ + G(q) = Γ of the two-link arm (eq. 4).
 
 #include "dynamics/ArmParams.h"
-#include "dynamics/JointTrig.h"
+#include "math/JointTrig.h"
 #include "dynamics/Types.h"
 
 namespace sa {

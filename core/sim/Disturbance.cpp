@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-#include "dynamics/SinCos.h"
+#include "math/SinCos.h"
 
 namespace sa {
 

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string>
 
-#include "dynamics/SinCos.h"
+#include "math/SinCos.h"
 #include "sim/Number.h"
 
 namespace sa {

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "dynamics/AnalyticPlant.h"
-#include "dynamics/JointTrig.h"
+#include "math/JointTrig.h"
 
 namespace {
 

@@ -1,9 +1,9 @@
 #pragma once
 /// @file Interrupt.h
-/// SIGINT and SIGTERM during a headless run: the run stops at its next control
+/// SIGINT and SIGTERM during a headless run (run, compare, bench): the run stops at its next control
 /// step and the command decides what to write (nothing, or --keep-partial).
 
-namespace sa::cli {
+namespace sa {
 
 /// Installs handlers for SIGINT and SIGTERM that only record the signal; a
 /// second signal of the same kind ends the process at once (the default action).
@@ -20,4 +20,4 @@ void installInterruptHandlers();
     return 128 + signal;
 }
 
-}  // namespace sa::cli
+}  // namespace sa

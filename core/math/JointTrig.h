@@ -5,7 +5,7 @@
 /// start's sines by the angle-addition formulas (SinCos::shifted) costs a handful of
 /// multiplications instead of three more sine evaluations per stage.
 
-#include "dynamics/SinCos.h"
+#include "math/SinCos.h"
 #include "dynamics/Types.h"
 
 namespace sa {

@@ -10,7 +10,7 @@
 #include "sim/Metrics.h"
 #include "sim/Simulation.h"
 
-namespace sa::cli {
+namespace sa {
 
 /// Everything a run reports.
 struct RunResult {
@@ -30,7 +30,7 @@ struct RunResult {
 
 /// Runs s (already validated) to its duration or its divergence, handing every
 /// recorded sample to onSample when given. Deterministic: no clocks, no shared state.
-/// Stops early, with interruptedBy set, once a signal was caught (cli/Interrupt.h).
+/// Stops early, with interruptedBy set, once a signal was caught (run/Interrupt.h).
 RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample = {});
 
-}  // namespace sa::cli
+}  // namespace sa

@@ -1,9 +1,9 @@
-#include "cli/Interrupt.h"
+#include "run/Interrupt.h"
 
 #include <atomic>
 #include <csignal>
 
-namespace sa::cli {
+namespace sa {
 
 namespace {
 // Written by the handler, read by every run's loop: a lock-free atomic is
@@ -38,4 +38,4 @@ const char* signalName(int signal) {
     }
 }
 
-}  // namespace sa::cli
+}  // namespace sa

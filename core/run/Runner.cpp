@@ -1,11 +1,11 @@
-#include "cli/Runner.h"
+#include "run/Runner.h"
 
 #include <cstdio>
 
-#include "cli/Interrupt.h"
+#include "run/Interrupt.h"
 #include "sim/Reference.h"
 
-namespace sa::cli {
+namespace sa {
 
 RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample) {
     // The CLI streams samples itself, so the core's recorder keeps none (cap 0):
@@ -45,4 +45,4 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     return r;
 }
 
-}  // namespace sa::cli
+}  // namespace sa

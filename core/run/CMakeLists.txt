@@ -1,0 +1,1 @@
+target_sources(slidingarm_core PRIVATE Interrupt.cpp ParallelRunner.cpp Runner.cpp)

@@ -1,0 +1,22 @@
+# The non-GUI Qt layer: scenario files, CSV, atomic writes (Qt Core only). Below ui/
+# and app/, above core/.
+add_library(slidingarm_io STATIC)
+slidingarm_target_settings(slidingarm_io)
+target_include_directories(slidingarm_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(slidingarm_io PUBLIC slidingarm::core Qt6::Core)
+target_sources(slidingarm_io PRIVATE
+  AtomicFile.cpp
+  JsonWriter.cpp
+  ScenarioIo.cpp
+  ScenarioJson.cpp
+  ScenarioSchema.cpp
+  TrajectoryCsv.cpp)
+
+# The presets, embedded as :/scenarios/<name>.json. Through the target (an object
+# library in a static build) the resources are registered without Q_INIT_RESOURCE.
+set(SLIDINGARM_PRESETS paper-sine.json paper-square.json paper-table1.json)
+list(TRANSFORM SLIDINGARM_PRESETS PREPEND ${PROJECT_SOURCE_DIR}/resources/scenarios/)
+qt_add_resources(slidingarm_io slidingarm_presets
+  PREFIX /scenarios
+  BASE ${PROJECT_SOURCE_DIR}/resources/scenarios
+  FILES ${SLIDINGARM_PRESETS})
