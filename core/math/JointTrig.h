@@ -6,7 +6,7 @@
 /// multiplications instead of three more sine evaluations per stage.
 
 #include "math/SinCos.h"
-#include "dynamics/Types.h"
+#include "math/Vec.h"
 
 namespace sa {
 
