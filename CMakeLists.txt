@@ -18,7 +18,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: the pkg-config module carries both the
 # BT_USE_DOUBLE_PRECISION define and the *-float64 libraries, so they cannot
-# be mixed up (NOTES §2).
+# be mixed up (docs/model.md §2).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 
 add_subdirectory(core)

@@ -1,4 +1,4 @@
-# Install rules, desktop integration and CPack (issue 7). Processed after app/,
+# Install rules, desktop integration and CPack. Processed after app/,
 # so the slidingarm target exists here.
 include(GNUInstallDirs)
 

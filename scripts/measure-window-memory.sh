@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the window offscreen through one simulated hour as fast as possible and
-# prints its resident set once a second (issue 5's memory target).
+# prints its resident set once a second (the memory figure of docs/performance.md).
 # Usage: scripts/measure-window-memory.sh [path/to/slidingarm]
 set -euo pipefail
 bin=${1:-build/release/app/slidingarm}

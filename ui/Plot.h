@@ -1,7 +1,7 @@
 #pragma once
 /// @file Plot.h
 /// The project's own small chart interface. Qt Charts is deprecated from Qt 6.10
-/// in favour of Qt Graphs (NOTES §5): only QtChartsPlot.cpp knows which one draws.
+/// in favour of Qt Graphs (docs/model.md §5): only QtChartsPlot.cpp knows which one draws.
 
 #include <QColor>
 #include <QList>

@@ -84,7 +84,7 @@ class QtChartsPlot final : public Plot {
         pen.setWidthF(kPenWidth);
         if (dashed) pen.setStyle(Qt::DashLine);
         s->setPen(pen);
-        s->setUseOpenGL(false);  // raster: offscreen runs and grabs need it (NOTES §5)
+        s->setUseOpenGL(false);  // raster: offscreen runs and grabs need it (docs/model.md §5)
         chart_->addSeries(s);
         s->attachAxis(x_);
         s->attachAxis(y_);

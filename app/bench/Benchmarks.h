@@ -1,6 +1,6 @@
 #pragma once
 /// @file Benchmarks.h
-/// The measurements of `slidingarm bench` (issue 5): the physics floor, the full control
+/// The measurements of `slidingarm bench`: the physics floor, the full control
 /// step on both plants, each controller and each type reducer alone, and a whole compare.
 /// Qt-free: everything here runs on the core (and the command line's runner).
 

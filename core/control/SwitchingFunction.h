@@ -1,6 +1,6 @@
 #pragma once
 /// @file SwitchingFunction.h
-/// The discontinuity of the reaching law and its smooth replacements (NOTES §4).
+/// The discontinuity of the reaching law and its smooth replacements (docs/model.md §4).
 
 #include <string_view>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file Tsmc.h
-/// Terminal sliding mode control, s = ė + b|e|^γ sign(e), 0 < γ < 1 (NOTES §4).
+/// Terminal sliding mode control, s = ė + b|e|^γ sign(e), 0 < γ < 1 (docs/model.md §4).
 
 #include <memory>
 

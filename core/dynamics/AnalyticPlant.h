@@ -11,7 +11,7 @@ namespace sa {
 
 /// RK4 on ArmModel with step h = dt / substeps. With CoriolisForm::Correct it is the
 /// "analytic" plant; with CoriolisForm::AsPrinted it integrates the paper's printed
-/// equations literally (the "paper" plant), which gain energy without torque (NOTES §1).
+/// equations literally (the "paper" plant), which gain energy without torque (docs/model.md §1).
 class AnalyticPlant final : public Plant {
   public:
     /// Throws ValidationError ("plant.substeps") unless 1 ≤ substeps ≤ 100.

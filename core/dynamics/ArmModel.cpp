@@ -20,7 +20,7 @@ Mat2 ArmModel::coriolis(const Vec2& q, const Vec2& dq) const {
     // The paper's (cos q1 sin q2 − sin q1 cos q2) is sin(q2 − q1).
     const double s = a * std::sin(q(1) - q(0));
     // C12 = −a sin(q2 − q1) q̇2 (printed as the first "C11"). The Lagrangian gives
-    // C21 = +a sin(q2 − q1) q̇1; the paper prints a minus sign (NOTES §1).
+    // C21 = +a sin(q2 − q1) q̇1; the paper prints a minus sign (docs/model.md §1).
     const double c21 = (form_ == CoriolisForm::Correct ? s : -s) * dq(0);
     Mat2 C;
     C << 0.0, -s * dq(1), c21, 0.0;

@@ -8,7 +8,7 @@
 
 namespace sa {
 
-/// Which Coriolis matrix to use (NOTES §1).
+/// Which Coriolis matrix to use (docs/model.md §1).
 enum class CoriolisForm {
     Correct,    ///< from the Lagrangian: C21 = +a sin(q2 − q1) q̇1; conserves energy
     AsPrinted,  ///< the paper's printed C21 = −a sin(q2 − q1) q̇1; gains energy without torque
@@ -54,7 +54,7 @@ inline Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig,
     const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * trig.cosDiff();
     const double m22 = p_.m2 * p_.l2 * p_.l2;
     const double s = a * -trig.sinDiff();                                      // a sin(q2 − q1)
-    const double sign = form_ == CoriolisForm::Correct ? 1.0 : -1.0;           // of C21 (NOTES §1)
+    const double sign = form_ == CoriolisForm::Correct ? 1.0 : -1.0;           // of C21 (docs/model.md §1)
     const double r0 = torque(0) + (p_.m1 + p_.m2) * p_.l1 * p_.g * trig.q1.s;  // Γ1 − G1
     const double r1 = torque(1) + p_.m2 * p_.l2 * p_.g * trig.q2.s;            // Γ2 − G2
     // M is 2×2 symmetric positive definite: its explicit inverse.

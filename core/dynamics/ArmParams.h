@@ -33,7 +33,7 @@ struct UncertaintyParams {
 };
 
 /// The plant's true parameters: the nominal ones perturbed by the uncertainty.
-/// Scaling both masses by 1+p gives exactly ΔM = p M0, ΔC = p C0, ΔG = p G0 (NOTES §1).
+/// Scaling both masses by 1+p gives exactly ΔM = p M0, ΔC = p C0, ΔG = p G0 (docs/model.md §1).
 ArmParams perturbed(const ArmParams& nominal, const UncertaintyParams& u);
 
 }  // namespace sa

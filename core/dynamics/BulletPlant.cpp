@@ -12,7 +12,7 @@ namespace {
 // A point mass has no rotational inertia; a tiny positive one keeps Bullet's
 // articulated inertias well formed while changing M by ~1e-12 relative.
 constexpr btScalar kPointInertia = 1e-12;
-// Bullet clamps every joint rate to 100 rad/s by default (NOTES §2); the real arm has no such
+// Bullet clamps every joint rate to 100 rad/s by default (docs/model.md §2); the real arm has no such
 // limit.
 constexpr btScalar kNoVelocityLimit = BT_LARGE_FLOAT;
 // The arm swings in the x–y plane with y up. q is measured from the upward vertical with the tip
@@ -37,7 +37,7 @@ struct BulletPlant::World {
     }
 
     void setState(const ArmState& x) {
-        // Bullet's revolute angles are relative: θ1 = q1, θ2 = q2 − q1 (NOTES §2).
+        // Bullet's revolute angles are relative: θ1 = q1, θ2 = q2 − q1 (docs/model.md §2).
         body->setJointPos(0, x.q(0));
         body->setJointPos(1, x.q(1) - x.q(0));
         body->setJointVel(0, x.dq(0));
@@ -80,7 +80,7 @@ void BulletPlant::build() {
     body->setupRevolute(1, arm_.m2, inertia, 0, btQuaternion::getIdentity(), kJointAxis, zero,
                         btVector3(0, arm_.l2, 0), true);
     body->finalizeMultiDof();
-    // Bullet's defaults that would bend the dynamics (NOTES §2).
+    // Bullet's defaults that would bend the dynamics (docs/model.md §2).
     body->setLinearDamping(0);
     body->setAngularDamping(0);
     body->setCanSleep(false);

@@ -12,7 +12,7 @@
 namespace sa {
 
 /// Two revolute links with point masses at their tips in a btMultiBodyDynamicsWorld
-/// (NOTES §2). Bullet's joint angles are relative (θ1 = q1, θ2 = q2 − q1); this class
+/// (docs/model.md §2). Bullet's joint angles are relative (θ1 = q1, θ2 = q2 − q1); this class
 /// converts to and from the paper's absolute coordinates. Bullet's integrator is
 /// semi-implicit Euler (first order) unless `rk4` selects btMultiBody's own RK4 integration
 /// (useRK4Integration: fourth order, about ten times the cost per step); `substeps` internal

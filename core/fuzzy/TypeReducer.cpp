@@ -1,4 +1,4 @@
-// Type reduction of an interval type-2 rule base (paper, section II; NOTES §3).
+// Type reduction of an interval type-2 rule base (paper, section II; docs/model.md §3).
 //
 // Every reducer here works on rules i = 1..N with consequent interval
 // [yl_i, yr_i] and firing interval [lower_i, upper_i], 0 <= lower_i <= upper_i.

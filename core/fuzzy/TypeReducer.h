@@ -7,7 +7,7 @@
 
 namespace sa {
 
-/// The type reducers on offer (NOTES §3).
+/// The type reducers on offer (docs/model.md §3).
 enum class TypeReducerKind {
     Paper,         ///< eq. (1)–(2): lower firings with w_l, upper firings with w_r
     KarnikMendel,  ///< exact centre-of-sets interval, iterative KM

@@ -17,8 +17,9 @@ struct SinCos {
     double s = 0.0;
     double c = 1.0;
 
-    /// Largest |θ| of() reduces itself: k = round(2θ/π) then fits in 21 bits, so k times
-    /// each 33-bit part of π/2 below is exact.
+    /// Largest |θ| of() reduces itself: |k| = |round(2θ/π)| ≤ 667,544 then fits in 20 bits,
+    /// and the high and middle parts of π/2 below have 31 and 32 significant bits, so
+    /// k times either (at most 52 bits) is exact in a double.
     static constexpr double kReduceLimit = 1048576.0;
 
     /// sin θ and cos θ. θ = k π/2 + r with |r| ≤ π/4, r computed with π/2 split in three

@@ -1,4 +1,4 @@
-# Packaging checks (issue 7): the desktop file and metainfo validators, the
+# Packaging checks: the desktop file and metainfo validators, the
 # committed icons, an install into a temporary prefix that runs the installed
 # binary, and the .deb and .tar.gz built by CPack with their contents.
 # Everything runs as CMake scripts, so only the validators are extra tools.

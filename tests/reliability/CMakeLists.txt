@@ -1,4 +1,4 @@
-# Reliability (issue 6): bad input, faults (divergence, failing writes, signals) and load.
+# Reliability: bad input, faults (divergence, failing writes, signals) and load.
 # test_bad_input and test_cli_faults run the built executable through QProcess.
 foreach(t test_bad_input test_cli_faults)
   slidingarm_add_test(${t} SOURCES ${t}.cpp LIBS slidingarm_io LABELS reliability app TIMEOUT 600)

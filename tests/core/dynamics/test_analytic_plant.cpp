@@ -1,5 +1,5 @@
 // The RK4 plants: energy conservation with zero torque for the correct model, energy gain
-// for the paper's printed equations (NOTES §1), no allocation per step, reset and setArm.
+// for the paper's printed equations (docs/model.md §1), no allocation per step, reset and setArm.
 #include <QTest>
 
 #include <atomic>
@@ -56,7 +56,7 @@ class TestAnalyticPlant : public QObject {
     }
 
     void paperEquationsGainEnergy() {
-        // The printed C21 sign makes an unforced arm gain energy (NOTES §1). From rest at
+        // The printed C21 sign makes an unforced arm gain energy (docs/model.md §1). From rest at
         // q = (1, 1.5), dt = 1 ms, 10 substeps: E0 = 11.28 J; measured max E = 60.2 J at
         // t = 8.1 s (finite). The correct form holds E to 1e-13 over the same run.
         AnalyticPlant plant(ArmParams{}, CoriolisForm::AsPrinted, 10);

@@ -1,5 +1,5 @@
 // ArmModel against independent facts: symmetry and definiteness of M, the skew symmetry
-// of dM/dt − 2C (NOTES §1), energy from the point masses' Cartesian motion, power balance.
+// of dM/dt − 2C (docs/model.md §1), energy from the point masses' Cartesian motion, power balance.
 #include <QTest>
 
 #include <cmath>

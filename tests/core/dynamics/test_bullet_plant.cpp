@@ -116,7 +116,7 @@ class TestBulletPlant : public QObject {
     }
 
     void openLoopErrorIsFirstOrder() {
-        // Semi-implicit Euler (NOTES §2). Measured: 8.27e-3 rad (1 substep), 4.14e-3 (2),
+        // Semi-implicit Euler (docs/model.md §2). Measured: 8.27e-3 rad (1 substep), 4.14e-3 (2),
         // 2.07e-3 (4), 8.29e-4 (10).
         const double e1 = openLoopError(1), e2 = openLoopError(2), e10 = openLoopError(10);
         QVERIFY2(e1 > 7e-3 && e1 < 1e-2, std::to_string(e1).c_str());
@@ -205,7 +205,7 @@ class TestBulletPlant : public QObject {
 
     void uncertaintyScalesTheMasses() {
         // perturbed() scales both masses by 1 + Δ/100, so M, C and G scale by the same factor
-        // (NOTES §1); the Bullet arm built from them follows the perturbed model.
+        // (docs/model.md §1); the Bullet arm built from them follows the perturbed model.
         const ArmParams nominal{};
         const ArmParams p = sa::perturbed(nominal, sa::UncertaintyParams{10.0, false});
         SA_COMPARE_NEAR(p.m1, 1.1, 1e-15);

@@ -29,7 +29,7 @@ class TestFuzzyEvaluate : public QObject {
     Q_OBJECT
   private slots:
     void paperWeightsByHand() {
-        // NOTES vector A with the crisp consequents Yl: eq. (1)-(2) written out.
+        // docs/model.md §3 vector A with the crisp consequents Yl: eq. (1)-(2) written out.
         const std::vector<double> y{-1, -.5, 0, .5, 1}, L{.1, .4, .6, .2, .05},
             U{.3, .7, .9, .5, .2};
         std::vector<double> w(5);

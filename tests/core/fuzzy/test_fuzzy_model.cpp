@@ -1,4 +1,4 @@
-// The fuzzy nominal model against the exact model (NOTES §1) and its parameter table.
+// The fuzzy nominal model against the exact model (docs/model.md §1) and its parameter table.
 #include <QTest>
 
 #include <algorithm>

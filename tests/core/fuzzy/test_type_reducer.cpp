@@ -1,4 +1,4 @@
-// Type reducers against the NOTES §3 vectors and an exact vertex-enumeration oracle.
+// Type reducers against the docs/model.md §3 vectors and an exact vertex-enumeration oracle.
 #include <QTest>
 
 #include <algorithm>
@@ -167,7 +167,7 @@ class TestTypeReducer : public QObject {
     }
 
     void centroidOfDiscretizedSet() {
-        // NOTES §3: x = 0:0.1:10, UMF = tri(0, 5, 10), LMF = tri(1, 5, 9, height 0.6).
+        // docs/model.md §3: x = 0:0.1:10, UMF = tri(0, 5, 10), LMF = tri(1, 5, 9, height 0.6).
         const sa::Triangle umf{0.0, 5.0, 10.0, 1.0};
         const sa::Triangle lmf{1.0, 5.0, 9.0, 0.6};
         Vec x, lo, up;

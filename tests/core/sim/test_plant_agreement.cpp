@@ -13,7 +13,7 @@ constexpr double kRequired = 1e-3;  // rad
 // Bullet substeps per 1 ms control period that the requirement needs. Measured with this
 // test, which prints the error for 1, 2, 4 and 8 substeps: about 2.6e-4, 1.3e-4, 6.6e-5,
 // 3.3e-5 rad, so one substep (the default) already meets it with a margin of 4; the
-// closed loop corrects most of semi-implicit Euler's drift (NOTES §2: ~9e-3 rad open loop).
+// closed loop corrects most of semi-implicit Euler's drift (docs/model.md §2: ~9e-3 rad open loop).
 constexpr int kBulletSubsteps = 1;
 
 // The paper's case (nftsmc-t2, 10 % uncertainty, disturbance) for 10 s at 1 kHz.
