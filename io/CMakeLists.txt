@@ -4,12 +4,16 @@ add_library(slidingarm_io STATIC)
 slidingarm_target_settings(slidingarm_io)
 target_include_directories(slidingarm_io PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(slidingarm_io PUBLIC slidingarm::core Qt6::Core)
+# RapidJSON (header-only): its SAX reader is strict RFC 8259 and shows every key.
+find_package(RapidJSON 1.1 CONFIG REQUIRED)
+target_include_directories(slidingarm_io SYSTEM PRIVATE ${RAPIDJSON_INCLUDE_DIRS})
 target_sources(slidingarm_io PRIVATE
   AtomicFile.cpp
   JsonWriter.cpp
   ScenarioIo.cpp
   ScenarioJson.cpp
   ScenarioSchema.cpp
+  StrictJson.cpp
   TrajectoryCsv.cpp)
 
 # The presets, embedded as :/scenarios/<name>.json. Through the target (an object

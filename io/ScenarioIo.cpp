@@ -4,9 +4,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
-#include <QJsonParseError>
 
 #include <climits>
 #include <cmath>
@@ -16,6 +14,7 @@
 #include "io/JsonWriter.h"
 #include "io/Number.h"
 #include "io/ScenarioJson.h"
+#include "io/StrictJson.h"
 
 namespace sa::io {
 
@@ -119,20 +118,6 @@ std::vector<std::string_view> sectionNames() {
     return names;
 }
 
-// Line and column of a byte offset, for parse errors.
-std::string position(const QByteArray& json, int offset) {
-    int line = 1, col = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json[i] == '\n') {
-            ++line;
-            col = 1;
-        } else {
-            ++col;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(col);
-}
-
 }  // namespace
 
 ScenarioError::ScenarioError(const QString& file, std::string field, const std::string& message)
@@ -145,16 +130,16 @@ ScenarioFile parseScenario(const QByteArray& json, const QString& origin) {
         throw ScenarioError(
             origin, "",
             "larger than " + std::to_string(kMaxScenarioBytes) + " bytes; a scenario is a few KB");
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError)
-        throw ScenarioError(origin, "",
-                            "not valid JSON at " + position(json, perr.offset) + ": " +
-                                perr.errorString().toStdString());
+    QJsonValue doc;
+    try {
+        doc = parseStrictJson(json);
+    } catch (const JsonSyntaxError& e) {
+        throw ScenarioError(origin, "", e.what());
+    }
     if (!doc.isObject()) throw ScenarioError(origin, "", "must be a JSON object {...}");
 
     ScenarioFile out;
-    const QJsonObject root = doc.object();
+    const QJsonObject root = doc.toObject();
     for (auto it = root.begin(); it != root.end(); ++it) {
         const std::string key = shownKey(it.key());
         const QJsonValue v = it.value();
@@ -169,7 +154,15 @@ ScenarioFile parseScenario(const QByteArray& json, const QString& origin) {
             if (!v.isString())
                 throw ScenarioError(origin, key,
                                     "description = " + describeJson(v) + ": must be a string");
-            out.description = v.toString();
+            const QString text = v.toString();
+            for (const QChar c : text)
+                if (c.category() == QChar::Other_Control || c == QChar::LineSeparator ||
+                    c == QChar::ParagraphSeparator)
+                    throw ScenarioError(origin, key,
+                                        "description = " + describeJson(v) +
+                                            ": must be one line, without line breaks or "
+                                            "control characters");
+            out.description = text;
             continue;
         }
         bool found = false;
@@ -194,6 +187,13 @@ ScenarioFile parseScenario(const QByteArray& json, const QString& origin) {
     return out;
 }
 
+bool isPresetName(const QString& name) {
+    if (name.isEmpty()) return false;
+    for (const QChar c : name)
+        if (!(c.isLetterOrNumber() && c.unicode() < 128) && c != u'-' && c != u'_') return false;
+    return true;
+}
+
 QString presetPath(const QString& name) {
     return kPresetDir + name + QStringLiteral(".json");
 }
@@ -202,7 +202,7 @@ ScenarioFile loadScenario(const QString& spec) {
     QString path = spec;
     if (spec.startsWith(':') && !spec.startsWith(QStringLiteral(":/"))) {
         path = presetPath(spec.mid(1));
-        if (!QFile::exists(path)) {
+        if (!isPresetName(spec.mid(1)) || !QFile::exists(path)) {
             QStringList names;
             for (const auto& p : presets()) names << ':' + p.name;
             throw ScenarioError(

@@ -65,6 +65,9 @@ struct PresetInfo {
 /// The presets embedded in the binary, sorted by name.
 std::vector<PresetInfo> presets();
 
+/// True when `name` can be a preset's name: ASCII letters, digits, '-' and '_' (no path).
+bool isPresetName(const QString& name);
+
 /// Qt resource path of preset `name`.
 QString presetPath(const QString& name);
 

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkgconf
   qt6-base-dev qt6-charts-dev qt6-svg-dev qt6-tools-dev libgl1-mesa-dev
-  libbullet-dev libeigen3-dev
+  libbullet-dev libeigen3-dev rapidjson-dev
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
 )
 if [[ "${1:-}" == "--test" ]]; then

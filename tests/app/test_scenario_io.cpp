@@ -200,6 +200,35 @@ class TestScenarioIo : public QObject {
                                      << "not valid JSON";
         QTest::newRow("trailing comma") << QByteArray(R"({"arm": {"m1": 1,}})") << ""
                                         << "not valid JSON";
+        // Strict RFC 8259: Qt's own reader accepts every one of these.
+        QTest::newRow("duplicate section")
+            << QByteArray("{\"loop\": {\"duration\": 1},\n \"loop\": {\"rate\": 500}}") << ""
+            << "loop: duplicate key at line 2, column 2 (first at line 1, column 2)";
+        QTest::newRow("duplicate field")
+            << QByteArray(R"({"loop": {"duration": "x", "duration": 1}})") << ""
+            << "loop.duration: duplicate key at line 1";
+        QTest::newRow("duplicate schema") << QByteArray(R"({"schema": 2, "schema": 1})") << ""
+                                          << "schema: duplicate key";
+        QTest::newRow("raw TAB in string") << QByteArray("{\"description\": \"a\tb\"}") << ""
+                                           << "a raw control character (U+0009)";
+        QTest::newRow("raw LF in string") << QByteArray("{\"description\": \"a\nb\"}") << ""
+                                          << "not valid JSON at line 1";
+        QTest::newRow("raw NUL") << QByteArray("{\"description\": \"a\0b\"}", 22) << ""
+                                 << "a NUL byte";
+        QTest::newRow("NUL after the object") << QByteArray("{}\0{", 4) << "" << "a NUL byte";
+        QTest::newRow("number 1.") << QByteArray(R"({"loop": {"duration": 1.}})") << ""
+                                   << "not valid JSON";
+        QTest::newRow("number .5") << QByteArray(R"({"loop": {"duration": .5}})") << ""
+                                   << "not valid JSON";
+        QTest::newRow("invalid UTF-8") << QByteArray("{\"description\": \"\xff\"}") << ""
+                                       << "not valid JSON";
+        QTest::newRow("two roots") << QByteArray("{} {}") << "" << "not valid JSON";
+        QTest::newRow("deep nesting")
+            << QByteArray("{\"a\":") + QByteArray(100, '[') + QByteArray(100, ']') + "}" << ""
+            << "nested deeper than 64 levels";
+        QTest::newRow("description with newline")
+            << QByteArray(R"({"description": "two\nlines"})") << "description"
+            << "must be one line";
     }
     void refused() {
         QFETCH(QByteArray, json);
@@ -214,9 +243,7 @@ class TestScenarioIo : public QObject {
             QVERIFY2(!what.contains('\n'), qPrintable(what));
             QCOMPARE(e.file(), QString("bad.json"));
             if (QByteArray(QTest::currentDataTag()) == "overflowing number") {
-                // Qt's parser either refuses the literal or yields infinity; both are refused.
-                QVERIFY2(what.contains("not valid JSON") || what.contains("arm.m1"),
-                         qPrintable(what));
+                QVERIFY2(what.contains("not valid JSON"), qPrintable(what));
                 return;
             }
             QCOMPARE(QString::fromStdString(e.field()), field);
@@ -262,6 +289,18 @@ class TestScenarioIo : public QObject {
         } catch (const ScenarioError& e) {
             QVERIFY2(QString(e.what()).contains("presets are :paper-sine"), e.what());
         }
+        // A preset is a name, never a path into or out of the resources.
+        for (const char* spec : {":../scenarios/paper-sine", ":./paper-sine", ":paper-sine/",
+                                 ":paper sine", ":"}) {
+            try {
+                sa::io::loadScenario(spec);
+                QFAIL(spec);
+            } catch (const ScenarioError& e) {
+                QVERIFY2(QString(e.what()).contains("no such preset"), e.what());
+            }
+        }
+        QVERIFY(sa::io::isPresetName("paper-sine"));
+        QVERIFY(!sa::io::isPresetName("../paper-sine"));
     }
 
     void names() {
