@@ -45,7 +45,7 @@ std::string describeJson(const QJsonValue& v) {
 // quoted with escapes and cut, so a message stays one short line whatever the file holds.
 std::string shownKey(const QString& key) {
     constexpr qsizetype kLongest = 40;
-    bool plain = key.size() <= kLongest && !key.isEmpty();
+    bool plain = key.size() <= kLongest && !key.isEmpty() && key.trimmed() == key;
     for (const QChar c : key) plain = plain && c.isPrint() && c != u'"';
     if (plain) return key.toStdString();
     std::string out = jsonQuoted(key.left(kLongest).toStdString());
@@ -199,6 +199,9 @@ QString presetPath(const QString& name) {
 }
 
 ScenarioFile loadScenario(const QString& spec) {
+    if (spec.trimmed().isEmpty())
+        throw ScenarioError(QStringLiteral("SCENARIO = \"%1\"").arg(spec), "",
+                            "must name a file or a :preset");
     QString path = spec;
     if (spec.startsWith(':') && !spec.startsWith(QStringLiteral(":/"))) {
         path = presetPath(spec.mid(1));

@@ -20,6 +20,31 @@ bool given(const QCommandLineParser& p, const QString& name) {
 }
 }  // namespace
 
+std::string shownValue(const QString& value) {
+    bool plain = !value.isEmpty() && value.trimmed() == value;
+    for (const QChar c : value) plain = plain && c.isPrint() && c != u'"';
+    if (plain) return value.toStdString();
+    std::string out = "\"";
+    for (const QChar c : value) {
+        if (c == u'"' || c == u'\\') {
+            out += '\\';
+            out += static_cast<char>(c.unicode());
+        } else if (c.unicode() < 0x20 || c.unicode() == 0x7f) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c.unicode());
+            out += buf;
+        } else {
+            out += QString(c).toStdString();
+        }
+    }
+    return out + '"';
+}
+
+QString optionError(const QString& option, const QString& value, const QString& rule) {
+    return QStringLiteral("%1 = %2: %3")
+        .arg(option, QString::fromStdString(shownValue(value)), rule);
+}
+
 void printError(const QString& message) {
     std::fprintf(stderr, "slidingarm: %s\n", qPrintable(message));
 }
@@ -36,6 +61,31 @@ std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, c
                        .arg(QString::fromUtf8(name), p.errorText()));
         return kExitBadInput;
     }
+    QStringList seen;
+    for (const QString& n : p.optionNames()) {
+        const QString option = (n.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + n;
+        const QStringList values = p.values(n);
+        if (seen.contains(n)) {
+            printError(QStringLiteral("%1: %2 (see slidingarm %1 --help)")
+                           .arg(QString::fromUtf8(name),
+                                optionError(option, values.isEmpty() ? QString() : values.back(),
+                                            QStringLiteral("given more than once"))));
+            return kExitBadInput;
+        }
+        seen << n;
+        if (!values.isEmpty() && values.front().trimmed().isEmpty()) {
+            printError(QStringLiteral("%1: %2").arg(
+                QString::fromUtf8(name),
+                optionError(option, values.front(), QStringLiteral("must not be empty"))));
+            return kExitBadInput;
+        }
+    }
+    for (const QString& a : p.positionalArguments())
+        if (a.trimmed().isEmpty()) {
+            printError(QStringLiteral("%1: SCENARIO = %2: must name a file or a :preset")
+                           .arg(QString::fromUtf8(name), QString::fromStdString(shownValue(a))));
+            return kExitBadInput;
+        }
     if (p.isSet(help)) {
         // Qt writes the executable's path in the usage line; show the command as typed.
         QString text = p.helpText();
@@ -70,21 +120,26 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     Scenario& s = f.scenario;
     const QString cmdline = QStringLiteral("command line");
     if (given(p, kPlantOption)) {
-        const std::string v = p.value(kPlantOption).toStdString();
-        if (!parsePlantKind(v, s.plant.kind))
+        const QString v = p.value(kPlantOption);
+        if (!parsePlantKind(v.toStdString(), s.plant.kind))
             throw io::ScenarioError(cmdline, "--plant",
-                                    "--plant " + v + ": must be bullet, analytic or paper");
+                                    optionError(QStringLiteral("--plant"), v,
+                                                QStringLiteral("must be bullet, analytic or paper"))
+                                        .toStdString());
     }
     if (given(p, kControllerOption)) {
-        const std::string v = p.value(kControllerOption).toStdString();
-        if (!parseController(v, s.control.controller.kind)) {
+        const QString v = p.value(kControllerOption);
+        if (!parseController(v.toStdString(), s.control.controller.kind)) {
             std::string names;
             for (const ControllerKind k : allControllers()) {
                 if (!names.empty()) names += ", ";
                 names += toString(k);
             }
-            throw io::ScenarioError(cmdline, "--controller",
-                                    "--controller " + v + ": must be one of " + names);
+            throw io::ScenarioError(
+                cmdline, "--controller",
+                optionError(QStringLiteral("--controller"), v,
+                            QStringLiteral("must be one of ") + QString::fromStdString(names))
+                    .toStdString());
         }
     }
     if (given(p, kDurationOption)) {
@@ -92,8 +147,10 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
         const double d = p.value(kDurationOption).toDouble(&ok);
         if (!ok)
             throw io::ScenarioError(cmdline, "--duration",
-                                    "--duration " + p.value(kDurationOption).toStdString() +
-                                        ": must be a number of seconds");
+                                    optionError(QStringLiteral("--duration"),
+                                                p.value(kDurationOption),
+                                                QStringLiteral("must be a number of seconds"))
+                                        .toStdString());
         s.loop.duration = d;
     }
     try {

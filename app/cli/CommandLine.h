@@ -18,6 +18,8 @@ namespace sa::cli {
 
 /// Parses args for subcommand `name`; on --help or --version prints and returns an
 /// exit code, on a usage error prints it and returns kExitBadInput; nullopt to go on.
+/// Refused as usage errors: an option given twice (which one counts would be a guess),
+/// an option with an empty value, an empty positional argument.
 std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name);
 
 /// The options --plant, --duration (and --controller when withController).
@@ -29,6 +31,13 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
 
 /// --out, or slidingarm-out/<scenario name>.
 QString outputDirectory(const QCommandLineParser& p, const QString& spec);
+
+/// A value as a message shows it: as typed, or JSON-quoted when it is empty, has
+/// surrounding space or holds control characters (so " bullet" cannot read as bullet).
+std::string shownValue(const QString& value);
+
+/// "OPTION = VALUE: RULE", the form of every refused option.
+QString optionError(const QString& option, const QString& value, const QString& rule);
 
 /// Prints a message to stderr, one line.
 void printError(const QString& message);

@@ -127,8 +127,15 @@ int compareCommand(const QStringList& args) {
         for (const QString& name : p.value(QStringLiteral("controllers")).split(',')) {
             ControllerKind k{};
             if (!parseController(name.trimmed().toStdString(), k)) {
-                printError(QStringLiteral("command line: --controllers: unknown controller \"%1\"")
-                               .arg(name));
+                std::string names;
+                for (const ControllerKind known : allControllers())
+                    names += (names.empty() ? "" : ", ") + std::string(toString(known));
+                printError(QStringLiteral("command line: ") +
+                           optionError(QStringLiteral("--controllers"),
+                                       p.value(QStringLiteral("controllers")),
+                                       QStringLiteral("unknown controller %1; one of %2")
+                                           .arg(QString::fromStdString(shownValue(name)),
+                                                QString::fromStdString(names))));
                 return kExitBadInput;
             }
             if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);

@@ -294,9 +294,19 @@ class TestCli : public QObject {
         QTest::newRow("duration not a number")
             << QByteArray("{}") << QStringList{"--duration", "abc"} << "--duration";
         QTest::newRow("unknown controller")
-            << QByteArray("{}") << QStringList{"--controller", "pid"} << "--controller pid";
+            << QByteArray("{}") << QStringList{"--controller", "pid"}
+            << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc";
         QTest::newRow("unknown plant")
-            << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant ode";
+            << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant = ode: must be";
+        QTest::newRow("plant with a space")
+            << QByteArray("{}") << QStringList{"--plant", " bullet"} << "--plant = \" bullet\": must";
+        QTest::newRow("option twice")
+            << QByteArray("{}") << QStringList{"--duration", "0.5", "--duration", "0.7"}
+            << "--duration = 0.7: given more than once";
+        QTest::newRow("out twice") << QByteArray("{}") << QStringList{"--out", "elsewhere"}
+                                   << "--out = elsewhere: given more than once";
+        QTest::newRow("empty option value")
+            << QByteArray("{}") << QStringList{"--plant", ""} << "--plant = \"\": must not be empty";
         QTest::newRow("unknown option")
             << QByteArray("{}") << QStringList{"--frobnicate"} << "frobnicate";
     }
@@ -321,7 +331,17 @@ class TestCli : public QObject {
         QVERIFY2(p.err.contains(":paper-table1"), qPrintable(p.err));
         const Result c = slidingarm({"compare", ":paper-sine", "--controllers", "fsmc,pid"});
         QCOMPARE(c.code, 2);
-        QVERIFY2(c.err.contains("pid"), qPrintable(c.err));
+        QVERIFY2(c.err.contains("unknown controller pid; one of nftsmc-t2, nftsmc"),
+                 qPrintable(c.err));
+        // Empty arguments: one line, exit 2, no Qt warning before it.
+        for (const QStringList& args :
+             {QStringList{"run", ""}, QStringList{"compare", ""}, QStringList{"run", " "},
+              QStringList{"run", ":paper-sine", "--out", ""}}) {
+            const Result e = slidingarm(args);
+            QCOMPARE(e.code, 2);
+            QCOMPARE(e.err.count('\n'), 1);
+            QVERIFY2(e.err.startsWith("slidingarm: "), qPrintable(e.err));
+        }
     }
 
     void divergenceExitsWith3AndKeepsTheRecord() {
