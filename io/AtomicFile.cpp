@@ -2,7 +2,8 @@
 
 #include <QDir>
 #include <QFileInfo>
-#include <QSaveFile>
+
+#include "io/StagedFiles.h"
 
 namespace sa::io {
 
@@ -13,19 +14,8 @@ bool makeDirectory(const QString& dir, QString* error) {
 }
 
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error) {
-    if (!makeDirectory(QFileInfo(path).absolutePath(), error)) return false;
-    QSaveFile f(path);
-    // flush() before commit(): Qt 6.4's commit() returns true when its own final
-    // flush fails (a full disk), and renames an empty file over the old one.
-    // cancelWriting() makes commit() drop the temporary file and keep the old one.
-    const bool written =
-        f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size() && f.flush();
-    if (!written) f.cancelWriting();
-    if (!written || !f.commit()) {
-        if (error) *error = path + QStringLiteral(": ") + f.errorString();
-        return false;
-    }
-    return true;
+    StagedFiles file;
+    return file.stage(path, bytes, error) && file.commit(error);
 }
 
 }  // namespace sa::io

@@ -7,7 +7,8 @@
 
 namespace sa::io {
 
-/// Writes bytes to path through QSaveFile, creating the parent directory.
+/// Writes bytes to a temporary file beside path, syncs it and renames it into place,
+/// creating the parent directory (io/StagedFiles.h for several files at once).
 /// Returns false and sets *error ("path: reason") on failure.
 bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* error);
 

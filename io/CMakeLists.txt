@@ -13,6 +13,7 @@ target_sources(slidingarm_io PRIVATE
   ScenarioIo.cpp
   ScenarioJson.cpp
   ScenarioSchema.cpp
+  StagedFiles.cpp
   StrictJson.cpp
   TrajectoryCsv.cpp)
 

@@ -52,7 +52,7 @@ QString scenarioName(const QString& spec);
 /// Complete JSON of every field, in table order: a saved file documents itself.
 QByteArray scenarioToJson(const Scenario& s, const QString& description = {});
 
-/// Writes scenarioToJson atomically (QSaveFile). Returns false and sets *error on failure.
+/// Writes scenarioToJson atomically (io/AtomicFile.h). Returns false and sets *error on failure.
 bool saveScenario(const QString& path, const Scenario& s, const QString& description,
                   QString* error);
 

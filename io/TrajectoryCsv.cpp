@@ -80,23 +80,31 @@ bool TrajectoryCsvWriter::flush() {
     return ok;
 }
 
-bool TrajectoryCsvWriter::commitAs(const QString& path, QString* error) {
+bool TrajectoryCsvWriter::stageAs(StagedFiles& files, const QString& path, QString* error) {
     if (!file_.isOpen()) return fail(path, QStringLiteral("not open"), error);
     ok_ = flush() && ok_;
     if (!ok_) return fail(path, why_.isEmpty() ? file_.errorString() : why_, error);
     // The data reaches the disk before the name does, so a crash cannot leave
     // a whole-looking file with missing rows.
-    if (::fsync(file_.handle()) != 0)
-        return fail(path, QString::fromLocal8Bit(std::strerror(errno)), error);
+    if (::fsync(file_.handle()) != 0) return fail(path, systemError(errno), error);
     file_.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup |
                          QFileDevice::ReadOther);
-    const QByteArray from = QFile::encodeName(file_.fileName());
-    const QByteArray to = QFile::encodeName(QFileInfo(path).absoluteFilePath());
+    const QString temporary = file_.fileName();
     file_.close();
-    if (std::rename(from.constData(), to.constData()) != 0)  // atomic, replaces an old file
-        return fail(path, QString::fromLocal8Bit(std::strerror(errno)), error);
-    file_.setAutoRemove(false);
+    file_.setAutoRemove(false);  // `files` owns it now
+    files.adopt(temporary, path);
     return true;
+}
+
+void TrajectoryCsvWriter::discard() {
+    file_.close();
+    file_.remove();
+    ok_ = false;
+}
+
+bool TrajectoryCsvWriter::commitAs(const QString& path, QString* error) {
+    StagedFiles files;
+    return stageAs(files, path, error) && files.commit(error);
 }
 
 }  // namespace sa::io

@@ -7,6 +7,7 @@
 
 #include <string>
 
+#include "io/StagedFiles.h"
 #include "sim/Sample.h"
 
 namespace sa::io {
@@ -36,6 +37,11 @@ class TrajectoryCsvWriter {
     bool commit(QString* error) { return commitAs(path_, error); }
     /// As commit(), under another name in the same directory (e.g. "trajectory.partial.csv").
     bool commitAs(const QString& path, QString* error);
+    /// Flushes and syncs, then hands the file to `files`, which renames it to `path`
+    /// (same directory) together with the rest of a result; false and *error on failure.
+    bool stageAs(StagedFiles& files, const QString& path, QString* error);
+    /// Removes the temporary file now (the destructor would, later).
+    void discard();
     [[nodiscard]] long rows() const { return rows_; }
 
   private:

@@ -13,7 +13,7 @@
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 #include "cli/MetricsJson.h"
-#include "io/AtomicFile.h"
+#include "io/StagedFiles.h"
 #include "io/Number.h"
 
 namespace sa::cli {
@@ -168,10 +168,12 @@ int compareCommand(const QStringList& args) {
     const QString stem =
         signal != 0 ? QStringLiteral("comparison.partial") : QStringLiteral("comparison");
     QString error;
-    if (!io::writeFileAtomically(QDir(dir).filePath(stem + QStringLiteral(".csv")),
-                                 comparisonCsv(rs), &error) ||
-        !io::writeFileAtomically(QDir(dir).filePath(stem + QStringLiteral(".md")),
-                                 comparisonMarkdown(rs, spec), &error)) {
+    io::StagedFiles table;  // the .csv and the .md replace the old pair together
+    if (!table.stage(QDir(dir).filePath(stem + QStringLiteral(".csv")), comparisonCsv(rs),
+                     &error) ||
+        !table.stage(QDir(dir).filePath(stem + QStringLiteral(".md")),
+                     comparisonMarkdown(rs, spec), &error) ||
+        !table.commit(&error)) {
         printError(error);
         return kExitFailure;
     }

@@ -1,6 +1,7 @@
 // `slidingarm run SCENARIO`: one run, trajectory.csv and metrics.json, a summary.
 #include <QCommandLineParser>
 #include <QDir>
+#include <QFileInfo>
 
 #include <cstdio>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "run/Interrupt.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
+#include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
 
 namespace sa::cli {
@@ -89,6 +91,11 @@ int runCommand(const QStringList& args) {
     const QString dir = outputDirectory(p, spec);
     installInterruptHandlers();  // before the CSV's temporary file exists
     QString error;
+    // The folders this run makes; an interrupted run that writes nothing removes them.
+    QStringList made;
+    for (QString d = QDir::cleanPath(QDir(dir).absolutePath()); !QFileInfo::exists(d);
+         d = QFileInfo(d).path())
+        made << d;
     if (!io::makeDirectory(dir, &error)) {
         printError(error);
         return kExitFailure;
@@ -110,6 +117,8 @@ int runCommand(const QStringList& args) {
     const bool interrupted = r.interruptedBy != 0;
     if (interrupted && !p.isSet(QStringLiteral("keep-partial"))) {
         // csv's temporary file goes with it; files of an earlier run stay as they were.
+        csv.discard();
+        for (const QString& d : made) QDir().rmdir(d);  // only if empty, deepest first
         printError(QStringLiteral("%1: %2 (%3 of %4 steps); nothing written "
                                   "(--keep-partial keeps what was computed)")
                        .arg(spec, QString::fromStdString(r.message))
@@ -123,9 +132,12 @@ int runCommand(const QStringList& args) {
         interrupted ? QStringLiteral("trajectory.partial.csv") : QStringLiteral("trajectory.csv");
     const QString metricsName =
         interrupted ? QStringLiteral("metrics.partial.json") : QStringLiteral("metrics.json");
-    if (!csv.commitAs(QDir(dir).filePath(csvName), &error) ||
-        !io::writeFileAtomically(QDir(dir).filePath(metricsName),
-                                 metricsJson(r, spec, file.description), &error)) {
+    // The CSV and the metrics are one result: both replace the old pair, or neither does.
+    io::StagedFiles result;
+    if (!csv.stageAs(result, QDir(dir).filePath(csvName), &error) ||
+        !result.stage(QDir(dir).filePath(metricsName), metricsJson(r, spec, file.description),
+                      &error) ||
+        !result.commit(&error)) {
         printError(error);
         return kExitFailure;
     }

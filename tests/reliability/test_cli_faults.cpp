@@ -111,6 +111,12 @@ class TestCliFaults : public QObject {
         QCOMPARE(entries(dir.filePath("out")), QStringList({"metrics.json", "trajectory.csv"}));
         QCOMPARE(readAll(dir.filePath("out/trajectory.csv")), QByteArray("earlier run\n"));
         QCOMPARE(readAll(dir.filePath("out/metrics.json")), QByteArray("{\"earlier\": true}\n"));
+
+        // Into folders that did not exist: nothing is left behind, not even the folders.
+        const Outcome fresh = interrupt(
+            {"run", dir.filePath("long.json"), "--out", dir.filePath("new/deeper")}, sig);
+        QCOMPARE(fresh.code, 128 + sig);
+        QVERIFY(!QFileInfo::exists(dir.filePath("new")));
     }
 
     void keepPartialWritesMarkedFiles() {
@@ -205,6 +211,7 @@ class TestCliFaults : public QObject {
             runToEnd({"compare", ":paper-sine", "--controllers", "smc", "--out", out});
         QCOMPARE(c.code, 1);
         QVERIFY2(c.err.contains("comparison.csv: "), qPrintable(c.err));
+        QVERIFY2(c.err.contains("No space left on device"), qPrintable(c.err));
         QCOMPARE(readAll(out + "/comparison.csv"), table);  // still the fsmc table
     }
 
@@ -222,6 +229,37 @@ class TestCliFaults : public QObject {
             runToEnd({"compare", ":paper-sine", "--controllers", "smc", "--out", disk.path()});
         QCOMPARE(c.code, 1);
         QCOMPARE(entries(disk.path()), QStringList({"trajectory.csv"}));
+    }
+
+    // A run's files are one result: when the second cannot take its name (a folder is
+    // in its place), the first is not replaced either.
+    void resultFilesReplaceAllOrNone() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out");
+        QVERIFY(QDir().mkpath(out + "/metrics.json/inside"));
+        writeFile(out + "/trajectory.csv", "earlier run\n");
+        const Outcome o = runToEnd({"run", ":paper-sine", "--duration", "0.5", "--out", out});
+        QCOMPARE(o.code, 1);
+        QVERIFY2(o.err.contains(out + "/metrics.json: "), qPrintable(o.err));
+        QCOMPARE(o.err.count('\n'), 1);
+        QCOMPARE(readAll(out + "/trajectory.csv"), QByteArray("earlier run\n"));
+        QCOMPARE(entries(out), QStringList({"metrics.json", "trajectory.csv"}));  // no leftovers
+
+        // Where there was no CSV before, none is left behind.
+        QVERIFY(QFile::remove(out + "/trajectory.csv"));
+        QCOMPARE(runToEnd({"run", ":paper-sine", "--duration", "0.5", "--out", out}).code, 1);
+        QCOMPARE(entries(out), QStringList({"metrics.json"}));
+
+        // compare's .csv and .md likewise.
+        const QString cmp = dir.filePath("cmp");
+        QVERIFY(QDir().mkpath(cmp + "/comparison.md/inside"));
+        writeFile(cmp + "/comparison.csv", "earlier table\n");
+        const Outcome c = runToEnd(
+            {"compare", ":paper-sine", "--controllers", "smc", "--duration", "0.5", "--out", cmp});
+        QCOMPARE(c.code, 1);
+        QVERIFY2(c.err.contains(cmp + "/comparison.md: "), qPrintable(c.err));
+        QCOMPARE(readAll(cmp + "/comparison.csv"), QByteArray("earlier table\n"));
+        QCOMPARE(entries(cmp), QStringList({"comparison.csv", "comparison.md"}));
     }
 
     void folderThatCannotBeMade() {

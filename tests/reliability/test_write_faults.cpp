@@ -99,6 +99,8 @@ class TestWriteFaults : public QObject {
                      qPrintable(
                          QString("%1 written: %2 bytes").arg(w.name).arg(QFileInfo(path).size())));
             QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
+            // The errno of the failed write, not Qt's "Writing canceled by application".
+            QVERIFY2(error.contains("No space left on device"), qPrintable(error));
             QCOMPARE(readAll(path), QByteArray("earlier\n"));
             QStringList expected{"filler", w.name};  // and no temporary file
             expected.sort();

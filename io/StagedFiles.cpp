@@ -1,0 +1,124 @@
+#include "io/StagedFiles.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sa::io {
+
+namespace {
+
+QByteArray native(const QString& path) {
+    return QFile::encodeName(path);
+}
+
+bool fail(const QString& path, int err, QString* error) {
+    if (error) *error = path + QStringLiteral(": ") + systemError(err);
+    return false;
+}
+
+}  // namespace
+
+QString systemError(int error) {
+    return QString::fromLocal8Bit(std::strerror(error));
+}
+
+QString temporaryTemplate(const QString& path) {
+    const QFileInfo info(path);
+    return QDir(info.absolutePath())
+        .filePath(QStringLiteral(".") + info.fileName() + QStringLiteral(".XXXXXX"));
+}
+
+StagedFiles::~StagedFiles() {
+    for (const Entry& e : entries_)
+        if (!e.replaced) ::unlink(native(e.temporary).constData());
+}
+
+bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* error) {
+    const QFileInfo info(path);
+    if (!QDir().mkpath(info.absolutePath())) {
+        if (error) *error = info.path() + QStringLiteral(": cannot create the directory");
+        return false;
+    }
+    QByteArray name = native(temporaryTemplate(path));
+    const int fd = ::mkstemp(name.data());
+    if (fd < 0) return fail(path, errno, error);
+    entries_.push_back({QFile::decodeName(name), info.absoluteFilePath(), {}, false});
+    const char* p = bytes.constData();
+    qsizetype left = bytes.size();
+    while (left > 0) {
+        const ssize_t n = ::write(fd, p, static_cast<std::size_t>(left));
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            const int err = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            return fail(path, err, error);
+        }
+        p += n;
+        left -= n;
+    }
+    // The data reaches the disk before the name does: a crash cannot leave a
+    // whole-looking file with missing bytes.
+    if (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0) {
+        const int err = errno;
+        ::close(fd);
+        return fail(path, err, error);
+    }
+    if (::close(fd) != 0) return fail(path, errno, error);
+    return true;
+}
+
+void StagedFiles::adopt(const QString& temporary, const QString& path) {
+    entries_.push_back({temporary, QFileInfo(path).absoluteFilePath(), {}, false});
+}
+
+bool StagedFiles::commit(QString* error) {
+    for (Entry& e : entries_) {
+        const QByteArray to = native(e.path);
+        struct stat st {};
+        if (::lstat(to.constData(), &st) == 0 && S_ISREG(st.st_mode)) {
+            // Keep the old file under a second name until every new one is in place.
+            QByteArray backup = native(temporaryTemplate(e.path) + QStringLiteral(".old"));
+            const int fd = ::mkstemps(backup.data(), 4);
+            if (fd < 0 || ::close(fd) != 0 || ::unlink(backup.constData()) != 0 ||
+                ::link(to.constData(), backup.constData()) != 0) {
+                const int err = errno;
+                rollBack();
+                return fail(e.path, err, error);
+            }
+            e.backup = QFile::decodeName(backup);
+        }
+        if (std::rename(native(e.temporary).constData(), to.constData()) != 0) {
+            const int err = errno;
+            if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+            e.backup.clear();
+            rollBack();
+            return fail(e.path, err, error);
+        }
+        e.replaced = true;
+    }
+    for (const Entry& e : entries_)
+        if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+    entries_.clear();
+    return true;
+}
+
+void StagedFiles::rollBack() {
+    for (Entry& e : entries_) {
+        if (!e.replaced) continue;
+        if (e.backup.isEmpty())
+            ::unlink(native(e.path).constData());  // there was no file before
+        else
+            std::rename(native(e.backup).constData(), native(e.path).constData());
+        e.backup.clear();  // `replaced` stays: the temporary file is gone either way
+    }
+}
+
+}  // namespace sa::io
