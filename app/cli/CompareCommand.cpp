@@ -196,6 +196,11 @@ int compareCommand(const QStringList& args) {
     std::printf("\nwrote %s and %s\n",
                 qPrintable(QDir(dir).filePath(stem + QStringLiteral(".csv"))),
                 qPrintable(QDir(dir).filePath(stem + QStringLiteral(".md"))));
+    for (const RunResult& r : rs)
+        if (r.status == RunStatus::Diverged)
+            printError(QStringLiteral("%1: %2 %3")
+                           .arg(spec, QString::fromUtf8(toString(r.scenario.control.controller.kind)),
+                                QString::fromStdString(r.message)));
     if (signal != 0) {
         printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.md")
                        .arg(spec, QString::fromUtf8(signalName(signal)), stem));

@@ -364,6 +364,10 @@ class TestCli : public QObject {
         const Result c = slidingarm({"compare", file, "--controllers", "ctc", "--out", dir.path()});
         QCOMPARE(c.code, 3);
         QVERIFY(readAll(dir.filePath("comparison.csv")).contains("ctc,1,diverged"));
+        // ... and says so on stderr: one line naming the controller, the time and the state.
+        QCOMPARE(c.err.count('\n'), 1);
+        QVERIFY2(c.err.contains(file + ": ctc diverged at t = ") && c.err.contains("q = ("),
+                 qPrintable(c.err));
     }
 };
 
