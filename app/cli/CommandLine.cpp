@@ -175,10 +175,14 @@ std::string metricsHeader(int labelWidth) {
 }
 
 std::string metricsRow(const std::string& label, int labelWidth, int joint, const JointMetrics& m) {
+    // A missing figure shows as n/a (the summary says why), never as 0.
+    char late[32] = "n/a", settle[32] = "n/a";
+    if (m.maxErrorAfter) std::snprintf(late, sizeof late, "%.5f", *m.maxErrorAfter);
+    if (m.settlingTime) std::snprintf(settle, sizeof settle, "%.3f", *m.settlingTime);
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%-*s %5d %12.5f %12.5f %10.3f %13.5g %12.5g %12.5g", labelWidth,
-                  label.c_str(), joint, m.rmsError, m.maxErrorAfter, m.settlingTime, m.chattering,
-                  m.maxTorque, m.torqueEnergy);
+    std::snprintf(buf, sizeof buf, "%-*s %5d %12.5f %12s %10s %13.5g %12.5g %12.5g", labelWidth,
+                  label.c_str(), joint, m.rmsError, late, settle, m.chattering, m.maxTorque,
+                  m.torqueEnergy);
     return buf;
 }
 

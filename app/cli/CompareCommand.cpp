@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "cli/CommandLine.h"
@@ -32,25 +34,46 @@ bool notRun(const RunResult& r) {
     return r.interruptedBy != 0 && r.steps == 0;
 }
 
+// Why a run lacks figures: the late-error and settling notes, joined.
+std::string runNote(const RunResult& r) {
+    if (r.settleNote.empty() || r.settleNote == r.lateNote) return r.lateNote;
+    if (r.lateNote.empty()) return r.settleNote;
+    return r.lateNote + "; " + r.settleNote;
+}
+
+// A CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.
+std::string csvField(const std::string& text) {
+    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"') out += '"';
+        out += c;
+    }
+    return out + '"';
+}
+
 QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
     std::string out =
         "controller,joint,status,rmsError,maxErrorAfter,settlingTime,chattering,maxTorque,"
-        "torqueEnergy\n";
+        "torqueEnergy,note\n";
     for (const RunResult& r : rs)
         for (int j = 0; j < 2; ++j) {
             const JointMetrics& m = r.joints[j];
             out += toString(r.scenario.control.controller.kind);
             if (notRun(r)) {  // empty cells, not zeros that would read as a perfect run
-                out += ',' + std::to_string(j + 1) + ",not-run,,,,,,\n";
+                out += ',' + std::to_string(j + 1) + ",not-run,,,,,,,\n";
                 continue;
             }
             out += ',' + std::to_string(j + 1) + ',' + statusName(r);
-            for (const double v : {m.rmsError, m.maxErrorAfter, m.settlingTime, m.chattering,
-                                   m.maxTorque, m.torqueEnergy}) {
+            // An empty cell, with the reason in `note`, where a figure does not exist.
+            for (const std::optional<double> v :
+                 {std::optional(m.rmsError), m.maxErrorAfter, m.settlingTime,
+                  std::optional(m.chattering), std::optional(m.maxTorque),
+                  std::optional(m.torqueEnergy)}) {
                 out += ',';
-                io::appendShortest(out, v);
+                if (v) io::appendShortest(out, *v);
             }
-            out += '\n';
+            out += ',' + csvField(runNote(r)) + '\n';
         }
     return QByteArray::fromStdString(out);
 }
@@ -79,13 +102,25 @@ QByteArray comparisonMarkdown(const std::vector<RunResult>& rs, const QString& s
                 out += buf;
                 continue;
             }
+            char late[32] = "n/a", settle[32] = "n/a";
+            if (m.maxErrorAfter) std::snprintf(late, sizeof late, "%.4f", *m.maxErrorAfter);
+            if (m.settlingTime) std::snprintf(settle, sizeof settle, "%.3f", *m.settlingTime);
             std::snprintf(buf, sizeof buf,
-                          "| %s | %d | %.4f | %.4f | %.3f | %.4g | %.4g | %.4g | %s |\n",
+                          "| %s | %d | %.4f | %s | %s | %.4g | %.4g | %.4g | %s |\n",
                           toString(r.scenario.control.controller.kind).data(), j + 1, m.rmsError,
-                          m.maxErrorAfter, m.settlingTime, m.chattering, m.maxTorque,
-                          m.torqueEnergy, statusName(r));
+                          late, settle, m.chattering, m.maxTorque, m.torqueEnergy,
+                          statusName(r));
             out += buf;
         }
+    bool first = true;
+    for (const RunResult& r : rs)
+        if (const std::string note = runNote(r); !note.empty() && !notRun(r)) {
+            out += first ? "\nn/a: " : "";
+            out += (first ? "" : "; ") + std::string(toString(r.scenario.control.controller.kind)) +
+                   ": " + note;
+            first = false;
+        }
+    if (!first) out += ".\n";
     return QByteArray::fromStdString(out);
 }
 

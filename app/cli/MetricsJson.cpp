@@ -65,10 +65,19 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
         w.value(j + 1);
         w.key("rmsError");
         w.value(m.rmsError);
+        // null with the reason, never a 0 that would read as perfect tracking
         w.key("maxErrorAfter");
-        w.value(m.maxErrorAfter);
+        m.maxErrorAfter ? w.value(*m.maxErrorAfter) : w.null();
+        if (!m.maxErrorAfter) {
+            w.key("maxErrorAfterNote");
+            w.value(r.lateNote);
+        }
         w.key("settlingTime");
-        w.value(m.settlingTime);
+        m.settlingTime ? w.value(*m.settlingTime) : w.null();
+        if (!m.settlingTime) {
+            w.key("settlingTimeNote");
+            w.value(r.settleNote);
+        }
         w.key("torqueEnergy");
         w.value(m.torqueEnergy);
         w.key("chattering");

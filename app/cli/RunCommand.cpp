@@ -27,6 +27,8 @@ void printSummary(const RunResult& r, const QString& dir, const QString& csvName
                 toString(s.control.controller.kind).data(), toString(s.plant.kind).data(),
                 s.loop.duration, s.loop.rate, r.steps, r.totalSteps, statusName(r));
     if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+    if (!r.lateNote.empty()) std::printf("  max|e| late: n/a, %s\n", r.lateNote.c_str());
+    if (!r.settleNote.empty()) std::printf("  settle: n/a, %s\n", r.settleNote.c_str());
     std::printf("\n  %s\n", metricsHeader(10).c_str());
     for (int j = 0; j < 2; ++j)
         std::printf("  %s\n", metricsRow(std::string(toString(s.control.controller.kind)), 10,

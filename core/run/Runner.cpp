@@ -42,6 +42,20 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     r.steps = sim.stepCount();
     r.time = sim.time();
     r.joints = sim.metrics().joints();
+    char note[160];
+    if (r.status == RunStatus::Diverged) {
+        std::snprintf(note, sizeof note, "the run diverged at t = %g s", r.time);
+        for (JointMetrics& m : r.joints) {
+            m.maxErrorAfter.reset();
+            m.settlingTime.reset();
+        }
+        r.lateNote = r.settleNote = note;
+    } else if (!r.joints[0].maxErrorAfter) {
+        std::snprintf(note, sizeof note,
+                      "no sample at or after loop.settleWindow = %g s (the run ends at t = %g s)",
+                      s.loop.settleWindow, r.time);
+        r.lateNote = note;
+    }
     return r;
 }
 

@@ -24,6 +24,8 @@ struct RunResult {
     long totalSteps = 0;  ///< control steps in the scenario's duration
     double time = 0.0;    ///< s, simulated time reached
     std::array<JointMetrics, 2> joints{};
+    /// Why maxErrorAfter or settlingTime is missing, when it is ("" otherwise).
+    std::string lateNote, settleNote;
     /// The NFTSMC reaching-time bound (eqs. 21–23) from the initial error, per joint.
     std::array<FiniteTimeBound, 2> bounds{};
 };

@@ -18,7 +18,10 @@ void Metrics::add(const Sample& s, double dt) {
         const double e = std::abs(s.e[j]);
         const double tau = s.tau[j];
         sumE2_[j] += e * e;
-        if (s.t >= window_) maxAfter_[j] = std::max(maxAfter_[j], e);
+        if (s.t >= window_) {
+            maxAfter_[j] = std::max(maxAfter_[j], e);
+            windowReached_ = true;
+        }
         if (e > tol_) lastOut_[j] = s.t;
         // The torque is held for dt (zero-order hold), so ∫τ² dt is exact for it.
         energy_[j] += tau * tau * dt;
@@ -31,10 +34,10 @@ void Metrics::add(const Sample& s, double dt) {
 
 std::array<JointMetrics, 2> Metrics::joints() const {
     std::array<JointMetrics, 2> out{};
-    if (n_ == 0) return out;
+    if (n_ == 0) return out;  // nothing measured: no late error, no settling time
     for (std::size_t j = 0; j < 2; ++j) {
         out[j].rmsError = std::sqrt(sumE2_[j] / static_cast<double>(n_));  // Table I's "MSTE"
-        out[j].maxErrorAfter = maxAfter_[j];
+        if (windowReached_) out[j].maxErrorAfter = maxAfter_[j];
         out[j].settlingTime = lastOut_[j];
         out[j].torqueEnergy = energy_[j];
         out[j].chattering = duration_ > 0.0 ? tv_[j] / duration_ : 0.0;

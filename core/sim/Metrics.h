@@ -3,6 +3,7 @@
 /// Per-joint performance figures, accumulated online in O(1) per step.
 
 #include <array>
+#include <optional>
 
 #include "sim/Sample.h"
 
@@ -11,8 +12,12 @@ namespace sa {
 /// The figures of one joint.
 struct JointMetrics {
     double rmsError = 0.0;       ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
-    double maxErrorAfter = 0.0;  ///< rad, max |e| for t ≥ settling window
-    double settlingTime = 0.0;   ///< s, last time |e| exceeded the tolerance (0 if never)
+    /// rad, max |e| for t ≥ the settle window; none when no sample reached the window
+    /// (a 0 would read as perfect tracking)
+    std::optional<double> maxErrorAfter;
+    /// s, last time |e| exceeded the tolerance (0 if never); none for a diverged run,
+    /// which never settled (the runner clears it)
+    std::optional<double> settlingTime;
     double torqueEnergy = 0.0;   ///< N²m²s, ∫ τ² dt
     double chattering = 0.0;     ///< N·m/s, total variation of τ per second
     double maxTorque = 0.0;      ///< N·m, max |τ|
@@ -34,6 +39,7 @@ class Metrics {
   private:
     double window_, tol_;
     long n_ = 0;
+    bool windowReached_ = false;  ///< a sample had t ≥ window_
     double duration_ = 0.0;
     std::array<double, 2> sumE2_{}, maxAfter_{}, lastOut_{}, energy_{}, tv_{}, maxTau_{},
         prevTau_{};

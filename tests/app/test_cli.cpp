@@ -213,7 +213,7 @@ class TestCli : public QObject {
         const QList<QByteArray> lines = readAll(dir.filePath("cmp/comparison.csv")).split('\n');
         const QByteArray md = readAll(dir.filePath("cmp/comparison.md"));
         QCOMPARE(lines.value(0), QByteArray("controller,joint,status,rmsError,maxErrorAfter,"
-                                            "settlingTime,chattering,maxTorque,torqueEnergy"));
+                                            "settlingTime,chattering,maxTorque,torqueEnergy,note"));
         int row = 1;
         for (const sa::ControllerKind k : sa::allControllers()) {
             const QString name = QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size());
@@ -266,6 +266,27 @@ class TestCli : public QObject {
         QCOMPARE(slidingarm({"run", ":paper-square", "--duration", "0.01"}, dir.path()).code, 0);
         QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/trajectory.csv")));
         QVERIFY(QFile::exists(dir.filePath("slidingarm-out/paper-square/metrics.json")));
+    }
+
+    void missingFiguresAreNullWithTheReason() {
+        // 4 s with the settle window at 5 s: no late error exists.
+        QTemporaryDir dir;
+        const Result r = slidingarm({"run", ":paper-sine", "--duration", "4", "--out", dir.path()});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("max|e| late: n/a, no sample at or after loop.settleWindow = 5 s"),
+                 qPrintable(r.out));
+        const QJsonObject j1 = readJson(dir.filePath("metrics.json"))["joints"].toArray()[0].toObject();
+        QVERIFY(j1["maxErrorAfter"].isNull());
+        QVERIFY(j1["maxErrorAfterNote"].toString().contains("the run ends at t = 4 s"));
+        QVERIFY(j1["settlingTime"].isDouble());
+        const Result c = slidingarm({"compare", ":paper-sine", "--controllers", "smc", "--duration",
+                                     "4", "--out", dir.path()});
+        QCOMPARE(c.code, 0);
+        const QByteArray csv = readAll(dir.filePath("comparison.csv"));
+        QVERIFY2(csv.contains("smc,1,finished,") && csv.contains(",,") &&
+                     csv.contains("no sample at or after loop.settleWindow"),
+                 csv.constData());
+        QVERIFY(readAll(dir.filePath("comparison.md")).contains("| n/a |"));
     }
 
     void plotsAreDrawnOffscreen() {
@@ -360,6 +381,10 @@ class TestCli : public QObject {
         const qint64 steps = m["steps"].toInteger();
         QVERIFY(steps >= 1 && steps < m["totalSteps"].toInteger());
         QCOMPARE(qint64(readCsv(dir.filePath("trajectory.csv")).rows.size()), steps);
+        // A diverged run neither settled nor has a late error: null, with the reason.
+        const QJsonObject j1 = m["joints"].toArray()[0].toObject();
+        QVERIFY(j1["maxErrorAfter"].isNull() && j1["settlingTime"].isNull());
+        QVERIFY(j1["settlingTimeNote"].toString().startsWith("the run diverged at t = "));
         // compare reports the same and still writes its table.
         const Result c = slidingarm({"compare", file, "--controllers", "ctc", "--out", dir.path()});
         QCOMPARE(c.code, 3);

@@ -124,7 +124,7 @@ class TestBadInput : public QObject {
         longArray += "1]}}";
         QTest::newRow("array of 100,000 numbers") << longArray << "arm.m1 = an array";
         const QByteArray deep = QByteArray(100'000, '[') + QByteArray(100'000, ']');
-        QTest::newRow("100,000 nested arrays") << deep << "not valid JSON";
+        QTest::newRow("100,000 nested arrays") << deep << "nested deeper than 64 levels";
         const QByteArray deepObject =
             QByteArray(R"({"arm": )") + QByteArray(50'000, '[') + QByteArray(50'000, ']') + "}";
         QTest::newRow("nested arrays as a value") << deepObject << "bad.json: ";
@@ -177,7 +177,7 @@ class TestBadInput : public QObject {
         QTest::newRow("nan") << "nan"
                              << "loop.duration = nan: must be a finite number";
         QTest::newRow("1e999") << "1e999"
-                               << "--duration 1e999";
+                               << "--duration = 1e999: must be a number of seconds";
         QTest::newRow("beyond the step cap") << "86400"
                                              << "loop.duration";
     }

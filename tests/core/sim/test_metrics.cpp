@@ -36,8 +36,8 @@ class TestMetrics : public QObject {
         const auto j = m.joints();
         // sqrt((1 + 4 + 4 + 1/16) / 4)
         SA_COMPARE_NEAR(j[0].rmsError, std::sqrt(9.0625 / 4.0), 1e-15);
-        QCOMPARE(j[0].maxErrorAfter, 2.0);  // max over t ≥ 1 of |e| = max(2, 0.25)
-        QCOMPARE(j[0].settlingTime, 1.0);   // last |e| > 0.5 at t = 1
+        QCOMPARE(j[0].maxErrorAfter.value(), 2.0);  // max over t ≥ 1 of |e| = max(2, 0.25)
+        QCOMPARE(j[0].settlingTime.value(), 1.0);   // last |e| > 0.5 at t = 1
         // Total variation |2−0| + |−1−2| + |3+1| = 9 over 2 s.
         SA_COMPARE_NEAR(j[0].chattering, 4.5, 1e-15);
         // ∫τ² dt with the torque held: (0 + 4 + 1 + 9) × 0.5.
@@ -45,8 +45,8 @@ class TestMetrics : public QObject {
         QCOMPARE(j[0].maxTorque, 3.0);
         // Joint 2: no error ever, constant torque 4.
         QCOMPARE(j[1].rmsError, 0.0);
-        QCOMPARE(j[1].settlingTime, 0.0);
-        QCOMPARE(j[1].maxErrorAfter, 0.0);
+        QCOMPARE(j[1].settlingTime.value(), 0.0);
+        QCOMPARE(j[1].maxErrorAfter.value(), 0.0);
         QCOMPARE(j[1].chattering, 0.0);
         SA_COMPARE_NEAR(j[1].torqueEnergy, 16.0 * 2.0, 1e-15);
         QCOMPARE(j[1].maxTorque, 4.0);
@@ -71,6 +71,25 @@ class TestMetrics : public QObject {
         SA_COMPARE_NEAR(m.joints()[0].torqueEnergy, 1.0, 1e-12);
     }
 
+    void noLateErrorBeforeTheWindow() {
+        // Every sample before the settle window: the late error does not exist (a 0
+        // would read as perfect tracking); the settling time does.
+        sa::Metrics m(5.0, 0.01);
+        sa::Sample s;
+        for (int i = 0; i < 4000; ++i) {
+            s.t = 1e-3 * i;
+            s.e = {0.3, -0.2};
+            m.add(s, 1e-3);
+        }
+        QVERIFY(!m.joints()[0].maxErrorAfter.has_value());
+        QVERIFY(!m.joints()[1].maxErrorAfter.has_value());
+        QVERIFY(m.joints()[0].settlingTime.has_value());
+        s.t = 5.0;  // the first sample in the window
+        m.add(s, 1e-3);
+        QCOMPARE(m.joints()[0].maxErrorAfter.value(), 0.3);
+        QVERIFY(!sa::Metrics().joints()[0].maxErrorAfter.has_value());  // nothing measured
+    }
+
     void settlingTimeOfADecay() {
         // e = exp(−t) leaves the 0.01 band for good at t = ln 100, sampled at 1 kHz.
         sa::Metrics m(5.0, 0.01);
@@ -80,8 +99,8 @@ class TestMetrics : public QObject {
             m.add(sample(t, std::exp(-t), 0.0), dt);
         }
         const double last = std::floor(std::log(100.0) / dt) * dt;  // last sample above 0.01
-        SA_COMPARE_NEAR(m.joints()[0].settlingTime, last, 1e-12);
-        SA_COMPARE_NEAR(m.joints()[0].maxErrorAfter, std::exp(-5.0), 1e-15);
+        SA_COMPARE_NEAR(m.joints()[0].settlingTime.value(), last, 1e-12);
+        SA_COMPARE_NEAR(m.joints()[0].maxErrorAfter.value(), std::exp(-5.0), 1e-15);
     }
 
     void emptyAndReset() {
