@@ -18,6 +18,7 @@ target_sources(slidingarm_ui PRIVATE
   MainActions.cpp
   MainWindow.cpp MainWindow.h
   PlotExport.cpp PlotExport.h
+  PlotSamples.cpp PlotSamples.h
   Plot.h QtChartsPlot.cpp
   Profiling.cpp Profiling.h
   RunHistory.cpp RunHistory.h

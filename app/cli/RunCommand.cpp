@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "PlotExport.h"
+#include "PlotSamples.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
@@ -110,10 +111,11 @@ int runCommand(const QStringList& args) {
     const bool plots = p.isSet(QStringLiteral("plots"));
     std::printf("slidingarm run %s\n", qPrintable(spec));
     std::fflush(stdout);          // a caller sees the run has started (tests send signals then)
-    std::vector<Sample> samples;  // kept only for the charts
+    // For the charts only what they draw: bounded memory, however long the run.
+    ui::PlotSamples plotted(file.scenario.loop.duration);
     const RunResult r = simulate(file.scenario, [&](const Sample& s) {
         csv.add(s);
-        if (plots) samples.push_back(s);
+        if (plots) plotted.add(s);
     });
 
     const bool interrupted = r.interruptedBy != 0;
@@ -152,7 +154,7 @@ int runCommand(const QStringList& args) {
                        .arg(csvName, metricsName));
         return interruptedExitCode(r.interruptedBy);
     }
-    if (plots && !ui::writePlots(samples, p.value(QStringLiteral("plots")), &error)) {
+    if (plots && !ui::writePlots(plotted.samples(), p.value(QStringLiteral("plots")), &error)) {
         printError(QStringLiteral("--plots: ") + error);
         return kExitFailure;
     }
