@@ -21,6 +21,7 @@ function(slidingarm_add_test name)
     LABELS "${ARG_LABELS}")
 endfunction()
 
+add_subdirectory(architecture)
 add_subdirectory(core)
 if(SLIDINGARM_BUILD_APP)
   add_subdirectory(app)

@@ -1,0 +1,74 @@
+# Folders are layers: a file includes from its own folder or from a folder below it,
+# never from one above or beside it, and core/ includes no Qt.
+#   cmake -DSOURCE_DIR=<repo> -P CheckLayers.cmake
+# Each folder's rank, from the ground up; folders of one rank may not include each other.
+foreach(entry "core/params=0" "core/math=0" "core/dynamics=1" "core/fuzzy=2" "core/control=3"
+              "core/sim=4" "core/run=5" "io=6" "ui=7" "app/bench=8" "app/cli=9" "app=10")
+  string(REPLACE "=" ";" pair "${entry}")
+  list(GET pair 0 folder)
+  list(GET pair 1 r)
+  set(RANK_${folder} ${r})
+endforeach()
+
+function(folder_of path out)  # the layer folder of a repository-relative path
+  foreach(f core/params core/math core/dynamics core/fuzzy core/control core/sim core/run
+            app/bench app/cli io ui app)
+    string(LENGTH "${f}/" n)
+    string(SUBSTRING "${path}" 0 ${n} head)
+    if(head STREQUAL "${f}/")
+      set(${out} ${f} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  set(${out} "" PARENT_SCOPE)
+endfunction()
+
+set(failures "")
+file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}"
+  "${SOURCE_DIR}/core/*.h" "${SOURCE_DIR}/core/*.cpp" "${SOURCE_DIR}/io/*.h"
+  "${SOURCE_DIR}/io/*.cpp" "${SOURCE_DIR}/ui/*.h" "${SOURCE_DIR}/ui/*.cpp"
+  "${SOURCE_DIR}/app/*.h" "${SOURCE_DIR}/app/*.cpp")
+set(checked 0)
+foreach(src IN LISTS sources)
+  folder_of("${src}" from)
+  if(from STREQUAL "")
+    continue()
+  endif()
+  get_filename_component(dir "${src}" DIRECTORY)
+  file(STRINGS "${SOURCE_DIR}/${src}" lines REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS lines)
+    math(EXPR checked "${checked} + 1")
+    if(line MATCHES "#[ \t]*include[ \t]*<(Q[A-Za-z]*)" AND from MATCHES "^core/")
+      list(APPEND failures "${src}: includes Qt (<${CMAKE_MATCH_1}>); core/ has no Qt")
+      continue()
+    endif()
+    if(NOT line MATCHES "#[ \t]*include[ \t]*\"([^\"]+)\"")
+      continue()
+    endif()
+    set(inc "${CMAKE_MATCH_1}")
+    # Resolve as the compiler does here: beside the file, then the include roots.
+    set(target "")
+    foreach(candidate "${dir}/${inc}" "core/${inc}" "app/${inc}" "ui/${inc}" "${inc}")
+      if(EXISTS "${SOURCE_DIR}/${candidate}")
+        set(target "${candidate}")
+        break()
+      endif()
+    endforeach()
+    if(target STREQUAL "")
+      continue()  # generated (moc) or not in the tree
+    endif()
+    folder_of("${target}" to)
+    if(to STREQUAL "" OR to STREQUAL from)
+      continue()
+    endif()
+    if(NOT RANK_${to} LESS RANK_${from})
+      list(APPEND failures "${src}: includes \"${inc}\" (${to}), which is not below ${from}")
+    endif()
+  endforeach()
+endforeach()
+
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "upward or sideways includes:\n  ${text}")
+endif()
+message(STATUS "layers: ${checked} includes checked, none points up or sideways")
