@@ -1,7 +1,21 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages slidingarm needs, if any are missing.
 # Needs root (or sudo) only when something is missing.
+#   scripts/deps.sh [--test]          install what the build and run (and the tests) need
+#   scripts/deps.sh --list [--test]   print those package names, one a line; install nothing
+# Installs with --no-install-recommends, so this list is the whole truth; the
+# deps test (tests/deps/) checks it against what a build really used.
 set -euo pipefail
+
+test=0
+list=0
+for arg in "$@"; do
+  case "$arg" in
+    --test) test=1 ;;
+    --list) list=1 ;;
+    *) echo "usage: $0 [--list] [--test]" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   cmake ninja-build g++ pkgconf
@@ -9,9 +23,14 @@ packages=(
   libbullet-dev libeigen3-dev
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
 )
-if [[ "${1:-}" == "--test" ]]; then
+if ((test)); then
   # for window tests under a virtual display, packaging checks and the fuzzer
   packages+=(xvfb xauth desktop-file-utils appstream dpkg-dev file clang libclang-rt-14-dev)
+fi
+
+if ((list)); then
+  printf '%s\n' "${packages[@]}"
+  exit 0
 fi
 
 missing=()
