@@ -22,6 +22,7 @@ function(slidingarm_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(deps)
 if(SLIDINGARM_BUILD_APP)
   add_subdirectory(app)
   add_subdirectory(ui)
