@@ -20,6 +20,7 @@ done
 packages=(
   cmake ninja-build g++ pkgconf
   qt6-base-dev qt6-charts-dev qt6-svg-dev qt6-tools-dev libgl1-mesa-dev
+  libqt6opengl6-dev  # Qt6Charts' CMake package needs Qt6OpenGL; qt6-base-dev only recommends it
   libbullet-dev libeigen3-dev
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
 )
