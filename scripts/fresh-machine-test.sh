@@ -42,7 +42,7 @@ phases=()
 phase_begin() { phase=$1; phase_start=$SECONDS; echo "=== $phase"; }
 phase_end() {
   local line
-  line=$(printf '%-24s %4d s  %s' "$phase" $((SECONDS - phase_start)) "$1")
+  line=$(printf '%-28s %4d s  %s' "$phase" $((SECONDS - phase_start)) "$1")
   phases+=("$line")
   echo "=== $line"
 }
@@ -123,7 +123,9 @@ cleanup() {
   elif ((keep)); then
     echo "fresh-machine-test: root kept at $root"
   else
+    local t=$SECONDS
     rm -rf --one-file-system "$root"
+    echo "fresh-machine-test: root removed ($((SECONDS - t)) s)"
   fi
   exit "$rc"
 }
@@ -178,7 +180,7 @@ if in_root "./scripts/run.sh --version"; then phase_end "passed"; else phase_end
 
 echo "=== wall time per phase"
 printf '  %s\n' "${phases[@]}"
-printf '  %-24s %4d s\n' "total" $((SECONDS - t_all))
+printf '  %-28s %4d s\n' "total" $((SECONDS - t_all))
 if ((${#failed[@]})); then
   printf 'fresh-machine-test: FAILED: %s\n' "${failed[@]}"
   exit 1
