@@ -95,13 +95,31 @@ if ((avail_kb < 6 * 1024 * 1024)); then
 fi
 root=$(mktemp -d "$parent/slidingarm-fresh.XXXXXX")
 mounted=()
+child=
+
+# Runs a command in the background and waits for it, so that a signal reaches
+# the traps below at once instead of after the command.
+run() {
+  local rc=0
+  "$@" &
+  child=$!
+  wait "$child" || rc=$?
+  child=
+  return "$rc"
+}
 
 # Every exit path: end what still runs inside the root, unmount in reverse
 # order (lazily when busy), then remove the root unless --keep.
 cleanup() {
-  local rc=$? pid i m left inside
+  local rc=$? pid i m n sig inside left
   trap - EXIT INT TERM
   set +e
+  if [[ -n $child ]] && kill -0 "$child" 2>/dev/null; then
+    kill -TERM "$child"
+    for ((n = 0; n < 30; n++)); do kill -0 "$child" 2>/dev/null || break; sleep 1; done
+    kill -KILL "$child" 2>/dev/null
+    wait "$child" 2>/dev/null
+  fi
   for sig in TERM KILL; do
     inside=()
     for pid in /proc/[0-9]*; do
@@ -117,7 +135,13 @@ cleanup() {
     umount "$m" 2>/dev/null || umount -l "$m" || echo "fresh-machine-test: could not unmount $m" >&2
   done
   mounted=()
-  left=$(awk -v r="$root/" 'index($2 "/", r) == 1 { print $2 }' /proc/self/mounts)
+  # Whatever else is still mounted below the root (mmdebstrap's own, when it
+  # was stopped), innermost first.
+  mapfile -t left < <(awk -v r="$root/" 'index($2, r) == 1 { print $2 }' /proc/self/mounts | tac)
+  for m in "${left[@]}"; do
+    umount "$m" 2>/dev/null || umount -l "$m" || echo "fresh-machine-test: could not unmount $m" >&2
+  done
+  left=$(awk -v r="$root/" 'index($2, r) == 1 { print $2 }' /proc/self/mounts)
   if [[ -n $left ]]; then
     echo "fresh-machine-test: still mounted, $root left in place: $left" >&2
   elif ((keep)); then
@@ -147,7 +171,7 @@ if ! command -v mmdebstrap >/dev/null; then
 fi
 include=()
 printf '%s\n' "${mirrors[@]}" | grep -q ' https://' && include=(--include=ca-certificates)
-mmdebstrap --variant=apt --quiet "${include[@]}" bookworm "$root" "${mirrors[@]}"
+run mmdebstrap --variant=apt --quiet "${include[@]}" bookworm "$root" "${mirrors[@]}"
 phase_end "ok ($(du -sm "$root" | cut -f1) MB)"
 
 phase_begin "clone"
@@ -166,7 +190,7 @@ phase_end "ok"
 
 # A login's environment on a fresh machine: nothing of this host's.
 in_root() {
-  chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb \
+  run chroot "$root" /usr/bin/env -i HOME=/root TERM=dumb \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
     bash -c "cd /src/slidingarm && $1"
 }
