@@ -19,6 +19,7 @@ src=$(realpath "${1:?usage: $0 SOURCE_DIR BUILD_DIR}")
 build=$(realpath "${2:?usage: $0 SOURCE_DIR BUILD_DIR}")
 cache=$build/CMakeCache.txt
 [[ -f $cache ]] || { echo "deps: no $cache: configure first" >&2; exit 1; }
+[[ -f $build/build.ninja ]] || { echo "deps: $build is not a Ninja build (the presets make one)" >&2; exit 1; }
 for tool in dpkg apt-cache; do
   command -v "$tool" >/dev/null || { echo "deps: $tool not found: not a Debian system, skipped"; exit 77; }
 done
@@ -83,7 +84,7 @@ find "$build" \( -name CMakeFiles -o -name _CPack_Packages -o -path "$build/test
   [[ $(head -c 4 "$exe" | od -An -c | tr -d ' ') == 177ELF ]] || continue
   printf '%s\t%s\n' "$(readelf -d "$exe" 2>/dev/null | awk '/\(NEEDED\)/ { printf "%s ", $NF }')" "$exe"
 done | awk -F'\t' '!seen[$1]++ { print $2 }' | while IFS= read -r exe; do
-  ldd "$exe" 2>/dev/null | awk '/=> \// { print $3 } /^\t\// { print $1 }'
+  ldd "$exe" 2>/dev/null | awk '/=> \// { print $3 } /^\t\// { print $1 }' || true  # static: none
 done | sort -u | sed 's/^/build\t/' >>"$used"
 
 awk '!seen[$0]++' "$used" >"$used.unique" && mv "$used.unique" "$used"
