@@ -23,6 +23,7 @@ endfunction()
 
 add_subdirectory(architecture)
 add_subdirectory(core)
+add_subdirectory(deps)
 if(SLIDINGARM_BUILD_APP)
   add_subdirectory(app)
   add_subdirectory(ui)
