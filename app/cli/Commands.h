@@ -5,11 +5,27 @@
 
 #include <QCoreApplication>
 #include <QStringList>
+#include <QCommandLineParser>
+
 #include <memory>
+#include <optional>
+
+#include "io/ScenarioIo.h"
 
 namespace sa::cli {
 
 int runCommand(const QStringList& args);
+
+/// What `run` was asked: its parsed options and the scenario with their overrides.
+struct RunRequest {
+    QCommandLineParser parser;
+    QString spec;
+    io::ScenarioFile file;
+};
+/// Parses and validates `run`'s arguments exactly as runCommand does, running nothing:
+/// an exit code when they are refused (the message printed) or answered (--help),
+/// nullopt when the run would start. The command-line fuzzer drives this.
+std::optional<int> parseRun(const QStringList& args, RunRequest& out);
 int compareCommand(const QStringList& args);
 int presetsCommand(const QStringList& args);
 int schemaCommand(const QStringList& args);

@@ -52,8 +52,8 @@ void printSummary(const RunResult& r, const QString& dir, const QString& csvName
 
 }  // namespace
 
-int runCommand(const QStringList& args) {
-    QCommandLineParser p;
+std::optional<int> parseRun(const QStringList& args, RunRequest& out) {
+    QCommandLineParser& p = out.parser;
     p.setApplicationDescription(QStringLiteral(
         "Runs one scenario headless and writes DIR/trajectory.csv (one row per control step, "
         "full precision) and DIR/metrics.json (every metric per joint, the finite-time bound, "
@@ -81,15 +81,23 @@ int runCommand(const QStringList& args) {
         printError(QStringLiteral("run: expects one SCENARIO (see slidingarm run --help)"));
         return kExitBadInput;
     }
-    const QString spec = p.positionalArguments().front();
-
-    io::ScenarioFile file;
+    out.spec = p.positionalArguments().front();
     try {
-        file = loadWithOverrides(spec, p);
+        out.file = loadWithOverrides(out.spec, p);
     } catch (const io::ScenarioError& e) {
         printError(QString::fromStdString(e.what()));
         return kExitBadInput;
     }
+    return std::nullopt;
+}
+
+int runCommand(const QStringList& args) {
+    RunRequest request;
+    if (const auto code = parseRun(args, request)) return *code;
+    const QCommandLineParser& p = request.parser;
+    const QString& spec = request.spec;
+    const io::ScenarioFile& file = request.file;
+
 
     const QString dir = outputDirectory(p, spec);
     installInterruptHandlers();  // before the CSV's temporary file exists
