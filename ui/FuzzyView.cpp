@@ -18,14 +18,6 @@ QPointF toPixel(const QRectF& r, double domain, double u, double mu) {
     const double d = domain * 1.15;
     return {r.left() + (u + d) / (2 * d) * r.width(), r.bottom() - mu * r.height()};
 }
-
-bool sameFuzzy(const FuzzyModelParams& a, const FuzzyModelParams& b) {
-    return a.setsPerJoint == b.setsPerJoint && a.footprint == b.footprint && a.domain == b.domain &&
-           a.reducer == b.reducer && a.exactCoriolis == b.exactCoriolis;
-}
-bool sameArm(const ArmParams& a, const ArmParams& b) {
-    return a.m1 == b.m1 && a.m2 == b.m2 && a.l1 == b.l1 && a.l2 == b.l2 && a.g == b.g;
-}
 }  // namespace
 
 FuzzyView::FuzzyView(QWidget* parent) : QWidget(parent) {
@@ -36,7 +28,7 @@ FuzzyView::FuzzyView(QWidget* parent) : QWidget(parent) {
 FuzzyView::~FuzzyView() = default;
 
 void FuzzyView::setModel(const ArmParams& nominal, const FuzzyModelParams& params) {
-    if (model_ && sameArm(nominal, nominal_) && sameFuzzy(params, params_)) return;
+    if (model_ && nominal == nominal_ && params == params_) return;
     nominal_ = nominal;
     params_ = params;
     model_ = std::make_unique<FuzzyNominalModel>(nominal, params);

@@ -42,6 +42,8 @@ struct ControllerChoice {
     static std::span<const Field<ControllerChoice>> fields();
     static std::span<const ChoiceField<ControllerChoice>> choices();
     void check(std::string_view) const {}
+
+    bool operator==(const ControllerChoice&) const = default;
 };
 
 /// The reaching law shared by every sliding-mode controller (eq. 18):
@@ -58,6 +60,8 @@ struct ReachingParams {
     static std::span<const Field<ReachingParams>> fields();
     static std::span<const ChoiceField<ReachingParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const ReachingParams&) const = default;
 };
 
 /// The paper's surface (9): S = e + k1|e|^α sign(e) + k2|ė|^β sign(ė), 1 < β < 2, α > β.
@@ -76,6 +80,8 @@ struct NftsmcParams {
     static std::span<const ChoiceField<NftsmcParams>> choices() { return {}; }
     /// α > β
     void check(std::string_view section) const;
+
+    bool operator==(const NftsmcParams&) const = default;
 };
 
 /// The linear surface s = ė + λ e of smc and fsmc.
@@ -85,6 +91,8 @@ struct LinearSurfaceParams {
     static std::span<const Field<LinearSurfaceParams>> fields();
     static std::span<const ChoiceField<LinearSurfaceParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const LinearSurfaceParams&) const = default;
 };
 
 /// Terminal surface s = ė + b |e|^γ sign(e), 0 < γ < 1.
@@ -96,6 +104,8 @@ struct TsmcParams {
     static std::span<const Field<TsmcParams>> fields();
     static std::span<const ChoiceField<TsmcParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const TsmcParams&) const = default;
 };
 
 /// Nonsingular terminal surface s = e + (1/b) |ė|^(p/q) sign(ė), 1 < p/q < 2.
@@ -106,6 +116,8 @@ struct NtsmcParams {
     static std::span<const Field<NtsmcParams>> fields();
     static std::span<const ChoiceField<NtsmcParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const NtsmcParams&) const = default;
 };
 
 /// Computed torque Γ = M0 (q̈d − kd ė − kp e) + C0 q̇ + G0.
@@ -116,6 +128,8 @@ struct CtcParams {
     static std::span<const Field<CtcParams>> fields();
     static std::span<const ChoiceField<CtcParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const CtcParams&) const = default;
 };
 
 /// All gains of all controllers: the part of a scenario a controller reads, and
@@ -128,6 +142,8 @@ struct ControlParams {
     TsmcParams tsmc;
     NtsmcParams ntsmc;
     CtcParams ctc;
+
+    bool operator==(const ControlParams&) const = default;
 };
 
 }  // namespace sa

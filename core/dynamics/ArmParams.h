@@ -20,6 +20,8 @@ struct ArmParams {
     static std::span<const Field<ArmParams>> fields();
     static std::span<const ChoiceField<ArmParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const ArmParams&) const = default;
 };
 
 /// How the plant's parameters differ from the controller's nominal ones (eq. 5).
@@ -30,6 +32,8 @@ struct UncertaintyParams {
     static std::span<const Field<UncertaintyParams>> fields();
     static std::span<const ChoiceField<UncertaintyParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const UncertaintyParams&) const = default;
 };
 
 /// The plant's true parameters: the nominal ones perturbed by the uncertainty.

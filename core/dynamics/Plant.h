@@ -32,6 +32,8 @@ struct PlantParams {
     static std::span<const Field<PlantParams>> fields();
     static std::span<const ChoiceField<PlantParams>> choices();
     void check(std::string_view) const {}
+
+    bool operator==(const PlantParams&) const = default;
 };
 
 /// Advances the arm's state under a generalized force in the paper's absolute coordinates.

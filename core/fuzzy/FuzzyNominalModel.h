@@ -26,6 +26,8 @@ struct FuzzyModelParams {
     static std::span<const Field<FuzzyModelParams>> fields();
     static std::span<const ChoiceField<FuzzyModelParams>> choices();
     void check(std::string_view) const {}
+
+    bool operator==(const FuzzyModelParams&) const = default;
 };
 
 /// Largest rule base the model supports (7 × 7), so evaluation needs no allocation.

@@ -115,6 +115,7 @@ void checkRange(std::string_view section, const ParamInfo& info, double v);
 ///   static std::span<const Field<T>> fields();
 ///   static std::span<const ChoiceField<T>> choices();   (may be empty)
 ///   void check(std::string_view section) const;          (cross-field rules)
+///   bool operator==(const T&) const = default;           (what a change compares)
 template <class T>
 void validate(const T& s, std::string_view section) {
     for (const auto& f : T::fields()) {

@@ -18,6 +18,8 @@ struct DisturbanceParams {
     static std::span<const Field<DisturbanceParams>> fields();
     static std::span<const ChoiceField<DisturbanceParams>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const DisturbanceParams&) const = default;
 };
 
 /// Γ_ext(t), N·m, the same on both joints.

@@ -35,6 +35,8 @@ struct ReferenceParams {
     static std::span<const ChoiceField<ReferenceParams>> choices();
     /// riseTime fits in half a period of the square wave.
     void check(std::string_view section) const;
+
+    bool operator==(const ReferenceParams&) const = default;
 };
 
 /// q_d(t), q̇_d(t), q̈_d(t); the step starts from q = 0.

@@ -24,6 +24,8 @@ struct InitialState {
     static std::span<const Field<InitialState>> fields();
     static std::span<const ChoiceField<InitialState>> choices() { return {}; }
     void check(std::string_view) const {}
+
+    bool operator==(const InitialState&) const = default;
 };
 
 /// The fixed-step loop and its metrics.
@@ -39,6 +41,8 @@ struct LoopParams {
     static std::span<const ChoiceField<LoopParams>> choices() { return {}; }
     /// duration × rate within the documented cap of steps
     void check(std::string_view section) const;
+
+    bool operator==(const LoopParams&) const = default;
 };
 
 /// Maximum number of control steps in one run (duration × rate).
@@ -55,6 +59,8 @@ struct Scenario {
     LoopParams loop;
     FuzzyModelParams fuzzy;
     ControlParams control;
+
+    bool operator==(const Scenario&) const = default;
 };
 
 /// Validates every section; throws ValidationError naming "section.field".

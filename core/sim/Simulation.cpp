@@ -19,16 +19,6 @@ ArmState initialState(const Scenario& s) {
     return {{s.initial.q1, s.initial.q2}, {s.initial.dq1, s.initial.dq2}};
 }
 
-// True when every field and choice of two parameter structs holds the same value.
-template <class T>
-bool sameValues(const T& a, const T& b) {
-    for (const auto& f : T::fields())
-        if (f.get(a) != f.get(b)) return false;
-    for (const auto& c : T::choices())
-        if (c.get(a) != c.get(b)) return false;
-    return true;
-}
-
 // Copies the fields of `from` whose table marks them needsReset into `to`.
 template <class T>
 void keepResetOnly(const T& from, T& to) {
@@ -131,9 +121,9 @@ void Simulation::setScenario(const Scenario& s) {
     next.plant = active_.plant;
     next.initial = active_.initial;
 
-    const bool armChanged = !sameValues(next.arm, active_.arm);
-    const bool plantArmChanged = armChanged || !sameValues(next.uncertainty, active_.uncertainty);
-    const bool modelChanged = armChanged || !sameValues(next.fuzzy, active_.fuzzy) ||
+    const bool armChanged = next.arm != active_.arm;
+    const bool plantArmChanged = armChanged || next.uncertainty != active_.uncertainty;
+    const bool modelChanged = armChanged || next.fuzzy != active_.fuzzy ||
                               next.control.controller.kind != active_.control.controller.kind;
 
     pending_ = s;
