@@ -4,7 +4,7 @@ namespace sa {
 
 AnalyticPlant::AnalyticPlant(const ArmParams& arm, CoriolisForm form, int substeps)
     : model_(arm, form), substeps_(substeps) {
-    checkRange("plant", findField<PlantParams>("substeps")->info, substeps);
+    validate(PlantParams{.substeps = substeps}, "plant");
 }
 
 void AnalyticPlant::advance(const Vec2& torque, double dt) {

@@ -12,8 +12,8 @@ namespace {
 // A point mass has no rotational inertia; a tiny positive one keeps Bullet's
 // articulated inertias well formed while changing M by ~1e-12 relative.
 constexpr btScalar kPointInertia = 1e-12;
-// Bullet clamps every joint rate to 100 rad/s by default (docs/model.md §2); the real arm has no such
-// limit.
+// Bullet clamps every joint rate to 100 rad/s by default (docs/model.md §2); the real arm has no
+// such limit.
 constexpr btScalar kNoVelocityLimit = BT_LARGE_FLOAT;
 // The arm swings in the x–y plane with y up. q is measured from the upward vertical with the tip
 // at (l sin q, l cos q): positive q turns +y towards +x, a rotation about −z.
@@ -59,7 +59,7 @@ struct BulletPlant::World {
 
 BulletPlant::BulletPlant(const ArmParams& arm, int substeps, bool rk4)
     : arm_(arm), substeps_(substeps), rk4_(rk4), w_(std::make_unique<World>()) {
-    checkRange("plant", findField<PlantParams>("substeps")->info, substeps);
+    validate(PlantParams{.substeps = substeps, .bulletRK4 = rk4}, "plant");
     build();
 }
 
