@@ -51,14 +51,14 @@ bool usesFuzzyModel(ControllerKind k) {
 std::span<const Field<ControllerChoice>> ControllerChoice::fields() {
     static const std::array<Field<ControllerChoice>, 1> table{{
         field<&ControllerChoice::boundaryLayer>(
-            {"boundaryLayer",
-             "φ",
-             "rad",
-             {0.0, 2.0, true, false},
-             "boundary layer of sat and tanh (and fsmc's fuzzy switching), given as the band of "
-             "position error it allows: each law uses its own S at e = φ, ė = 0 as the layer "
-             "width (φ + k₁φ^α for nftsmc, λφ for smc and fsmc, bφ^γ for tsmc, φ for ntsmc), so "
-             "every law gets the same band; replaces sign(S) of eq. (18)"}),
+            {.name = "boundaryLayer",
+             .symbol = "φ",
+             .unit = "rad",
+             .range = {.min = 0.0, .max = 2.0, .minOpen = true},
+             .doc = "boundary layer of sat and tanh (and fsmc's fuzzy switching), given as the "
+                    "band of position error it allows: each law uses its own S at e = φ, ė = 0 as "
+                    "the layer width (φ + k₁φ^α for nftsmc, λφ for smc and fsmc, bφ^γ for tsmc, φ "
+                    "for ntsmc), so every law gets the same band; replaces sign(S) of eq. (18)"}),
     }};
     return table;
 }
@@ -80,33 +80,35 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
 std::span<const Field<ReachingParams>> ReachingParams::fields() {
     static const std::array<Field<ReachingParams>, 5> table{{
         field<&ReachingParams::k01>(
-            {"k01",
-             "k₀₁",
-             "1/s² or 1/s",
-             {0.0, 1000.0, true, false},
-             "linear reaching gain of eq. (18), positive for V̇ < 0 in eq. (20); per unit of the "
-             "sliding variable (1/s² for nftsmc/ntsmc, 1/s for smc/fsmc/tsmc)"}),
+            {.name = "k01",
+             .symbol = "k₀₁",
+             .unit = "1/s² or 1/s",
+             .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
+             .doc = "linear reaching gain of eq. (18), positive for V̇ < 0 in eq. (20); per unit of "
+                    "the sliding variable (1/s² for nftsmc/ntsmc, 1/s for smc/fsmc/tsmc)"}),
         field<&ReachingParams::k02>(
-            {"k02",
-             "k₀₂",
-             "rad/s²",
-             {0.0, 1000.0, true, false},
-             "constant reaching gain of eq. (18) on top of the uncertainty bound; positive for "
-             "finite-time reaching, eqs. (21)–(23)"}),
-        field<&ReachingParams::a0>(
-            {"a0",
-             "a₀",
-             "rad/s²",
-             {0.0, 1000.0},
-             "constant part of the bound |D| ≤ a₀ + a₁‖q‖ + a₂‖q̇‖² on the lumped uncertainty, "
-             "eq. (8)"}),
-        field<&ReachingParams::a1>(
-            {"a1", "a₁", "1/s²", {0.0, 1000.0}, "position part of the uncertainty bound, eq. (8)"}),
-        field<&ReachingParams::a2>({"a2",
-                                    "a₂",
-                                    "1/rad",
-                                    {0.0, 1000.0},
-                                    "velocity part of the uncertainty bound, eq. (8)"}),
+            {.name = "k02",
+             .symbol = "k₀₂",
+             .unit = "rad/s²",
+             .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
+             .doc = "constant reaching gain of eq. (18) on top of the uncertainty bound; positive "
+                    "for finite-time reaching, eqs. (21)–(23)"}),
+        field<&ReachingParams::a0>({.name = "a0",
+                                    .symbol = "a₀",
+                                    .unit = "rad/s²",
+                                    .range = {.min = 0.0, .max = 1000.0},
+                                    .doc = "constant part of the bound |D| ≤ a₀ + a₁‖q‖ + a₂‖q̇‖² "
+                                           "on the lumped uncertainty, eq. (8)"}),
+        field<&ReachingParams::a1>({.name = "a1",
+                                    .symbol = "a₁",
+                                    .unit = "1/s²",
+                                    .range = {.min = 0.0, .max = 1000.0},
+                                    .doc = "position part of the uncertainty bound, eq. (8)"}),
+        field<&ReachingParams::a2>({.name = "a2",
+                                    .symbol = "a₂",
+                                    .unit = "1/rad",
+                                    .range = {.min = 0.0, .max = 1000.0},
+                                    .doc = "velocity part of the uncertainty bound, eq. (8)"}),
     }};
     return table;
 }
@@ -114,27 +116,26 @@ std::span<const Field<ReachingParams>> ReachingParams::fields() {
 std::span<const Field<NftsmcParams>> NftsmcParams::fields() {
     static const std::array<Field<NftsmcParams>, 4> table{{
         field<&NftsmcParams::k1>(
-            {"k1",
-             "k₁",
-             "rad^(1−α)",
-             {0.0, 100.0, true, false},
-             "weight of the fast term k₁|e|^α sign(e) of the surface, eq. (9)"}),
+            {.name = "k1",
+             .symbol = "k₁",
+             .unit = "rad^(1−α)",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "weight of the fast term k₁|e|^α sign(e) of the surface, eq. (9)"}),
         field<&NftsmcParams::k2>(
-            {"k2",
-             "k₂",
-             "s^β·rad^(1−β)",
-             {0.0, 100.0, true, false},
-             "weight of the terminal term k₂|ė|^β sign(ė) of the surface, eq. (9)"}),
-        field<&NftsmcParams::alpha>({"alpha",
-                                     "α",
-                                     "",
-                                     {1.0, 10.0, true, false},
-                                     "exponent of the fast term, α > β, eq. (9)"}),
-        field<&NftsmcParams::beta>({"beta",
-                                    "β",
-                                    "",
-                                    {1.0, 2.0, true, true},
-                                    "exponent of the terminal term, 1 < β < 2, eq. (9)"}),
+            {.name = "k2",
+             .symbol = "k₂",
+             .unit = "s^β·rad^(1−β)",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "weight of the terminal term k₂|ė|^β sign(ė) of the surface, eq. (9)"}),
+        field<&NftsmcParams::alpha>({.name = "alpha",
+                                     .symbol = "α",
+                                     .range = {.min = 1.0, .max = 10.0, .minOpen = true},
+                                     .doc = "exponent of the fast term, α > β, eq. (9)"}),
+        field<&NftsmcParams::beta>(
+            {.name = "beta",
+             .symbol = "β",
+             .range = {.min = 1.0, .max = 2.0, .minOpen = true, .maxOpen = true},
+             .doc = "exponent of the terminal term, 1 < β < 2, eq. (9)"}),
     }};
     return table;
 }
@@ -154,36 +155,34 @@ void NftsmcParams::check(std::string_view section) const {
 std::span<const Field<LinearSurfaceParams>> LinearSurfaceParams::fields() {
     static const std::array<Field<LinearSurfaceParams>, 1> table{{
         field<&LinearSurfaceParams::lambda>(
-            {"lambda",
-             "λ",
-             "1/s",
-             {0.0, 1000.0, true, false},
-             "slope of the linear surface s = ė + λe of smc and fsmc; on the surface e decays "
-             "as exp(−λt)"}),
+            {.name = "lambda",
+             .symbol = "λ",
+             .unit = "1/s",
+             .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
+             .doc = "slope of the linear surface s = ė + λe of smc and fsmc; on the surface e "
+                    "decays as exp(−λt)"}),
     }};
     return table;
 }
 
 std::span<const Field<TsmcParams>> TsmcParams::fields() {
     static const std::array<Field<TsmcParams>, 3> table{{
-        field<&TsmcParams::b>({"b",
-                               "b",
-                               "rad^(1−γ)/s",
-                               {0.0, 1000.0, true, false},
-                               "weight of the terminal surface s = ė + b|e|^γ sign(e)"}),
-        field<&TsmcParams::gamma>({"gamma",
-                                   "γ",
-                                   "",
-                                   {0.0, 1.0, true, true},
-                                   "exponent of the terminal surface, 0 < γ < 1 (γ = q/p, e.g. "
-                                   "3/5)"}),
+        field<&TsmcParams::b>({.name = "b",
+                               .symbol = "b",
+                               .unit = "rad^(1−γ)/s",
+                               .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
+                               .doc = "weight of the terminal surface s = ė + b|e|^γ sign(e)"}),
+        field<&TsmcParams::gamma>(
+            {.name = "gamma",
+             .symbol = "γ",
+             .range = {.min = 0.0, .max = 1.0, .minOpen = true, .maxOpen = true},
+             .doc = "exponent of the terminal surface, 0 < γ < 1 (γ = q/p, e.g. 3/5)"}),
         field<&TsmcParams::maxSingular>(
-            {"maxSingular",
-             "",
-             "rad^(γ−1)",
-             {1.0, 1.0e6},
-             "cap on |e|^(γ−1) in the equivalent control: the term b γ |e|^(γ−1) ė is singular "
-             "at e = 0, ė ≠ 0, the weakness the nonsingular surfaces remove"}),
+            {.name = "maxSingular",
+             .unit = "rad^(γ−1)",
+             .range = {.min = 1.0, .max = 1.0e6},
+             .doc = "cap on |e|^(γ−1) in the equivalent control: the term b γ |e|^(γ−1) ė is "
+                    "singular at e = 0, ė ≠ 0, the weakness the nonsingular surfaces remove"}),
     }};
     return table;
 }
@@ -191,30 +190,33 @@ std::span<const Field<TsmcParams>> TsmcParams::fields() {
 std::span<const Field<NtsmcParams>> NtsmcParams::fields() {
     static const std::array<Field<NtsmcParams>, 2> table{{
         field<&NtsmcParams::b>(
-            {"b",
-             "b",
-             "(rad/s)^(p/q)/rad",
-             {0.0, 1000.0, true, false},
-             "weight of the surface s = e + (1/b)|ė|^(p/q) sign(ė); β in Feng, Yu, "
-             "Man 2002"}),
-        field<&NtsmcParams::pq>({"pq",
-                                 "p/q",
-                                 "",
-                                 {1.0, 2.0, true, true},
-                                 "exponent of the surface, 1 < p/q < 2 (odd p, q, e.g. 5/3)"}),
+            {.name = "b",
+             .symbol = "b",
+             .unit = "(rad/s)^(p/q)/rad",
+             .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
+             .doc =
+                 "weight of the surface s = e + (1/b)|ė|^(p/q) sign(ė); β in Feng, Yu, Man 2002"}),
+        field<&NtsmcParams::pq>(
+            {.name = "pq",
+             .symbol = "p/q",
+             .range = {.min = 1.0, .max = 2.0, .minOpen = true, .maxOpen = true},
+             .doc = "exponent of the surface, 1 < p/q < 2 (odd p, q, e.g. 5/3)"}),
     }};
     return table;
 }
 
 std::span<const Field<CtcParams>> CtcParams::fields() {
     static const std::array<Field<CtcParams>, 2> table{{
-        field<&CtcParams::kp>({"kp",
-                               "k_p",
-                               "1/s²",
-                               {0.0, 1.0e4, true, false},
-                               "position gain of ë = −k_d ė − k_p e"}),
-        field<&CtcParams::kd>(
-            {"kd", "k_d", "1/s", {0.0, 1.0e3, true, false}, "velocity gain of ë = −k_d ė − k_p e"}),
+        field<&CtcParams::kp>({.name = "kp",
+                               .symbol = "k_p",
+                               .unit = "1/s²",
+                               .range = {.min = 0.0, .max = 1.0e4, .minOpen = true},
+                               .doc = "position gain of ë = −k_d ė − k_p e"}),
+        field<&CtcParams::kd>({.name = "kd",
+                               .symbol = "k_d",
+                               .unit = "1/s",
+                               .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
+                               .doc = "velocity gain of ë = −k_d ė − k_p e"}),
     }};
     return table;
 }

@@ -6,16 +6,31 @@ namespace sa {
 
 std::span<const Field<ArmParams>> ArmParams::fields() {
     static const std::array<Field<ArmParams>, 5> table{{
-        field<&ArmParams::m1>(
-            {"m1", "m₁", "kg", {0.0, 100.0, true, false}, "mass at the tip of link 1 (section V)"}),
-        field<&ArmParams::m2>(
-            {"m2", "m₂", "kg", {0.0, 100.0, true, false}, "mass at the tip of link 2 (section V)"}),
-        field<&ArmParams::l1>(
-            {"l1", "l₁", "m", {0.0, 10.0, true, false}, "length of link 1 (section V)"}),
-        field<&ArmParams::l2>(
-            {"l2", "l₂", "m", {0.0, 10.0, true, false}, "length of link 2 (section V)"}),
-        field<&ArmParams::g>(
-            {"g", "g", "m/s²", {0.0, 100.0, false, false}, "gravitational acceleration"}),
+        field<&ArmParams::m1>({.name = "m1",
+                               .symbol = "m₁",
+                               .unit = "kg",
+                               .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+                               .doc = "mass at the tip of link 1 (section V)"}),
+        field<&ArmParams::m2>({.name = "m2",
+                               .symbol = "m₂",
+                               .unit = "kg",
+                               .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+                               .doc = "mass at the tip of link 2 (section V)"}),
+        field<&ArmParams::l1>({.name = "l1",
+                               .symbol = "l₁",
+                               .unit = "m",
+                               .range = {.min = 0.0, .max = 10.0, .minOpen = true},
+                               .doc = "length of link 1 (section V)"}),
+        field<&ArmParams::l2>({.name = "l2",
+                               .symbol = "l₂",
+                               .unit = "m",
+                               .range = {.min = 0.0, .max = 10.0, .minOpen = true},
+                               .doc = "length of link 2 (section V)"}),
+        field<&ArmParams::g>({.name = "g",
+                              .symbol = "g",
+                              .unit = "m/s²",
+                              .range = {.min = 0.0, .max = 100.0},
+                              .doc = "gravitational acceleration"}),
     }};
     return table;
 }
@@ -23,17 +38,15 @@ std::span<const Field<ArmParams>> ArmParams::fields() {
 std::span<const Field<UncertaintyParams>> UncertaintyParams::fields() {
     static const std::array<Field<UncertaintyParams>, 2> table{{
         field<&UncertaintyParams::percent>(
-            {"percent",
-             "Δ",
-             "%",
-             {-50.0, 100.0},
-             "plant parameters = nominal × (1 + Δ/100); the paper uses 10 (eq. 5)"}),
+            {.name = "percent",
+             .symbol = "Δ",
+             .unit = "%",
+             .range = {.min = -50.0, .max = 100.0},
+             .doc = "plant parameters = nominal × (1 + Δ/100); the paper uses 10 (eq. 5)"}),
         field<&UncertaintyParams::scaleLengths>(
-            {"scaleLengths",
-             "",
-             "",
-             {0.0, 1.0},
-             "scale the link lengths too, not only the masses"}),
+            {.name = "scaleLengths",
+             .range = {.min = 0.0, .max = 1.0},
+             .doc = "scale the link lengths too, not only the masses"}),
     }};
     return table;
 }

@@ -35,17 +35,18 @@ bool parsePlantKind(std::string_view s, PlantKind& out) {
 
 std::span<const Field<PlantParams>> PlantParams::fields() {
     static const std::array<Field<PlantParams>, 2> table{{
-        field<&PlantParams::substeps>(
-            {"substeps", "", "", {1.0, 100.0}, "integrator steps per control period", true, true}),
+        field<&PlantParams::substeps>({.name = "substeps",
+                                       .range = {.min = 1.0, .max = 100.0},
+                                       .doc = "integrator steps per control period",
+                                       .integer = true,
+                                       .needsReset = true}),
         field<&PlantParams::bulletRK4>(
-            {"bulletRK4",
-             "",
-             "",
-             {0.0, 1.0},
-             "Bullet plant only: integrate with btMultiBody's RK4 (fourth order, ~10x the cost) "
-             "instead of its semi-implicit Euler (first order)",
-             true,
-             true}),
+            {.name = "bulletRK4",
+             .range = {.min = 0.0, .max = 1.0},
+             .doc = "Bullet plant only: integrate with btMultiBody's RK4 (fourth order, ~10x the "
+                    "cost) instead of its semi-implicit Euler (first order)",
+             .integer = true,
+             .needsReset = true}),
     }};
     return table;
 }

@@ -35,31 +35,25 @@ constexpr double kPi = 3.14159265358979323846;
 std::span<const Field<FuzzyModelParams>> FuzzyModelParams::fields() {
     static const std::array<Field<FuzzyModelParams>, 4> table{{
         field<&FuzzyModelParams::setsPerJoint>(
-            {"setsPerJoint",
-             "",
-             "",
-             {2.0, 7.0},
-             "IT2 sets per joint; the rule base has setsPerJoint² rules (3 gives the paper's "
-             "nine rules, section V)"}),
+            {.name = "setsPerJoint",
+             .range = {.min = 2.0, .max = 7.0},
+             .doc = "IT2 sets per joint; the rule base has setsPerJoint² rules (3 gives the "
+                    "paper's nine rules, section V)"}),
         field<&FuzzyModelParams::footprint>(
-            {"footprint",
-             "FOU",
-             "",
-             {0.0, 0.9},
-             "footprint of uncertainty: upper supports widened, lower ones narrowed by this "
-             "fraction of the spacing (Fig. 2); 0 is a type-1 model"}),
+            {.name = "footprint",
+             .symbol = "FOU",
+             .range = {.min = 0.0, .max = 0.9},
+             .doc = "footprint of uncertainty: upper supports widened, lower ones narrowed by this "
+                    "fraction of the spacing (Fig. 2); 0 is a type-1 model"}),
         field<&FuzzyModelParams::domain>(
-            {"domain",
-             "",
-             "rad",
-             {0.0, kPi, true, false},
-             "q1, q2 range covered by the rules, [−domain, domain] (π/2 in section V)"}),
+            {.name = "domain",
+             .unit = "rad",
+             .range = {.min = 0.0, .max = kPi, .minOpen = true},
+             .doc = "q1, q2 range covered by the rules, [−domain, domain] (π/2 in section V)"}),
         field<&FuzzyModelParams::exactCoriolis>(
-            {"exactCoriolis",
-             "",
-             "",
-             {0.0, 1.0},
-             "add the exact nominal C0 q̇ (the local linear models have none)"}),
+            {.name = "exactCoriolis",
+             .range = {.min = 0.0, .max = 1.0},
+             .doc = "add the exact nominal C0 q̇ (the local linear models have none)"}),
     }};
     return table;
 }

@@ -27,13 +27,13 @@ struct Range {
 
 /// What a user needs to know about one numeric parameter.
 struct ParamInfo {
-    std::string_view name;    ///< key in scenario files and on the command line, e.g. "beta"
-    std::string_view symbol;  ///< the paper's symbol, e.g. "β"
-    std::string_view unit;    ///< SI unit, "" for dimensionless
-    Range range;              ///< admissible values
-    std::string_view doc;     ///< meaning, with the paper's equation number where it has one
-    bool integer = false;     ///< only whole numbers are admissible
-    bool needsReset = false;  ///< changing it live takes effect only at the next reset
+    std::string_view name{};    ///< key in scenario files and on the command line, e.g. "beta"
+    std::string_view symbol{};  ///< the paper's symbol, e.g. "β"
+    std::string_view unit{};    ///< SI unit, "" for dimensionless
+    Range range{};              ///< admissible values
+    std::string_view doc{};     ///< meaning, with the paper's equation number where it has one
+    bool integer = false;       ///< only whole numbers are admissible
+    bool needsReset = false;    ///< changing it live takes effect only at the next reset
 };
 
 /// Raised when a value is refused; the message names the field, the value and the rule.
@@ -80,7 +80,7 @@ constexpr Field<typename detail::MemberOf<decltype(Member)>::Struct> field(Param
     if constexpr (std::is_same_v<M, int>) info.integer = true;
     if constexpr (std::is_same_v<M, bool>) {
         info.integer = true;
-        info.range = {0.0, 1.0};
+        info.range = {.min = 0.0, .max = 1.0};
     }
     return Field<T>{info, [](const T& s) { return static_cast<double>(s.*Member); },
                     [](T& s, double v) {

@@ -71,22 +71,34 @@ Smoothstep smoothstep(double u) {
 std::span<const Field<ReferenceParams>> ReferenceParams::fields() {
     constexpr double pi = std::numbers::pi;
     static const std::array<Field<ReferenceParams>, 6> table{{
-        field<&ReferenceParams::amplitude1>(
-            {"amplitude1", "A₁", "rad", {0.0, pi}, "amplitude of joint 1 (sine, square, sines)"}),
-        field<&ReferenceParams::amplitude2>(
-            {"amplitude2", "A₂", "rad", {0.0, pi}, "amplitude of joint 2 (sine, square, sines)"}),
-        field<&ReferenceParams::frequency>({"frequency",
-                                            "ω",
-                                            "rad/s",
-                                            {0.0, 100.0, true, false},
-                                            "angular frequency; the square's period is 2π/ω"}),
-        field<&ReferenceParams::riseTime>({"riseTime",
-                                           "",
-                                           "s",
-                                           {0.0, 100.0, true, false},
-                                           "duration of each quintic edge (square, step)"}),
-        field<&ReferenceParams::step1>({"step1", "", "rad", {-pi, pi}, "target of joint 1 (step)"}),
-        field<&ReferenceParams::step2>({"step2", "", "rad", {-pi, pi}, "target of joint 2 (step)"}),
+        field<&ReferenceParams::amplitude1>({.name = "amplitude1",
+                                             .symbol = "A₁",
+                                             .unit = "rad",
+                                             .range = {.min = 0.0, .max = pi},
+                                             .doc = "amplitude of joint 1 (sine, square, sines)"}),
+        field<&ReferenceParams::amplitude2>({.name = "amplitude2",
+                                             .symbol = "A₂",
+                                             .unit = "rad",
+                                             .range = {.min = 0.0, .max = pi},
+                                             .doc = "amplitude of joint 2 (sine, square, sines)"}),
+        field<&ReferenceParams::frequency>(
+            {.name = "frequency",
+             .symbol = "ω",
+             .unit = "rad/s",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "angular frequency; the square's period is 2π/ω"}),
+        field<&ReferenceParams::riseTime>({.name = "riseTime",
+                                           .unit = "s",
+                                           .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+                                           .doc = "duration of each quintic edge (square, step)"}),
+        field<&ReferenceParams::step1>({.name = "step1",
+                                        .unit = "rad",
+                                        .range = {.min = -pi, .max = pi},
+                                        .doc = "target of joint 1 (step)"}),
+        field<&ReferenceParams::step2>({.name = "step2",
+                                        .unit = "rad",
+                                        .range = {.min = -pi, .max = pi},
+                                        .doc = "target of joint 2 (step)"}),
     }};
     return table;
 }

@@ -7,19 +7,21 @@
 
 class TestParams : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void rangeNotation() {
-        QCOMPARE(QString::fromStdString(sa::Range{1, 2, true, true}.describe()), QString("(1, 2)"));
-        QCOMPARE(QString::fromStdString(sa::Range{0, 10, false, true}.describe()),
+        QCOMPARE(QString::fromStdString(
+                     sa::Range{.min = 1, .max = 2, .minOpen = true, .maxOpen = true}.describe()),
+                 QString("(1, 2)"));
+        QCOMPARE(QString::fromStdString(sa::Range{.min = 0, .max = 10, .maxOpen = true}.describe()),
                  QString("[0, 10)"));
     }
     void rangeMembership() {
-        const sa::Range open{1, 2, true, true};
+        const sa::Range open{.min = 1, .max = 2, .minOpen = true, .maxOpen = true};
         QVERIFY(!open.contains(1.0));
         QVERIFY(open.contains(1.5));
         QVERIFY(!open.contains(2.0));
         QVERIFY(!open.contains(std::nan("")));
-        const sa::Range closed{1, 2};
+        const sa::Range closed{.min = 1, .max = 2};
         QVERIFY(closed.contains(1.0));
         QVERIFY(closed.contains(2.0));
     }
