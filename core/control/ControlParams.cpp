@@ -13,7 +13,6 @@ constexpr std::array<ControllerKind, 7> kKinds{
 };
 constexpr std::array<std::string_view, 7> kKindNames{"nftsmc-t2", "nftsmc", "fsmc", "tsmc",
                                                      "ntsmc",     "smc",    "ctc"};
-constexpr std::array<std::string_view, 3> kSwitchingNames{"sign", "sat", "tanh"};
 
 std::string number(double v) {
     std::ostringstream os;
@@ -71,7 +70,7 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
         {"switching",
          "the switching function in place of sign(S) of eq. (18): sign chatters, sat and tanh "
          "trade a small residual error inside the boundary layer φ for a smooth torque",
-         kSwitchingNames, [](const ControllerChoice& c) { return toString(c.switching); },
+         kSwitchingNames.names(), [](const ControllerChoice& c) { return toString(c.switching); },
          [](ControllerChoice& c, std::string_view s) { return parseSwitching(s, c.switching); }},
     }};
     return table;

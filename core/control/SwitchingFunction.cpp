@@ -1,30 +1,15 @@
 #include "control/SwitchingFunction.h"
 
-#include <array>
 #include <cmath>
 
 namespace sa {
 
-namespace {
-constexpr std::array<SwitchingKind, 3> kKinds{SwitchingKind::Sign, SwitchingKind::Saturation,
-                                              SwitchingKind::Tanh};
-constexpr std::array<std::string_view, 3> kNames{"sign", "sat", "tanh"};
-}  // namespace
-
 std::string_view toString(SwitchingKind k) {
-    for (std::size_t i = 0; i < kKinds.size(); ++i)
-        if (kKinds[i] == k) return kNames[i];
-    return "?";
+    return kSwitchingNames.nameOf(k);
 }
 
 bool parseSwitching(std::string_view s, SwitchingKind& out) {
-    for (std::size_t i = 0; i < kKinds.size(); ++i) {
-        if (kNames[i] == s) {
-            out = kKinds[i];
-            return true;
-        }
-    }
-    return false;
+    return kSwitchingNames.parse(s, out);
 }
 
 double switching(SwitchingKind kind, double s, double phi) {

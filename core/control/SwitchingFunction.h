@@ -4,6 +4,8 @@
 
 #include <string_view>
 
+#include "params/EnumNames.h"
+
 namespace sa {
 
 enum class SwitchingKind {
@@ -12,8 +14,15 @@ enum class SwitchingKind {
     Tanh,        ///< tanh(S/φ)
 };
 
+/// The names of the switching functions in scenario files and on the command line.
+inline constexpr auto kSwitchingNames = enumNames<SwitchingKind>({
+    {SwitchingKind::Sign, "sign"},
+    {SwitchingKind::Saturation, "sat"},
+    {SwitchingKind::Tanh, "tanh"},
+});
+
 std::string_view toString(SwitchingKind k);
-/// Parses "sign", "sat", "tanh"; returns false otherwise.
+/// Parses a name of kSwitchingNames; returns false otherwise.
 bool parseSwitching(std::string_view s, SwitchingKind& out);
 
 /// The switching function applied to one sliding variable s, with boundary layer phi > 0.

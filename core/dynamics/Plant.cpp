@@ -7,30 +7,12 @@
 
 namespace sa {
 
-namespace {
-constexpr std::array<std::string_view, 3> kKindNames{"bullet", "analytic", "paper"};
-}  // namespace
-
 std::string_view toString(PlantKind k) {
-    switch (k) {
-        case PlantKind::Bullet:
-            return kKindNames[0];
-        case PlantKind::Analytic:
-            return kKindNames[1];
-        case PlantKind::Paper:
-            return kKindNames[2];
-    }
-    return "?";
+    return kPlantKindNames.nameOf(k);
 }
 
 bool parsePlantKind(std::string_view s, PlantKind& out) {
-    for (PlantKind k : {PlantKind::Bullet, PlantKind::Analytic, PlantKind::Paper}) {
-        if (s == toString(k)) {
-            out = k;
-            return true;
-        }
-    }
-    return false;
+    return kPlantKindNames.parse(s, out);
 }
 
 std::span<const Field<PlantParams>> PlantParams::fields() {
@@ -56,7 +38,7 @@ std::span<const ChoiceField<PlantParams>> PlantParams::choices() {
         {"kind",
          "simulator of the real arm: bullet (btMultiBody, semi-implicit Euler), analytic (RK4 on "
          "the correct model), paper (RK4 on the paper's printed equations, wrong Coriolis sign)",
-         kKindNames, [](const PlantParams& p) { return toString(p.kind); },
+         kPlantKindNames.names(), [](const PlantParams& p) { return toString(p.kind); },
          [](PlantParams& p, std::string_view s) { return parsePlantKind(s, p.kind); }, true},
     }};
     return table;

@@ -8,6 +8,7 @@
 
 #include "dynamics/ArmParams.h"
 #include "dynamics/Types.h"
+#include "params/EnumNames.h"
 #include "params/Param.h"
 
 namespace sa {
@@ -19,8 +20,15 @@ enum class PlantKind {
     Paper,     ///< RK4 on the paper's printed equations (wrong Coriolis sign)
 };
 
+/// The names of the plants in scenario files and on the command line.
+inline constexpr auto kPlantKindNames = enumNames<PlantKind>({
+    {PlantKind::Bullet, "bullet"},
+    {PlantKind::Analytic, "analytic"},
+    {PlantKind::Paper, "paper"},
+});
+
 std::string_view toString(PlantKind k);
-/// Parses "bullet", "analytic" or "paper"; returns false otherwise.
+/// Parses a name of kPlantKindNames; returns false otherwise.
 bool parsePlantKind(std::string_view s, PlantKind& out);
 
 /// Settings of the plant.

@@ -59,15 +59,11 @@ std::span<const Field<FuzzyModelParams>> FuzzyModelParams::fields() {
 }
 
 std::span<const ChoiceField<FuzzyModelParams>> FuzzyModelParams::choices() {
-    static const std::array<std::string_view, 6> options{
-        toString(TypeReducerKind::Paper),      toString(TypeReducerKind::KarnikMendel),
-        toString(TypeReducerKind::EnhancedKM), toString(TypeReducerKind::Eiasc),
-        toString(TypeReducerKind::NieTan),     toString(TypeReducerKind::Type1)};
     static const std::array<ChoiceField<FuzzyModelParams>, 1> table{{
         {"reducer",
          "type reduction of the rule base: the paper's eq. (1)–(2), Karnik–Mendel, Enhanced KM, "
          "EIASC, Nie–Tan, or the type-1 system of the upper memberships",
-         options, [](const FuzzyModelParams& p) { return toString(p.reducer); },
+         kTypeReducerNames.names(), [](const FuzzyModelParams& p) { return toString(p.reducer); },
          [](FuzzyModelParams& p, std::string_view s) { return parseTypeReducer(s, p.reducer); },
          false},
     }};

@@ -40,8 +40,6 @@ namespace {
 
 constexpr std::size_t kStackRules = 64;
 
-constexpr std::array<std::string_view, 6> kNames{"paper", "km", "ekm", "eiasc", "nie-tan", "type1"};
-
 /// The rules that fire (upper > 0), sorted ascending by consequent y.
 struct Sorted {
     const double* y;
@@ -226,17 +224,11 @@ double exactExtreme(TypeReducerKind kind, const Sorted& s, bool left) {
 }  // namespace
 
 std::string_view toString(TypeReducerKind k) {
-    return kNames[static_cast<std::size_t>(k)];
+    return kTypeReducerNames.nameOf(k);
 }
 
 bool parseTypeReducer(std::string_view s, TypeReducerKind& out) {
-    for (std::size_t i = 0; i < kNames.size(); ++i) {
-        if (kNames[i] == s) {
-            out = static_cast<TypeReducerKind>(i);
-            return true;
-        }
-    }
-    return false;
+    return kTypeReducerNames.parse(s, out);
 }
 
 Interval typeReduce(TypeReducerKind kind, std::span<const double> yl, std::span<const double> yr,

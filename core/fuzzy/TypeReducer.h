@@ -5,6 +5,8 @@
 #include <span>
 #include <string_view>
 
+#include "params/EnumNames.h"
+
 namespace sa {
 
 /// The type reducers on offer (docs/model.md §3).
@@ -17,8 +19,18 @@ enum class TypeReducerKind {
     Type1,         ///< upper firings only: the type-1 system of the upper membership functions
 };
 
+/// The names of the type reducers in scenario files and on the command line.
+inline constexpr auto kTypeReducerNames = enumNames<TypeReducerKind>({
+    {TypeReducerKind::Paper, "paper"},
+    {TypeReducerKind::KarnikMendel, "km"},
+    {TypeReducerKind::EnhancedKM, "ekm"},
+    {TypeReducerKind::Eiasc, "eiasc"},
+    {TypeReducerKind::NieTan, "nie-tan"},
+    {TypeReducerKind::Type1, "type1"},
+});
+
 std::string_view toString(TypeReducerKind k);
-/// Parses "paper", "km", "ekm", "eiasc", "nie-tan", "type1"; returns false otherwise.
+/// Parses a name of kTypeReducerNames; returns false otherwise.
 bool parseTypeReducer(std::string_view s, TypeReducerKind& out);
 
 /// The type-reduced interval [y_l, y_r].

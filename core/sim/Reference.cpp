@@ -12,8 +12,6 @@ namespace sa {
 
 namespace {
 
-constexpr std::array<std::string_view, 4> kNames{"sine", "square", "step", "sines"};
-
 // Joint 2 of the sum of sines lags joint 1 by a quarter period, as cos lags sin in the
 // paper's sine reference, so the two joints do not move in lockstep.
 constexpr double kSinesPhase = std::numbers::pi / 2.0;
@@ -46,17 +44,11 @@ Smoothstep unitSquare(double period, double rise, double t) {
 }  // namespace
 
 std::string_view toString(ReferenceKind k) {
-    return kNames[static_cast<std::size_t>(k)];
+    return kReferenceNames.nameOf(k);
 }
 
 bool parseReference(std::string_view s, ReferenceKind& out) {
-    for (std::size_t i = 0; i < kNames.size(); ++i) {
-        if (kNames[i] == s) {
-            out = static_cast<ReferenceKind>(i);
-            return true;
-        }
-    }
-    return false;
+    return kReferenceNames.parse(s, out);
 }
 
 Smoothstep smoothstep(double u) {
@@ -105,7 +97,7 @@ std::span<const Field<ReferenceParams>> ReferenceParams::fields() {
 
 std::span<const ChoiceField<ReferenceParams>> ReferenceParams::choices() {
     static const std::array<ChoiceField<ReferenceParams>, 1> table{{
-        {"kind", "the desired trajectory q_d(t)", kNames,
+        {"kind", "the desired trajectory q_d(t)", kReferenceNames.names(),
          [](const ReferenceParams& p) { return toString(p.kind); },
          [](ReferenceParams& p, std::string_view s) { return parseReference(s, p.kind); }},
     }};

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "control/Controller.h"
+#include "params/EnumNames.h"
 #include "params/Param.h"
 
 namespace sa {
@@ -19,7 +20,16 @@ enum class ReferenceKind {
     SumOfSines,  ///< "sines": A (sin ωt + ½ sin 2ωt + ¼ sin 3ωt) per joint, phase-shifted
 };
 
+/// The names of the references in scenario files.
+inline constexpr auto kReferenceNames = enumNames<ReferenceKind>({
+    {ReferenceKind::PaperSine, "sine"},
+    {ReferenceKind::Square, "square"},
+    {ReferenceKind::Step, "step"},
+    {ReferenceKind::SumOfSines, "sines"},
+});
+
 std::string_view toString(ReferenceKind k);
+/// Parses a name of kReferenceNames; returns false otherwise.
 bool parseReference(std::string_view s, ReferenceKind& out);
 
 struct ReferenceParams {

@@ -2,8 +2,35 @@
 #include <QTest>
 
 #include "Tolerance.h"
+#include "control/SwitchingFunction.h"
 #include "dynamics/ArmParams.h"
+#include "dynamics/Plant.h"
+#include "fuzzy/TypeReducer.h"
+#include "params/EnumNames.h"
 #include "params/Param.h"
+#include "sim/Reference.h"
+
+namespace {
+
+enum class Colour { Red, Green, Blue };
+constexpr auto kColourNames = sa::enumNames<Colour>({
+    {Colour::Red, "red"},
+    {Colour::Green, "green"},
+});
+
+// Each name parses back to its value, and no two entries share a name or a value.
+template <class Table>
+bool roundTrips(const Table& t) {
+    for (std::size_t i = 0; i < t.values().size(); ++i) {
+        auto v = t.values()[(i + 1) % t.values().size()];
+        if (!t.parse(t.nameOf(t.values()[i]), v) || v != t.values()[i]) return false;
+        for (std::size_t j = 0; j < i; ++j)
+            if (t.names()[j] == t.names()[i] || t.values()[j] == t.values()[i]) return false;
+    }
+    return true;
+}
+
+}  // namespace
 
 class TestParams : public QObject {
     Q_OBJECT
@@ -42,6 +69,24 @@ class TestParams : public QObject {
         SA_EXPECT_FIELD_ERROR(sa::validate(p, "arm"), "arm.g");
     }
     void defaultsAreValid() { sa::validate(sa::ArmParams{}, "arm"); }
+    void enumNames() {
+        QCOMPARE(kColourNames.nameOf(Colour::Green), std::string_view("green"));
+        QCOMPARE(kColourNames.nameOf(Colour::Blue), std::string_view("?"));
+        Colour c = Colour::Blue;
+        QVERIFY(kColourNames.parse("red", c));
+        QCOMPARE(c, Colour::Red);
+        QVERIFY(!kColourNames.parse("blue", c));
+        QVERIFY(!kColourNames.parse("Red", c));
+        QCOMPARE(c, Colour::Red);  // left alone
+        QCOMPARE(sa::joinOptions(kColourNames.names()), std::string("red, green"));
+        QCOMPARE(kColourNames.values().size(), std::size_t(2));
+        static_assert(kColourNames.nameOf(Colour::Red) == "red");
+        QVERIFY(roundTrips(kColourNames));
+        QVERIFY(roundTrips(sa::kSwitchingNames));
+        QVERIFY(roundTrips(sa::kPlantKindNames));
+        QVERIFY(roundTrips(sa::kTypeReducerNames));
+        QVERIFY(roundTrips(sa::kReferenceNames));
+    }
     void lookupByName() {
         const auto* f = sa::findField<sa::ArmParams>("l2");
         QVERIFY(f != nullptr);
