@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "io/Number.h"
+#include "params/Number.h"
 
 namespace sa::io {
 
@@ -91,7 +91,7 @@ void JsonWriter::endArray() {
 void JsonWriter::value(double v) {
     beforeValue();
     if (std::isfinite(v))
-        appendShortest(out_, v);
+        appendNumber(out_, v, NumberForm::Shortest);
     else
         out_ += "null";
 }

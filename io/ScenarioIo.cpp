@@ -14,8 +14,8 @@
 
 #include "io/AtomicFile.h"
 #include "io/JsonWriter.h"
-#include "io/Number.h"
 #include "io/ScenarioJson.h"
+#include "params/Number.h"
 
 namespace sa::io {
 
@@ -30,7 +30,7 @@ std::string describeJson(const QJsonValue& v) {
         case QJsonValue::Bool:
             return v.toBool() ? "true" : "false";
         case QJsonValue::Double:
-            return shortest(v.toDouble());
+            return number(v.toDouble());
         case QJsonValue::String:
             return jsonQuoted(v.toString().left(40).toStdString());
         case QJsonValue::Array:

@@ -9,7 +9,7 @@
 
 #include <unistd.h>
 
-#include "io/Number.h"
+#include "params/Number.h"
 
 namespace sa::io {
 
@@ -19,13 +19,14 @@ const char* trajectoryCsvHeader() {
 }
 
 void appendCsvRow(std::string& out, const Sample& s) {
-    appendShortest(out, s.t);
+    constexpr NumberForm form = NumberForm::Shortest;  // the file's format: keep it
+    appendNumber(out, s.t, form);
     for (const auto* v :
          {&s.q, &s.dq, &s.qd, &s.e, &s.tau, &s.s, &s.dqd, &s.de, &s.tauEq, &s.tauSw, &s.dist}) {
         out += ',';
-        appendShortest(out, (*v)[0]);
+        appendNumber(out, (*v)[0], form);
         out += ',';
-        appendShortest(out, (*v)[1]);
+        appendNumber(out, (*v)[1], form);
     }
     out += '\n';
 }

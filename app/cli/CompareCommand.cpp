@@ -10,11 +10,11 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "run/Interrupt.h"
-#include "run/ParallelRunner.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
-#include "io/Number.h"
+#include "params/Number.h"
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
 
 namespace sa::cli {
 
@@ -48,7 +48,7 @@ QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
             for (const double v : {m.rmsError, m.maxErrorAfter, m.settlingTime, m.chattering,
                                    m.maxTorque, m.torqueEnergy}) {
                 out += ',';
-                io::appendShortest(out, v);
+                appendNumber(out, v, NumberForm::Shortest);
             }
             out += '\n';
         }

@@ -1,7 +1,8 @@
 #include "control/ControlParams.h"
 
 #include <array>
-#include <sstream>
+
+#include "params/Number.h"
 
 namespace sa {
 
@@ -13,14 +14,6 @@ constexpr std::array<ControllerKind, 7> kKinds{
 };
 constexpr std::array<std::string_view, 7> kKindNames{"nftsmc-t2", "nftsmc", "fsmc", "tsmc",
                                                      "ntsmc",     "smc",    "ctc"};
-
-std::string number(double v) {
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
-
 }  // namespace
 
 std::string_view toString(ControllerKind k) {

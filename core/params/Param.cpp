@@ -1,20 +1,10 @@
 #include "params/Param.h"
 
 #include <cmath>
-#include <sstream>
+
+#include "params/Number.h"
 
 namespace sa {
-
-namespace {
-std::string number(double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    if (std::isnan(v)) return "nan";
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
-}  // namespace
 
 bool Range::contains(double v) const {
     if (!std::isfinite(v)) return false;
@@ -26,9 +16,9 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
     // Built by appending: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
     std::string out(minOpen ? "(" : "[");
-    out += number(min);
+    appendNumber(out, min);
     out += ", ";
-    out += number(max);
+    appendNumber(out, max);
     out += maxOpen ? ")" : "]";
     return out;
 }

@@ -21,7 +21,8 @@ struct Range {
 
     /// True when v is finite and inside the interval.
     [[nodiscard]] bool contains(double v) const;
-    /// The interval in mathematical notation, e.g. "(1, 2)" or "[0, inf)".
+    /// The interval in mathematical notation, e.g. "(1, 2)" or "[0, inf)"; the ends
+    /// read back (strtod) to exactly min and max.
     [[nodiscard]] std::string describe() const;
 };
 
@@ -107,7 +108,8 @@ struct ChoiceField {
 /// The options of a choice, joined for messages: "sign, sat, tanh".
 std::string joinOptions(std::span<const std::string_view> options);
 
-/// Throws ValidationError naming "section.name" when v is outside info's range.
+/// Throws ValidationError naming "section.name" when v is outside info's range (or not whole
+/// for a whole-number field); the message prints v so that it reads back to exactly v.
 void checkRange(std::string_view section, const ParamInfo& info, double v);
 
 /// Checks every field of a parameter struct T against its table, then T's own

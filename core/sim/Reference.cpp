@@ -6,7 +6,7 @@
 #include <string>
 
 #include "math/SinCos.h"
-#include "sim/Number.h"
+#include "params/Number.h"
 
 namespace sa {
 
@@ -111,9 +111,9 @@ void ReferenceParams::check(std::string_view section) const {
         const std::string name = qualified(section, "riseTime");
         std::string msg = name;
         msg += " = ";
-        msg += detail::number(riseTime);
+        msg += number(riseTime);
         msg += ": must not exceed half the square's period, π/ω = ";
-        msg += detail::number(halfPeriod);
+        msg += number(halfPeriod);
         msg += " s";
         throw ValidationError(name, msg);
     }

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "sim/Number.h"
+#include "params/Number.h"
 
 namespace sa {
 
@@ -80,13 +80,13 @@ void LoopParams::check(std::string_view section) const {
         const std::string name = qualified(section, "duration");
         std::string msg = name;
         msg += " = ";
-        msg += detail::number(duration);
+        msg += number(duration);
         msg += " s: at ";
-        msg += detail::number(rate);
+        msg += number(rate);
         msg += " Hz gives ";
-        msg += detail::number(steps);
+        msg += number(steps);
         msg += " steps; must give from 1 to ";
-        msg += detail::number(kMaxSteps);
+        msg += number(kMaxSteps);
         throw ValidationError(name, msg);
     }
 }

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <limits>
 
-#include "io/Number.h"
 #include "io/ScenarioIo.h"
+#include "params/Number.h"
 #include "sim/Scenario.h"
 
 using sa::io::ScenarioError;
@@ -30,7 +30,7 @@ QString refusal(const QByteArray& json, QString* field = nullptr) {
 }
 
 QByteArray number(double v) {
-    return QByteArray::fromStdString(sa::io::shortest(v));
+    return QByteArray::fromStdString(sa::number(v, sa::NumberForm::Shortest));
 }
 
 struct Case {
@@ -143,8 +143,8 @@ class TestBadInput : public QObject {
         QTest::newRow("only whitespace") << QByteArray("  \n ") << "not valid JSON";
         QTest::newRow("-0 for a positive gain")
             << QByteArray(R"({"nftsmc": {"k1": -0}})") << "nftsmc.k1 = 0: must lie in (0, 100]";
-        QTest::newRow("denormal rate")
-            << QByteArray(R"({"loop": {"rate": 5e-324}})") << "loop.rate = 4.94065645";
+        QTest::newRow("denormal rate") << QByteArray(R"({"loop": {"rate": 5e-324}})")
+                                       << "loop.rate = 5e-324: must lie in [1, 100000]";
     }
     void hugeAndDeepDocumentsAreRefused() {
         QFETCH(QByteArray, json);
