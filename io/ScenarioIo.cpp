@@ -12,9 +12,9 @@
 
 #include "io/AtomicFile.h"
 #include "io/JsonWriter.h"
-#include "io/Number.h"
 #include "io/ScenarioJson.h"
 #include "io/StrictJson.h"
+#include "params/Number.h"
 
 namespace sa::io {
 
@@ -29,7 +29,7 @@ std::string describeJson(const QJsonValue& v) {
         case QJsonValue::Bool:
             return v.toBool() ? "true" : "false";
         case QJsonValue::Double:
-            return shortest(v.toDouble());
+            return number(v.toDouble());
         case QJsonValue::String:
             return jsonQuoted(v.toString().left(40).toStdString());
         case QJsonValue::Array:

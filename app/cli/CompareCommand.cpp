@@ -12,11 +12,11 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "run/Interrupt.h"
-#include "run/ParallelRunner.h"
 #include "cli/MetricsJson.h"
 #include "io/StagedFiles.h"
-#include "io/Number.h"
+#include "params/Number.h"
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
 
 namespace sa::cli {
 
@@ -71,7 +71,7 @@ QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
                   std::optional(m.chattering), std::optional(m.maxTorque),
                   std::optional(m.torqueEnergy)}) {
                 out += ',';
-                if (v) io::appendShortest(out, *v);
+                if (v) appendNumber(out, *v, NumberForm::Shortest);
             }
             out += ',' + csvField(runNote(r)) + '\n';
         }

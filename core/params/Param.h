@@ -21,19 +21,20 @@ struct Range {
 
     /// True when v is finite and inside the interval.
     [[nodiscard]] bool contains(double v) const;
-    /// The interval in mathematical notation, e.g. "(1, 2)" or "[0, inf)".
+    /// The interval in mathematical notation, e.g. "(1, 2)" or "[0, inf)"; the ends
+    /// read back (strtod) to exactly min and max.
     [[nodiscard]] std::string describe() const;
 };
 
 /// What a user needs to know about one numeric parameter.
 struct ParamInfo {
-    std::string_view name;    ///< key in scenario files and on the command line, e.g. "beta"
-    std::string_view symbol;  ///< the paper's symbol, e.g. "β"
-    std::string_view unit;    ///< SI unit, "" for dimensionless
-    Range range;              ///< admissible values
-    std::string_view doc;     ///< meaning, with the paper's equation number where it has one
-    bool integer = false;     ///< only whole numbers are admissible
-    bool needsReset = false;  ///< changing it live takes effect only at the next reset
+    std::string_view name{};    ///< key in scenario files and on the command line, e.g. "beta"
+    std::string_view symbol{};  ///< the paper's symbol, e.g. "β"
+    std::string_view unit{};    ///< SI unit, "" for dimensionless
+    Range range{};              ///< admissible values
+    std::string_view doc{};     ///< meaning, with the paper's equation number where it has one
+    bool integer = false;       ///< only whole numbers are admissible
+    bool needsReset = false;    ///< changing it live takes effect only at the next reset
 };
 
 /// Raised when a value is refused; the message names the field, the value and the rule.
@@ -80,7 +81,7 @@ constexpr Field<typename detail::MemberOf<decltype(Member)>::Struct> field(Param
     if constexpr (std::is_same_v<M, int>) info.integer = true;
     if constexpr (std::is_same_v<M, bool>) {
         info.integer = true;
-        info.range = {0.0, 1.0};
+        info.range = {.min = 0.0, .max = 1.0};
     }
     return Field<T>{info, [](const T& s) { return static_cast<double>(s.*Member); },
                     [](T& s, double v) {
@@ -107,7 +108,8 @@ struct ChoiceField {
 /// The options of a choice, joined for messages: "sign, sat, tanh".
 std::string joinOptions(std::span<const std::string_view> options);
 
-/// Throws ValidationError naming "section.name" when v is outside info's range.
+/// Throws ValidationError naming "section.name" when v is outside info's range (or not whole
+/// for a whole-number field); the message prints v so that it reads back to exactly v.
 void checkRange(std::string_view section, const ParamInfo& info, double v);
 
 /// Checks every field of a parameter struct T against its table, then T's own
@@ -115,6 +117,7 @@ void checkRange(std::string_view section, const ParamInfo& info, double v);
 ///   static std::span<const Field<T>> fields();
 ///   static std::span<const ChoiceField<T>> choices();   (may be empty)
 ///   void check(std::string_view section) const;          (cross-field rules)
+///   bool operator==(const T&) const = default;           (what a change compares)
 template <class T>
 void validate(const T& s, std::string_view section) {
     for (const auto& f : T::fields()) {

@@ -6,13 +6,11 @@
 #include <string>
 
 #include "math/SinCos.h"
-#include "sim/Number.h"
+#include "params/Number.h"
 
 namespace sa {
 
 namespace {
-
-constexpr std::array<std::string_view, 4> kNames{"sine", "square", "step", "sines"};
 
 // Joint 2 of the sum of sines lags joint 1 by a quarter period, as cos lags sin in the
 // paper's sine reference, so the two joints do not move in lockstep.
@@ -46,17 +44,11 @@ Smoothstep unitSquare(double period, double rise, double t) {
 }  // namespace
 
 std::string_view toString(ReferenceKind k) {
-    return kNames[static_cast<std::size_t>(k)];
+    return kReferenceNames.nameOf(k);
 }
 
 bool parseReference(std::string_view s, ReferenceKind& out) {
-    for (std::size_t i = 0; i < kNames.size(); ++i) {
-        if (kNames[i] == s) {
-            out = static_cast<ReferenceKind>(i);
-            return true;
-        }
-    }
-    return false;
+    return kReferenceNames.parse(s, out);
 }
 
 Smoothstep smoothstep(double u) {
@@ -71,29 +63,41 @@ Smoothstep smoothstep(double u) {
 std::span<const Field<ReferenceParams>> ReferenceParams::fields() {
     constexpr double pi = std::numbers::pi;
     static const std::array<Field<ReferenceParams>, 6> table{{
-        field<&ReferenceParams::amplitude1>(
-            {"amplitude1", "A₁", "rad", {0.0, pi}, "amplitude of joint 1 (sine, square, sines)"}),
-        field<&ReferenceParams::amplitude2>(
-            {"amplitude2", "A₂", "rad", {0.0, pi}, "amplitude of joint 2 (sine, square, sines)"}),
-        field<&ReferenceParams::frequency>({"frequency",
-                                            "ω",
-                                            "rad/s",
-                                            {0.0, 100.0, true, false},
-                                            "angular frequency; the square's period is 2π/ω"}),
-        field<&ReferenceParams::riseTime>({"riseTime",
-                                           "",
-                                           "s",
-                                           {0.0, 100.0, true, false},
-                                           "duration of each quintic edge (square, step)"}),
-        field<&ReferenceParams::step1>({"step1", "", "rad", {-pi, pi}, "target of joint 1 (step)"}),
-        field<&ReferenceParams::step2>({"step2", "", "rad", {-pi, pi}, "target of joint 2 (step)"}),
+        field<&ReferenceParams::amplitude1>({.name = "amplitude1",
+                                             .symbol = "A₁",
+                                             .unit = "rad",
+                                             .range = {.min = 0.0, .max = pi},
+                                             .doc = "amplitude of joint 1 (sine, square, sines)"}),
+        field<&ReferenceParams::amplitude2>({.name = "amplitude2",
+                                             .symbol = "A₂",
+                                             .unit = "rad",
+                                             .range = {.min = 0.0, .max = pi},
+                                             .doc = "amplitude of joint 2 (sine, square, sines)"}),
+        field<&ReferenceParams::frequency>(
+            {.name = "frequency",
+             .symbol = "ω",
+             .unit = "rad/s",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "angular frequency; the square's period is 2π/ω"}),
+        field<&ReferenceParams::riseTime>({.name = "riseTime",
+                                           .unit = "s",
+                                           .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+                                           .doc = "duration of each quintic edge (square, step)"}),
+        field<&ReferenceParams::step1>({.name = "step1",
+                                        .unit = "rad",
+                                        .range = {.min = -pi, .max = pi},
+                                        .doc = "target of joint 1 (step)"}),
+        field<&ReferenceParams::step2>({.name = "step2",
+                                        .unit = "rad",
+                                        .range = {.min = -pi, .max = pi},
+                                        .doc = "target of joint 2 (step)"}),
     }};
     return table;
 }
 
 std::span<const ChoiceField<ReferenceParams>> ReferenceParams::choices() {
     static const std::array<ChoiceField<ReferenceParams>, 1> table{{
-        {"kind", "the desired trajectory q_d(t)", kNames,
+        {"kind", "the desired trajectory q_d(t)", kReferenceNames.names(),
          [](const ReferenceParams& p) { return toString(p.kind); },
          [](ReferenceParams& p, std::string_view s) { return parseReference(s, p.kind); }},
     }};
@@ -107,9 +111,9 @@ void ReferenceParams::check(std::string_view section) const {
         const std::string name = qualified(section, "riseTime");
         std::string msg = name;
         msg += " = ";
-        msg += detail::number(riseTime);
+        msg += number(riseTime);
         msg += ": must not exceed half the square's period, π/ω = ";
-        msg += detail::number(halfPeriod);
+        msg += number(halfPeriod);
         msg += " s";
         throw ValidationError(name, msg);
     }
