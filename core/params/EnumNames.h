@@ -55,8 +55,7 @@ class EnumNames {
 };
 
 /// The table of E's names, e.g.
-///   inline constexpr auto kSwitchingNames = enumNames<SwitchingKind>({{SwitchingKind::Sign,
-///   "sign"}, ...});
+///   enumNames<SwitchingKind>({{SwitchingKind::Sign, "sign"}, {SwitchingKind::Tanh, "tanh"}})
 template <class E, std::size_t N>
 constexpr EnumNames<E, N> enumNames(const EnumName<E> (&pairs)[N]) {
     return EnumNames<E, N>(pairs);
