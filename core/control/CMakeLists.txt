@@ -4,6 +4,8 @@ target_sources(slidingarm_core PRIVATE
   ControllerFactory.cpp
   FiniteTimeBound.cpp
   Fsmc.cpp
+  LinearSurfaceSmc.cpp
+  ModelBasedController.cpp
   Nftsmc.cpp
   Ntsmc.cpp
   ReachingLaw.cpp

@@ -3,10 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
-
-#include "control/ReachingLaw.h"
-#include "control/Smc.h"
 
 namespace sa {
 
@@ -44,20 +40,10 @@ double fuzzySwitching(double x) {
 }
 
 Fsmc::Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : params_(p), model_(std::move(model)) {
-    if (!model_) throw std::invalid_argument("Fsmc: no nominal model");
-}
+    : LinearSurfaceSmc(ControllerKind::Fsmc, p, std::move(model)) {}
 
-ControlOutput Fsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    const double lambda = params_.linear.lambda;
-    const Vec2 de = x.dq - r.dq;
-    const Vec2 S = de + lambda * (x.q - r.q);
-    // The same layer as smc: s = ė + λe at e = φ, ė = 0.
-    const double phi = Smc::layerWidth(params_);
-    const Vec2 w(fuzzySwitching(S(0) / phi), fuzzySwitching(S(1) / phi));
-    // ṡ = ë + λė = 0 gives ë = −λė.
-    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, -lambda * de,
-                              w);
+double Fsmc::switchingTerm(double s, double layer) const {
+    return fuzzySwitching(s / layer);
 }
 
 }  // namespace sa

@@ -3,9 +3,7 @@
 /// Fuzzy sliding mode control (paper's ref. [2], Hamzaoui et al. 2004): a linear
 /// surface, the nominal model's equivalent control and a type-1 fuzzy switching function.
 
-#include <memory>
-
-#include "control/Controller.h"
+#include "control/LinearSurfaceSmc.h"
 
 namespace sa {
 
@@ -16,19 +14,14 @@ namespace sa {
 /// for |x| ≥ 1; unlike sat(x) it is not linear inside the layer. Computed exactly.
 double fuzzySwitching(double x);
 
-/// FSMC: s = ė + λe, Γ = M̂(q̈d − λė) + Ĉq̇ + Ĝ − M̂[k₀₁ s + K fuzzy(s/φ)].
-class Fsmc final : public Controller {
+/// FSMC: the linear-surface law with w = fuzzySwitching(s/φ), φ = λ·boundaryLayer the
+/// same layer as smc's; controller.switching does not apply.
+class Fsmc final : public LinearSurfaceSmc {
   public:
     Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model);
 
-    [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
-                                        double t) const override;
-    void setParams(const ControlParams& p) override { params_ = p; }
-    [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Fsmc; }
-
   private:
-    ControlParams params_;
-    std::shared_ptr<const NominalModel> model_;
+    [[nodiscard]] double switchingTerm(double s, double layer) const override;
 };
 
 }  // namespace sa

@@ -1,20 +1,12 @@
 #include "control/Nftsmc.h"
 
-#include <stdexcept>
-
 #include "control/ReachingLaw.h"
 
 namespace sa {
 
 Nftsmc::Nftsmc(ControllerKind kind, const ControlParams& p,
                std::shared_ptr<const NominalModel> model)
-    : kind_(kind), params_(p), model_(std::move(model)) {
-    if (!model_) throw std::invalid_argument("Nftsmc: no nominal model");
-}
-
-void Nftsmc::setParams(const ControlParams& p) {
-    params_ = p;
-}
+    : ModelBasedController(kind, p, std::move(model)) {}
 
 double Nftsmc::slidingSurface(const NftsmcParams& p, double e, double de) {
     return e + p.k1 * signedPow(e, p.alpha) + p.k2 * signedPow(de, p.beta);  // eq. (9)
@@ -38,7 +30,7 @@ double Nftsmc::layerWidth(const ControlParams& p) {
 
 ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     // S of eq. (9), ë_eq of eq. (12), Γs of eq. (18)
-    return perJointSlidingMode<Nftsmc>(params_.nftsmc, params_, *model_, x, r);
+    return perJointSlidingMode<Nftsmc>(params().nftsmc, params(), model(), x, r);
 }
 
 }  // namespace sa

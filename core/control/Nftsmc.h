@@ -2,21 +2,17 @@
 /// @file Nftsmc.h
 /// The paper's nonsingular fast terminal sliding mode controller, eqs. (9), (12), (18).
 
-#include <memory>
-
-#include "control/Controller.h"
+#include "control/ModelBasedController.h"
 
 namespace sa {
 
 /// NFTSMC on a nominal model: "nftsmc" on the exact one, "nftsmc-t2" on the type-2 fuzzy one.
-class Nftsmc final : public Controller {
+class Nftsmc final : public ModelBasedController {
   public:
     Nftsmc(ControllerKind kind, const ControlParams& p, std::shared_ptr<const NominalModel> model);
 
     [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                         double t) const override;
-    void setParams(const ControlParams& p) override;
-    [[nodiscard]] ControllerKind kind() const override { return kind_; }
 
     /// S = e + k₁|e|^α sign(e) + k₂|ė|^β sign(ė) for one joint, eq. (9).
     static double slidingSurface(const NftsmcParams& p, double e, double de);
@@ -28,11 +24,6 @@ class Nftsmc final : public Controller {
     /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
     /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
     static double layerWidth(const ControlParams& p);
-
-  private:
-    ControllerKind kind_;
-    ControlParams params_;
-    std::shared_ptr<const NominalModel> model_;
 };
 
 }  // namespace sa

@@ -1,15 +1,11 @@
 #include "control/Ntsmc.h"
 
-#include <stdexcept>
-
 #include "control/ReachingLaw.h"
 
 namespace sa {
 
 Ntsmc::Ntsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : params_(p), model_(std::move(model)) {
-    if (!model_) throw std::invalid_argument("Ntsmc: no nominal model");
-}
+    : ModelBasedController(ControllerKind::Ntsmc, p, std::move(model)) {}
 
 double Ntsmc::slidingSurface(const NtsmcParams& p, double e, double de) {
     return e + signedPow(de, p.pq) / p.b;
@@ -25,7 +21,7 @@ double Ntsmc::layerWidth(const ControlParams& p) {
 }
 
 ControlOutput Ntsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    return perJointSlidingMode<Ntsmc>(params_.ntsmc, params_, *model_, x, r);
+    return perJointSlidingMode<Ntsmc>(params().ntsmc, params(), model(), x, r);
 }
 
 }  // namespace sa

@@ -2,22 +2,18 @@
 /// @file Ntsmc.h
 /// Nonsingular terminal sliding mode control (Feng, Yu, Man 2002).
 
-#include <memory>
-
-#include "control/Controller.h"
+#include "control/ModelBasedController.h"
 
 namespace sa {
 
 /// NTSMC: s = e + (1/b)|ė|^(p/q) sign(ė), 1 < p/q < 2;
 /// Γeq = M̂[q̈d − b (q/p)|ė|^(2−p/q) sign(ė)] + Ĉq̇ + Ĝ, reaching law of eq. (18).
-class Ntsmc final : public Controller {
+class Ntsmc final : public ModelBasedController {
   public:
     Ntsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model);
 
     [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                         double t) const override;
-    void setParams(const ControlParams& p) override { params_ = p; }
-    [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Ntsmc; }
 
     /// s = e + (1/b)|ė|^(p/q) sign(ė) for one joint.
     static double slidingSurface(const NtsmcParams& p, double e, double de);
@@ -26,10 +22,6 @@ class Ntsmc final : public Controller {
     /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
     /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
     static double layerWidth(const ControlParams& p);
-
-  private:
-    ControlParams params_;
-    std::shared_ptr<const NominalModel> model_;
 };
 
 }  // namespace sa

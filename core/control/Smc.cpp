@@ -1,28 +1,14 @@
 #include "control/Smc.h"
 
-#include <stdexcept>
-
-#include "control/ReachingLaw.h"
+#include "control/SwitchingFunction.h"
 
 namespace sa {
 
 Smc::Smc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : params_(p), model_(std::move(model)) {
-    if (!model_) throw std::invalid_argument("Smc: no nominal model");
-}
+    : LinearSurfaceSmc(ControllerKind::Smc, p, std::move(model)) {}
 
-double Smc::layerWidth(const ControlParams& p) {
-    return p.linear.lambda * p.controller.boundaryLayer;  // s = ė + λe at e = φ, ė = 0
-}
-
-ControlOutput Smc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    const double lambda = params_.linear.lambda;
-    const Vec2 de = x.dq - r.dq;
-    const Vec2 S = de + lambda * (x.q - r.q);
-    // ṡ = ë + λė = 0 gives ë = −λė.
-    const Vec2 w = switchingVector(params_.controller.switching, S, layerWidth(params_));
-    return slidingModeControl(model_->evaluate(x.q, x.dq), params_.reaching, x, r, S, -lambda * de,
-                              w);
+double Smc::switchingTerm(double s, double layer) const {
+    return switching(params().controller.switching, s, layer);
 }
 
 }  // namespace sa

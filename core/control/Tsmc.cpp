@@ -2,16 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "control/ReachingLaw.h"
 
 namespace sa {
 
 Tsmc::Tsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : params_(p), model_(std::move(model)) {
-    if (!model_) throw std::invalid_argument("Tsmc: no nominal model");
-}
+    : ModelBasedController(ControllerKind::Tsmc, p, std::move(model)) {}
 
 double Tsmc::slidingSurface(const TsmcParams& p, double e, double de) {
     return de + p.b * signedPow(e, p.gamma);
@@ -28,7 +25,7 @@ double Tsmc::layerWidth(const ControlParams& p) {
 }
 
 ControlOutput Tsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    return perJointSlidingMode<Tsmc>(params_.tsmc, params_, *model_, x, r);
+    return perJointSlidingMode<Tsmc>(params().tsmc, params(), model(), x, r);
 }
 
 }  // namespace sa

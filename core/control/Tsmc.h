@@ -2,9 +2,7 @@
 /// @file Tsmc.h
 /// Terminal sliding mode control, s = ė + b|e|^γ sign(e), 0 < γ < 1 (docs/model.md §4).
 
-#include <memory>
-
-#include "control/Controller.h"
+#include "control/ModelBasedController.h"
 
 namespace sa {
 
@@ -12,14 +10,12 @@ namespace sa {
 /// with ė ≠ 0: the singularity the paper's nonsingular surface removes. Here
 /// |e|^(γ−1) is capped at maxSingular so the torque stays finite; the cap is a
 /// visible parameter, and a trajectory crossing e = 0 fast still gets a torque spike.
-class Tsmc final : public Controller {
+class Tsmc final : public ModelBasedController {
   public:
     Tsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model);
 
     [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                         double t) const override;
-    void setParams(const ControlParams& p) override { params_ = p; }
-    [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Tsmc; }
 
     /// s = ė + b|e|^γ sign(e) for one joint.
     static double slidingSurface(const TsmcParams& p, double e, double de);
@@ -28,10 +24,6 @@ class Tsmc final : public Controller {
     /// The boundary layer in the units of this law's S: its value at e = φ, ė = 0, so
     /// every law's layer allows the same band of position error φ (controller.boundaryLayer).
     static double layerWidth(const ControlParams& p);
-
-  private:
-    ControlParams params_;
-    std::shared_ptr<const NominalModel> model_;
 };
 
 }  // namespace sa
