@@ -18,41 +18,8 @@ namespace sa::ui {
 
 namespace {
 
-/// The section of a scenario called `wanted`, found the way the scenario files find it.
-template <class T>
-T& sectionOf(Scenario& s, std::string_view wanted) {
-    T* out = nullptr;
-    forEachSection(s, [&](std::string_view n, auto& sec) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(sec)>, T>)
-            if (n == wanted) out = &sec;
-    });
-    return *out;
-}
-template <class T>
-const T& sectionOf(const Scenario& s, std::string_view wanted) {
-    return sectionOf<T>(const_cast<Scenario&>(s), wanted);
-}
-
-QString title(std::string_view section) {
-    static const std::map<std::string_view, const char*> titles{
-        {"arm", "Nominal arm (the controller's model)"},
-        {"uncertainty", "Uncertainty"},
-        {"plant", "Plant"},
-        {"initial", "Initial state"},
-        {"reference", "Reference"},
-        {"disturbance", "Disturbance Γ_ext"},
-        {"loop", "Loop"},
-        {"fuzzy", "Type-2 fuzzy nominal model"},
-        {"controller", "Controller"},
-        {"reaching", "Reaching law (eq. 18)"},
-        {"nftsmc", "NFTSMC surface (eq. 9)"},
-        {"linear", "Linear surface"},
-        {"tsmc", "Terminal surface (TSMC)"},
-        {"ntsmc", "Nonsingular terminal surface (NTSMC)"},
-        {"ctc", "Computed torque"}};
-    const auto it = titles.find(section);
-    return it == titles.end() ? QString::fromUtf8(section.data(), section.size())
-                              : QString::fromUtf8(it->second);
+QString str(std::string_view s) {
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
 // The gain sections each law reads; the others are hidden while it runs.
@@ -66,10 +33,6 @@ bool relevant(ControllerKind k, std::string_view section) {
     if (section == "ctc") return k == K::Ctc;
     if (section == "fuzzy") return k == K::NftsmcT2;
     return true;
-}
-
-QString str(std::string_view s) {
-    return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
 }  // namespace
@@ -87,28 +50,27 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     resetNote_->hide();
     layout_->addWidget(message_);
     layout_->addWidget(resetNote_);
-    forEachSection(scenario_, [this](std::string_view name, auto& sec) {
-        addSection<std::decay_t<decltype(sec)>>(name);
-    });
+    visitSections([this](auto section) { addSection(section); });
     layout_->addStretch(1);
+    showSectionsOf(scenario_.control.controller.kind);
     refresh();
 }
 
-template <class T>
-void ControlPanel::addSection(std::string_view name) {
-    auto* box = new QGroupBox(title(name), this);
-    box->setObjectName(str(name));
+// S is a Section of the scenario (sim/Scenario.h): every row reaches its field through
+// S::in, fixed here once.
+template <class S>
+void ControlPanel::addSection(S section) {
+    using T = std::remove_cvref_t<decltype(S::in(scenario_))>;
+    auto* box = new QGroupBox(str(section.title), this);
+    box->setObjectName(str(section.name));
     auto* form = new QFormLayout(box);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-    const std::string section(name);
     for (const ChoiceField<T>& c : T::choices()) {
         auto row = std::make_unique<ChoiceRow>();
-        row->key = qualified(section, c.name);
+        row->key = qualified(section.name, c.name);
         row->needsReset = c.needsReset;
-        row->get = [section, &c](const Scenario& s) { return c.get(sectionOf<T>(s, section)); };
-        row->set = [section, &c](Scenario& s, std::string_view v) {
-            return c.set(sectionOf<T>(s, section), v);
-        };
+        row->get = [&c](const Scenario& s) { return c.get(S::in(s)); };
+        row->set = [&c](Scenario& s, std::string_view v) { return c.set(S::in(s), v); };
         row->combo = new QComboBox(box);
         row->combo->setObjectName(QString::fromStdString(row->key));
         for (std::string_view o : c.options) row->combo->addItem(str(o));
@@ -122,10 +84,10 @@ void ControlPanel::addSection(std::string_view name) {
     }
     for (const Field<T>& f : T::fields()) {
         auto row = std::make_unique<NumberRow>();
-        row->key = qualified(section, f.info.name);
+        row->key = qualified(section.name, f.info.name);
         row->info = f.info;
-        row->get = [section, &f](const Scenario& s) { return f.get(sectionOf<T>(s, section)); };
-        row->set = [section, &f](Scenario& s, double v) { f.set(sectionOf<T>(s, section), v); };
+        row->get = [&f](const Scenario& s) { return f.get(S::in(s)); };
+        row->set = [&f](Scenario& s, double v) { f.set(S::in(s), v); };
         if (f.isFlag()) {
             row->check = new QCheckBox(box);
             row->check->setObjectName(QString::fromStdString(row->key));
@@ -134,7 +96,7 @@ void ControlPanel::addSection(std::string_view name) {
         numbers_.push_back(std::move(row));
     }
     layout_->addWidget(box);
-    sections_.emplace(section, box);
+    sections_.push_back({section.name, box});
 }
 
 void ControlPanel::buildNumber(NumberRow& row, QFormLayout* form) {
@@ -239,7 +201,7 @@ void ControlPanel::refresh() {
 }
 
 void ControlPanel::showSectionsOf(ControllerKind k) {
-    for (auto& [name, box] : sections_) box->setVisible(relevant(k, name));
+    for (const SectionBox& s : sections_) s.box->setVisible(relevant(k, s.name));
 }
 
 void ControlPanel::setScenario(const Scenario& s) {

@@ -7,7 +7,7 @@
 #include <QString>
 #include <QWidget>
 #include <functional>
-#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -63,8 +63,14 @@ class ControlPanel : public QWidget {
         QComboBox* combo = nullptr;
     };
 
-    template <class T>
-    void addSection(std::string_view name);
+    /// The group box of one section of the scenario.
+    struct SectionBox {
+        std::string_view name;
+        QGroupBox* box = nullptr;
+    };
+
+    template <class S>
+    void addSection(S section);
     void buildNumber(NumberRow& row, QFormLayout* form);
     void edited(NumberRow& row, double v);
     void chosen(ChoiceRow& row, const QString& option);
@@ -75,7 +81,7 @@ class ControlPanel : public QWidget {
     Scenario scenario_;
     std::vector<std::unique_ptr<NumberRow>> numbers_;
     std::vector<std::unique_ptr<ChoiceRow>> choices_;
-    std::map<std::string, QGroupBox*, std::less<>> sections_;
+    std::vector<SectionBox> sections_;
     QLabel* message_ = nullptr;
     QLabel* resetNote_ = nullptr;
     QVBoxLayout* layout_ = nullptr;

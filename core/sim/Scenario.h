@@ -60,26 +60,52 @@ struct Scenario {
 /// Validates every section; throws ValidationError naming "section.field".
 void validate(const Scenario& s);
 
+/// One section of a scenario: its key in the files, a title for people, and the path of
+/// members that leads to it, so a caller keeps hold of a section instead of finding it
+/// by name.
+template <auto... Path>
+struct Section {
+    std::string_view name;
+    std::string_view title;
+
+    /// The section inside s; const when s is.
+    template <class Sc>
+    static constexpr auto& in(Sc& s) {
+        // clang-format off
+        return (s .* ... .* Path);  // s.*P1.*P2...: a fold over the member path
+        // clang-format on
+    }
+};
+
+/// Calls fn(section) with the Section of every parameter struct of a scenario, in file
+/// order. This is the one list of sections: the scenario reader and writer, the schema,
+/// the validation and the window's panels follow it, so a new section is one line here.
+template <class Fn>
+constexpr void visitSections(Fn&& fn) {
+    using S = Scenario;
+    using C = ControlParams;
+    fn(Section<&S::arm>{"arm", "Nominal arm (the controller's model)"});
+    fn(Section<&S::uncertainty>{"uncertainty", "Uncertainty"});
+    fn(Section<&S::plant>{"plant", "Plant"});
+    fn(Section<&S::initial>{"initial", "Initial state"});
+    fn(Section<&S::reference>{"reference", "Reference"});
+    fn(Section<&S::disturbance>{"disturbance", "Disturbance Γ_ext"});
+    fn(Section<&S::loop>{"loop", "Loop"});
+    fn(Section<&S::fuzzy>{"fuzzy", "Type-2 fuzzy nominal model"});
+    fn(Section<&S::control, &C::controller>{"controller", "Controller"});
+    fn(Section<&S::control, &C::reaching>{"reaching", "Reaching law (eq. 18)"});
+    fn(Section<&S::control, &C::nftsmc>{"nftsmc", "NFTSMC surface (eq. 9)"});
+    fn(Section<&S::control, &C::linear>{"linear", "Linear surface"});
+    fn(Section<&S::control, &C::tsmc>{"tsmc", "Terminal surface (TSMC)"});
+    fn(Section<&S::control, &C::ntsmc>{"ntsmc", "Nonsingular terminal surface (NTSMC)"});
+    fn(Section<&S::control, &C::ctc>{"ctc", "Computed torque"});
+}
+
 /// Applies fn(sectionName, sectionStruct&) to every parameter struct of a scenario,
-/// in file order. The scenario reader, the writer and the window's panels use it,
-/// so a new section is added here only.
+/// in file order (visitSections).
 template <class Sc, class Fn>
 void forEachSection(Sc& s, Fn&& fn) {
-    fn("arm", s.arm);
-    fn("uncertainty", s.uncertainty);
-    fn("plant", s.plant);
-    fn("initial", s.initial);
-    fn("reference", s.reference);
-    fn("disturbance", s.disturbance);
-    fn("loop", s.loop);
-    fn("fuzzy", s.fuzzy);
-    fn("controller", s.control.controller);
-    fn("reaching", s.control.reaching);
-    fn("nftsmc", s.control.nftsmc);
-    fn("linear", s.control.linear);
-    fn("tsmc", s.control.tsmc);
-    fn("ntsmc", s.control.ntsmc);
-    fn("ctc", s.control.ctc);
+    visitSections([&](auto section) { fn(section.name, section.in(s)); });
 }
 
 }  // namespace sa
