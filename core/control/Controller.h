@@ -20,19 +20,20 @@ struct ReferenceSample {
 
 /// What a controller computes in one control step.
 struct ControlOutput {
-    Vec2 torque = Vec2::Zero();       ///< Γ = Γe + Γs, N·m, absolute coordinates
-    Vec2 equivalent = Vec2::Zero();   ///< Γe, the equivalent control (eq. 12)
-    Vec2 switching = Vec2::Zero();    ///< Γs, the switching control (eq. 18)
-    Vec2 sliding = Vec2::Zero();      ///< the sliding variable S per joint (eq. 9), or the law's own
+    Vec2 torque = Vec2::Zero();      ///< Γ = Γe + Γs, N·m, absolute coordinates
+    Vec2 equivalent = Vec2::Zero();  ///< Γe, the equivalent control (eq. 12)
+    Vec2 switching = Vec2::Zero();   ///< Γs, the switching control (eq. 18)
+    Vec2 sliding = Vec2::Zero();     ///< the sliding variable S per joint (eq. 9), or the law's own
 };
 
 /// State, reference and time in; torque out.
 class Controller {
-public:
+  public:
     virtual ~Controller() = default;
     [[nodiscard]] virtual ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                                 double t) const = 0;
-    /// Clears internal state (none of the shipped laws keeps any).
+    /// Returns internal state (an integral, a filter) to its value at t = 0; called when a
+    /// run resets. None of the shipped laws keeps any.
     virtual void reset() {}
     /// Takes new gains at once (live tweaking); the caller validated them.
     virtual void setParams(const ControlParams& p) = 0;

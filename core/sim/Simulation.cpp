@@ -107,6 +107,7 @@ void Simulation::reset() {
     plant_ = makePlant(active_.plant, perturbed(active_.arm, active_.uncertainty));
     plant_->reset(initialState(active_));
     rebuildModelAndController();
+    controller_->reset();
     metrics_ = Metrics(active_.loop.settleWindow, active_.loop.settleTolerance);
     recorder_.clear();
     recorder_.reserve(static_cast<std::size_t>(totalSteps()));
