@@ -22,17 +22,11 @@ QString str(std::string_view s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
 }
 
-// The gain sections each law reads; the others are hidden while it runs.
-bool relevant(ControllerKind k, std::string_view section) {
-    using K = ControllerKind;
-    if (section == "reaching") return k != K::Ctc;
-    if (section == "nftsmc") return k == K::NftsmcT2 || k == K::Nftsmc;
-    if (section == "linear") return k == K::Fsmc || k == K::Smc;
-    if (section == "tsmc") return k == K::Tsmc;
-    if (section == "ntsmc") return k == K::Ntsmc;
-    if (section == "ctc") return k == K::Ctc;
-    if (section == "fuzzy") return k == K::NftsmcT2;
-    return true;
+// A law's gain sections show while it runs and hide for the other laws; the fuzzy
+// model's section shows while a law runs on that model; every other section always shows.
+bool relevant(const ControllerEntry& law, std::string_view section, bool fuzzyModelSection) {
+    if (fuzzyModelSection) return law.fuzzyModel;
+    return !isGainSection(section) || law.reads(section);
 }
 
 }  // namespace
@@ -74,6 +68,11 @@ void ControlPanel::addSection(S section) {
         row->combo = new QComboBox(box);
         row->combo->setObjectName(QString::fromStdString(row->key));
         for (std::string_view o : c.options) row->combo->addItem(str(o));
+        // The laws' options are the registry's names: each tells its title on hover.
+        if (c.options.data() == controllerNames().data())
+            for (int i = 0; i < row->combo->count(); ++i)
+                row->combo->setItemData(i, str(controllers()[std::size_t(i)].title),
+                                        Qt::ToolTipRole);
         row->combo->setToolTip(str(c.doc) +
                                (c.needsReset ? tr("\nApplies at the next reset.") : ""));
         ChoiceRow* r = row.get();
@@ -96,7 +95,7 @@ void ControlPanel::addSection(S section) {
         numbers_.push_back(std::move(row));
     }
     layout_->addWidget(box);
-    sections_.push_back({section.name, box});
+    sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box});
 }
 
 void ControlPanel::buildNumber(NumberRow& row, QFormLayout* form) {
@@ -201,7 +200,8 @@ void ControlPanel::refresh() {
 }
 
 void ControlPanel::showSectionsOf(ControllerKind k) {
-    for (const SectionBox& s : sections_) s.box->setVisible(relevant(k, s.name));
+    const ControllerEntry& law = controllerEntry(k);
+    for (const SectionBox& s : sections_) s.box->setVisible(relevant(law, s.name, s.fuzzyModel));
 }
 
 void ControlPanel::setScenario(const Scenario& s) {

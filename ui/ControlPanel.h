@@ -63,9 +63,11 @@ class ControlPanel : public QWidget {
         QComboBox* combo = nullptr;
     };
 
-    /// The group box of one section of the scenario.
+    /// The group box of one section of the scenario, and whether it holds the fuzzy
+    /// model's parameters.
     struct SectionBox {
         std::string_view name;
+        bool fuzzyModel = false;
         QGroupBox* box = nullptr;
     };
 

@@ -20,6 +20,10 @@ bool given(const QCommandLineParser& p, const QString& name) {
 }
 }  // namespace
 
+QString controllerList() {
+    return QString::fromStdString(joinOptions(controllerNames()));
+}
+
 void printError(const QString& message) {
     std::fprintf(stderr, "slidingarm: %s\n", qPrintable(message));
 }
@@ -58,8 +62,7 @@ void addScenarioOptions(QCommandLineParser& p, bool withController) {
                  QStringLiteral("KIND")});
     if (withController)
         p.addOption({kControllerOption,
-                     QStringLiteral("Overrides controller.kind: nftsmc-t2, nftsmc, fsmc, tsmc, "
-                                    "ntsmc, smc, ctc."),
+                     QStringLiteral("Overrides controller.kind: %1.").arg(controllerList()),
                      QStringLiteral("NAME")});
     p.addOption({kDurationOption, QStringLiteral("Overrides loop.duration, in seconds."),
                  QStringLiteral("S")});
@@ -77,15 +80,10 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     }
     if (given(p, kControllerOption)) {
         const std::string v = p.value(kControllerOption).toStdString();
-        if (!parseController(v, s.control.controller.kind)) {
-            std::string names;
-            for (const ControllerKind k : allControllers()) {
-                if (!names.empty()) names += ", ";
-                names += toString(k);
-            }
-            throw io::ScenarioError(cmdline, "--controller",
-                                    "--controller " + v + ": must be one of " + names);
-        }
+        if (!parseController(v, s.control.controller.kind))
+            throw io::ScenarioError(
+                cmdline, "--controller",
+                "--controller " + v + ": must be one of " + joinOptions(controllerNames()));
     }
     if (given(p, kDurationOption)) {
         bool ok = false;

@@ -11,8 +11,8 @@
 #include <span>
 #include <string>
 
-#include "run/Runner.h"
 #include "io/ScenarioIo.h"
+#include "run/Runner.h"
 
 namespace sa::cli {
 
@@ -29,6 +29,9 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
 
 /// --out, or slidingarm-out/<scenario name>.
 QString outputDirectory(const QCommandLineParser& p, const QString& spec);
+
+/// The registry's controller names, "nftsmc-t2, nftsmc, ...", for help and messages.
+QString controllerList();
 
 /// Prints a message to stderr, one line.
 void printError(const QString& message);

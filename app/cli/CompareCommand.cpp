@@ -10,11 +10,11 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "run/Interrupt.h"
-#include "run/ParallelRunner.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/Number.h"
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
 
 namespace sa::cli {
 
@@ -105,10 +105,10 @@ int compareCommand(const QStringList& args) {
     p.addOption({QStringLiteral("out"),
                  QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
                  QStringLiteral("DIR")});
-    p.addOption({QStringLiteral("controllers"),
-                 QStringLiteral("Comma-separated controllers (default: all: nftsmc-t2, nftsmc, "
-                                "fsmc, tsmc, ntsmc, smc, ctc)."),
-                 QStringLiteral("a,b,...")});
+    p.addOption(
+        {QStringLiteral("controllers"),
+         QStringLiteral("Comma-separated controllers (default: all: %1).").arg(controllerList()),
+         QStringLiteral("a,b,...")});
     addScenarioOptions(p, false);
     p.addOption({QStringLiteral("keep-partial"),
                  QStringLiteral("When interrupted (SIGINT, SIGTERM), writes the table of what was "

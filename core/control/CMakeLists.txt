@@ -1,7 +1,7 @@
 target_sources(slidingarm_core PRIVATE
   ComputedTorque.cpp
   ControlParams.cpp
-  ControllerFactory.cpp
+  ControllerRegistry.cpp
   FiniteTimeBound.cpp
   Fsmc.cpp
   LinearSurfaceSmc.cpp

@@ -7,12 +7,6 @@ namespace sa {
 
 namespace {
 
-constexpr std::array<ControllerKind, 7> kKinds{
-    ControllerKind::NftsmcT2, ControllerKind::Nftsmc, ControllerKind::Fsmc, ControllerKind::Tsmc,
-    ControllerKind::Ntsmc,    ControllerKind::Smc,    ControllerKind::Ctc,
-};
-constexpr std::array<std::string_view, 7> kKindNames{"nftsmc-t2", "nftsmc", "fsmc", "tsmc",
-                                                     "ntsmc",     "smc",    "ctc"};
 constexpr std::array<std::string_view, 3> kSwitchingNames{"sign", "sat", "tanh"};
 
 std::string number(double v) {
@@ -23,30 +17,6 @@ std::string number(double v) {
 }
 
 }  // namespace
-
-std::string_view toString(ControllerKind k) {
-    for (std::size_t i = 0; i < kKinds.size(); ++i)
-        if (kKinds[i] == k) return kKindNames[i];
-    return "?";
-}
-
-bool parseController(std::string_view s, ControllerKind& out) {
-    for (std::size_t i = 0; i < kKinds.size(); ++i) {
-        if (kKindNames[i] == s) {
-            out = kKinds[i];
-            return true;
-        }
-    }
-    return false;
-}
-
-std::span<const ControllerKind> allControllers() {
-    return kKinds;
-}
-
-bool usesFuzzyModel(ControllerKind k) {
-    return k == ControllerKind::NftsmcT2;
-}
 
 std::span<const Field<ControllerChoice>> ControllerChoice::fields() {
     static const std::array<Field<ControllerChoice>, 1> table{{
@@ -65,7 +35,7 @@ std::span<const Field<ControllerChoice>> ControllerChoice::fields() {
 
 std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
     static const std::array<ChoiceField<ControllerChoice>, 2> table{{
-        {"kind", "the control law", kKindNames,
+        {"kind", "the control law", controllerNames(),
          [](const ControllerChoice& c) { return toString(c.kind); },
          [](ControllerChoice& c, std::string_view s) { return parseController(s, c.kind); }},
         {"switching",

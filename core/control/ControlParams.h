@@ -6,29 +6,11 @@
 #include <span>
 #include <string_view>
 
+#include "control/ControllerRegistry.h"
 #include "control/SwitchingFunction.h"
 #include "params/Param.h"
 
 namespace sa {
-
-/// The controllers on offer; names as in scenario files and on the command line.
-enum class ControllerKind {
-    NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
-    Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
-    Fsmc,      ///< "fsmc": linear surface, fuzzy switching function (Hamzaoui et al. 2004)
-    Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
-    Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
-    Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
-    Ctc,       ///< "ctc": computed-torque PD
-};
-
-std::string_view toString(ControllerKind k);
-bool parseController(std::string_view s, ControllerKind& out);
-/// All controllers, in the order the comparison table lists them.
-std::span<const ControllerKind> allControllers();
-/// True for the law that runs on the type-2 fuzzy nominal model (nftsmc-t2); every
-/// other law runs on the exact nominal model.
-bool usesFuzzyModel(ControllerKind k);
 
 /// Which controller runs, and the switching function every sliding-mode law uses.
 struct ControllerChoice {

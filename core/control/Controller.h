@@ -40,7 +40,8 @@ class Controller {
     [[nodiscard]] virtual ControllerKind kind() const = 0;
 };
 
-/// Builds the controller p.controller.kind on the given nominal model.
+/// Builds the controller p.controller.kind on the given nominal model, through its
+/// registry entry; throws std::invalid_argument when there is no model or no such law.
 std::unique_ptr<Controller> makeController(const ControlParams& p,
                                            std::shared_ptr<const NominalModel> model);
 

@@ -5,3 +5,5 @@ slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_charts SOURCES test_charts.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
+  LIBS slidingarm_ui LABELS ui)

@@ -1,4 +1,4 @@
-// Controller names and the gain tables: defaults valid, every refusal names its field.
+// The gain tables and the switching names: defaults valid, every refusal names its field.
 #include <QTest>
 
 #include "Tolerance.h"
@@ -27,26 +27,6 @@ void checkTable(const char* section) {
 class TestControlParams : public QObject {
     Q_OBJECT
   private slots:
-    void namesRoundTrip() {
-        const char* names[] = {"nftsmc-t2", "nftsmc", "fsmc", "tsmc", "ntsmc", "smc", "ctc"};
-        QCOMPARE(sa::allControllers().size(), std::size_t{7});
-        for (std::size_t i = 0; i < 7; ++i) {
-            const sa::ControllerKind k = sa::allControllers()[i];
-            QCOMPARE(QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size()),
-                     QString(names[i]));
-            sa::ControllerKind parsed = sa::ControllerKind::Ctc;
-            QVERIFY(sa::parseController(names[i], parsed));
-            QVERIFY(parsed == k);
-        }
-        sa::ControllerKind unchanged = sa::ControllerKind::Smc;
-        QVERIFY(!sa::parseController("NFTSMC", unchanged));
-        QVERIFY(!sa::parseController("", unchanged));
-        QVERIFY(unchanged == sa::ControllerKind::Smc);
-    }
-    void onlyTheType2LawUsesTheFuzzyModel() {
-        for (sa::ControllerKind k : sa::allControllers())
-            QCOMPARE(sa::usesFuzzyModel(k), k == sa::ControllerKind::NftsmcT2);
-    }
     void switchingNamesRoundTrip() {
         for (const char* n : {"sign", "sat", "tanh"}) {
             sa::SwitchingKind k = sa::SwitchingKind::Sign;
@@ -62,7 +42,7 @@ class TestControlParams : public QObject {
         const auto* kind = sa::findChoice<sa::ControllerChoice>("kind");
         const auto* sw = sa::findChoice<sa::ControllerChoice>("switching");
         QVERIFY(kind && sw);
-        QCOMPARE(kind->options.size(), std::size_t{7});
+        QCOMPARE(kind->options.size(), sa::controllers().size());
         QVERIFY(kind->set(c, "tsmc"));
         QVERIFY(c.kind == sa::ControllerKind::Tsmc);
         QVERIFY(kind->get(c) == "tsmc");

@@ -1,0 +1,82 @@
+#pragma once
+/// @file ControllerRegistry.h
+/// The controllers on offer, as one table (ControllerRegistry.cpp). The factory, the
+/// scenario files, the command line, the schema and the window all read it: a new law
+/// is its own files, an enumerator here and one entry there.
+
+#include <array>
+#include <memory>
+#include <span>
+#include <string_view>
+
+namespace sa {
+
+class Controller;
+class NominalModel;
+struct ControlParams;
+
+/// The controllers on offer, in the order of the registry's table (checked when it
+/// compiles).
+enum class ControllerKind {
+    NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
+    Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
+    Fsmc,      ///< "fsmc": linear surface, fuzzy switching function (Hamzaoui et al. 2004)
+    Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
+    Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
+    Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
+    Ctc,       ///< "ctc": computed-torque PD
+};
+
+/// One control law as everything outside its own files sees it.
+struct ControllerEntry {
+    /// Builds the law on a nominal model; throws std::invalid_argument when there is none.
+    using Factory = std::unique_ptr<Controller> (*)(const ControlParams&,
+                                                    std::shared_ptr<const NominalModel>);
+
+    ControllerKind kind;
+    std::string_view name;   ///< in scenario files and on the command line, e.g. "nftsmc-t2"
+    std::string_view title;  ///< for people, e.g. "Nonsingular fast terminal SMC, type-2 ..."
+    /// True when the law runs on the type-2 fuzzy nominal model (the scenario's "fuzzy"
+    /// section); every other law runs on the exact nominal model.
+    bool fuzzyModel = false;
+    /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
+    /// the slots after the last one stay empty.
+    std::array<std::string_view, 4> sections{};
+    Factory make = nullptr;
+
+    /// The names in `sections`, without the empty slots.
+    [[nodiscard]] constexpr std::span<const std::string_view> gainSections() const {
+        std::size_t n = 0;
+        while (n < sections.size() && !sections[n].empty()) ++n;
+        return {sections.data(), n};
+    }
+    /// True when the law reads the gain section `section`.
+    [[nodiscard]] constexpr bool reads(std::string_view section) const {
+        for (std::string_view s : gainSections())
+            if (s == section) return true;
+        return false;
+    }
+};
+
+/// Every law, in the order the comparison table lists them.
+std::span<const ControllerEntry> controllers();
+/// The entry of k; throws std::invalid_argument for a value that names no law.
+const ControllerEntry& controllerEntry(ControllerKind k);
+/// The entry called `name`, or nullptr.
+const ControllerEntry* findController(std::string_view name);
+/// True when some law reads the gain section `section`; such a section matters only
+/// while one of its laws runs.
+bool isGainSection(std::string_view section);
+
+/// The names of controllers(), in its order: the options of controller.kind.
+std::span<const std::string_view> controllerNames();
+/// The kinds of controllers(), in its order.
+std::span<const ControllerKind> allControllers();
+/// The name of k, "?" for a value that names no law.
+std::string_view toString(ControllerKind k);
+/// Sets out to the law called s; returns false (out unchanged) for any other s.
+bool parseController(std::string_view s, ControllerKind& out);
+/// True for a law that runs on the type-2 fuzzy nominal model (nftsmc-t2).
+bool usesFuzzyModel(ControllerKind k);
+
+}  // namespace sa
