@@ -1,7 +1,11 @@
 #include "io/ScenarioSchema.h"
 
 #include <cmath>
+#include <span>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
 
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
@@ -22,9 +26,42 @@ std::string fieldDescription(const ParamInfo& info) {
     return d;
 }
 
+// The laws that read a section, when not every law does: a gain section's laws, or for
+// the fuzzy model's section the laws that run on that model.
 template <class T>
-void writeSectionSchema(JsonWriter& w, const T& defaults) {
+std::vector<std::string_view> readers(std::string_view section) {
+    std::vector<std::string_view> names;
+    for (const ControllerEntry& law : controllers()) {
+        const bool reads =
+            std::is_same_v<T, FuzzyModelParams> ? law.fuzzyModel : law.reads(section);
+        if (reads) names.push_back(law.name);
+    }
+    if (names.size() == controllers().size()) names.clear();
+    return names;
+}
+
+// "the control law: nftsmc-t2 — its title; ..." for the choice whose options are the laws.
+std::string choiceDescription(std::string_view doc, std::span<const std::string_view> options) {
+    std::string d(doc);
+    if (options.data() != controllerNames().data()) return d;
+    for (const ControllerEntry& law : controllers()) {
+        d += &law == controllers().data() ? ": " : "; ";
+        d += law.name;
+        d += " — ";
+        d += law.title;
+    }
+    return d;
+}
+
+template <class S, class T>
+void writeSectionSchema(JsonWriter& w, const S& section, const T& defaults) {
     w.beginObject();
+    w.key("title");
+    w.value(section.title);
+    if (const auto names = readers<T>(section.name); !names.empty()) {
+        w.key("description");
+        w.value("read only by " + joinOptions(names));
+    }
     w.key("type");
     w.value("object");
     w.key("additionalProperties");
@@ -35,7 +72,7 @@ void writeSectionSchema(JsonWriter& w, const T& defaults) {
         w.key(c.name);
         w.beginObject();
         w.key("description");
-        w.value(c.doc);
+        w.value(choiceDescription(c.doc, c.options));
         w.key("enum");
         w.beginArray();
         for (const auto& o : c.options) w.value(o);
@@ -113,9 +150,9 @@ QByteArray scenarioSchema() {
     w.value("string");
     w.endObject();
     const Scenario defaults;
-    forEachSection(defaults, [&w](std::string_view name, const auto& section) {
-        w.key(name);
-        writeSectionSchema(w, section);
+    visitSections([&](auto section) {
+        w.key(section.name);
+        writeSectionSchema(w, section, section.in(defaults));
     });
     w.endObject();
     w.endObject();
