@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "TinyDisk.h"
+#include "control/ControllerRegistry.h"
 
 namespace {
 
@@ -166,8 +167,9 @@ class TestCliFaults : public QObject {
         QCOMPARE(k.code, 143);
         QCOMPARE(entries(out), QStringList({"comparison.partial.csv", "comparison.partial.md"}));
         const QList<QByteArray> rows = readAll(out + "/comparison.partial.csv").split('\n');
-        QCOMPARE(rows.size(), 1 + 14 + 1);  // header, 7 controllers x 2 joints, final newline
-        for (qsizetype i = 1; i <= 14; ++i) {
+        const auto joints = qsizetype(2 * sa::allControllers().size());
+        QCOMPARE(rows.size(), 1 + joints + 1);  // header, 2 joints per controller, final newline
+        for (qsizetype i = 1; i <= joints; ++i) {
             const QByteArray status = rows[i].split(',').value(2);
             // Cut short, or never started (empty cells): never "finished".
             QVERIFY2(status == "partial" || status == "not-run", rows[i].constData());
