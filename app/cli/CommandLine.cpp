@@ -45,6 +45,10 @@ QString optionError(const QString& option, const QString& value, const QString& 
         .arg(option, QString::fromStdString(shownValue(value)), rule);
 }
 
+QString controllerList() {
+    return QString::fromStdString(joinOptions(controllerNames()));
+}
+
 void printError(const QString& message) {
     std::fprintf(stderr, "slidingarm: %s\n", qPrintable(message));
 }
@@ -108,8 +112,7 @@ void addScenarioOptions(QCommandLineParser& p, bool withController) {
                  QStringLiteral("KIND")});
     if (withController)
         p.addOption({kControllerOption,
-                     QStringLiteral("Overrides controller.kind: nftsmc-t2, nftsmc, fsmc, tsmc, "
-                                    "ntsmc, smc, ctc."),
+                     QStringLiteral("Overrides controller.kind: %1.").arg(controllerList()),
                      QStringLiteral("NAME")});
     p.addOption({kDurationOption, QStringLiteral("Overrides loop.duration, in seconds."),
                  QStringLiteral("S")});
@@ -130,15 +133,10 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     if (given(p, kControllerOption)) {
         const QString v = p.value(kControllerOption);
         if (!parseController(v.toStdString(), s.control.controller.kind)) {
-            std::string names;
-            for (const ControllerKind k : allControllers()) {
-                if (!names.empty()) names += ", ";
-                names += toString(k);
-            }
             throw io::ScenarioError(
                 cmdline, "--controller",
                 optionError(QStringLiteral("--controller"), v,
-                            QStringLiteral("must be one of ") + QString::fromStdString(names))
+                            QStringLiteral("must be one of ") + controllerList())
                     .toStdString());
         }
     }

@@ -11,8 +11,8 @@
 #include <span>
 #include <string>
 
-#include "run/Runner.h"
 #include "io/ScenarioIo.h"
+#include "run/Runner.h"
 
 namespace sa::cli {
 
@@ -38,6 +38,9 @@ std::string shownValue(const QString& value);
 
 /// "OPTION = VALUE: RULE", the form of every refused option.
 QString optionError(const QString& option, const QString& value, const QString& rule);
+
+/// The registry's controller names, "nftsmc-t2, nftsmc, ...", for help and messages.
+QString controllerList();
 
 /// Prints a message to stderr, one line.
 void printError(const QString& message);

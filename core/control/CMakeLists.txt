@@ -1,9 +1,11 @@
 target_sources(slidingarm_core PRIVATE
   ComputedTorque.cpp
   ControlParams.cpp
-  ControllerFactory.cpp
+  ControllerRegistry.cpp
   FiniteTimeBound.cpp
   Fsmc.cpp
+  LinearSurfaceSmc.cpp
+  ModelBasedController.cpp
   Nftsmc.cpp
   Ntsmc.cpp
   ReachingLaw.cpp

@@ -1,0 +1,142 @@
+#include "control/ControllerRegistry.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "control/ComputedTorque.h"
+#include "control/Controller.h"
+#include "control/Fsmc.h"
+#include "control/Nftsmc.h"
+#include "control/Ntsmc.h"
+#include "control/Smc.h"
+#include "control/Tsmc.h"
+
+namespace sa {
+
+namespace {
+
+/// The factory of a law whose constructor takes (args..., params, model).
+template <class Law, auto... Args>
+std::unique_ptr<Controller> make(const ControlParams& p, std::shared_ptr<const NominalModel> m) {
+    return std::make_unique<Law>(Args..., p, std::move(m));
+}
+
+using K = ControllerKind;
+
+// The registry: one entry per law, in the order the comparison lists them and the enum
+// declares them.
+constexpr std::array kControllers{
+    ControllerEntry{.kind = K::NftsmcT2,
+                    .name = "nftsmc-t2",
+                    .title = "Nonsingular fast terminal SMC, type-2 fuzzy model",
+                    .fuzzyModel = true,
+                    .sections = {"reaching", "nftsmc"},
+                    .make = &make<Nftsmc, K::NftsmcT2>},
+    ControllerEntry{.kind = K::Nftsmc,
+                    .name = "nftsmc",
+                    .title = "Nonsingular fast terminal SMC, exact model",
+                    .sections = {"reaching", "nftsmc"},
+                    .make = &make<Nftsmc, K::Nftsmc>},
+    ControllerEntry{.kind = K::Fsmc,
+                    .name = "fsmc",
+                    .title = "Fuzzy SMC, linear surface (Hamzaoui et al. 2004)",
+                    .sections = {"reaching", "linear"},
+                    .make = &make<Fsmc>},
+    ControllerEntry{.kind = K::Tsmc,
+                    .name = "tsmc",
+                    .title = "Terminal SMC",
+                    .sections = {"reaching", "tsmc"},
+                    .make = &make<Tsmc>},
+    ControllerEntry{.kind = K::Ntsmc,
+                    .name = "ntsmc",
+                    .title = "Nonsingular terminal SMC (Feng, Yu, Man 2002)",
+                    .sections = {"reaching", "ntsmc"},
+                    .make = &make<Ntsmc>},
+    ControllerEntry{.kind = K::Smc,
+                    .name = "smc",
+                    .title = "Classic SMC with a boundary layer (Slotine & Li)",
+                    .sections = {"reaching", "linear"},
+                    .make = &make<Smc>},
+    ControllerEntry{.kind = K::Ctc,
+                    .name = "ctc",
+                    .title = "Computed torque with a PD loop",
+                    .sections = {"ctc"},
+                    .make = &make<ComputedTorque>},
+};
+
+// Entry i is the enumerator of value i, so a kind finds its entry without a search.
+constexpr bool inEnumOrder() {
+    for (std::size_t i = 0; i < kControllers.size(); ++i)
+        if (static_cast<std::size_t>(kControllers[i].kind) != i) return false;
+    return true;
+}
+static_assert(inEnumOrder(), "kControllers must list the laws in ControllerKind's order");
+
+template <class T, class Get>
+constexpr std::array<T, kControllers.size()> column(Get get) {
+    std::array<T, kControllers.size()> out{};
+    for (std::size_t i = 0; i < kControllers.size(); ++i) out[i] = get(kControllers[i]);
+    return out;
+}
+constexpr auto kKinds = column<ControllerKind>([](const ControllerEntry& e) { return e.kind; });
+constexpr auto kNames = column<std::string_view>([](const ControllerEntry& e) { return e.name; });
+
+const ControllerEntry* entryOf(ControllerKind k) {
+    const auto i = static_cast<std::size_t>(k);
+    return i < kControllers.size() ? &kControllers[i] : nullptr;
+}
+
+}  // namespace
+
+std::span<const ControllerEntry> controllers() {
+    return kControllers;
+}
+
+const ControllerEntry& controllerEntry(ControllerKind k) {
+    if (const ControllerEntry* e = entryOf(k)) return *e;
+    throw std::invalid_argument("controller kind " + std::to_string(static_cast<int>(k)) +
+                                ": names no law");
+}
+
+const ControllerEntry* findController(std::string_view name) {
+    for (const ControllerEntry& e : kControllers)
+        if (e.name == name) return &e;
+    return nullptr;
+}
+
+bool isGainSection(std::string_view section) {
+    for (const ControllerEntry& e : kControllers)
+        if (e.reads(section)) return true;
+    return false;
+}
+
+std::span<const std::string_view> controllerNames() {
+    return kNames;
+}
+
+std::span<const ControllerKind> allControllers() {
+    return kKinds;
+}
+
+std::string_view toString(ControllerKind k) {
+    const ControllerEntry* e = entryOf(k);
+    return e ? e->name : "?";
+}
+
+bool parseController(std::string_view s, ControllerKind& out) {
+    const ControllerEntry* e = findController(s);
+    if (e) out = e->kind;
+    return e != nullptr;
+}
+
+bool usesFuzzyModel(ControllerKind k) {
+    const ControllerEntry* e = entryOf(k);
+    return e && e->fuzzyModel;
+}
+
+std::unique_ptr<Controller> makeController(const ControlParams& p,
+                                           std::shared_ptr<const NominalModel> model) {
+    return controllerEntry(p.controller.kind).make(p, std::move(model));
+}
+
+}  // namespace sa
