@@ -15,7 +15,7 @@ target_sources(slidingarm_ui PRIVATE
   Export.cpp Export.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
-  MainActions.cpp
+  MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
   PlotExport.cpp PlotExport.h
   Plot.h QtChartsPlot.cpp

@@ -1,4 +1,5 @@
-// The window's toolbar and menus, and what their file actions do.
+#include "MainActions.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
@@ -7,9 +8,10 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
+#include <algorithm>
 
 #include "ChartPanel.h"
 #include "ControlPanel.h"
@@ -23,16 +25,22 @@
 
 namespace sa::ui {
 
-namespace {
-// Speeds on offer; 0 is "as fast as possible".
-constexpr double kSpeeds[] = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 0.0};
-}  // namespace
+bool MainActions::offersSpeed(double factor) {
+    return std::find(kSpeeds.begin(), kSpeeds.end(), factor) != kSpeeds.end();
+}
 
-void MainWindow::buildActions() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open scenario…"), QKeySequence::Open, this, &MainWindow::openScenario);
+MainActions::MainActions(MainWindow& w) : QObject(&w), w_(w) {
+    buildMenus();
+    buildToolbar();
+}
+
+MainActions::~MainActions() = default;
+
+void MainActions::buildMenus() {
+    QMenu* file = w_.menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&Open scenario…"), QKeySequence::Open, this, &MainActions::openScenario);
     file->addAction(tr("&Save scenario as…"), QKeySequence::Save, this,
-                    &MainWindow::saveScenarioAs);
+                    &MainActions::saveScenarioAs);
     QMenu* presets = file->addMenu(tr("&Presets"));
     for (const io::PresetInfo& p : io::presets()) {
         QAction* a = presets->addAction(p.name);
@@ -40,107 +48,129 @@ void MainWindow::buildActions() {
         a->setStatusTip(p.description);
         connect(a, &QAction::triggered, this, [this, name = p.name] {
             QString error;
-            if (!loadScenario(":" + name, &error)) QMessageBox::warning(this, tr("Preset"), error);
+            if (!w_.loadScenario(":" + name, &error))
+                QMessageBox::warning(&w_, tr("Preset"), error);
         });
     }
     file->addSeparator();
     file->addAction(tr("Export run as &CSV…"), QKeySequence(tr("Ctrl+E")), this,
-                    &MainWindow::exportCsv);
+                    &MainActions::exportCsv);
     file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"), QKeySequence(tr("Ctrl+Shift+E")), this,
-                    &MainWindow::exportCharts);
+                    &MainActions::exportCharts);
     file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    file->addAction(tr("&Quit"), QKeySequence::Quit, &w_, &QWidget::close);
 
-    QMenu* simMenu = menuBar()->addMenu(tr("&Simulation"));
-    runAction_ = simMenu->addAction(tr("Run"));
-    runAction_->setCheckable(true);
-    runAction_->setShortcut(Qt::Key_Space);
-    connect(runAction_, &QAction::toggled, this, [this](bool on) { setRunning(on); });
-    QAction* stepAction =
-        simMenu->addAction(tr("S&tep"), QKeySequence(Qt::Key_Period), this, &MainWindow::step);
-    stepAction->setToolTip(tr("One control period (.)"));
-    QAction* resetAction =
-        simMenu->addAction(tr("&Reset"), QKeySequence(tr("Ctrl+R")), this, &MainWindow::reset);
+    QMenu* sim = w_.menuBar()->addMenu(tr("&Simulation"));
+    run_ = sim->addAction(tr("Run"));
+    run_->setObjectName("run");
+    run_->setCheckable(true);
+    run_->setShortcut(Qt::Key_Space);
+    connect(run_, &QAction::toggled, &w_, &MainWindow::setRunning);
+    step_ = sim->addAction(tr("S&tep"), QKeySequence(Qt::Key_Period), &w_, &MainWindow::step);
+    step_->setObjectName("step");
+    step_->setToolTip(tr("One control period (.)"));
+    reset_ = sim->addAction(tr("&Reset"), QKeySequence(tr("Ctrl+R")), &w_, &MainWindow::reset);
+    reset_->setObjectName("reset");
 
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About slidingarm"), this, &MainWindow::about);
+    QMenu* help = w_.menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About slidingarm"), this, &MainActions::about);
     help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+}
 
-    QToolBar* bar = addToolBar(tr("Simulation"));
+void MainActions::buildToolbar() {
+    QToolBar* bar = w_.addToolBar(tr("Simulation"));
     bar->setObjectName("simulationToolbar");
-    bar->addAction(runAction_);
-    bar->addAction(stepAction);
-    bar->addAction(resetAction);
+    bar->addAction(run_);
+    bar->addAction(step_);
+    bar->addAction(reset_);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Speed ")));
     speedBox_ = new QComboBox;
     speedBox_->setObjectName("speed");
     for (double v : kSpeeds) speedBox_->addItem(v > 0 ? QString("%1×").arg(v) : tr("max"), v);
-    speedBox_->setCurrentIndex(3);
+    speedBox_->setCurrentIndex(speedBox_->findData(1.0));
     connect(speedBox_, &QComboBox::currentIndexChanged, this,
-            [this](int i) { setSpeed(speedBox_->itemData(i).toDouble()); });
+            [this](int i) { w_.setSpeed(speedBox_->itemData(i).toDouble()); });
     bar->addWidget(speedBox_);
     bar->addWidget(new QLabel(tr("  Time window ")));
     windowBox_ = new QDoubleSpinBox;
     windowBox_->setObjectName("timeWindow");
-    // The charts draw from the run's history, which keeps at least 60 s after its cap.
-    windowBox_->setRange(0.5, 60.0);
+    windowBox_->setRange(MainWindow::kMinWindowSeconds, MainWindow::kMaxWindowSeconds);
     windowBox_->setSuffix(" s");
-    windowBox_->setValue(kDefaultWindowSeconds);
-    windowSeconds_ = windowBox_->value();
-    connect(windowBox_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        windowSeconds_ = v;
-        dirty_ = true;
-    });
+    windowBox_->setValue(MainWindow::kDefaultWindowSeconds);
+    connect(windowBox_, &QDoubleSpinBox::valueChanged, &w_, &MainWindow::setTimeWindow);
     bar->addWidget(windowBox_);
 }
 
-void MainWindow::openScenario() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), {},
+void MainActions::showRunning(bool on) {
+    const QSignalBlocker block(run_);
+    run_->setChecked(on);
+    run_->setText(on ? tr("Pause") : tr("Run"));
+}
+
+bool MainActions::showsRunning() const {
+    return run_->isChecked();
+}
+
+void MainActions::showSpeed(double factor) {
+    const int i = speedBox_->findData(factor);
+    if (i < 0 || i == speedBox_->currentIndex()) return;
+    const QSignalBlocker block(speedBox_);
+    speedBox_->setCurrentIndex(i);
+}
+
+void MainActions::showTimeWindow(double seconds) {
+    const QSignalBlocker block(windowBox_);
+    windowBox_->setValue(seconds);
+}
+
+void MainActions::openScenario() {
+    const QString path = QFileDialog::getOpenFileName(&w_, tr("Open scenario"), {},
                                                       tr("Scenarios (*.json);;All files (*)"));
     if (path.isEmpty()) return;
     QString error;
-    if (!loadScenario(path, &error)) QMessageBox::warning(this, tr("Open scenario"), error);
+    if (!w_.loadScenario(path, &error)) QMessageBox::warning(&w_, tr("Open scenario"), error);
 }
 
-void MainWindow::saveScenarioAs() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), "scenario.json",
+void MainActions::saveScenarioAs() {
+    const QString path = QFileDialog::getSaveFileName(&w_, tr("Save scenario"), "scenario.json",
                                                       tr("Scenarios (*.json)"));
     if (path.isEmpty()) return;
     QString error;
-    if (!io::saveScenario(path, controls_->scenario(), {}, &error))
-        QMessageBox::warning(this, tr("Save scenario"), error);
+    if (!io::saveScenario(path, w_.controls().scenario(), {}, &error))
+        QMessageBox::warning(&w_, tr("Save scenario"), error);
 }
 
-void MainWindow::exportCsv() {
+void MainActions::exportCsv() {
     const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export run"), "trajectory.csv", tr("CSV (*.csv)"));
+        QFileDialog::getSaveFileName(&w_, tr("Export run"), "trajectory.csv", tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
+    const RunHistory& history = w_.history();
     QString error;
-    if (!writeRunCsv(history_.samples(), path, &error))
-        QMessageBox::warning(this, tr("Export run"), error);
+    if (!writeRunCsv(history.samples(), path, &error))
+        QMessageBox::warning(&w_, tr("Export run"), error);
     else
-        statusBar()->showMessage(
+        w_.statusBar()->showMessage(
             tr("%1 samples written to %2%3")
-                .arg(history_.samples().size())
-                .arg(path, history_.truncated() ? tr(" (the oldest were dropped at the cap)")
-                                                : QString()),
+                .arg(history.samples().size())
+                .arg(path,
+                     history.truncated() ? tr(" (the oldest were dropped at the cap)") : QString()),
             6000);
 }
 
-void MainWindow::exportCharts() {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export charts"), "charts.png",
+void MainActions::exportCharts() {
+    const QString path = QFileDialog::getSaveFileName(&w_, tr("Export charts"), "charts.png",
                                                       tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
     if (path.isEmpty()) return;
-    refreshFrame();
+    w_.refreshFrame();
     QString error;
-    if (!writeWidgetImage(*charts_, path, &error))
-        QMessageBox::warning(this, tr("Export charts"), error);
+    if (!writeWidgetImage(w_.charts(), path, &error))
+        QMessageBox::warning(&w_, tr("Export charts"), error);
 }
 
-void MainWindow::about() {
+void MainActions::about() {
     QMessageBox::about(
-        this, tr("About slidingarm"),
+        &w_, tr("About slidingarm"),
         tr("<h3>slidingarm %1</h3><p>A two-link arm simulated with Bullet under the type-2 "
            "fuzzy nonsingular fast terminal sliding mode controller of <i>Nonsingular Fast "
            "Terminal Sliding Mode Controller for a Robotic System: A Fuzzy Approach</i>, with "
@@ -150,10 +180,6 @@ void MainWindow::about() {
            "2023, doi:10.1109/ACCESS.2023.3288000.</p>"
            "<p>Licence: MIT (the slidingarm authors). Built with Qt %2, Bullet and Eigen.</p>")
             .arg(SLIDINGARM_VERSION, qVersion()));
-}
-
-void MainWindow::setTimeWindow(double seconds) {
-    windowBox_->setValue(seconds);
 }
 
 }  // namespace sa::ui

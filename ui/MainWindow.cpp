@@ -1,13 +1,10 @@
 #include "MainWindow.h"
 
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QCoreApplication>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
 #include <QSettings>
-#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
@@ -16,6 +13,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "FuzzyView.h"
+#include "MainActions.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
@@ -43,7 +41,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
         statusBar()->showMessage(tr("Settings refused by the loop: %1").arg(m), 8000);
     });
     buildPanels();
-    buildActions();
+    actions_ = new MainActions(*this);
     controls_->setScenario(start);
     arm_->setArm(start.arm);
     fuzzy_->setModel(start.arm, start.fuzzy);
@@ -125,8 +123,7 @@ bool MainWindow::loadScenario(const QString& spec, QString* error) {
 void MainWindow::setRunning(bool on) {
     if (!sim_) return;
     worker().setRunning(on);
-    if (runAction_->isChecked() != on) runAction_->setChecked(on);
-    runAction_->setText(on ? tr("Pause") : tr("Run"));
+    actions_->showRunning(on);
     emit runningChanged(on);
 }
 
@@ -145,12 +142,14 @@ void MainWindow::reset() {
 
 void MainWindow::setSpeed(double factor) {
     if (sim_) worker().setSpeed(factor);
-    // Keep the toolbar truthful when the speed comes from the command line or the settings.
-    const int i = speedBox_ ? speedBox_->findData(factor) : -1;
-    if (i >= 0 && i != speedBox_->currentIndex()) {
-        const QSignalBlocker block(speedBox_);
-        speedBox_->setCurrentIndex(i);
-    }
+    speed_ = factor;
+    actions_->showSpeed(factor);
+}
+
+void MainWindow::setTimeWindow(double seconds) {
+    windowSeconds_ = std::clamp(seconds, kMinWindowSeconds, kMaxWindowSeconds);
+    actions_->showTimeWindow(windowSeconds_);
+    dirty_ = true;
 }
 
 void MainWindow::setStopTime(double t) {
@@ -180,14 +179,12 @@ void MainWindow::take(const SampleBatch& b) {
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
     while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
     dirty_ = true;
-    if (!worker().running() && runAction_->isChecked()) setRunning(false);  // stopped by itself
+    if (!worker().running() && actions_->showsRunning()) setRunning(false);  // stopped by itself
     emit batchTaken(b.time, b.generation);
 }
 
-void MainWindow::refreshFrame() {
-    if (!dirty_) return;
-    QElapsedTimer frame;
-    frame.start();
+bool MainWindow::refreshFrame() {
+    if (!dirty_) return false;
     dirty_ = false;
     const double t1 = std::max(simTime_, windowSeconds_);
     const double t0 = t1 - windowSeconds_;
@@ -198,32 +195,14 @@ void MainWindow::refreshFrame() {
         fuzzy_->setInputs(last.q[0], last.q[1]);
     }
     updateStatus();
-    if (synchronousFrames_) {
-        // What a frame changed, laid out, drawn and timed now: pending layouts (the
-        // status bar's), then the charts hand their queued changes to their views (a
-        // chart scene's repaint is otherwise queued past this point, and went untimed),
-        // then the update request Qt would send at its next paint draws the window's
-        // whole dirty region -- the charts, the arm, the fuzzy view, the status bar --
-        // each once.
-        inFrame_ = true;
-        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-        charts_->flushChanges();
-        QEvent paint(QEvent::UpdateRequest);
-        QCoreApplication::sendEvent(this, &paint);
-        inFrame_ = false;
-        frameMs_.push_back(frame.nsecsElapsed() * 1e-6);
-    }
+    return true;
 }
 
-bool MainWindow::event(QEvent* e) {
-    // refreshFrame() sends an UpdateRequest of its own: that one is the frame's.
-    if (!synchronousFrames_ || inFrame_ || e->type() != QEvent::UpdateRequest)
-        return QMainWindow::event(e);
-    QElapsedTimer paint;
-    paint.start();
-    const bool done = QMainWindow::event(e);
-    deferredMs_.push_back(paint.nsecsElapsed() * 1e-6);
-    return done;
+void MainWindow::setAutoRefresh(bool on) {
+    if (on)
+        frameTimer_.start();
+    else
+        frameTimer_.stop();
 }
 
 void MainWindow::updateStatus() {
@@ -252,7 +231,7 @@ void MainWindow::restore() {
     setTimeWindow(s.value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
     bool ok = false;
     const double speed = s.value("view/speed").toDouble(&ok);
-    if (ok && speedBox_->findData(speed) >= 0) setSpeed(speed);
+    if (ok && MainActions::offersSpeed(speed)) setSpeed(speed);
 }
 
 void MainWindow::persist() {
@@ -261,7 +240,7 @@ void MainWindow::persist() {
     s.setValue("window/state", saveState());
     s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
     s.setValue("view/windowSeconds", windowSeconds_);
-    s.setValue("view/speed", speedBox_->currentData().toDouble());
+    s.setValue("view/speed", speed_);
 }
 
 }  // namespace sa::ui

@@ -8,15 +8,11 @@
 #include <QTimer>
 #include <deque>
 #include <memory>
-#include <vector>
 
 #include "RunHistory.h"
 #include "SampleBatch.h"
 #include "SimulationWorker.h"
 
-class QAction;
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 
 namespace sa::ui {
@@ -25,6 +21,7 @@ class ArmView;
 class ChartPanel;
 class ControlPanel;
 class FuzzyView;
+class MainActions;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -33,6 +30,9 @@ class MainWindow : public QMainWindow {
     static constexpr int kFrameMs = 16;
     /// Default width of the scrolling time window, s.
     static constexpr double kDefaultWindowSeconds = 10.0;
+    /// The time window's range, s. The charts draw from the run's history, which
+    /// keeps at least 60 s after its cap.
+    static constexpr double kMinWindowSeconds = 0.5, kMaxWindowSeconds = 60.0;
 
     /// restoreSettings: take the last scenario and layout from QSettings.
     explicit MainWindow(bool restoreSettings = true, QWidget* parent = nullptr);
@@ -50,18 +50,14 @@ class MainWindow : public QMainWindow {
     void setSpeed(double factor);
     /// The worker pauses by itself once sim time reaches t (scripted runs); < 0 for never.
     void setStopTime(double t);
-    /// The charts' scrolling time window, s (clamped to what the time-window box allows).
+    /// The charts' scrolling time window, s (clamped to its range).
     void setTimeWindow(double seconds);
-    /// Brings the charts and views up to date now (also done by the frame timer).
-    void refreshFrame();
-    /// When on, each frame repaints synchronously so its full cost can be timed.
-    void setSynchronousFrames(bool on) { synchronousFrames_ = on; }
-    /// Wall time of each frame so far, ms (recorded only with synchronous frames).
-    [[nodiscard]] const std::vector<double>& frameTimes() const { return frameMs_; }
-    /// Wall time of each deferred repaint between frames (Qt's queued updates, e.g. a
-    /// chart scene's own), ms; recorded only with synchronous frames. Part of the
-    /// window's painting cost that frameTimes() does not see.
-    [[nodiscard]] const std::vector<double>& deferredPaintTimes() const { return deferredMs_; }
+    /// Brings the charts and views up to date now (also done by the frame timer);
+    /// false when nothing had changed since the last frame.
+    bool refreshFrame();
+    /// Off: the window stops refreshing by itself and whoever turned it off calls
+    /// refreshFrame() (a profile that times each frame).
+    void setAutoRefresh(bool on);
 
     [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
     [[nodiscard]] const RunHistory& history() const { return history_; }
@@ -80,19 +76,12 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* e) override;
-    bool event(QEvent* e) override;
 
   private:
     void buildPanels();
-    void buildActions();
     void take(const SampleBatch& b);
     void post(const Scenario& s);
     void updateStatus();
-    void openScenario();
-    void saveScenarioAs();
-    void exportCsv();
-    void exportCharts();
-    void about();
     void restore();
     void persist();
 
@@ -103,10 +92,8 @@ class MainWindow : public QMainWindow {
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};
     bool dirty_ = true;
-    bool synchronousFrames_ = false;
-    bool inFrame_ = false;
-    std::vector<double> frameMs_, deferredMs_;
     double windowSeconds_ = kDefaultWindowSeconds;
+    double speed_ = 1.0;
 
     // The measured real-time factor: (wall, sim) pairs over the last second.
     QElapsedTimer wall_;
@@ -116,10 +103,8 @@ class MainWindow : public QMainWindow {
     ArmView* arm_ = nullptr;
     ChartPanel* charts_ = nullptr;
     FuzzyView* fuzzy_ = nullptr;
+    MainActions* actions_ = nullptr;
     QTimer frameTimer_;
-    QAction* runAction_ = nullptr;
-    QComboBox* speedBox_ = nullptr;
-    QDoubleSpinBox* windowBox_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;
     QLabel* rmsLabel_ = nullptr;

@@ -2,11 +2,15 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QEvent>
 #include <QSlider>
+#include <QTimer>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
+#include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "MainWindow.h"
 
@@ -34,11 +38,70 @@ void serve(double ms) {
     while (t.nsecsElapsed() * 1e-6 < ms) QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
 }
 
+// Times the window's frames while it lives. It drives the frames itself, at the
+// window's rate, and paints each one synchronously: what a frame changed is laid
+// out, drawn and timed at once -- pending layouts (the status bar's), then the
+// charts hand their queued changes to their views (a chart scene's repaint is
+// otherwise queued past the frame, and went untimed), then the update request Qt
+// would send at its next paint draws the window's whole dirty region (the charts,
+// the arm, the fuzzy view, the status bar), each once. As an event filter on the
+// window it times the repaints Qt still queues between frames.
+class FrameProbe : public QObject {
+  public:
+    explicit FrameProbe(MainWindow& w) : w_(w) {
+        w_.setAutoRefresh(false);
+        w_.installEventFilter(this);
+        connect(&timer_, &QTimer::timeout, this, &FrameProbe::frame);
+        timer_.start(MainWindow::kFrameMs);
+    }
+    ~FrameProbe() override {
+        w_.removeEventFilter(this);
+        w_.setAutoRefresh(true);
+    }
+    FrameProbe(const FrameProbe&) = delete;
+    FrameProbe& operator=(const FrameProbe&) = delete;
+
+    std::vector<double> frameMs, deferredMs;
+
+  protected:
+    bool eventFilter(QObject* watched, QEvent* e) override {
+        if (timing_ || watched != &w_ || e->type() != QEvent::UpdateRequest) return false;
+        // A repaint Qt queued between frames: delivered here, in its place, to time it.
+        QElapsedTimer t;
+        t.start();
+        timing_ = true;  // the request passes this filter the second time
+        QCoreApplication::sendEvent(watched, e);
+        timing_ = false;
+        deferredMs.push_back(t.nsecsElapsed() * 1e-6);
+        return true;
+    }
+
+  private:
+    void frame() {
+        QElapsedTimer t;
+        t.start();
+        if (!w_.refreshFrame()) return;
+        // Whatever repaints the layouts and the charts' flush send on their own
+        // belong to the frame, as does the update request that draws it.
+        timing_ = true;
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        w_.charts().flushChanges();
+        QEvent update(QEvent::UpdateRequest);
+        QCoreApplication::sendEvent(&w_, &update);
+        timing_ = false;
+        frameMs.push_back(t.nsecsElapsed() * 1e-6);
+    }
+
+    MainWindow& w_;
+    QTimer timer_;
+    bool timing_ = false;
+};
+
 }  // namespace
 
 FrameProfile profileFrames(MainWindow& w, double seconds) {
     FrameProfile p;
-    w.setSynchronousFrames(true);
+    FrameProbe probe(w);
     const double t0 = w.simTime();
     w.setRunning(true);
     QElapsedTimer wall;
@@ -47,9 +110,8 @@ FrameProfile profileFrames(MainWindow& w, double seconds) {
     p.wallSeconds = wall.nsecsElapsed() * 1e-9;
     w.setRunning(false);
     p.simSeconds = w.simTime() - t0;
-    p.frameMs = w.frameTimes();
-    p.deferredPaintMs = w.deferredPaintTimes();
-    w.setSynchronousFrames(false);
+    p.frameMs = std::move(probe.frameMs);
+    p.deferredPaintMs = std::move(probe.deferredMs);
     return p;
 }
 
@@ -62,23 +124,34 @@ void printFrameProfile(const FrameProfile& p) {
 }
 
 LatencyProfile profileLatency(MainWindow& w, int changes) {
-    using Clock = std::chrono::steady_clock;
+    using Clock = SampleBatch::Clock;
     LatencyProfile p;
     auto* slider = w.controls().findChild<QSlider*>("reaching.k01/slider");
     if (!slider) return p;
+    // Each batch says when the loop applied its generation; the window takes the
+    // batch just before this receiver does.
+    quint64 awaited = 0;
+    std::optional<Clock::time_point> applied, seen;
+    QObject probe;
+    QObject::connect(&w.worker(), &SimulationWorker::batchReady, &probe, [&](const SampleBatch& b) {
+        if (awaited == 0 || b.generation < awaited || seen) return;
+        seen = Clock::now();
+        applied = b.appliedAt;
+    });
     w.setRunning(true);
     serve(300);
     for (int i = 0; i < changes; ++i) {
         const Clock::time_point moved = Clock::now();
+        seen.reset();
         slider->setValue(slider->value() == 100 ? 120 : 100);
-        const quint64 gen = w.lastPosted();
-        // Wait for the window to see it; the worker stamps when its loop took it.
-        while (w.appliedGeneration() < gen && Clock::now() - moved < std::chrono::seconds(2))
+        awaited = w.lastPosted();
+        while (!seen && Clock::now() - moved < std::chrono::seconds(2))
             QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
-        const auto seen = Clock::now();
-        if (const auto at = w.worker().appliedAt(gen)) {
-            p.toTorqueMs.push_back(std::chrono::duration<double, std::milli>(*at - moved).count());
-            p.toWindowMs.push_back(std::chrono::duration<double, std::milli>(seen - moved).count());
+        if (seen) {
+            p.toTorqueMs.push_back(
+                std::chrono::duration<double, std::milli>(*applied - moved).count());
+            p.toWindowMs.push_back(
+                std::chrono::duration<double, std::milli>(*seen - moved).count());
         }
         serve(37);  // changes at an odd interval, out of step with the loop's ticks
     }

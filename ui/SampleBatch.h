@@ -4,6 +4,7 @@
 
 #include <QMetaType>
 #include <array>
+#include <chrono>
 #include <vector>
 
 #include "sim/Metrics.h"
@@ -14,14 +15,21 @@ namespace sa::ui {
 
 /// The samples stepped since the last batch, with the state they leave behind.
 struct SampleBatch {
+    using Clock = std::chrono::steady_clock;
+
     std::vector<Sample> samples;            ///< in time order; may be empty (e.g. after a reset)
     bool reset = false;                     ///< the run restarted before these samples
     double time = 0.0;                      ///< sim time after the last sample, s
     long steps = 0;                         ///< control steps since the last reset
     double dt = 1e-3;                       ///< control period, s
     std::array<JointMetrics, 2> metrics{};  ///< since the last reset
-    Scenario applied;                       ///< the settings the loop runs now
-    quint64 generation = 0;                 ///< the last mailbox generation applied
+    /// The latest settings the loop took: those it runs now, and those that wait for
+    /// the next reset (the plant, the initial state and every field its table marks
+    /// needsReset, loop.rate among them), as Simulation::scenario() reports them.
+    /// dt is the period the loop runs now.
+    Scenario applied;
+    quint64 generation = 0;       ///< the last mailbox generation applied
+    Clock::time_point appliedAt;  ///< wall time at which that generation was applied
 };
 
 }  // namespace sa::ui

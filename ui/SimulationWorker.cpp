@@ -1,5 +1,7 @@
 #include "SimulationWorker.h"
 
+#include <algorithm>
+
 #include "params/Param.h"
 
 namespace sa::ui {
@@ -15,6 +17,12 @@ constexpr int kPausedTickMs = 10;
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
 // A paced tick never steps for longer than this; the stall rule does the rest.
 constexpr auto kPacedBudget = std::chrono::milliseconds(20);
+// Steps taken between two looks at the clock.
+constexpr long kStepsPerClockRead = 64;
+
+double seconds(SampleBatch::Clock::time_point t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
 }  // namespace
 
 // The Simulation records nothing itself (cap 0): the window keeps the whole run
@@ -51,12 +59,6 @@ void SimulationWorker::requestReset() {
     resetRequested_.store(true);
 }
 
-std::optional<std::chrono::steady_clock::time_point> SimulationWorker::appliedAt(
-    quint64 gen) const {
-    if (appliedGen_.load() < gen) return std::nullopt;
-    return Clock::time_point(Clock::duration(appliedAtNs_.load()));
-}
-
 void SimulationWorker::start() {
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
@@ -82,8 +84,7 @@ void SimulationWorker::applyMailbox() {
         emit settingsRefused(QString::fromUtf8(e.what()));
     }
     generation_ = gen;
-    appliedAtNs_.store(Clock::now().time_since_epoch().count());
-    appliedGen_.store(gen);
+    appliedAt_ = Clock::now();
 }
 
 void SimulationWorker::stepOnce() {
@@ -99,12 +100,6 @@ void SimulationWorker::stepOnce() {
     }
 }
 
-void SimulationWorker::resync() {
-    anchorWall_ = Clock::now();
-    anchorSim_ = sim_.time();
-    anchorSpeed_ = speed_.load();
-}
-
 void SimulationWorker::publish(bool force) {
     const auto now = Clock::now();
     if (!force && (pending_.samples.empty() ||
@@ -116,6 +111,7 @@ void SimulationWorker::publish(bool force) {
     pending_.metrics = sim_.metrics().joints();
     pending_.applied = sim_.scenario();
     pending_.generation = generation_;
+    pending_.appliedAt = appliedAt_;
     emit batchReady(std::move(pending_));
     pending_ = SampleBatch{};
     lastPublish_ = now;
@@ -128,7 +124,7 @@ void SimulationWorker::tick() {
         sim_.reset();
         pending_.samples.clear();
         pending_.reset = true;
-        resync();
+        pacer_.restart();
         changed = true;
     }
     const bool run = running_.load();
@@ -142,25 +138,18 @@ void SimulationWorker::tick() {
         return;
     }
     stepsRequested_.store(0);
-    const double speed = speed_.load();
-    if (!wasRunning_ || speed != anchorSpeed_) resync();
+    if (!wasRunning_) pacer_.restart();
     wasRunning_ = true;
 
+    const double speed = speed_.load();
     const auto start = Clock::now();
-    if (speed == kAsFastAsPossible) {
-        do {
-            for (int i = 0; i < 64 && running_.load(); ++i) stepOnce();
-        } while (running_.load() && Clock::now() - start < kFastSlice);
-    } else {
-        const double wall = std::chrono::duration<double>(start - anchorWall_).count();
-        const double target = anchorSim_ + speed * wall;
-        if ((target - sim_.time()) / speed > kStallSeconds) {
-            resync();  // drop the backlog: sim time follows wall time from here
-        } else {
-            while (running_.load() && sim_.time() + 0.5 * sim_.dt() <= target &&
-                   Clock::now() - start < kPacedBudget)
-                stepOnce();
-        }
+    const auto budget = speed == kAsFastAsPossible ? kFastSlice : kPacedBudget;
+    const long due = pacer_.due(seconds(start), sim_.time(), sim_.dt(), speed);
+    for (long done = 0; done < due && running_.load();) {
+        const long chunk = std::min(due - done, kStepsPerClockRead);
+        for (long i = 0; i < chunk && running_.load(); ++i) stepOnce();
+        done += chunk;
+        if (Clock::now() - start >= budget) break;
     }
     publish(changed || !running_.load());
 }

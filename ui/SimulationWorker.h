@@ -13,11 +13,12 @@
 #include <optional>
 
 #include "SampleBatch.h"
+#include "run/Pacer.h"
 #include "sim/Simulation.h"
 
 namespace sa::ui {
 
-/// Owns the Simulation (plant and controller) and paces it against wall time.
+/// Owns the Simulation (plant and controller) and paces it against wall time (sa::Pacer).
 /// The UI never touches the Simulation: it writes settings into a mailbox
 /// (latest wins, applied at the start of the next control step), sets atomic
 /// flags, and receives SampleBatch snapshots over queued signals at ≤ 60 Hz.
@@ -26,10 +27,7 @@ class SimulationWorker : public QObject {
     Q_OBJECT
   public:
     /// Speed value meaning "as fast as possible".
-    static constexpr double kAsFastAsPossible = 0.0;
-    /// After the loop falls this far behind wall time (a stall, a debugger, a
-    /// slow step), it re-syncs instead of racing to catch up.
-    static constexpr double kStallSeconds = 0.1;
+    static constexpr double kAsFastAsPossible = Pacer::kAsFastAsPossible;
     /// Shortest interval between two published batches (60 Hz).
     static constexpr double kPublishSeconds = 1.0 / 60.0;
 
@@ -50,9 +48,6 @@ class SimulationWorker : public QObject {
     void requestReset();
     /// Pauses by itself once sim time reaches t (scripted runs); t < 0 for never.
     void setStopTime(double t) { stopAt_.store(t); }
-    /// Wall time (steady clock, ns since epoch) at which generation `gen` was
-    /// applied to the loop, or nullopt if it has not been yet. For latency figures.
-    [[nodiscard]] std::optional<std::chrono::steady_clock::time_point> appliedAt(quint64 gen) const;
 
   public slots:
     /// Starts the pacing timer; call in the worker's thread (connect to QThread::started).
@@ -70,9 +65,8 @@ class SimulationWorker : public QObject {
     void applyMailbox();
     void stepOnce();
     void publish(bool force);
-    void resync();
 
-    using Clock = std::chrono::steady_clock;
+    using Clock = SampleBatch::Clock;
 
     Simulation sim_;
     QTimer* timer_ = nullptr;
@@ -88,14 +82,11 @@ class SimulationWorker : public QObject {
     std::atomic<double> stopAt_{-1.0};
     std::atomic<int> stepsRequested_{0};
     std::atomic<bool> resetRequested_{false};
-    std::atomic<quint64> appliedGen_{0};
-    std::atomic<Clock::rep> appliedAtNs_{0};
 
     // Worker-thread state only.
     quint64 generation_ = 0;
-    Clock::time_point anchorWall_;
-    double anchorSim_ = 0.0;
-    double anchorSpeed_ = -1.0;
+    Clock::time_point appliedAt_;
+    Pacer pacer_;
     bool wasRunning_ = false;
     Clock::time_point lastPublish_;
     SampleBatch pending_;

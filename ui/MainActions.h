@@ -1,0 +1,54 @@
+#pragma once
+/// @file MainActions.h
+/// The window's menus and toolbar, their keys, and what the file actions do.
+
+#include <QObject>
+#include <array>
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace sa::ui {
+
+class MainWindow;
+
+/// Builds the File, Simulation and Help menus and the simulation toolbar into a
+/// MainWindow, and acts on them through the window's public interface.
+class MainActions : public QObject {
+    Q_OBJECT
+  public:
+    /// Speeds on offer; 0 is "as fast as possible".
+    static constexpr std::array<double, 8> kSpeeds = {0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, 0.0};
+    [[nodiscard]] static bool offersSpeed(double factor);
+
+    explicit MainActions(MainWindow& w);
+    ~MainActions() override;
+    MainActions(const MainActions&) = delete;
+    MainActions& operator=(const MainActions&) = delete;
+
+    // Keep the toolbar truthful when the state changes elsewhere (the command line,
+    // the saved settings, the loop stopping by itself); none of them acts back.
+    void showRunning(bool on);
+    [[nodiscard]] bool showsRunning() const;
+    void showSpeed(double factor);
+    void showTimeWindow(double seconds);
+
+  private:
+    void buildMenus();
+    void buildToolbar();
+    void openScenario();
+    void saveScenarioAs();
+    void exportCsv();
+    void exportCharts();
+    void about();
+
+    MainWindow& w_;
+    QAction* run_ = nullptr;
+    QAction* step_ = nullptr;
+    QAction* reset_ = nullptr;
+    QComboBox* speedBox_ = nullptr;
+    QDoubleSpinBox* windowBox_ = nullptr;
+};
+
+}  // namespace sa::ui
