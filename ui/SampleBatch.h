@@ -21,12 +21,11 @@ struct SampleBatch {
     bool reset = false;                     ///< the run restarted before these samples
     double time = 0.0;                      ///< sim time after the last sample, s
     long steps = 0;                         ///< control steps since the last reset
-    double dt = 1e-3;                       ///< control period, s
+    double dt = 1e-3;                       ///< control period the loop runs now, s
     std::array<JointMetrics, 2> metrics{};  ///< since the last reset
     /// The latest settings the loop took: those it runs now, and those that wait for
     /// the next reset (the plant, the initial state and every field its table marks
     /// needsReset, loop.rate among them), as Simulation::scenario() reports them.
-    /// dt is the period the loop runs now.
     Scenario applied;
     quint64 generation = 0;       ///< the last mailbox generation applied
     Clock::time_point appliedAt;  ///< wall time at which that generation was applied

@@ -15,7 +15,8 @@ class Pacer {
   public:
     /// Speed value meaning "as fast as possible".
     static constexpr double kAsFastAsPossible = 0.0;
-    /// After the loop falls this far (wall s) behind, it re-syncs instead of catching up.
+    /// When the loop falls this far (wall s) behind beyond one control period, it
+    /// re-syncs instead of catching up.
     static constexpr double kStallSeconds = 0.1;
     /// due() when every step is due at once (as fast as possible).
     static constexpr long kUnbounded = std::numeric_limits<long>::max();
@@ -25,7 +26,8 @@ class Pacer {
     void restart() { anchored_ = false; }
 
     /// The control steps of period dt due at wall time `wall` when the loop is at
-    /// sim time `sim`, at `speed` (sim s per wall s, or kAsFastAsPossible).
+    /// sim time `sim`, at `speed` (sim s per wall s, or kAsFastAsPossible): those
+    /// that end by wall time × speed, so sim time trails it by less than a period.
     /// A change of speed re-anchors; so does a stall, which then takes no step.
     [[nodiscard]] long due(double wall, double sim, double dt, double speed);
 

@@ -5,3 +5,5 @@ slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_charts SOURCES test_charts.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
+  LIBS slidingarm_ui LABELS ui)

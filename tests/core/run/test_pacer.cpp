@@ -55,7 +55,7 @@ double spanFor(double dt, double speed) {
 void addRows() {
     QTest::addColumn<double>("rate");
     QTest::addColumn<double>("speed");
-    for (double rate : {1e3, 1e5})
+    for (double rate : {1.0, 5.0, 6.0, 1e3, 1e5})
         for (double speed : {0.1, 0.25, 1.0, 2.0, 10.0})
             QTest::addRow("%g Hz at %g×", rate, speed) << rate << speed;
 }
@@ -117,6 +117,25 @@ class TestPacer : public QObject {
                                     .arg(target)));
         }
         QCOMPARE(loop.pacer.stalls(), 1L);
+    }
+
+    void aLoopTooSlowForItsRateFallsBehindWithoutBursts() {
+        // 100 kHz at 10× asks for a million steps per wall second; this loop manages
+        // 500 per 1 ms tick. It re-syncs now and then, and is never asked for more
+        // than the stall allowance at once.
+        FakeLoop loop(1e-5, 10.0);
+        loop.tick();
+        long taken = 0;
+        for (int i = 0; i < 3000; ++i) {
+            loop.wall += 1e-3;
+            const long due = loop.pacer.due(loop.wall, loop.sim(), loop.dt, loop.speed);
+            QVERIFY(due <= long(loop.speed * Pacer::kStallSeconds / loop.dt) + 2);
+            const long n = std::min(due, 500L);
+            loop.steps += n;
+            taken += n;
+        }
+        QVERIFY(loop.pacer.stalls() > 0);
+        QVERIFY(taken > 3000L * 400);  // it still runs at (nearly) what the loop manages
     }
 
     void speedChangeReanchors() {

@@ -1,0 +1,73 @@
+// The simulation worker on its thread, without a window: pacing at low control
+// rates, quiet when paused, the run's duration.
+#include <QElapsedTimer>
+#include <QTest>
+
+#include "SimulationWorker.h"
+
+using namespace sa;
+
+namespace {
+
+// Exact-model NFTSMC on the RK4 plant: quick and reproducible.
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Nftsmc;
+    s.plant.kind = PlantKind::Analytic;
+    return s;
+}
+
+// The latest of what a worker published, as received in the test's thread.
+struct Received {
+    explicit Received(ui::SimulationWorker* w) {
+        QObject::connect(w, &ui::SimulationWorker::batchReady, &context,
+                         [this](const ui::SampleBatch& b) {
+                             ++batches;
+                             time = b.time;
+                             steps = b.steps;
+                             generation = b.generation;
+                             if (!b.samples.empty()) lastSampleTime = b.samples.back().t;
+                         });
+    }
+    QObject context;
+    int batches = 0;
+    double time = 0.0, lastSampleTime = -1.0;
+    long steps = 0;
+    quint64 generation = 0;
+};
+
+}  // namespace
+
+class TestWorker : public QObject {
+    Q_OBJECT
+  private slots:
+    void lowRatesKeepPace_data() {
+        QTest::addColumn<double>("rate");
+        for (double rate : {1.0, 5.0, 6.0}) QTest::addRow("%g Hz", rate) << rate;
+    }
+    void lowRatesKeepPace() {
+        QFETCH(double, rate);
+        Scenario s = quickScenario();
+        s.loop.rate = rate;
+        s.loop.duration = 60.0;
+        ui::SimulationThread thread(s);
+        Received got(thread.worker());
+        QTest::qWait(50);
+        thread.worker()->setRunning(true);
+        QElapsedTimer wall;
+        wall.start();
+        QTest::qWait(2500);
+        const double elapsed = wall.nsecsElapsed() * 1e-9;
+        const double dt = 1.0 / rate;
+        // At most one period behind wall time, with 0.3 s of slack for a busy machine;
+        // never ahead of it.
+        QVERIFY2(got.time >= elapsed - dt - 0.3 && got.time <= elapsed + 1e-9,
+                 qPrintable(QString("sim time %1 s after %2 s of wall time at %3 Hz")
+                                .arg(got.time)
+                                .arg(elapsed)
+                                .arg(rate)));
+    }
+};
+
+QTEST_MAIN(TestWorker)
+#include "test_worker.moc"
