@@ -47,9 +47,11 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
     fuzzy_->setModel(start.arm, start.fuzzy);
     connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::post);
     wall_.start();
+    // One frame at most kFrameMs after the first change, however many follow it.
+    frameTimer_.setSingleShot(true);
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
-    frameTimer_.start();
+    markDirty();
     resize(1600, 960);
     resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
                 {400, 330}, Qt::Horizontal);
@@ -149,7 +151,7 @@ void MainWindow::setSpeed(double factor) {
 void MainWindow::setTimeWindow(double seconds) {
     windowSeconds_ = std::clamp(seconds, kMinWindowSeconds, kMaxWindowSeconds);
     actions_->showTimeWindow(windowSeconds_);
-    dirty_ = true;
+    markDirty();
 }
 
 void MainWindow::setStopTime(double t) {
@@ -178,7 +180,7 @@ void MainWindow::take(const SampleBatch& b) {
     appliedGen_ = b.generation;
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
     while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
-    dirty_ = true;
+    markDirty();
     if (!worker().running() && actions_->showsRunning()) setRunning(false);  // stopped by itself
     emit batchTaken(b.time, b.generation);
 }
@@ -198,10 +200,16 @@ bool MainWindow::refreshFrame() {
     return true;
 }
 
+void MainWindow::markDirty() {
+    dirty_ = true;
+    if (autoRefresh_ && !frameTimer_.isActive()) frameTimer_.start();
+}
+
 void MainWindow::setAutoRefresh(bool on) {
-    if (on)
+    autoRefresh_ = on;
+    if (on && dirty_)
         frameTimer_.start();
-    else
+    else if (!on)
         frameTimer_.stop();
 }
 
@@ -219,7 +227,7 @@ void MainWindow::updateStatus() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
     persist();
-    frameTimer_.stop();
+    setAutoRefresh(false);
     sim_.reset();  // stop the worker before the window goes
     e->accept();
 }

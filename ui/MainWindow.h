@@ -26,7 +26,8 @@ class MainActions;
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// Repaint interval of the charts and views: they follow a timer, not the samples.
+    /// Shortest interval between two repaints of the charts and views: they follow
+    /// a timer, started by the first change after a frame, not the samples.
     static constexpr int kFrameMs = 16;
     /// Default width of the scrolling time window, s.
     static constexpr double kDefaultWindowSeconds = 10.0;
@@ -82,6 +83,7 @@ class MainWindow : public QMainWindow {
     void take(const SampleBatch& b);
     void post(const Scenario& s);
     void updateStatus();
+    void markDirty();
     void restore();
     void persist();
 
@@ -91,7 +93,8 @@ class MainWindow : public QMainWindow {
     double simTime_ = 0.0;
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};
-    bool dirty_ = true;
+    bool dirty_ = false;
+    bool autoRefresh_ = true;
     double windowSeconds_ = kDefaultWindowSeconds;
     double speed_ = 1.0;
 

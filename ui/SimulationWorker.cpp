@@ -8,10 +8,9 @@ namespace sa::ui {
 
 namespace {
 // The worker wakes this often while running: the loop then steps every control
-// period that wall time × speed says is due.
+// period that wall time × speed says is due. Paused, it sleeps until a request
+// (settings, Step, Reset, Run) wakes it.
 constexpr int kRunningTickMs = 1;
-// While paused it only looks for Step and Reset requests.
-constexpr int kPausedTickMs = 10;
 // "As fast as possible" steps for this long, then returns to the event loop so
 // quit(), the mailbox and publishing stay responsive.
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
@@ -40,11 +39,13 @@ quint64 SimulationWorker::submit(const Scenario& s) {
     const quint64 gen = posted_.load() + 1;
     posted_.store(gen);
     mailboxFull_.store(true, std::memory_order_release);
+    wake();
     return gen;
 }
 
 void SimulationWorker::setRunning(bool on) {
     running_.store(on);
+    wake();
 }
 
 void SimulationWorker::setSpeed(double factor) {
@@ -53,19 +54,30 @@ void SimulationWorker::setSpeed(double factor) {
 
 void SimulationWorker::requestStep() {
     stepsRequested_.fetch_add(1);
+    wake();
 }
 
 void SimulationWorker::requestReset() {
     resetRequested_.store(true);
+    wake();
+}
+
+// One queued tick at a time however many requests arrive (100,000 setting changes
+// post one or two, not 100,000); tick() clears the flag before it reads them.
+void SimulationWorker::wake() {
+    if (wakePosted_.exchange(true)) return;
+    QMetaObject::invokeMethod(
+        this, [this] { tick(); }, Qt::QueuedConnection);
 }
 
 void SimulationWorker::start() {
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
+    timer_->setInterval(kRunningTickMs);
     connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
-    timer_->start(kPausedTickMs);
     lastPublish_ = Clock::now();
     publish(true);  // the window learns t = 0 and the settings at once
+    tick();         // and whatever was asked before the thread ran
 }
 
 void SimulationWorker::applyMailbox() {
@@ -114,10 +126,13 @@ void SimulationWorker::publish(bool force) {
     pending_.appliedAt = appliedAt_;
     emit batchReady(std::move(pending_));
     pending_ = SampleBatch{};
+    publishedGen_ = generation_;
     lastPublish_ = now;
 }
 
 void SimulationWorker::tick() {
+    wakePosted_.store(false);
+    if (!timer_) return;  // not started: start() ticks once it is
     bool changed = false;
     if (resetRequested_.exchange(false)) {
         if (mailboxFull_.load()) applyMailbox();  // a reset applies the latest settings
@@ -127,16 +142,15 @@ void SimulationWorker::tick() {
         pacer_.restart();
         changed = true;
     }
-    const bool run = running_.load();
-    timer_->setInterval(run ? kRunningTickMs : kPausedTickMs);
-    if (!run) {
+    if (!running_.load()) {
+        timer_->stop();
         wasRunning_ = false;
         for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
         if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
-        if (changed || !pending_.samples.empty() || generation_ != pending_.generation)
-            publish(true);
+        if (changed || !pending_.samples.empty() || generation_ != publishedGen_) publish(true);
         return;
     }
+    if (!timer_->isActive()) timer_->start();
     stepsRequested_.store(0);
     if (!wasRunning_) pacer_.restart();
     wasRunning_ = true;

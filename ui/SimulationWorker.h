@@ -22,7 +22,8 @@ namespace sa::ui {
 /// The UI never touches the Simulation: it writes settings into a mailbox
 /// (latest wins, applied at the start of the next control step), sets atomic
 /// flags, and receives SampleBatch snapshots over queued signals at ≤ 60 Hz.
-/// Live in the worker's thread after moveToThread(); see SimulationThread.
+/// Paused, the worker sleeps: each request wakes it for one tick, so an idle
+/// window costs no CPU. Live in the worker's thread after moveToThread(); see SimulationThread.
 class SimulationWorker : public QObject {
     Q_OBJECT
   public:
@@ -61,6 +62,7 @@ class SimulationWorker : public QObject {
     void settingsRefused(QString message);
 
   private:
+    void wake();
     void tick();
     void applyMailbox();
     void stepOnce();
@@ -82,9 +84,11 @@ class SimulationWorker : public QObject {
     std::atomic<double> stopAt_{-1.0};
     std::atomic<int> stepsRequested_{0};
     std::atomic<bool> resetRequested_{false};
+    std::atomic<bool> wakePosted_{false};
 
     // Worker-thread state only.
-    quint64 generation_ = 0;
+    quint64 generation_ = 0;    // applied to the loop
+    quint64 publishedGen_ = 0;  // reported by the last batch
     Clock::time_point appliedAt_;
     Pacer pacer_;
     bool wasRunning_ = false;

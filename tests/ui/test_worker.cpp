@@ -67,6 +67,31 @@ class TestWorker : public QObject {
                                 .arg(elapsed)
                                 .arg(rate)));
     }
+
+    void pausedWorkerPublishesOnlyWhatChanged() {
+        Scenario s = quickScenario();
+        ui::SimulationThread thread(s);
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        QTest::qWait(300);
+        const int idle = got.batches;
+        QTest::qWait(300);
+        QCOMPARE(got.batches, idle);
+        // A setting change while paused is published once, and then nothing.
+        s.control.nftsmc.k1 *= 1.5;
+        const quint64 gen = w->submit(s);
+        QTRY_COMPARE(got.generation, gen);
+        const int after = got.batches;
+        QCOMPARE(after, idle + 1);
+        QTest::qWait(500);
+        QCOMPARE(got.batches, after);
+        // So is a step.
+        w->requestStep();
+        QTRY_COMPARE(got.steps, 1L);
+        const int stepped = got.batches;
+        QTest::qWait(300);
+        QCOMPARE(got.batches, stepped);
+    }
 };
 
 QTEST_MAIN(TestWorker)
