@@ -153,7 +153,9 @@ int guiMain(int argc, char** argv) {
     } else if (args.isSet("run-for")) {
         window.setStopTime(runFor);
         QObject::connect(&window, &MainWindow::batchTaken, &window, [&](double t, quint64) {
-            if (t >= runFor - 1e-9 && !window.worker().running()) {
+            // Paused at --run-for, or earlier at loop.duration or a divergence.
+            const bool over = window.runStatus() != RunStatus::Running;
+            if ((t >= runFor - 1e-9 || over) && !window.worker().running()) {
                 QObject::disconnect(&window, &MainWindow::batchTaken, nullptr, nullptr);
                 QTimer::singleShot(50, &window, finish);  // let a frame show the last samples
             }

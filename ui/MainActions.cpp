@@ -65,6 +65,7 @@ void MainActions::buildMenus() {
     run_->setObjectName("run");
     run_->setCheckable(true);
     run_->setShortcut(Qt::Key_Space);
+    run_->setToolTip(tr("Run or pause (Space)"));
     connect(run_, &QAction::toggled, &w_, &MainWindow::setRunning);
     step_ = sim->addAction(tr("S&tep"), QKeySequence(Qt::Key_Period), &w_, &MainWindow::step);
     step_->setObjectName("step");
@@ -110,6 +111,14 @@ void MainActions::showRunning(bool on) {
 
 bool MainActions::showsRunning() const {
     return run_->isChecked();
+}
+
+void MainActions::showRunnable(bool on) {
+    run_->setEnabled(on);
+    step_->setEnabled(on);
+    run_->setToolTip(on ? tr("Run or pause (Space)")
+                        : tr("The run is over (loop.duration reached, or diverged): Reset "
+                             "(Ctrl+R) to start again"));
 }
 
 void MainActions::showSpeed(double factor) {

@@ -31,6 +31,8 @@ class MainActions : public QObject {
     // the saved settings, the loop stopping by itself); none of them acts back.
     void showRunning(bool on);
     [[nodiscard]] bool showsRunning() const;
+    /// Off once the run finished or diverged: Run and Step wait for a reset.
+    void showRunnable(bool on);
     void showSpeed(double factor);
     void showTimeWindow(double seconds);
 

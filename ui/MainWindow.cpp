@@ -178,6 +178,8 @@ void MainWindow::take(const SampleBatch& b) {
     metrics_ = b.metrics;
     applied_ = b.applied;
     appliedGen_ = b.generation;
+    if (b.status != status_) actions_->showRunnable(b.status == RunStatus::Running);
+    status_ = b.status;
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
     while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
     markDirty();
@@ -214,7 +216,9 @@ void MainWindow::setAutoRefresh(bool on) {
 }
 
 void MainWindow::updateStatus() {
-    timeLabel_->setText(tr("t = %1 s").arg(simTime_, 0, 'f', 3));
+    timeLabel_->setText(status_ == RunStatus::Finished
+                            ? tr("t = %1 s, the end of the run").arg(simTime_, 0, 'f', 3)
+                            : tr("t = %1 s").arg(simTime_, 0, 'f', 3));
     double rtf = 0.0;
     if (pace_.size() >= 2 && pace_.back().first > pace_.front().first)
         rtf = (pace_.back().second - pace_.front().second) /

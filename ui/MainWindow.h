@@ -67,6 +67,8 @@ class MainWindow : public QMainWindow {
     /// The settings the loop reported with its latest batch.
     [[nodiscard]] const Scenario& applied() const { return applied_; }
     [[nodiscard]] double simTime() const { return simTime_; }
+    /// Finished at loop.duration, diverged, or neither, as of the latest batch.
+    [[nodiscard]] RunStatus runStatus() const { return status_; }
     [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
     [[nodiscard]] quint64 lastPosted() const { return posted_; }
 
@@ -91,6 +93,7 @@ class MainWindow : public QMainWindow {
     RunHistory history_;
     Scenario applied_;
     double simTime_ = 0.0;
+    RunStatus status_ = RunStatus::Running;
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};
     bool dirty_ = false;

@@ -10,6 +10,7 @@
 #include "sim/Metrics.h"
 #include "sim/Sample.h"
 #include "sim/Scenario.h"
+#include "sim/Simulation.h"
 
 namespace sa::ui {
 
@@ -23,6 +24,8 @@ struct SampleBatch {
     long steps = 0;                         ///< control steps since the last reset
     double dt = 1e-3;                       ///< control period the loop runs now, s
     std::array<JointMetrics, 2> metrics{};  ///< since the last reset
+    /// Finished (at loop.duration) or diverged: Run and Step do nothing until a reset.
+    RunStatus status = RunStatus::Running;
     /// The latest settings the loop took: those it runs now, and those that wait for
     /// the next reset (the plant, the initial state and every field its table marks
     /// needsReset, loop.rate among them), as Simulation::scenario() reports them.

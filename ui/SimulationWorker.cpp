@@ -99,13 +99,23 @@ void SimulationWorker::applyMailbox() {
     appliedAt_ = Clock::now();
 }
 
-void SimulationWorker::stepOnce() {
-    if (sim_.status() == RunStatus::Diverged) return;
-    // Settings posted since the last step act from this one.
+bool SimulationWorker::canStep() {
+    // Settings posted since the last step act from the next one; a longer
+    // loop.duration among them lets a finished run go on.
     if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
+    return sim_.status() == RunStatus::Running;
+}
+
+void SimulationWorker::stepOnce() {
+    // As the headless run: no step past loop.duration, and none after a divergence.
+    if (!canStep()) {
+        running_.store(false);
+        return;
+    }
     pending_.samples.push_back(sim_.step());
     const double stop = stopAt_.load();
-    if (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()) running_.store(false);
+    if (sim_.finished() || (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()))
+        running_.store(false);
     if (sim_.status() == RunStatus::Diverged) {
         running_.store(false);
         emit diverged(QString::fromStdString(sim_.divergenceMessage()));
@@ -121,6 +131,7 @@ void SimulationWorker::publish(bool force) {
     pending_.steps = sim_.stepCount();
     pending_.dt = sim_.dt();
     pending_.metrics = sim_.metrics().joints();
+    pending_.status = sim_.status();
     pending_.applied = sim_.scenario();
     pending_.generation = generation_;
     pending_.appliedAt = appliedAt_;
@@ -140,6 +151,11 @@ void SimulationWorker::tick() {
         pending_.samples.clear();
         pending_.reset = true;
         pacer_.restart();
+        changed = true;
+    }
+    // A finished or diverged run does not go on; the batch tells the window so.
+    if (running_.load() && !canStep()) {
+        running_.store(false);
         changed = true;
     }
     if (!running_.load()) {

@@ -38,6 +38,7 @@ class SimulationWorker : public QObject {
     // Thread-safe, called from the UI thread; none of them waits for a step.
     /// Posts new settings; the latest posted wins. Returns its generation number.
     quint64 submit(const Scenario& s);
+    /// Runs or pauses; a finished or diverged run pauses again at once (its batch says why).
     void setRunning(bool on);
     [[nodiscard]] bool running() const { return running_.load(); }
     /// Sim time per wall time, 0.1 … 10, or kAsFastAsPossible.
@@ -65,6 +66,7 @@ class SimulationWorker : public QObject {
     void wake();
     void tick();
     void applyMailbox();
+    bool canStep();
     void stepOnce();
     void publish(bool force);
 

@@ -1,4 +1,5 @@
 // The window against its worker, offscreen. Every Qt warning fails the test.
+#include <QAction>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -20,6 +21,7 @@
 #include "Tolerance.h"
 #include "control/Controller.h"
 #include "sim/Reference.h"
+#include "sim/Simulation.h"
 
 using namespace sa;
 using sa::ui::MainWindow;
@@ -211,6 +213,34 @@ class TestWindow : public QObject {
             QVERIFY2(!QImage(stem + ".png").isNull(), qPrintable(stem));
             QVERIFY2(QSvgRenderer(stem + ".svg").isValid(), qPrintable(stem));
         }
+    }
+
+    void runEndsAtItsDuration() {
+        Scenario s = quickScenario();
+        s.loop.duration = 0.3;
+        Simulation alone(s, 0);  // the headless run's loop
+        alone.runToEnd();
+        MainWindow w(false);
+        w.useScenario(s);
+        w.setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+        auto* run = w.findChild<QAction*>("run");
+        QVERIFY(run);
+        run->trigger();
+        QVERIFY(run->isChecked());
+        // The button returns to Run by itself, and says the run is over.
+        QTRY_VERIFY(!run->isChecked());
+        QCOMPARE(run->text(), QString("Run"));
+        QVERIFY(!run->isEnabled());
+        QCOMPARE(qint64(w.history().samples().size()), qint64(alone.stepCount()));
+        QCOMPARE(w.history().samples().back().t, alone.lastSample().t);
+        QCOMPARE(w.simTime(), alone.time());
+        // Space or a click does not take it further; Reset starts it again.
+        w.setRunning(true);
+        QTest::qWait(100);
+        QCOMPARE(qint64(w.history().samples().size()), qint64(alone.stepCount()));
+        w.reset();
+        QTRY_VERIFY(run->isEnabled());
+        QTRY_COMPARE(w.simTime(), 0.0);
     }
 
     void closingMidRunEndsTheWorker() {

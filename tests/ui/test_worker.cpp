@@ -92,6 +92,28 @@ class TestWorker : public QObject {
         QTest::qWait(300);
         QCOMPARE(got.batches, stepped);
     }
+
+    void runStopsAtItsDuration() {
+        // As the headless run does: duration × rate steps, the last sample at duration − dt.
+        Scenario s = quickScenario();
+        s.loop.duration = 0.25;
+        ui::SimulationThread thread(s);
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        w->setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+        w->setRunning(true);
+        QTRY_VERIFY(!w->running());
+        QTest::qWait(100);
+        QCOMPARE(got.steps, 250L);
+        QCOMPARE(got.lastSampleTime, 0.249);
+        QCOMPARE(got.time, 0.25);
+        // Neither Run nor Step goes past it.
+        w->setRunning(true);
+        w->requestStep();
+        QTest::qWait(100);
+        QVERIFY(!w->running());
+        QCOMPARE(got.steps, 250L);
+    }
 };
 
 QTEST_MAIN(TestWorker)
