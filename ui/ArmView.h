@@ -25,6 +25,9 @@ class ArmView : public QWidget {
     /// The pose and torques of the latest sample; the trace grows with each call.
     void setSample(const Sample& s);
     void clearTrace();
+    /// The sample drawn, if any.
+    [[nodiscard]] bool hasSample() const { return haveSample_; }
+    [[nodiscard]] const Sample& sample() const { return sample_; }
     [[nodiscard]] QSize sizeHint() const override { return {360, 360}; }
 
   protected:

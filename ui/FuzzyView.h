@@ -23,6 +23,7 @@ class FuzzyView : public QWidget {
     void setModel(const ArmParams& nominal, const FuzzyModelParams& params);
     /// The current inputs (q1, q2), rad.
     void setInputs(double q1, double q2);
+    [[nodiscard]] std::pair<double, double> inputs() const { return {q1_, q2_}; }
     [[nodiscard]] QSize sizeHint() const override { return {420, 360}; }
 
   protected:

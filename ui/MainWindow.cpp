@@ -46,6 +46,7 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
     arm_->setArm(start.arm);
     fuzzy_->setModel(start.arm, start.fuzzy);
     connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::post);
+    sim_->start();  // connected: its first batch, the state at t = 0, reaches take()
     wall_.start();
     // One frame at most kFrameMs after the first change, however many follow it.
     frameTimer_.setSingleShot(true);
@@ -175,6 +176,7 @@ void MainWindow::take(const SampleBatch& b) {
                 .arg(history_.cap()),
             15000);
     simTime_ = b.time;
+    current_ = b.current;
     metrics_ = b.metrics;
     applied_ = b.applied;
     appliedGen_ = b.generation;
@@ -193,11 +195,9 @@ bool MainWindow::refreshFrame() {
     const double t1 = std::max(simTime_, windowSeconds_);
     const double t0 = t1 - windowSeconds_;
     charts_->showSamples(history_.since(t0), t0, t1);
-    if (!history_.empty()) {
-        const Sample& last = history_.samples().back();
-        arm_->setSample(last);
-        fuzzy_->setInputs(last.q[0], last.q[1]);
-    }
+    // The loop's state, also before its first step (at t = 0, after a reset).
+    arm_->setSample(current_);
+    fuzzy_->setInputs(current_.q[0], current_.q[1]);
     updateStatus();
     return true;
 }

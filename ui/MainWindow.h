@@ -93,6 +93,7 @@ class MainWindow : public QMainWindow {
     RunHistory history_;
     Scenario applied_;
     double simTime_ = 0.0;
+    Sample current_;
     RunStatus status_ = RunStatus::Running;
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};

@@ -18,9 +18,12 @@ namespace sa::ui {
 struct SampleBatch {
     using Clock = std::chrono::steady_clock;
 
-    std::vector<Sample> samples;            ///< in time order; may be empty (e.g. after a reset)
-    bool reset = false;                     ///< the run restarted before these samples
-    double time = 0.0;                      ///< sim time after the last sample, s
+    std::vector<Sample> samples;  ///< in time order; may be empty (e.g. after a reset)
+    bool reset = false;           ///< the run restarted before these samples
+    double time = 0.0;            ///< sim time after the last sample, s
+    /// The loop's latest sample: the last of `samples`, or before the first step
+    /// (at start and after a reset) the initial state at t = 0, without torques.
+    Sample current;
     long steps = 0;                         ///< control steps since the last reset
     double dt = 1e-3;                       ///< control period the loop runs now, s
     std::array<JointMetrics, 2> metrics{};  ///< since the last reset

@@ -131,6 +131,7 @@ void SimulationWorker::publish(bool force) {
     pending_.steps = sim_.stepCount();
     pending_.dt = sim_.dt();
     pending_.metrics = sim_.metrics().joints();
+    pending_.current = sim_.lastSample();
     pending_.status = sim_.status();
     pending_.applied = sim_.scenario();
     pending_.generation = generation_;
@@ -189,7 +190,6 @@ SimulationThread::SimulationThread(const Scenario& s) : worker_(new SimulationWo
     worker_->moveToThread(&thread_);
     QObject::connect(&thread_, &QThread::started, worker_, &SimulationWorker::start);
     QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-    thread_.start();
 }
 
 SimulationThread::~SimulationThread() {

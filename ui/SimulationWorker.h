@@ -99,6 +99,8 @@ class SimulationWorker : public QObject {
 };
 
 /// Owns a SimulationWorker and the QThread it lives in; quit() + wait() on destruction.
+/// The thread starts with start(), once the worker's signals are connected: its
+/// first batch, the state at t = 0, then reaches them.
 class SimulationThread {
   public:
     explicit SimulationThread(const Scenario& s);
@@ -106,6 +108,7 @@ class SimulationThread {
     SimulationThread(const SimulationThread&) = delete;
     SimulationThread& operator=(const SimulationThread&) = delete;
 
+    void start() { thread_.start(); }
     [[nodiscard]] SimulationWorker* worker() const { return worker_; }
 
   private:

@@ -72,6 +72,7 @@ class TestWorkerLoad : public QObject {
         });
         connect(w, &ui::SimulationWorker::settingsRefused, &context,
                 [](const QString& m) { QFAIL(qPrintable(m)); });
+        thread.start();
         // Real time: the batches stay small, so memory measures the mailbox.
         w->setSpeed(1.0);
         w->setRunning(true);

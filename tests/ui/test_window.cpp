@@ -13,9 +13,11 @@
 #include <algorithm>
 #include <limits>
 
+#include "ArmView.h"
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "Export.h"
+#include "FuzzyView.h"
 #include "MainWindow.h"
 #include "PlotExport.h"
 #include "Tolerance.h"
@@ -213,6 +215,54 @@ class TestWindow : public QObject {
             QVERIFY2(!QImage(stem + ".png").isNull(), qPrintable(stem));
             QVERIFY2(QSvgRenderer(stem + ".svg").isValid(), qPrintable(stem));
         }
+    }
+
+    void theInitialStateShowsAtStart() {
+        MainWindow w(false);  // the default scenario, never stepped
+        const Scenario s;
+        auto* arm = w.findChild<ui::ArmView*>();
+        auto* fuzzy = w.findChild<ui::FuzzyView*>();
+        QVERIFY(arm && fuzzy);
+        settle();  // the worker's first batch
+        w.refreshFrame();
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(arm->sample().q[0], s.initial.q1);
+        QCOMPARE(arm->sample().q[1], s.initial.q2);
+        QCOMPARE(fuzzy->inputs(), std::make_pair(s.initial.q1, s.initial.q2));
+    }
+
+    void resetShowsTheInitialStateEverywhere() {
+        Scenario s = quickScenario();
+        s.initial.q1 = 0.3;
+        s.initial.q2 = -0.4;
+        const std::pair<double, double> q0(0.3, -0.4);
+        MainWindow w(false);
+        w.useScenario(s);
+        auto* arm = w.findChild<ui::ArmView*>();
+        auto* fuzzy = w.findChild<ui::FuzzyView*>();
+        settle();
+        w.refreshFrame();
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(std::make_pair(arm->sample().q[0], arm->sample().q[1]), q0);
+        QCOMPARE(fuzzy->inputs(), q0);
+        w.setRunning(true);
+        QTRY_VERIFY(w.simTime() > 0.3);
+        w.setRunning(false);
+        settle();
+        w.refreshFrame();
+        QVERIFY(arm->sample().t > 0.2);
+        QVERIFY(fuzzy->inputs() != q0);
+        w.reset();
+        settle();
+        w.refreshFrame();
+        QCOMPARE(w.simTime(), 0.0);
+        QVERIFY(w.history().empty());
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(std::make_pair(arm->sample().q[0], arm->sample().q[1]), q0);
+        QCOMPARE(fuzzy->inputs(), q0);
     }
 
     void runEndsAtItsDuration() {

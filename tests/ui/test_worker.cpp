@@ -1,5 +1,5 @@
-// The simulation worker on its thread, without a window: pacing at low control
-// rates, quiet when paused, the run's duration.
+// The simulation worker on its thread, without a window: the initial state first,
+// pacing at low control rates, quiet when paused, the run's duration.
 #include <QElapsedTimer>
 #include <QTest>
 
@@ -26,11 +26,14 @@ struct Received {
                              time = b.time;
                              steps = b.steps;
                              generation = b.generation;
+                             current = b.current;
+                             if (b.reset) ++resets;
                              if (!b.samples.empty()) lastSampleTime = b.samples.back().t;
                          });
     }
     QObject context;
-    int batches = 0;
+    int batches = 0, resets = 0;
+    Sample current;
     double time = 0.0, lastSampleTime = -1.0;
     long steps = 0;
     quint64 generation = 0;
@@ -41,6 +44,32 @@ struct Received {
 class TestWorker : public QObject {
     Q_OBJECT
   private slots:
+    void firstBatchIsTheInitialState() {
+        Scenario s = quickScenario();
+        s.initial.q1 = 0.25;
+        s.initial.q2 = -0.5;
+        ui::SimulationThread thread(s);
+        Received got(thread.worker());
+        thread.start();
+        QTRY_COMPARE(got.batches, 1);
+        QCOMPARE(got.resets, 1);
+        QCOMPARE(got.time, 0.0);
+        QCOMPARE(got.current.t, 0.0);
+        QCOMPARE(got.current.q[0], 0.25);
+        QCOMPARE(got.current.q[1], -0.5);
+        // A reset after some steps publishes it again.
+        thread.worker()->requestStep();
+        thread.worker()->requestStep();
+        QTRY_COMPARE(got.steps, 2L);
+        QVERIFY(got.current.q[0] != 0.25);
+        thread.worker()->requestReset();
+        QTRY_COMPARE(got.resets, 2);
+        QCOMPARE(got.steps, 0L);
+        QCOMPARE(got.current.t, 0.0);
+        QCOMPARE(got.current.q[0], 0.25);
+        QCOMPARE(got.current.q[1], -0.5);
+    }
+
     void lowRatesKeepPace_data() {
         QTest::addColumn<double>("rate");
         for (double rate : {1.0, 5.0, 6.0}) QTest::addRow("%g Hz", rate) << rate;
@@ -52,6 +81,7 @@ class TestWorker : public QObject {
         s.loop.duration = 60.0;
         ui::SimulationThread thread(s);
         Received got(thread.worker());
+        thread.start();
         QTest::qWait(50);
         thread.worker()->setRunning(true);
         QElapsedTimer wall;
@@ -73,10 +103,11 @@ class TestWorker : public QObject {
         ui::SimulationThread thread(s);
         ui::SimulationWorker* w = thread.worker();
         Received got(w);
+        thread.start();
+        QTRY_COMPARE(got.batches, 1);  // t = 0 at start
         QTest::qWait(300);
+        QCOMPARE(got.batches, 1);
         const int idle = got.batches;
-        QTest::qWait(300);
-        QCOMPARE(got.batches, idle);
         // A setting change while paused is published once, and then nothing.
         s.control.nftsmc.k1 *= 1.5;
         const quint64 gen = w->submit(s);
@@ -100,6 +131,7 @@ class TestWorker : public QObject {
         ui::SimulationThread thread(s);
         ui::SimulationWorker* w = thread.worker();
         Received got(w);
+        thread.start();
         w->setSpeed(ui::SimulationWorker::kAsFastAsPossible);
         w->setRunning(true);
         QTRY_VERIFY(!w->running());
