@@ -1,10 +1,12 @@
 #include "MainActions.h"
 
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -32,6 +34,9 @@ bool MainActions::offersSpeed(double factor) {
 MainActions::MainActions(MainWindow& w) : QObject(&w), w_(w) {
     buildMenus();
     buildToolbar();
+    // A number field takes every plain key it is offered, Space included, ahead of
+    // the window's shortcuts; this filter sees the keys first.
+    qApp->installEventFilter(this);
 }
 
 MainActions::~MainActions() = default;
@@ -67,9 +72,11 @@ void MainActions::buildMenus() {
     run_->setShortcut(Qt::Key_Space);
     run_->setToolTip(tr("Run or pause (Space)"));
     connect(run_, &QAction::toggled, &w_, &MainWindow::setRunning);
-    step_ = sim->addAction(tr("S&tep"), QKeySequence(Qt::Key_Period), &w_, &MainWindow::step);
+    step_ = sim->addAction(tr("S&tep"), &w_, &MainWindow::step);
     step_->setObjectName("step");
-    step_->setToolTip(tr("One control period (.)"));
+    // "." is a number field's decimal point; Ctrl+. steps from there too.
+    step_->setShortcuts({QKeySequence(Qt::Key_Period), QKeySequence(Qt::CTRL | Qt::Key_Period)});
+    step_->setToolTip(tr("One control period (. or Ctrl+.)"));
     reset_ = sim->addAction(tr("&Reset"), QKeySequence(tr("Ctrl+R")), &w_, &MainWindow::reset);
     reset_->setObjectName("reset");
 
@@ -103,6 +110,29 @@ void MainActions::buildToolbar() {
     bar->addWidget(windowBox_);
 }
 
+bool MainActions::eventFilter(QObject* watched, QEvent* e) {
+    if (e->type() != QEvent::ShortcutOverride && e->type() != QEvent::KeyPress) return false;
+    auto* field = qobject_cast<QAbstractSpinBox*>(watched);
+    if (!field || field->window() != &w_) return false;
+    const auto* key = static_cast<QKeyEvent*>(e);
+    if (key->modifiers() != Qt::NoModifier) return false;
+    switch (key->key()) {
+        case Qt::Key_Space:
+            // A number holds no space: Space stays run/pause. Claimed as an override,
+            // it comes back as a key press, which runs or pauses here.
+            if (e->type() == QEvent::ShortcutOverride)
+                e->accept();
+            else if (!key->isAutoRepeat())
+                run_->trigger();
+            return true;
+        case Qt::Key_Escape:
+            if (e->type() == QEvent::KeyPress) field->clearFocus();
+            return e->type() == QEvent::KeyPress;
+        default:
+            return false;
+    }
+}
+
 void MainActions::showRunning(bool on) {
     const QSignalBlocker block(run_);
     run_->setChecked(on);
@@ -129,6 +159,7 @@ void MainActions::showSpeed(double factor) {
 }
 
 void MainActions::showTimeWindow(double seconds) {
+    if (windowBox_->value() == seconds) return;  // typed there: leave the text being edited
     const QSignalBlocker block(windowBox_);
     windowBox_->setValue(seconds);
 }

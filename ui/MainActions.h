@@ -14,7 +14,9 @@ namespace sa::ui {
 class MainWindow;
 
 /// Builds the File, Simulation and Help menus and the simulation toolbar into a
-/// MainWindow, and acts on them through the window's public interface.
+/// MainWindow, and acts on them through the window's public interface. Space
+/// (run/pause), Ctrl+. (step) and Ctrl+R (reset) work whatever has focus in the
+/// window, a number field included; Esc leaves a field.
 class MainActions : public QObject {
     Q_OBJECT
   public:
@@ -35,6 +37,9 @@ class MainActions : public QObject {
     void showRunnable(bool on);
     void showSpeed(double factor);
     void showTimeWindow(double seconds);
+
+  protected:
+    bool eventFilter(QObject* watched, QEvent* e) override;
 
   private:
     void buildMenus();

@@ -1,5 +1,6 @@
 // The window against its worker, offscreen. Every Qt warning fails the test.
 #include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -291,6 +292,65 @@ class TestWindow : public QObject {
         w.reset();
         QTRY_VERIFY(run->isEnabled());
         QTRY_COMPARE(w.simTime(), 0.0);
+    }
+
+    void keysWorkWhateverHasFocus() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        // Shortcuts need an active window; the offscreen platform says this on show().
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        settle();
+        auto* window = w.findChild<QDoubleSpinBox*>("timeWindow");
+        auto* gain = w.controls().findChild<QDoubleSpinBox*>("nftsmc.k1");
+        QVERIFY(window && gain);
+        for (QDoubleSpinBox* field : {window, gain}) {
+            field->setFocus();
+            QVERIFY(field->hasFocus());
+            const QString text = field->text();
+            // Space runs and pauses, and types nothing into the number.
+            QTest::keyClick(field, Qt::Key_Space);
+            QVERIFY2(w.worker().running(), qPrintable(field->objectName()));
+            QTest::keyClick(field, Qt::Key_Space);
+            QVERIFY(!w.worker().running());
+            QCOMPARE(field->text(), text);
+            QVERIFY(field->hasFocus());
+            settle();
+            // Ctrl+. steps ("." is the field's decimal point), Ctrl+R resets.
+            const std::size_t n = w.history().samples().size();
+            QTest::keyClick(field, Qt::Key_Period, Qt::ControlModifier);
+            QTRY_COMPARE(w.history().samples().size(), n + 1);
+            QTest::keyClick(field, Qt::Key_R, Qt::ControlModifier);
+            QTRY_VERIFY(w.history().empty());
+            QCOMPARE(field->text(), text);
+            // Esc leaves the field; "." then steps.
+            QTest::keyClick(field, Qt::Key_Escape);
+            QVERIFY(!field->hasFocus());
+            QTest::keyClick(&w, Qt::Key_Period);
+            QTRY_COMPARE(w.history().samples().size(), std::size_t(1));
+            w.reset();
+            QTRY_VERIFY(w.history().empty());
+        }
+        // The other editors take no Space of their own.
+        for (QWidget* editor :
+             {static_cast<QWidget*>(w.findChild<QComboBox*>("speed")),
+              static_cast<QWidget*>(w.controls().findChild<QSlider*>("nftsmc.k1/slider"))}) {
+            QVERIFY(editor);
+            editor->setFocus();
+            QTest::keyClick(editor, Qt::Key_Space);
+            QVERIFY2(w.worker().running(), qPrintable(editor->objectName()));
+            QTest::keyClick(editor, Qt::Key_Space);
+            QVERIFY(!w.worker().running());
+        }
+        // In a field "." is typed, not a step.
+        window->setFocus();
+        window->selectAll();
+        QTest::keyClicks(window, "2.5");
+        QCOMPARE(window->value(), 2.5);
+        settle();
+        QVERIFY(w.history().empty());
     }
 
     void closingMidRunEndsTheWorker() {
