@@ -1,13 +1,10 @@
 #include "MainWindow.h"
 
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QCoreApplication>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
 #include <QSettings>
-#include <QSignalBlocker>
 #include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
@@ -16,6 +13,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "FuzzyView.h"
+#include "MainActions.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
@@ -43,15 +41,18 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
         statusBar()->showMessage(tr("Settings refused by the loop: %1").arg(m), 8000);
     });
     buildPanels();
-    buildActions();
+    actions_ = new MainActions(*this);
     controls_->setScenario(start);
     arm_->setArm(start.arm);
     fuzzy_->setModel(start.arm, start.fuzzy);
     connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::post);
+    sim_->start();  // connected: its first batch, the state at t = 0, reaches take()
     wall_.start();
+    // One frame at most kFrameMs after the first change, however many follow it.
+    frameTimer_.setSingleShot(true);
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
-    frameTimer_.start();
+    markDirty();
     resize(1600, 960);
     resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
                 {400, 330}, Qt::Horizontal);
@@ -125,8 +126,7 @@ bool MainWindow::loadScenario(const QString& spec, QString* error) {
 void MainWindow::setRunning(bool on) {
     if (!sim_) return;
     worker().setRunning(on);
-    if (runAction_->isChecked() != on) runAction_->setChecked(on);
-    runAction_->setText(on ? tr("Pause") : tr("Run"));
+    actions_->showRunning(on);
     emit runningChanged(on);
 }
 
@@ -145,12 +145,14 @@ void MainWindow::reset() {
 
 void MainWindow::setSpeed(double factor) {
     if (sim_) worker().setSpeed(factor);
-    // Keep the toolbar truthful when the speed comes from the command line or the settings.
-    const int i = speedBox_ ? speedBox_->findData(factor) : -1;
-    if (i >= 0 && i != speedBox_->currentIndex()) {
-        const QSignalBlocker block(speedBox_);
-        speedBox_->setCurrentIndex(i);
-    }
+    speed_ = factor;
+    actions_->showSpeed(factor);
+}
+
+void MainWindow::setTimeWindow(double seconds) {
+    windowSeconds_ = std::clamp(seconds, kMinWindowSeconds, kMaxWindowSeconds);
+    actions_->showTimeWindow(windowSeconds_);
+    markDirty();
 }
 
 void MainWindow::setStopTime(double t) {
@@ -174,60 +176,49 @@ void MainWindow::take(const SampleBatch& b) {
                 .arg(history_.cap()),
             15000);
     simTime_ = b.time;
+    current_ = b.current;
     metrics_ = b.metrics;
     applied_ = b.applied;
     appliedGen_ = b.generation;
+    if (b.status != status_) actions_->showRunnable(b.status == RunStatus::Running);
+    status_ = b.status;
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
     while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
-    dirty_ = true;
-    if (!worker().running() && runAction_->isChecked()) setRunning(false);  // stopped by itself
+    markDirty();
+    if (!worker().running() && actions_->showsRunning()) setRunning(false);  // stopped by itself
     emit batchTaken(b.time, b.generation);
 }
 
-void MainWindow::refreshFrame() {
-    if (!dirty_) return;
-    QElapsedTimer frame;
-    frame.start();
+bool MainWindow::refreshFrame() {
+    if (!dirty_) return false;
     dirty_ = false;
     const double t1 = std::max(simTime_, windowSeconds_);
     const double t0 = t1 - windowSeconds_;
     charts_->showSamples(history_.since(t0), t0, t1);
-    if (!history_.empty()) {
-        const Sample& last = history_.samples().back();
-        arm_->setSample(last);
-        fuzzy_->setInputs(last.q[0], last.q[1]);
-    }
+    // The loop's state, also before its first step (at t = 0, after a reset).
+    arm_->setSample(current_);
+    fuzzy_->setInputs(current_.q[0], current_.q[1]);
     updateStatus();
-    if (synchronousFrames_) {
-        // What a frame changed, laid out, drawn and timed now: pending layouts (the
-        // status bar's), then the charts hand their queued changes to their views (a
-        // chart scene's repaint is otherwise queued past this point, and went untimed),
-        // then the update request Qt would send at its next paint draws the window's
-        // whole dirty region -- the charts, the arm, the fuzzy view, the status bar --
-        // each once.
-        inFrame_ = true;
-        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-        charts_->flushChanges();
-        QEvent paint(QEvent::UpdateRequest);
-        QCoreApplication::sendEvent(this, &paint);
-        inFrame_ = false;
-        frameMs_.push_back(frame.nsecsElapsed() * 1e-6);
-    }
+    return true;
 }
 
-bool MainWindow::event(QEvent* e) {
-    // refreshFrame() sends an UpdateRequest of its own: that one is the frame's.
-    if (!synchronousFrames_ || inFrame_ || e->type() != QEvent::UpdateRequest)
-        return QMainWindow::event(e);
-    QElapsedTimer paint;
-    paint.start();
-    const bool done = QMainWindow::event(e);
-    deferredMs_.push_back(paint.nsecsElapsed() * 1e-6);
-    return done;
+void MainWindow::markDirty() {
+    dirty_ = true;
+    if (autoRefresh_ && !frameTimer_.isActive()) frameTimer_.start();
+}
+
+void MainWindow::setAutoRefresh(bool on) {
+    autoRefresh_ = on;
+    if (on && dirty_)
+        frameTimer_.start();
+    else if (!on)
+        frameTimer_.stop();
 }
 
 void MainWindow::updateStatus() {
-    timeLabel_->setText(tr("t = %1 s").arg(simTime_, 0, 'f', 3));
+    timeLabel_->setText(status_ == RunStatus::Finished
+                            ? tr("t = %1 s, the end of the run").arg(simTime_, 0, 'f', 3)
+                            : tr("t = %1 s").arg(simTime_, 0, 'f', 3));
     double rtf = 0.0;
     if (pace_.size() >= 2 && pace_.back().first > pace_.front().first)
         rtf = (pace_.back().second - pace_.front().second) /
@@ -240,7 +231,7 @@ void MainWindow::updateStatus() {
 
 void MainWindow::closeEvent(QCloseEvent* e) {
     persist();
-    frameTimer_.stop();
+    setAutoRefresh(false);
     sim_.reset();  // stop the worker before the window goes
     e->accept();
 }
@@ -252,7 +243,7 @@ void MainWindow::restore() {
     setTimeWindow(s.value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
     bool ok = false;
     const double speed = s.value("view/speed").toDouble(&ok);
-    if (ok && speedBox_->findData(speed) >= 0) setSpeed(speed);
+    if (ok && MainActions::offersSpeed(speed)) setSpeed(speed);
 }
 
 void MainWindow::persist() {
@@ -261,7 +252,7 @@ void MainWindow::persist() {
     s.setValue("window/state", saveState());
     s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
     s.setValue("view/windowSeconds", windowSeconds_);
-    s.setValue("view/speed", speedBox_->currentData().toDouble());
+    s.setValue("view/speed", speed_);
 }
 
 }  // namespace sa::ui

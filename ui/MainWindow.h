@@ -8,15 +8,11 @@
 #include <QTimer>
 #include <deque>
 #include <memory>
-#include <vector>
 
 #include "RunHistory.h"
 #include "SampleBatch.h"
 #include "SimulationWorker.h"
 
-class QAction;
-class QComboBox;
-class QDoubleSpinBox;
 class QLabel;
 
 namespace sa::ui {
@@ -25,14 +21,19 @@ class ArmView;
 class ChartPanel;
 class ControlPanel;
 class FuzzyView;
+class MainActions;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
   public:
-    /// Repaint interval of the charts and views: they follow a timer, not the samples.
+    /// Shortest interval between two repaints of the charts and views: they follow
+    /// a timer, started by the first change after a frame, not the samples.
     static constexpr int kFrameMs = 16;
     /// Default width of the scrolling time window, s.
     static constexpr double kDefaultWindowSeconds = 10.0;
+    /// The time window's range, s. The charts draw from the run's history, which
+    /// keeps at least 60 s after its cap.
+    static constexpr double kMinWindowSeconds = 0.5, kMaxWindowSeconds = 60.0;
 
     /// restoreSettings: take the last scenario and layout from QSettings.
     explicit MainWindow(bool restoreSettings = true, QWidget* parent = nullptr);
@@ -50,18 +51,14 @@ class MainWindow : public QMainWindow {
     void setSpeed(double factor);
     /// The worker pauses by itself once sim time reaches t (scripted runs); < 0 for never.
     void setStopTime(double t);
-    /// The charts' scrolling time window, s (clamped to what the time-window box allows).
+    /// The charts' scrolling time window, s (clamped to its range).
     void setTimeWindow(double seconds);
-    /// Brings the charts and views up to date now (also done by the frame timer).
-    void refreshFrame();
-    /// When on, each frame repaints synchronously so its full cost can be timed.
-    void setSynchronousFrames(bool on) { synchronousFrames_ = on; }
-    /// Wall time of each frame so far, ms (recorded only with synchronous frames).
-    [[nodiscard]] const std::vector<double>& frameTimes() const { return frameMs_; }
-    /// Wall time of each deferred repaint between frames (Qt's queued updates, e.g. a
-    /// chart scene's own), ms; recorded only with synchronous frames. Part of the
-    /// window's painting cost that frameTimes() does not see.
-    [[nodiscard]] const std::vector<double>& deferredPaintTimes() const { return deferredMs_; }
+    /// Brings the charts and views up to date now (also done by the frame timer);
+    /// false when nothing had changed since the last frame.
+    bool refreshFrame();
+    /// Off: the window stops refreshing by itself and whoever turned it off calls
+    /// refreshFrame() (a profile that times each frame).
+    void setAutoRefresh(bool on);
 
     [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
     [[nodiscard]] const RunHistory& history() const { return history_; }
@@ -70,6 +67,8 @@ class MainWindow : public QMainWindow {
     /// The settings the loop reported with its latest batch.
     [[nodiscard]] const Scenario& applied() const { return applied_; }
     [[nodiscard]] double simTime() const { return simTime_; }
+    /// Finished at loop.duration, diverged, or neither, as of the latest batch.
+    [[nodiscard]] RunStatus runStatus() const { return status_; }
     [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
     [[nodiscard]] quint64 lastPosted() const { return posted_; }
 
@@ -80,19 +79,13 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* e) override;
-    bool event(QEvent* e) override;
 
   private:
     void buildPanels();
-    void buildActions();
     void take(const SampleBatch& b);
     void post(const Scenario& s);
     void updateStatus();
-    void openScenario();
-    void saveScenarioAs();
-    void exportCsv();
-    void exportCharts();
-    void about();
+    void markDirty();
     void restore();
     void persist();
 
@@ -100,13 +93,14 @@ class MainWindow : public QMainWindow {
     RunHistory history_;
     Scenario applied_;
     double simTime_ = 0.0;
+    Sample current_;
+    RunStatus status_ = RunStatus::Running;
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};
-    bool dirty_ = true;
-    bool synchronousFrames_ = false;
-    bool inFrame_ = false;
-    std::vector<double> frameMs_, deferredMs_;
+    bool dirty_ = false;
+    bool autoRefresh_ = true;
     double windowSeconds_ = kDefaultWindowSeconds;
+    double speed_ = 1.0;
 
     // The measured real-time factor: (wall, sim) pairs over the last second.
     QElapsedTimer wall_;
@@ -116,10 +110,8 @@ class MainWindow : public QMainWindow {
     ArmView* arm_ = nullptr;
     ChartPanel* charts_ = nullptr;
     FuzzyView* fuzzy_ = nullptr;
+    MainActions* actions_ = nullptr;
     QTimer frameTimer_;
-    QAction* runAction_ = nullptr;
-    QComboBox* speedBox_ = nullptr;
-    QDoubleSpinBox* windowBox_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;
     QLabel* rmsLabel_ = nullptr;

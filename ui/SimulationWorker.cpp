@@ -1,20 +1,27 @@
 #include "SimulationWorker.h"
 
+#include <algorithm>
+
 #include "params/Param.h"
 
 namespace sa::ui {
 
 namespace {
 // The worker wakes this often while running: the loop then steps every control
-// period that wall time × speed says is due.
+// period that wall time × speed says is due. Paused, it sleeps until a request
+// (settings, Step, Reset, Run) wakes it.
 constexpr int kRunningTickMs = 1;
-// While paused it only looks for Step and Reset requests.
-constexpr int kPausedTickMs = 10;
 // "As fast as possible" steps for this long, then returns to the event loop so
 // quit(), the mailbox and publishing stay responsive.
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
 // A paced tick never steps for longer than this; the stall rule does the rest.
 constexpr auto kPacedBudget = std::chrono::milliseconds(20);
+// Steps taken between two looks at the clock.
+constexpr long kStepsPerClockRead = 64;
+
+double seconds(SampleBatch::Clock::time_point t) {
+    return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
 }  // namespace
 
 // The Simulation records nothing itself (cap 0): the window keeps the whole run
@@ -32,11 +39,13 @@ quint64 SimulationWorker::submit(const Scenario& s) {
     const quint64 gen = posted_.load() + 1;
     posted_.store(gen);
     mailboxFull_.store(true, std::memory_order_release);
+    wake();
     return gen;
 }
 
 void SimulationWorker::setRunning(bool on) {
     running_.store(on);
+    wake();
 }
 
 void SimulationWorker::setSpeed(double factor) {
@@ -45,25 +54,30 @@ void SimulationWorker::setSpeed(double factor) {
 
 void SimulationWorker::requestStep() {
     stepsRequested_.fetch_add(1);
+    wake();
 }
 
 void SimulationWorker::requestReset() {
     resetRequested_.store(true);
+    wake();
 }
 
-std::optional<std::chrono::steady_clock::time_point> SimulationWorker::appliedAt(
-    quint64 gen) const {
-    if (appliedGen_.load() < gen) return std::nullopt;
-    return Clock::time_point(Clock::duration(appliedAtNs_.load()));
+// One queued tick at a time however many requests arrive (100,000 setting changes
+// post one or two, not 100,000); tick() clears the flag before it reads them.
+void SimulationWorker::wake() {
+    if (wakePosted_.exchange(true)) return;
+    QMetaObject::invokeMethod(
+        this, [this] { tick(); }, Qt::QueuedConnection);
 }
 
 void SimulationWorker::start() {
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
+    timer_->setInterval(kRunningTickMs);
     connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
-    timer_->start(kPausedTickMs);
     lastPublish_ = Clock::now();
     publish(true);  // the window learns t = 0 and the settings at once
+    tick();         // and whatever was asked before the thread ran
 }
 
 void SimulationWorker::applyMailbox() {
@@ -82,27 +96,30 @@ void SimulationWorker::applyMailbox() {
         emit settingsRefused(QString::fromUtf8(e.what()));
     }
     generation_ = gen;
-    appliedAtNs_.store(Clock::now().time_since_epoch().count());
-    appliedGen_.store(gen);
+    appliedAt_ = Clock::now();
+}
+
+bool SimulationWorker::canStep() {
+    // Settings posted since the last step act from the next one; a longer
+    // loop.duration among them lets a finished run go on.
+    if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
+    return sim_.status() == RunStatus::Running;
 }
 
 void SimulationWorker::stepOnce() {
-    if (sim_.status() == RunStatus::Diverged) return;
-    // Settings posted since the last step act from this one.
-    if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
+    // As the headless run: no step past loop.duration, and none after a divergence.
+    if (!canStep()) {
+        running_.store(false);
+        return;
+    }
     pending_.samples.push_back(sim_.step());
     const double stop = stopAt_.load();
-    if (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()) running_.store(false);
+    if (sim_.finished() || (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()))
+        running_.store(false);
     if (sim_.status() == RunStatus::Diverged) {
         running_.store(false);
         emit diverged(QString::fromStdString(sim_.divergenceMessage()));
     }
-}
-
-void SimulationWorker::resync() {
-    anchorWall_ = Clock::now();
-    anchorSim_ = sim_.time();
-    anchorSpeed_ = speed_.load();
 }
 
 void SimulationWorker::publish(bool force) {
@@ -114,53 +131,56 @@ void SimulationWorker::publish(bool force) {
     pending_.steps = sim_.stepCount();
     pending_.dt = sim_.dt();
     pending_.metrics = sim_.metrics().joints();
+    pending_.current = sim_.lastSample();
+    pending_.status = sim_.status();
     pending_.applied = sim_.scenario();
     pending_.generation = generation_;
+    pending_.appliedAt = appliedAt_;
     emit batchReady(std::move(pending_));
     pending_ = SampleBatch{};
+    publishedGen_ = generation_;
     lastPublish_ = now;
 }
 
 void SimulationWorker::tick() {
+    wakePosted_.store(false);
+    if (!timer_) return;  // not started: start() ticks once it is
     bool changed = false;
     if (resetRequested_.exchange(false)) {
         if (mailboxFull_.load()) applyMailbox();  // a reset applies the latest settings
         sim_.reset();
         pending_.samples.clear();
         pending_.reset = true;
-        resync();
+        pacer_.restart();
         changed = true;
     }
-    const bool run = running_.load();
-    timer_->setInterval(run ? kRunningTickMs : kPausedTickMs);
-    if (!run) {
+    // A finished or diverged run does not go on; the batch tells the window so.
+    if (running_.load() && !canStep()) {
+        running_.store(false);
+        changed = true;
+    }
+    if (!running_.load()) {
+        timer_->stop();
         wasRunning_ = false;
         for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
         if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
-        if (changed || !pending_.samples.empty() || generation_ != pending_.generation)
-            publish(true);
+        if (changed || !pending_.samples.empty() || generation_ != publishedGen_) publish(true);
         return;
     }
+    if (!timer_->isActive()) timer_->start();
     stepsRequested_.store(0);
-    const double speed = speed_.load();
-    if (!wasRunning_ || speed != anchorSpeed_) resync();
+    if (!wasRunning_) pacer_.restart();
     wasRunning_ = true;
 
+    const double speed = speed_.load();
     const auto start = Clock::now();
-    if (speed == kAsFastAsPossible) {
-        do {
-            for (int i = 0; i < 64 && running_.load(); ++i) stepOnce();
-        } while (running_.load() && Clock::now() - start < kFastSlice);
-    } else {
-        const double wall = std::chrono::duration<double>(start - anchorWall_).count();
-        const double target = anchorSim_ + speed * wall;
-        if ((target - sim_.time()) / speed > kStallSeconds) {
-            resync();  // drop the backlog: sim time follows wall time from here
-        } else {
-            while (running_.load() && sim_.time() + 0.5 * sim_.dt() <= target &&
-                   Clock::now() - start < kPacedBudget)
-                stepOnce();
-        }
+    const auto budget = speed == kAsFastAsPossible ? kFastSlice : kPacedBudget;
+    const long due = pacer_.due(seconds(start), sim_.time(), sim_.dt(), speed);
+    for (long done = 0; done < due && running_.load();) {
+        const long chunk = std::min(due - done, kStepsPerClockRead);
+        for (long i = 0; i < chunk && running_.load(); ++i) stepOnce();
+        done += chunk;
+        if (Clock::now() - start >= budget) break;
     }
     publish(changed || !running_.load());
 }
@@ -170,7 +190,6 @@ SimulationThread::SimulationThread(const Scenario& s) : worker_(new SimulationWo
     worker_->moveToThread(&thread_);
     QObject::connect(&thread_, &QThread::started, worker_, &SimulationWorker::start);
     QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-    thread_.start();
 }
 
 SimulationThread::~SimulationThread() {

@@ -9,3 +9,5 @@ slidingarm_add_test(test_ui_plot_samples SOURCES test_plot_samples.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
+  LIBS slidingarm_ui LABELS ui)

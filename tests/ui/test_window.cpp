@@ -1,4 +1,6 @@
 // The window against its worker, offscreen. Every Qt warning fails the test.
+#include <QAction>
+#include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -12,14 +14,17 @@
 #include <algorithm>
 #include <limits>
 
+#include "ArmView.h"
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "Export.h"
+#include "FuzzyView.h"
 #include "MainWindow.h"
 #include "PlotExport.h"
 #include "Tolerance.h"
 #include "control/Controller.h"
 #include "sim/Reference.h"
+#include "sim/Simulation.h"
 
 using namespace sa;
 using sa::ui::MainWindow;
@@ -211,6 +216,141 @@ class TestWindow : public QObject {
             QVERIFY2(!QImage(stem + ".png").isNull(), qPrintable(stem));
             QVERIFY2(QSvgRenderer(stem + ".svg").isValid(), qPrintable(stem));
         }
+    }
+
+    void theInitialStateShowsAtStart() {
+        MainWindow w(false);  // the default scenario, never stepped
+        const Scenario s;
+        auto* arm = w.findChild<ui::ArmView*>();
+        auto* fuzzy = w.findChild<ui::FuzzyView*>();
+        QVERIFY(arm && fuzzy);
+        settle();  // the worker's first batch
+        w.refreshFrame();
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(arm->sample().q[0], s.initial.q1);
+        QCOMPARE(arm->sample().q[1], s.initial.q2);
+        QCOMPARE(fuzzy->inputs(), std::make_pair(s.initial.q1, s.initial.q2));
+    }
+
+    void resetShowsTheInitialStateEverywhere() {
+        Scenario s = quickScenario();
+        s.initial.q1 = 0.3;
+        s.initial.q2 = -0.4;
+        const std::pair<double, double> q0(0.3, -0.4);
+        MainWindow w(false);
+        w.useScenario(s);
+        auto* arm = w.findChild<ui::ArmView*>();
+        auto* fuzzy = w.findChild<ui::FuzzyView*>();
+        settle();
+        w.refreshFrame();
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(std::make_pair(arm->sample().q[0], arm->sample().q[1]), q0);
+        QCOMPARE(fuzzy->inputs(), q0);
+        w.setRunning(true);
+        QTRY_VERIFY(w.simTime() > 0.3);
+        w.setRunning(false);
+        settle();
+        w.refreshFrame();
+        QVERIFY(arm->sample().t > 0.2);
+        QVERIFY(fuzzy->inputs() != q0);
+        w.reset();
+        settle();
+        w.refreshFrame();
+        QCOMPARE(w.simTime(), 0.0);
+        QVERIFY(w.history().empty());
+        QVERIFY(arm->hasSample());
+        QCOMPARE(arm->sample().t, 0.0);
+        QCOMPARE(std::make_pair(arm->sample().q[0], arm->sample().q[1]), q0);
+        QCOMPARE(fuzzy->inputs(), q0);
+    }
+
+    void runEndsAtItsDuration() {
+        Scenario s = quickScenario();
+        s.loop.duration = 0.3;
+        Simulation alone(s, 0);  // the headless run's loop
+        alone.runToEnd();
+        MainWindow w(false);
+        w.useScenario(s);
+        w.setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+        auto* run = w.findChild<QAction*>("run");
+        QVERIFY(run);
+        run->trigger();
+        QVERIFY(run->isChecked());
+        // The button returns to Run by itself, and says the run is over.
+        QTRY_VERIFY(!run->isChecked());
+        QCOMPARE(run->text(), QString("Run"));
+        QVERIFY(!run->isEnabled());
+        QCOMPARE(qint64(w.history().samples().size()), qint64(alone.stepCount()));
+        QCOMPARE(w.history().samples().back().t, alone.lastSample().t);
+        QCOMPARE(w.simTime(), alone.time());
+        // Space or a click does not take it further; Reset starts it again.
+        w.setRunning(true);
+        QTest::qWait(100);
+        QCOMPARE(qint64(w.history().samples().size()), qint64(alone.stepCount()));
+        w.reset();
+        QTRY_VERIFY(run->isEnabled());
+        QTRY_COMPARE(w.simTime(), 0.0);
+    }
+
+    void keysWorkWhateverHasFocus() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        // Shortcuts need an active window; the offscreen platform says this on show().
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        settle();
+        auto* window = w.findChild<QDoubleSpinBox*>("timeWindow");
+        auto* gain = w.controls().findChild<QDoubleSpinBox*>("nftsmc.k1");
+        QVERIFY(window && gain);
+        for (QDoubleSpinBox* field : {window, gain}) {
+            field->setFocus();
+            QVERIFY(field->hasFocus());
+            const QString text = field->text();
+            // Space runs and pauses, and types nothing into the number.
+            QTest::keyClick(field, Qt::Key_Space);
+            QVERIFY2(w.worker().running(), qPrintable(field->objectName()));
+            QTest::keyClick(field, Qt::Key_Space);
+            QVERIFY(!w.worker().running());
+            QCOMPARE(field->text(), text);
+            QVERIFY(field->hasFocus());
+            settle();
+            // Ctrl+. steps ("." is the field's decimal point), Ctrl+R resets.
+            const std::size_t n = w.history().samples().size();
+            QTest::keyClick(field, Qt::Key_Period, Qt::ControlModifier);
+            QTRY_COMPARE(w.history().samples().size(), n + 1);
+            QTest::keyClick(field, Qt::Key_R, Qt::ControlModifier);
+            QTRY_VERIFY(w.history().empty());
+            QCOMPARE(field->text(), text);
+            // Esc leaves the field; "." then steps.
+            QTest::keyClick(field, Qt::Key_Escape);
+            QVERIFY(!field->hasFocus());
+            QTest::keyClick(&w, Qt::Key_Period);
+            QTRY_COMPARE(w.history().samples().size(), std::size_t(1));
+            w.reset();
+            QTRY_VERIFY(w.history().empty());
+        }
+        // The other editors take no Space of their own.
+        for (QWidget* editor :
+             {static_cast<QWidget*>(w.findChild<QComboBox*>("speed")),
+              static_cast<QWidget*>(w.controls().findChild<QSlider*>("nftsmc.k1/slider"))}) {
+            QVERIFY(editor);
+            editor->setFocus();
+            QTest::keyClick(editor, Qt::Key_Space);
+            QVERIFY2(w.worker().running(), qPrintable(editor->objectName()));
+            QTest::keyClick(editor, Qt::Key_Space);
+            QVERIFY(!w.worker().running());
+        }
+        // In a field "." is typed, not a step.
+        window->setFocus();
+        window->selectAll();
+        QTest::keyClicks(window, "2.5");
+        QCOMPARE(window->value(), 2.5);
+        settle();
+        QVERIFY(w.history().empty());
     }
 
     void closingMidRunEndsTheWorker() {

@@ -1,0 +1,152 @@
+// The simulation worker on its thread, without a window: the initial state first,
+// pacing at low control rates, quiet when paused, the run's duration.
+#include <QElapsedTimer>
+#include <QTest>
+
+#include "SimulationWorker.h"
+
+using namespace sa;
+
+namespace {
+
+// Exact-model NFTSMC on the RK4 plant: quick and reproducible.
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Nftsmc;
+    s.plant.kind = PlantKind::Analytic;
+    return s;
+}
+
+// The latest of what a worker published, as received in the test's thread.
+struct Received {
+    explicit Received(ui::SimulationWorker* w) {
+        QObject::connect(w, &ui::SimulationWorker::batchReady, &context,
+                         [this](const ui::SampleBatch& b) {
+                             ++batches;
+                             time = b.time;
+                             steps = b.steps;
+                             generation = b.generation;
+                             current = b.current;
+                             if (b.reset) ++resets;
+                             if (!b.samples.empty()) lastSampleTime = b.samples.back().t;
+                         });
+    }
+    QObject context;
+    int batches = 0, resets = 0;
+    Sample current;
+    double time = 0.0, lastSampleTime = -1.0;
+    long steps = 0;
+    quint64 generation = 0;
+};
+
+}  // namespace
+
+class TestWorker : public QObject {
+    Q_OBJECT
+  private slots:
+    void firstBatchIsTheInitialState() {
+        Scenario s = quickScenario();
+        s.initial.q1 = 0.25;
+        s.initial.q2 = -0.5;
+        ui::SimulationThread thread(s);
+        Received got(thread.worker());
+        thread.start();
+        QTRY_COMPARE(got.batches, 1);
+        QCOMPARE(got.resets, 1);
+        QCOMPARE(got.time, 0.0);
+        QCOMPARE(got.current.t, 0.0);
+        QCOMPARE(got.current.q[0], 0.25);
+        QCOMPARE(got.current.q[1], -0.5);
+        // A reset after some steps publishes it again.
+        thread.worker()->requestStep();
+        thread.worker()->requestStep();
+        QTRY_COMPARE(got.steps, 2L);
+        QVERIFY(got.current.q[0] != 0.25);
+        thread.worker()->requestReset();
+        QTRY_COMPARE(got.resets, 2);
+        QCOMPARE(got.steps, 0L);
+        QCOMPARE(got.current.t, 0.0);
+        QCOMPARE(got.current.q[0], 0.25);
+        QCOMPARE(got.current.q[1], -0.5);
+    }
+
+    void lowRatesKeepPace_data() {
+        QTest::addColumn<double>("rate");
+        for (double rate : {1.0, 5.0, 6.0}) QTest::addRow("%g Hz", rate) << rate;
+    }
+    void lowRatesKeepPace() {
+        QFETCH(double, rate);
+        Scenario s = quickScenario();
+        s.loop.rate = rate;
+        s.loop.duration = 60.0;
+        ui::SimulationThread thread(s);
+        Received got(thread.worker());
+        thread.start();
+        QTest::qWait(50);
+        thread.worker()->setRunning(true);
+        QElapsedTimer wall;
+        wall.start();
+        QTest::qWait(2500);
+        const double elapsed = wall.nsecsElapsed() * 1e-9;
+        const double dt = 1.0 / rate;
+        // At most one period behind wall time, with 0.3 s of slack for a busy machine;
+        // never ahead of it.
+        QVERIFY2(got.time >= elapsed - dt - 0.3 && got.time <= elapsed + 1e-9,
+                 qPrintable(QString("sim time %1 s after %2 s of wall time at %3 Hz")
+                                .arg(got.time)
+                                .arg(elapsed)
+                                .arg(rate)));
+    }
+
+    void pausedWorkerPublishesOnlyWhatChanged() {
+        Scenario s = quickScenario();
+        ui::SimulationThread thread(s);
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        thread.start();
+        QTRY_COMPARE(got.batches, 1);  // t = 0 at start
+        QTest::qWait(300);
+        QCOMPARE(got.batches, 1);
+        const int idle = got.batches;
+        // A setting change while paused is published once, and then nothing.
+        s.control.nftsmc.k1 *= 1.5;
+        const quint64 gen = w->submit(s);
+        QTRY_COMPARE(got.generation, gen);
+        const int after = got.batches;
+        QCOMPARE(after, idle + 1);
+        QTest::qWait(500);
+        QCOMPARE(got.batches, after);
+        // So is a step.
+        w->requestStep();
+        QTRY_COMPARE(got.steps, 1L);
+        const int stepped = got.batches;
+        QTest::qWait(300);
+        QCOMPARE(got.batches, stepped);
+    }
+
+    void runStopsAtItsDuration() {
+        // As the headless run does: duration × rate steps, the last sample at duration − dt.
+        Scenario s = quickScenario();
+        s.loop.duration = 0.25;
+        ui::SimulationThread thread(s);
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        thread.start();
+        w->setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+        w->setRunning(true);
+        QTRY_VERIFY(!w->running());
+        QTest::qWait(100);
+        QCOMPARE(got.steps, 250L);
+        QCOMPARE(got.lastSampleTime, 0.249);
+        QCOMPARE(got.time, 0.25);
+        // Neither Run nor Step goes past it.
+        w->setRunning(true);
+        w->requestStep();
+        QTest::qWait(100);
+        QVERIFY(!w->running());
+        QCOMPARE(got.steps, 250L);
+    }
+};
+
+QTEST_MAIN(TestWorker)
+#include "test_worker.moc"
