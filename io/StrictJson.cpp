@@ -81,7 +81,7 @@ class Builder : public rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Builder> 
         bool isObject = true;
         QJsonObject object;
         QJsonArray array;
-        QString key;                 // the key whose value comes next
+        QString key;                        // the key whose value comes next
         QHash<QString, std::string> keyAt;  // where each key of this object was
     };
 

@@ -9,9 +9,9 @@
 
 #include "bench/Machine.h"
 
-#include "run/ParallelRunner.h"
 #include "dynamics/BulletPlant.h"
 #include "fuzzy/FuzzyNominalModel.h"
+#include "run/ParallelRunner.h"
 #include "sim/Reference.h"
 #include "sim/Simulation.h"
 

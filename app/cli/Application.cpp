@@ -29,22 +29,23 @@ std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
 }
 
 void printUsage(bool toStderr) {
-    std::fprintf(toStderr ? stderr : stdout,
-                 "slidingarm %s: NFTSMC of a two-link arm (type-2 fuzzy), and its rivals\n"
-                 "\n"
-                 "Usage:\n"
-                 "  slidingarm [gui [options]]          the window\n"
-                 "  slidingarm run SCENARIO [options]   one run: trajectory.csv, metrics.json\n"
-                 "  slidingarm compare SCENARIO [opts]  every controller: a Table I-style table\n"
-                 "  slidingarm bench [options]          speed figures on this machine (bench.json)\n"
-                 "  slidingarm presets                  the shipped scenarios (:name)\n"
-                 "  slidingarm schema                   the JSON Schema of scenario files\n"
-                 "  slidingarm --version | --help\n"
-                 "\n"
-                 "SCENARIO is a JSON file or :preset, e.g. slidingarm run :paper-sine.\n"
-                 "slidingarm COMMAND --help describes each command.\n"
-                 "Exit codes: 0 ok, 1 output not written, 2 bad input, 3 diverged.\n",
-                 SLIDINGARM_VERSION);
+    std::fprintf(
+        toStderr ? stderr : stdout,
+        "slidingarm %s: NFTSMC of a two-link arm (type-2 fuzzy), and its rivals\n"
+        "\n"
+        "Usage:\n"
+        "  slidingarm [gui [options]]          the window\n"
+        "  slidingarm run SCENARIO [options]   one run: trajectory.csv, metrics.json\n"
+        "  slidingarm compare SCENARIO [opts]  every controller: a Table I-style table\n"
+        "  slidingarm bench [options]          speed figures on this machine (bench.json)\n"
+        "  slidingarm presets                  the shipped scenarios (:name)\n"
+        "  slidingarm schema                   the JSON Schema of scenario files\n"
+        "  slidingarm --version | --help\n"
+        "\n"
+        "SCENARIO is a JSON file or :preset, e.g. slidingarm run :paper-sine.\n"
+        "slidingarm COMMAND --help describes each command.\n"
+        "Exit codes: 0 ok, 1 output not written, 2 bad input, 3 diverged.\n",
+        SLIDINGARM_VERSION);
 }
 
 }  // namespace sa::cli

@@ -1,4 +1,5 @@
-// `slidingarm bench`: the speed figures of docs/performance.md, measured in one run on this machine.
+// `slidingarm bench`: the speed figures of docs/performance.md, measured in one run on this
+// machine.
 #include <QCommandLineParser>
 
 #include <algorithm>

@@ -144,11 +144,11 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
         bool ok = false;
         const double d = p.value(kDurationOption).toDouble(&ok);
         if (!ok)
-            throw io::ScenarioError(cmdline, "--duration",
-                                    optionError(QStringLiteral("--duration"),
-                                                p.value(kDurationOption),
-                                                QStringLiteral("must be a number of seconds"))
-                                        .toStdString());
+            throw io::ScenarioError(
+                cmdline, "--duration",
+                optionError(QStringLiteral("--duration"), p.value(kDurationOption),
+                            QStringLiteral("must be a number of seconds"))
+                    .toStdString());
         s.loop.duration = d;
     }
     try {

@@ -3,9 +3,9 @@
 /// The subcommands of `slidingarm`; each takes the program's arguments without the
 /// subcommand's name ([program, options...]) and returns the exit code.
 
+#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QStringList>
-#include <QCommandLineParser>
 
 #include <memory>
 #include <optional>

@@ -108,8 +108,7 @@ QByteArray comparisonMarkdown(const std::vector<RunResult>& rs, const QString& s
             std::snprintf(buf, sizeof buf,
                           "| %s | %d | %.4f | %s | %s | %.4g | %.4g | %.4g | %s |\n",
                           toString(r.scenario.control.controller.kind).data(), j + 1, m.rmsError,
-                          late, settle, m.chattering, m.maxTorque, m.torqueEnergy,
-                          statusName(r));
+                          late, settle, m.chattering, m.maxTorque, m.torqueEnergy, statusName(r));
             out += buf;
         }
     bool first = true;
@@ -206,8 +205,8 @@ int compareCommand(const QStringList& args) {
     io::StagedFiles table;  // the .csv and the .md replace the old pair together
     if (!table.stage(QDir(dir).filePath(stem + QStringLiteral(".csv")), comparisonCsv(rs),
                      &error) ||
-        !table.stage(QDir(dir).filePath(stem + QStringLiteral(".md")),
-                     comparisonMarkdown(rs, spec), &error) ||
+        !table.stage(QDir(dir).filePath(stem + QStringLiteral(".md")), comparisonMarkdown(rs, spec),
+                     &error) ||
         !table.commit(&error)) {
         printError(error);
         return kExitFailure;
@@ -234,7 +233,8 @@ int compareCommand(const QStringList& args) {
     for (const RunResult& r : rs)
         if (r.status == RunStatus::Diverged)
             printError(QStringLiteral("%1: %2 %3")
-                           .arg(spec, QString::fromUtf8(toString(r.scenario.control.controller.kind)),
+                           .arg(spec,
+                                QString::fromUtf8(toString(r.scenario.control.controller.kind)),
                                 QString::fromStdString(r.message)));
     if (signal != 0) {
         printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.md")

@@ -11,11 +11,11 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
-#include "run/Interrupt.h"
 #include "cli/MetricsJson.h"
 #include "io/AtomicFile.h"
 #include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
+#include "run/Interrupt.h"
 
 namespace sa::cli {
 
@@ -98,7 +98,6 @@ int runCommand(const QStringList& args) {
     const QString& spec = request.spec;
     const io::ScenarioFile& file = request.file;
 
-
     const QString dir = outputDirectory(p, spec);
     installInterruptHandlers();  // before the CSV's temporary file exists
     QString error;
@@ -118,7 +117,7 @@ int runCommand(const QStringList& args) {
     }
     const bool plots = p.isSet(QStringLiteral("plots"));
     std::printf("slidingarm run %s\n", qPrintable(spec));
-    std::fflush(stdout);          // a caller sees the run has started (tests send signals then)
+    std::fflush(stdout);  // a caller sees the run has started (tests send signals then)
     // For the charts only what they draw: bounded memory, however long the run.
     ui::PlotSamples plotted(file.scenario.loop.duration);
     const RunResult r = simulate(file.scenario, [&](const Sample& s) {

@@ -13,10 +13,10 @@ namespace sa {
 struct FiniteTimeBound {
     double beta1 = 0.0;
     double beta2 = 0.0;
-    double v0 = 0.0;                  ///< V(0) = S(0)²/2
-    double tc = 0.0;                  ///< s; infinity when the bound does not exist
+    double v0 = 0.0;  ///< V(0) = S(0)²/2
+    double tc = 0.0;  ///< s; infinity when the bound does not exist
     bool finite = false;
-    std::string note;                 ///< why the bound is or is not finite
+    std::string note;  ///< why the bound is or is not finite
 };
 
 /// The bound for one joint with initial error e0 and error rate de0.

@@ -38,9 +38,9 @@ Vec2 reachingLaw(const ReachingParams& r, const Vec2& S, const Vec2& w, const Ar
 /// What every sliding-mode law computes once it has its sliding variable S and the
 /// error acceleration ë_eq that keeps Ṡ = 0: Γe = M̂(q̈d + ë_eq) + Ĉq̇ + Ĝ (the equivalent
 /// control, eq. 12 for the NFTSMC) and Γs = −M̂[k₀₁ S + K w] (eq. 18), w = sw(S).
-ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r,
-                                 const ArmState& x, const ReferenceSample& ref, const Vec2& S,
-                                 const Vec2& ddeEq, const Vec2& w);
+ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r, const ArmState& x,
+                                 const ReferenceSample& ref, const Vec2& S, const Vec2& ddeEq,
+                                 const Vec2& w);
 
 /// compute() of a law whose S and ë_eq are per-joint functions of (e, ė): Law provides
 /// static slidingSurface(surface, e, ė), equivalentErrorAcceleration(surface, e, ė) and

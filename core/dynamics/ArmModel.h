@@ -3,8 +3,8 @@
 /// The analytic model M(q) q̈ + C(q, q̇) q̇ + G(q) = Γ of the two-link arm (eq. 4).
 
 #include "dynamics/ArmParams.h"
-#include "math/JointTrig.h"
 #include "dynamics/Types.h"
+#include "math/JointTrig.h"
 
 namespace sa {
 
@@ -53,8 +53,8 @@ inline Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig,
     const double a = p_.m2 * p_.l1 * p_.l2;
     const double m11 = (p_.m1 + p_.m2) * p_.l1 * p_.l1, m12 = a * trig.cosDiff();
     const double m22 = p_.m2 * p_.l2 * p_.l2;
-    const double s = a * -trig.sinDiff();                                      // a sin(q2 − q1)
-    const double sign = form_ == CoriolisForm::Correct ? 1.0 : -1.0;           // of C21 (docs/model.md §1)
+    const double s = a * -trig.sinDiff();                             // a sin(q2 − q1)
+    const double sign = form_ == CoriolisForm::Correct ? 1.0 : -1.0;  // of C21 (docs/model.md §1)
     const double r0 = torque(0) + (p_.m1 + p_.m2) * p_.l1 * p_.g * trig.q1.s;  // Γ1 − G1
     const double r1 = torque(1) + p_.m2 * p_.l2 * p_.g * trig.q2.s;            // Γ2 − G2
     // M is 2×2 symmetric positive definite: its explicit inverse.

@@ -6,7 +6,8 @@
 
 namespace sa {
 
-/// Joint state in the paper's absolute angles: q measured from the upward vertical (docs/model.md §1).
+/// Joint state in the paper's absolute angles: q measured from the upward vertical (docs/model.md
+/// §1).
 struct ArmState {
     Vec2 q = Vec2::Zero();   ///< rad
     Vec2 dq = Vec2::Zero();  ///< rad/s

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Interrupt.h
-/// SIGINT and SIGTERM during a headless run (run, compare, bench): the run stops at its next control
-/// step and the command decides what to write (nothing, or --keep-partial).
+/// SIGINT and SIGTERM during a headless run (run, compare, bench): the run stops at its next
+/// control step and the command decides what to write (nothing, or --keep-partial).
 
 namespace sa {
 

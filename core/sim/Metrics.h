@@ -11,16 +11,16 @@ namespace sa {
 
 /// The figures of one joint.
 struct JointMetrics {
-    double rmsError = 0.0;       ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
+    double rmsError = 0.0;  ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
     /// rad, max |e| for t ≥ the settle window; none when no sample reached the window
     /// (a 0 would read as perfect tracking)
     std::optional<double> maxErrorAfter;
     /// s, last time |e| exceeded the tolerance (0 if never); none for a diverged run,
     /// which never settled (the runner clears it)
     std::optional<double> settlingTime;
-    double torqueEnergy = 0.0;   ///< N²m²s, ∫ τ² dt
-    double chattering = 0.0;     ///< N·m/s, total variation of τ per second
-    double maxTorque = 0.0;      ///< N·m, max |τ|
+    double torqueEnergy = 0.0;  ///< N²m²s, ∫ τ² dt
+    double chattering = 0.0;    ///< N·m/s, total variation of τ per second
+    double maxTorque = 0.0;     ///< N·m, max |τ|
 };
 
 /// Accumulates JointMetrics over a run.

@@ -275,7 +275,8 @@ class TestCli : public QObject {
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("max|e| late: n/a, no sample at or after loop.settleWindow = 5 s"),
                  qPrintable(r.out));
-        const QJsonObject j1 = readJson(dir.filePath("metrics.json"))["joints"].toArray()[0].toObject();
+        const QJsonObject j1 =
+            readJson(dir.filePath("metrics.json"))["joints"].toArray()[0].toObject();
         QVERIFY(j1["maxErrorAfter"].isNull());
         QVERIFY(j1["maxErrorAfterNote"].toString().contains("the run ends at t = 4 s"));
         QVERIFY(j1["settlingTime"].isDouble());
@@ -319,15 +320,15 @@ class TestCli : public QObject {
             << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc";
         QTest::newRow("unknown plant")
             << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant = ode: must be";
-        QTest::newRow("plant with a space")
-            << QByteArray("{}") << QStringList{"--plant", " bullet"} << "--plant = \" bullet\": must";
+        QTest::newRow("plant with a space") << QByteArray("{}") << QStringList{"--plant", " bullet"}
+                                            << "--plant = \" bullet\": must";
         QTest::newRow("option twice")
             << QByteArray("{}") << QStringList{"--duration", "0.5", "--duration", "0.7"}
             << "--duration = 0.7: given more than once";
         QTest::newRow("out twice") << QByteArray("{}") << QStringList{"--out", "elsewhere"}
                                    << "--out = elsewhere: given more than once";
-        QTest::newRow("empty option value")
-            << QByteArray("{}") << QStringList{"--plant", ""} << "--plant = \"\": must not be empty";
+        QTest::newRow("empty option value") << QByteArray("{}") << QStringList{"--plant", ""}
+                                            << "--plant = \"\": must not be empty";
         QTest::newRow("unknown option")
             << QByteArray("{}") << QStringList{"--frobnicate"} << "frobnicate";
     }

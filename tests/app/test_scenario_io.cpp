@@ -215,16 +215,19 @@ class TestScenarioIo : public QObject {
                                           << "not valid JSON at line 1";
         QTest::newRow("raw NUL") << QByteArray("{\"description\": \"a\0b\"}", 22) << ""
                                  << "a NUL byte";
-        QTest::newRow("NUL after the object") << QByteArray("{}\0{", 4) << "" << "a NUL byte";
+        QTest::newRow("NUL after the object") << QByteArray("{}\0{", 4) << ""
+                                              << "a NUL byte";
         QTest::newRow("number 1.") << QByteArray(R"({"loop": {"duration": 1.}})") << ""
                                    << "not valid JSON";
         QTest::newRow("number .5") << QByteArray(R"({"loop": {"duration": .5}})") << ""
                                    << "not valid JSON";
         QTest::newRow("invalid UTF-8") << QByteArray("{\"description\": \"\xff\"}") << ""
                                        << "not valid JSON";
-        QTest::newRow("two roots") << QByteArray("{} {}") << "" << "not valid JSON";
+        QTest::newRow("two roots") << QByteArray("{} {}") << ""
+                                   << "not valid JSON";
         QTest::newRow("deep nesting")
-            << QByteArray("{\"a\":") + QByteArray(100, '[') + QByteArray(100, ']') + "}" << ""
+            << QByteArray("{\"a\":") + QByteArray(100, '[') + QByteArray(100, ']') + "}"
+            << ""
             << "nested deeper than 64 levels";
         QTest::newRow("description with newline")
             << QByteArray(R"({"description": "two\nlines"})") << "description"
@@ -290,8 +293,8 @@ class TestScenarioIo : public QObject {
             QVERIFY2(QString(e.what()).contains("presets are :paper-sine"), e.what());
         }
         // A preset is a name, never a path into or out of the resources.
-        for (const char* spec : {":../scenarios/paper-sine", ":./paper-sine", ":paper-sine/",
-                                 ":paper sine", ":"}) {
+        for (const char* spec :
+             {":../scenarios/paper-sine", ":./paper-sine", ":paper-sine/", ":paper sine", ":"}) {
             try {
                 sa::io::loadScenario(spec);
                 QFAIL(spec);

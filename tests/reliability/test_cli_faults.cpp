@@ -114,8 +114,8 @@ class TestCliFaults : public QObject {
         QCOMPARE(readAll(dir.filePath("out/metrics.json")), QByteArray("{\"earlier\": true}\n"));
 
         // Into folders that did not exist: nothing is left behind, not even the folders.
-        const Outcome fresh = interrupt(
-            {"run", dir.filePath("long.json"), "--out", dir.filePath("new/deeper")}, sig);
+        const Outcome fresh =
+            interrupt({"run", dir.filePath("long.json"), "--out", dir.filePath("new/deeper")}, sig);
         QCOMPARE(fresh.code, 128 + sig);
         QVERIFY(!QFileInfo::exists(dir.filePath("new")));
     }
