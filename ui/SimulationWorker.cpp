@@ -62,8 +62,8 @@ void SimulationWorker::requestReset() {
     wake();
 }
 
-// One queued tick at a time however many requests arrive (100,000 setting changes
-// post one or two, not 100,000); tick() clears the flag before it reads them.
+// At most one queued tick waits, however many requests arrive (a burst of setting
+// changes queues one, not one each); tick() clears the flag before it reads them.
 void SimulationWorker::wake() {
     if (wakePosted_.exchange(true)) return;
     QMetaObject::invokeMethod(
@@ -192,7 +192,17 @@ SimulationThread::SimulationThread(const Scenario& s) : worker_(new SimulationWo
     QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
 }
 
+void SimulationThread::start() {
+    started_ = true;
+    thread_.start();
+}
+
+// A thread that never ran never deletes its worker on finishing.
 SimulationThread::~SimulationThread() {
+    if (!started_) {
+        delete worker_;
+        return;
+    }
     thread_.quit();
     thread_.wait();
 }

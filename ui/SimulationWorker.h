@@ -108,12 +108,13 @@ class SimulationThread {
     SimulationThread(const SimulationThread&) = delete;
     SimulationThread& operator=(const SimulationThread&) = delete;
 
-    void start() { thread_.start(); }
+    void start();
     [[nodiscard]] SimulationWorker* worker() const { return worker_; }
 
   private:
     QThread thread_;
     SimulationWorker* worker_;
+    bool started_ = false;
 };
 
 }  // namespace sa::ui

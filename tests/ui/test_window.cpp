@@ -345,12 +345,14 @@ class TestWindow : public QObject {
             QVERIFY(!w.worker().running());
         }
         // In a field "." is typed, not a step.
+        settle();
+        const std::size_t n = w.history().samples().size();
         window->setFocus();
         window->selectAll();
         QTest::keyClicks(window, "2.5");
         QCOMPARE(window->value(), 2.5);
         settle();
-        QVERIFY(w.history().empty());
+        QCOMPARE(w.history().samples().size(), n);
     }
 
     void closingMidRunEndsTheWorker() {
