@@ -123,6 +123,10 @@ int guiMain(int argc, char** argv) {
 
     const QString shot = args.value("screenshot");
     const bool quit = args.isSet("quit");
+    // A scripted run that diverges says so and exits 3, as `slidingarm run` does.
+    QString divergence;
+    QObject::connect(&window.worker(), &SimulationWorker::diverged, &window,
+                     [&](const QString& m) { divergence = m; });
     auto finish = [&] {
         window.refreshFrame();
         QCoreApplication::processEvents();
@@ -135,7 +139,9 @@ int guiMain(int argc, char** argv) {
             }
             std::printf("screenshot %s at t = %.3f s\n", qPrintable(shot), window.simTime());
         }
-        if (quit) window.close(), QCoreApplication::quit();
+        if (!divergence.isEmpty()) fail(divergence);
+        const int code = divergence.isEmpty() ? 0 : 3;
+        if (quit) window.close(), QCoreApplication::exit(code);
     };
 
     if (profileSeconds > 0) {

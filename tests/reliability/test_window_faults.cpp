@@ -3,6 +3,7 @@
 // message as the command line and leaves the settings as they were.
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QProcess>
 #include <QStandardPaths>
@@ -114,6 +115,30 @@ class TestWindowFaults : public QObject {
         QVERIFY(p.waitForFinished(60'000));
         QCOMPARE(p.exitCode(), 2);
         QCOMPARE(QString::fromUtf8(p.readAllStandardError()), "slidingarm: " + error + "\n");
+    }
+
+    // A scripted window run that diverges ends (it used to wait forever), writes the
+    // screenshot asked for, prints the divergence on stderr and exits 3, as `run` does.
+    void scriptedDivergenceExitsWith3() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("div.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"ctc": {"kp": 10000, "kd": 1000}, "controller": {"kind": "ctc"},
+                    "loop": {"rate": 10, "duration": 20}})");
+        f.close();
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_QPA_PLATFORM", "offscreen");
+        p.setProcessEnvironment(env);
+        const QString shot = dir.filePath("div.png");
+        p.start(QStringLiteral(SLIDINGARM_EXE),
+                {"gui", "--scenario", path, "--run-for", "1", "--screenshot", shot, "--quit"});
+        QVERIFY(p.waitForFinished(60'000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitCode(), 3);
+        QVERIFY2(err.contains("slidingarm gui: diverged at t = "), qPrintable(err));
+        QVERIFY(QFileInfo(shot).size() > 0);
     }
 };
 
