@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "cli/ExitCodes.h"
+#include "io/JsonWriter.h"
 
 namespace sa::cli {
 
@@ -23,21 +24,7 @@ bool given(const QCommandLineParser& p, const QString& name) {
 std::string shownValue(const QString& value) {
     bool plain = !value.isEmpty() && value.trimmed() == value;
     for (const QChar c : value) plain = plain && c.isPrint() && c != u'"';
-    if (plain) return value.toStdString();
-    std::string out = "\"";
-    for (const QChar c : value) {
-        if (c == u'"' || c == u'\\') {
-            out += '\\';
-            out += static_cast<char>(c.unicode());
-        } else if (c.unicode() < 0x20 || c.unicode() == 0x7f) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c.unicode());
-            out += buf;
-        } else {
-            out += QString(c).toStdString();
-        }
-    }
-    return out + '"';
+    return plain ? value.toStdString() : io::jsonQuoted(value.toStdString());
 }
 
 QString optionError(const QString& option, const QString& value, const QString& rule) {
