@@ -10,6 +10,7 @@ target_include_directories(slidingarm_io SYSTEM PRIVATE ${RAPIDJSON_INCLUDE_DIRS
 target_sources(slidingarm_io PRIVATE
   AtomicFile.cpp
   JsonWriter.cpp
+  OptionText.cpp
   ScenarioIo.cpp
   ScenarioJson.cpp
   ScenarioSchema.cpp

@@ -15,6 +15,7 @@ target_sources(slidingarm_ui PRIVATE
   Export.cpp Export.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
+  GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
   PlotExport.cpp PlotExport.h
@@ -22,6 +23,7 @@ target_sources(slidingarm_ui PRIVATE
   Plot.h QtChartsPlot.cpp
   Profiling.cpp Profiling.h
   RunHistory.cpp RunHistory.h
+  SavedSettings.cpp SavedSettings.h
   SampleBatch.h
   SimulationWorker.cpp SimulationWorker.h)
 

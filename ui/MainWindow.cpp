@@ -8,27 +8,23 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <algorithm>
+#include <cstdio>
 
 #include "ArmView.h"
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "FuzzyView.h"
 #include "MainActions.h"
+#include "SavedSettings.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
 
-MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
+    : QMainWindow(parent), useSaved_(useSavedSettings) {
     setWindowTitle(tr("slidingarm — type-2 fuzzy NFTSMC of a two-link arm"));
-    Scenario start;
-    if (restoreSettings) {
-        // The last settings, if they still parse; the default scenario otherwise.
-        const QByteArray json = QSettings().value("scenario/last").toByteArray();
-        if (!json.isEmpty()) try {
-                start = io::parseScenario(json, "settings").scenario;
-            } catch (const io::ScenarioError&) {
-            }
-    }
+    QString notice;
+    const Scenario start = useSaved_ ? readSavedScenario(&notice) : Scenario{};
     sim_ = std::make_unique<SimulationThread>(start);
     applied_ = start;
     connect(sim_->worker(), &SimulationWorker::batchReady, this, &MainWindow::take);
@@ -56,7 +52,11 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
     resize(1600, 960);
     resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
                 {400, 330}, Qt::Horizontal);
-    if (restoreSettings) restore();
+    if (useSaved_) restore();
+    if (!notice.isEmpty()) {
+        std::fprintf(stderr, "slidingarm gui: %s\n", qPrintable(notice));
+        statusBar()->showMessage(notice, 30000);
+    }
 }
 
 // The thread ends (quit + wait) before the panels that its queued batches would reach.
@@ -230,7 +230,7 @@ void MainWindow::updateStatus() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
-    persist();
+    if (useSaved_) persist();
     setAutoRefresh(false);
     sim_.reset();  // stop the worker before the window goes
     e->accept();

@@ -35,8 +35,9 @@ class MainWindow : public QMainWindow {
     /// keeps at least 60 s after its cap.
     static constexpr double kMinWindowSeconds = 0.5, kMaxWindowSeconds = 60.0;
 
-    /// restoreSettings: take the last scenario and layout from QSettings.
-    explicit MainWindow(bool restoreSettings = true, QWidget* parent = nullptr);
+    /// useSavedSettings: start from the last scenario and layout (QSettings) and save
+    /// them on close; false leaves the saved settings untouched (scripted runs, --fresh).
+    explicit MainWindow(bool useSavedSettings = true, QWidget* parent = nullptr);
     ~MainWindow() override;
 
     /// Loads a scenario file or ":preset", resets the run; false and *error on failure.
@@ -97,6 +98,7 @@ class MainWindow : public QMainWindow {
     RunStatus status_ = RunStatus::Running;
     quint64 appliedGen_ = 0, posted_ = 0;
     std::array<JointMetrics, 2> metrics_{};
+    bool useSaved_ = true;
     bool dirty_ = false;
     bool autoRefresh_ = true;
     double windowSeconds_ = kDefaultWindowSeconds;

@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "cli/ExitCodes.h"
-#include "io/JsonWriter.h"
 
 namespace sa::cli {
 
@@ -20,17 +19,6 @@ bool given(const QCommandLineParser& p, const QString& name) {
     return p.optionNames().contains(name);
 }
 }  // namespace
-
-std::string shownValue(const QString& value) {
-    bool plain = !value.isEmpty() && value.trimmed() == value;
-    for (const QChar c : value) plain = plain && c.isPrint() && c != u'"';
-    return plain ? value.toStdString() : io::jsonQuoted(value.toStdString());
-}
-
-QString optionError(const QString& option, const QString& value, const QString& rule) {
-    return QStringLiteral("%1 = %2: %3")
-        .arg(option, QString::fromStdString(shownValue(value)), rule);
-}
 
 QString controllerList() {
     return QString::fromStdString(joinOptions(controllerNames()));
@@ -52,29 +40,16 @@ std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, c
                        .arg(QString::fromUtf8(name), p.errorText()));
         return kExitBadInput;
     }
-    QStringList seen;
-    for (const QString& n : p.optionNames()) {
-        const QString option = (n.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + n;
-        const QStringList values = p.values(n);
-        if (seen.contains(n)) {
-            printError(QStringLiteral("%1: %2 (see slidingarm %1 --help)")
-                           .arg(QString::fromUtf8(name),
-                                optionError(option, values.isEmpty() ? QString() : values.back(),
-                                            QStringLiteral("given more than once"))));
-            return kExitBadInput;
-        }
-        seen << n;
-        if (!values.isEmpty() && values.front().trimmed().isEmpty()) {
-            printError(QStringLiteral("%1: %2").arg(
-                QString::fromUtf8(name),
-                optionError(option, values.front(), QStringLiteral("must not be empty"))));
-            return kExitBadInput;
-        }
+    if (const QString error = io::repeatedOrEmptyOption(p); !error.isEmpty()) {
+        printError(QStringLiteral("%1: %2 (see slidingarm %1 --help)")
+                       .arg(QString::fromUtf8(name), error));
+        return kExitBadInput;
     }
     for (const QString& a : p.positionalArguments())
         if (a.trimmed().isEmpty()) {
-            printError(QStringLiteral("%1: SCENARIO = %2: must name a file or a :preset")
-                           .arg(QString::fromUtf8(name), QString::fromStdString(shownValue(a))));
+            printError(
+                QStringLiteral("%1: SCENARIO = %2: must name a file or a :preset")
+                    .arg(QString::fromUtf8(name), QString::fromStdString(io::shownValue(a))));
             return kExitBadInput;
         }
     if (p.isSet(help)) {

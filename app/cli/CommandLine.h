@@ -11,10 +11,15 @@
 #include <span>
 #include <string>
 
+#include "io/OptionText.h"
 #include "io/ScenarioIo.h"
 #include "run/Runner.h"
 
 namespace sa::cli {
+
+// The refused-option form shared with the window's command line.
+using io::optionError;
+using io::shownValue;
 
 /// Parses args for subcommand `name`; on --help or --version prints and returns an
 /// exit code, on a usage error prints it and returns kExitBadInput; nullopt to go on.
@@ -31,13 +36,6 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
 
 /// --out, or slidingarm-out/<scenario name>.
 QString outputDirectory(const QCommandLineParser& p, const QString& spec);
-
-/// A value as a message shows it: as typed, or JSON-quoted when it is empty, has
-/// surrounding space or holds control characters (so " bullet" cannot read as bullet).
-std::string shownValue(const QString& value);
-
-/// "OPTION = VALUE: RULE", the form of every refused option.
-QString optionError(const QString& option, const QString& value, const QString& rule);
 
 /// The registry's controller names, "nftsmc-t2, nftsmc, ...", for help and messages.
 QString controllerList();

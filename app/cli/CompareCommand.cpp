@@ -188,6 +188,8 @@ int compareCommand(const QStringList& args) {
     std::printf("slidingarm compare %s: plant %s, %g s at %g Hz, %zu controllers\n\n",
                 qPrintable(spec), toString(s.plant.kind).data(), s.loop.duration, s.loop.rate,
                 kinds.size());
+    if (const std::string note = s.loop.roundingNote(); !note.empty())
+        std::printf("note: %s\n\n", note.c_str());
     std::fflush(stdout);
     const std::vector<RunResult> rs = runAll(file.scenario, kinds);
     const QString dir = outputDirectory(p, spec);

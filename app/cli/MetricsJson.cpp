@@ -44,6 +44,10 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
     w.value(r.totalSteps);
     w.key("time");
     w.value(r.time);
+    if (!r.durationNote.empty()) {
+        w.key("durationNote");
+        w.value(r.durationNote);
+    }
     w.key("units");
     w.beginObject();
     for (const auto& [k, u] : {std::pair{"rmsError", "rad"},

@@ -28,6 +28,7 @@ void printSummary(const RunResult& r, const QString& dir, const QString& csvName
                 toString(s.control.controller.kind).data(), toString(s.plant.kind).data(),
                 s.loop.duration, s.loop.rate, r.steps, r.totalSteps, statusName(r));
     if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+    if (!r.durationNote.empty()) std::printf("  note: %s\n", r.durationNote.c_str());
     if (!r.lateNote.empty()) std::printf("  max|e| late: n/a, %s\n", r.lateNote.c_str());
     if (!r.settleNote.empty()) std::printf("  settle: n/a, %s\n", r.settleNote.c_str());
     std::printf("\n  %s\n", metricsHeader(10).c_str());

@@ -14,6 +14,7 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     RunResult r;
     r.scenario = s;
     r.totalSteps = sim.totalSteps();
+    r.durationNote = s.loop.roundingNote();
 
     const Vec2 q0{s.initial.q1, s.initial.q2}, dq0{s.initial.dq1, s.initial.dq2};
     const ReferenceSample ref0 = evaluateReference(s.reference, 0.0, q0);

@@ -26,6 +26,9 @@ struct RunResult {
     std::array<JointMetrics, 2> joints{};
     /// Why maxErrorAfter or settlingTime is missing, when it is ("" otherwise).
     std::string lateNote, settleNote;
+    /// What ran when loop.duration is not a whole number of control periods ("" when
+    /// it is): see LoopParams::roundingNote.
+    std::string durationNote;
     /// The NFTSMC reaching-time bound (eqs. 21–23) from the initial error, per joint.
     std::array<FiniteTimeBound, 2> bounds{};
 };

@@ -1,6 +1,7 @@
 #include "sim/Scenario.h"
 
 #include <array>
+#include <cmath>
 #include <numbers>
 #include <string>
 
@@ -89,6 +90,29 @@ void LoopParams::check(std::string_view section) const {
         msg += number(kMaxSteps);
         throw ValidationError(name, msg);
     }
+}
+
+long LoopParams::stepCount() const {
+    return std::lround(duration * rate);
+}
+
+std::string LoopParams::roundingNote() const {
+    // The product's own rounding (steps · 2⁻⁵²) stays far below the tolerance.
+    const double periods = duration * rate;
+    if (std::abs(periods - std::round(periods)) <= 1e-6) return {};
+    const long steps = stepCount();
+    std::string note = "loop.duration = ";
+    note += number(duration);
+    note += " s at ";
+    note += number(rate);
+    note += " Hz is ";
+    note += number(periods);
+    note += " control periods; ran the nearest whole number, ";
+    note += std::to_string(steps);
+    note += " steps, to t = ";
+    note += number(static_cast<double>(steps) / rate);
+    note += " s";
+    return note;
 }
 
 void validate(const Scenario& s) {

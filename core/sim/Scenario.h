@@ -41,6 +41,13 @@ struct LoopParams {
     static std::span<const ChoiceField<LoopParams>> choices() { return {}; }
     /// duration × rate within the documented cap of steps
     void check(std::string_view section) const;
+    /// The run's control steps: duration × rate rounded to the nearest whole number
+    /// (halves away from zero), so a run ends at stepCount() / rate, which differs
+    /// from duration when duration is not a whole number of control periods.
+    [[nodiscard]] long stepCount() const;
+    /// Empty when duration is a whole number of control periods; otherwise one line
+    /// saying what ran instead ("... 1.5 control periods; ran 2 steps, to t = 0.002 s").
+    [[nodiscard]] std::string roundingNote() const;
 
     bool operator==(const LoopParams&) const = default;
 };

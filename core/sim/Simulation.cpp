@@ -71,7 +71,7 @@ Simulation::Simulation(const Scenario& s, std::size_t recordCap)
 Simulation::~Simulation() = default;
 
 long Simulation::totalSteps() const {
-    return std::lround(active_.loop.duration * active_.loop.rate);
+    return active_.loop.stepCount();
 }
 
 RunStatus Simulation::status() const {

@@ -290,6 +290,54 @@ class TestCli : public QObject {
         QVERIFY(readAll(dir.filePath("comparison.md")).contains("| n/a |"));
     }
 
+    // A duration that is not a whole number of control periods runs the nearest whole
+    // number of steps, and the outputs say what ran, not what was asked.
+    void durationRoundsToWholePeriodsAndSaysSo_data() {
+        QTest::addColumn<QByteArray>("json");
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<int>("steps");
+        QTest::addColumn<double>("time");
+        QTest::addColumn<QString>("note");
+        QTest::newRow("1.5 periods")
+            << QByteArray("{}") << QStringList{"--duration", "0.0015"} << 2 << 0.002
+            << "loop.duration = 0.0015 s at 1000 Hz is 1.5 control "
+               "periods; ran the nearest whole number, 2 steps, to "
+               "t = 0.002 s";
+        QTest::newRow("fractional rate")
+            << QByteArray(R"({"loop": {"rate": 1000.5, "duration": 1}})") << QStringList{} << 1001
+            << 1001 / 1000.5 << "is 1000.5 control periods; ran the nearest whole";
+        QTest::newRow("whole periods") << QByteArray(R"({"loop": {"rate": 333, "duration": 3}})")
+                                       << QStringList{} << 999 << 3.0 << "";
+    }
+    void durationRoundsToWholePeriodsAndSaysSo() {
+        QFETCH(QByteArray, json);
+        QFETCH(QStringList, extra);
+        QFETCH(int, steps);
+        QFETCH(double, time);
+        QFETCH(QString, note);
+        QTemporaryDir dir;
+        const QString file = writeScenario(dir, "s.json", json);
+        const Result r = slidingarm(
+            QStringList{"run", file, "--plant", "analytic", "--out", dir.path()} + extra);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const QJsonObject m = readJson(dir.filePath("metrics.json"));
+        QCOMPARE(m["steps"].toInt(), steps);
+        QCOMPARE(m["totalSteps"].toInt(), steps);
+        QVERIFY(std::abs(m["time"].toDouble() - time) < 1e-12);
+        if (note.isEmpty()) {
+            QVERIFY(!m.contains("durationNote"));
+            QVERIFY(!r.out.contains("note:"));
+        } else {
+            QVERIFY2(m["durationNote"].toString().contains(note),
+                     qPrintable(m["durationNote"].toString()));
+            QVERIFY2(r.out.contains("  note: loop.duration = ") && r.out.contains(note),
+                     qPrintable(r.out));
+        }
+        const QList<QByteArray> rows =
+            readAll(dir.filePath("trajectory.csv")).trimmed().split('\n');
+        QCOMPARE(rows.size(), steps + 1);  // the header, then one row per step from t = 0
+    }
+
     void plotsAreDrawnOffscreen() {
         QTemporaryDir dir;
         const Result r = slidingarm({"run", ":paper-sine", "--duration", "0.2", "--out", dir.path(),

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "OutOfRange.h"
 #include "io/ScenarioIo.h"
 #include "params/Number.h"
 #include "sim/Scenario.h"
@@ -29,53 +30,16 @@ QString refusal(const QByteArray& json, QString* field = nullptr) {
     return {};
 }
 
-QByteArray number(double v) {
-    return QByteArray::fromStdString(sa::number(v, sa::NumberForm::Shortest));
-}
-
-struct Case {
-    QByteArray json;
-    QString field;  // "section.name"
-    QString rule;   // a part of the message
-};
-
-// For every numeric field of every section: a value just below and just above its
-// range (where the range has a finite end), written as a one-field scenario.
-std::vector<Case> outOfRangeCases() {
-    std::vector<Case> cases;
-    sa::Scenario s;
-    sa::forEachSection(s, [&](std::string_view section, auto& sec) {
-        using T = std::remove_cvref_t<decltype(sec)>;
-        for (const auto& f : T::fields()) {
-            if (f.isFlag()) continue;
-            const sa::Range r = f.info.range;
-            const QString full = QString::fromUtf8(section.data(), qsizetype(section.size())) +
-                                 '.' + QString::fromUtf8(f.info.name.data(), f.info.name.size());
-            auto add = [&](double v) {
-                if (!std::isfinite(v)) return;
-                const QByteArray json =
-                    "{\"" + QByteArray(section.data(), section.size()) + "\": {\"" +
-                    QByteArray(f.info.name.data(), f.info.name.size()) + "\": " + number(v) + "}}";
-                cases.push_back({json, full, QStringLiteral("must lie in ")});
-            };
-            // Open ends: the end itself is outside; closed ends: one unit beyond.
-            add(r.minOpen ? r.min : r.min - std::max(1.0, std::abs(r.min)));
-            add(r.maxOpen ? r.max : r.max + std::max(1.0, std::abs(r.max)));
-        }
-    });
-    return cases;
-}
-
 }  // namespace
 
 class TestBadInput : public QObject {
     Q_OBJECT
   private slots:
     void everyFieldOutsideItsRangeIsRefused() {
-        const std::vector<Case> cases = outOfRangeCases();
+        const std::vector<OutOfRangeCase> cases = outOfRangeCases();
         qInfo("%zu cases", cases.size());
         QVERIFY(cases.size() > 60);  // every table took part
-        for (const Case& c : cases) {
+        for (const OutOfRangeCase& c : cases) {
             QString field;
             const QString what = refusal(c.json, &field);
             QVERIFY2(!what.isEmpty(), c.json.constData());

@@ -11,3 +11,5 @@ slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_gui_options SOURCES test_gui_options.cpp
+  LIBS slidingarm_ui LABELS ui)

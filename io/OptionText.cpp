@@ -1,0 +1,35 @@
+#include "io/OptionText.h"
+
+#include <QStringList>
+
+#include "io/JsonWriter.h"
+
+namespace sa::io {
+
+std::string shownValue(const QString& value) {
+    bool plain = !value.isEmpty() && value.trimmed() == value;
+    for (const QChar c : value) plain = plain && c.isPrint() && c != u'"';
+    return plain ? value.toStdString() : jsonQuoted(value.toStdString());
+}
+
+QString optionError(const QString& option, const QString& value, const QString& rule) {
+    return QStringLiteral("%1 = %2: %3")
+        .arg(option, QString::fromStdString(shownValue(value)), rule);
+}
+
+QString repeatedOrEmptyOption(const QCommandLineParser& p) {
+    QStringList seen;
+    for (const QString& n : p.optionNames()) {
+        const QString option = (n.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + n;
+        const QStringList values = p.values(n);
+        if (seen.contains(n))
+            return optionError(option, values.isEmpty() ? QString() : values.back(),
+                               QStringLiteral("given more than once"));
+        seen << n;
+        if (!values.isEmpty() && values.front().trimmed().isEmpty())
+            return optionError(option, values.front(), QStringLiteral("must not be empty"));
+    }
+    return {};
+}
+
+}  // namespace sa::io

@@ -1,0 +1,24 @@
+#pragma once
+/// @file OptionText.h
+/// How every command line (the subcommands and the window's) shows a refused
+/// option, and the usage errors they all refuse alike.
+
+#include <QCommandLineParser>
+#include <QString>
+
+#include <string>
+
+namespace sa::io {
+
+/// A value as a message shows it: as typed, or JSON-quoted when it is empty, has
+/// surrounding space or holds control characters (so " bullet" cannot read as bullet).
+std::string shownValue(const QString& value);
+
+/// "OPTION = VALUE: RULE", the form of every refused option.
+QString optionError(const QString& option, const QString& value, const QString& rule);
+
+/// The first usage error of a parsed command line, or an empty string: an option
+/// given twice (which one counts would be a guess) or an option with an empty value.
+QString repeatedOrEmptyOption(const QCommandLineParser& p);
+
+}  // namespace sa::io

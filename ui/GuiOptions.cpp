@@ -1,0 +1,105 @@
+#include "GuiOptions.h"
+
+#include <cmath>
+
+#include "io/OptionText.h"
+#include "params/Param.h"
+#include "sim/Scenario.h"
+
+namespace sa::ui {
+
+namespace {
+
+// --run-for takes what loop.duration takes: beyond it the run has ended anyway.
+Range runForRange() {
+    for (const auto& f : LoopParams::fields())
+        if (f.info.name == "duration") return f.info.range;
+    return {.min = 0.0, .max = 86400.0, .minOpen = true};
+}
+
+QString inRange(const Range& r) {
+    return QStringLiteral("must be a number in ") + QString::fromStdString(r.describe());
+}
+
+// The value of --name read as a number within r; false (and *error) when it is not.
+bool readNumber(const QCommandLineParser& p, const QString& name, const Range& r, double& out,
+                QString* error) {
+    if (!p.isSet(name)) return true;
+    bool ok = false;
+    const double v = p.value(name).toDouble(&ok);
+    if (!ok || !r.contains(v)) {
+        *error = io::optionError("--" + name, p.value(name), inRange(r));
+        return false;
+    }
+    out = v;
+    return true;
+}
+
+}  // namespace
+
+bool GuiOptions::scripted() const {
+    return runFor > 0.0 || !screenshot.isEmpty() || quit || profileSeconds > 0.0 ||
+           latencyCount > 0;
+}
+
+void describeGuiOptions(QCommandLineParser& p) {
+    p.setApplicationDescription("The interactive window: watch the arm, change gains live.");
+    p.addHelpOption();
+    p.addOptions({
+        {"scenario", "Scenario file, or :preset (e.g. :paper-sine).", "F|:preset"},
+        {"run-for", "Run until this simulated time, then pause.", "SECONDS"},
+        {"screenshot", "After --run-for (or at once), save the window as PNG.", "FILE.png"},
+        {"quit", "Exit after the screenshot or profile."},
+        {"speed", "Sim time per wall time, 0.1 to 10; 0 for as fast as possible.", "X", "1"},
+        {"profile-frames", "Run at the speed for this wall time and print frame times.", "SECONDS"},
+        {"profile-latency",
+         "Change a gain this many times while running and print the latency "
+         "to the applied torque.",
+         "COUNT"},
+        {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
+        {"fresh", "Ignore the settings and layout saved last time, and keep them as they are."},
+    });
+}
+
+std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* error) {
+    QCommandLineParser p;
+    describeGuiOptions(p);
+    if (!p.parse(args)) {
+        *error = p.errorText() + " (see slidingarm gui --help)";
+        return std::nullopt;
+    }
+    if (*error = io::repeatedOrEmptyOption(p); !error->isEmpty()) return std::nullopt;
+    if (!p.positionalArguments().isEmpty()) {
+        *error = io::optionError(QStringLiteral("argument"), p.positionalArguments().front(),
+                                 QStringLiteral("gui takes no arguments; a scenario is given "
+                                                "with --scenario"));
+        return std::nullopt;
+    }
+    GuiOptions o;
+    o.scenario = p.value("scenario");
+    o.screenshot = p.value("screenshot");
+    o.quit = p.isSet("quit");
+    o.fresh = p.isSet("fresh");
+    double latency = 0.0;
+    if (!readNumber(p, "run-for", runForRange(), o.runFor, error) ||
+        !readNumber(p, "profile-frames", {.min = 0.0, .max = 3600.0, .minOpen = true},
+                    o.profileSeconds, error) ||
+        !readNumber(p, "time-window", {.min = 0.5, .max = 60.0}, o.timeWindow, error) ||
+        !readNumber(p, "profile-latency", {.min = 1.0, .max = 100000.0}, latency, error))
+        return std::nullopt;
+    if (latency != std::floor(latency)) {
+        *error = io::optionError("--profile-latency", p.value("profile-latency"),
+                                 "must be a whole number");
+        return std::nullopt;
+    }
+    o.latencyCount = static_cast<int>(latency);
+    bool ok = false;
+    o.speed = p.value("speed").toDouble(&ok);
+    if (!ok || !(o.speed == 0.0 || (o.speed >= 0.1 && o.speed <= 10.0))) {
+        *error = io::optionError("--speed", p.value("speed"), "must be 0 or lie in [0.1, 10]");
+        return std::nullopt;
+    }
+    return o;
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,39 @@
+#pragma once
+/// @file GuiOptions.h
+/// The `gui` subcommand's options, read and checked before any window exists, so
+/// a wrong one is refused (exit 2, one line naming it) and a test needs no display.
+
+#include <QCommandLineParser>
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace sa::ui {
+
+/// What `slidingarm gui` was asked to do.
+struct GuiOptions {
+    QString scenario;     ///< file or :preset; empty for the default
+    QString screenshot;   ///< PNG to write after --run-for (or at once)
+    double runFor = 0.0;  ///< sim time to run to, then pause; 0 when not asked
+    double speed = 1.0;   ///< sim time per wall time; 0 for as fast as possible
+    double profileSeconds = 0.0;
+    int latencyCount = 0;
+    double timeWindow = 0.0;  ///< the charts' time window; 0 keeps the saved one
+    bool quit = false;
+    bool fresh = false;
+
+    /// A scripted run (run-for, screenshot, quit, a profile) neither reads nor
+    /// writes the saved settings, and neither does --fresh.
+    [[nodiscard]] bool scripted() const;
+    [[nodiscard]] bool usesSavedSettings() const { return !scripted() && !fresh; }
+};
+
+/// Adds the options, with their help texts, to p.
+void describeGuiOptions(QCommandLineParser& p);
+
+/// Reads args (args[0] is the program). On a usage error returns nullopt and puts
+/// the one-line message ("--speed = nan: must be 0 or lie in [0.1, 10]") in *error.
+std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* error);
+
+}  // namespace sa::ui
