@@ -15,6 +15,7 @@ target_sources(slidingarm_io PRIVATE
   ScenarioJson.cpp
   ScenarioSchema.cpp
   StagedFiles.cpp
+  StreamedFile.cpp
   StrictJson.cpp
   TrajectoryCsv.cpp)
 
