@@ -23,7 +23,7 @@ QPointF toPoint(const Vec2& v) {
 }  // namespace
 
 ArmView::ArmView(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(300, 260);
+    setMinimumSize(220, 220);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 
@@ -39,6 +39,11 @@ void ArmView::setSample(const Sample& s) {
     (void)elbow;
     trace_.emplace_back(s.t, toPoint(tip));
     while (!trace_.empty() && trace_.front().first < s.t - kTraceSeconds) trace_.pop_front();
+    update();
+}
+
+void ArmView::setLineScale(double k) {
+    lineScale_ = k;
     update();
 }
 
@@ -59,17 +64,17 @@ void ArmView::paintEvent(QPaintEvent*) {
     auto px = [&](const QPointF& m) { return base + QPointF(m.x() * scale, -m.y() * scale); };
 
     // The reachable disc and the upward vertical (q = 0) for orientation.
-    p.setPen(QPen(palette().mid().color(), 1, Qt::DotLine));
+    p.setPen(QPen(palette().mid().color(), lineScale_, Qt::DotLine));
     p.drawEllipse(base, reach * scale, reach * scale);
     p.drawLine(base, px({0.0, reach}));
     p.setPen(palette().text().color());
-    p.drawText(QRectF(0, 4, width() - 6, 20), Qt::AlignRight,
+    p.drawText(QRectF(0, 4, width() - 6, 2 * p.fontMetrics().height()), Qt::AlignRight,
                tr("t = %1 s").arg(sample_.t, 0, 'f', 2));
     if (!haveSample_) return;
 
     const auto [elbow, tip] = model_.forwardKinematics(Vec2(sample_.q[0], sample_.q[1]));
     const auto [gElbow, gTip] = model_.forwardKinematics(Vec2(sample_.qd[0], sample_.qd[1]));
-    const double linkWidth = std::max(3.0, 0.04 * scale);
+    const double linkWidth = std::max(3.0, 0.04 * scale) * lineScale_;
 
     // Reference pose, as a ghost behind the arm.
     p.setPen(QPen(kGhost, linkWidth, Qt::SolidLine, Qt::RoundCap));
@@ -79,7 +84,7 @@ void ArmView::paintEvent(QPaintEvent*) {
     for (std::size_t i = 1; i < trace_.size(); ++i) {
         QColor c = kTrace;
         c.setAlphaF(0.15 + 0.85 * double(i) / trace_.size());
-        p.setPen(QPen(c, 2));
+        p.setPen(QPen(c, 2 * lineScale_));
         p.drawLine(px(trace_[i - 1].second), px(trace_[i].second));
     }
 
@@ -102,7 +107,7 @@ void ArmView::paintEvent(QPaintEvent*) {
         if (std::abs(deg) < 1.0) continue;
         const double rad = 3.5 * r;
         const QRectF box(joints[j] - QPointF(rad, rad), QSizeF(2 * rad, 2 * rad));
-        p.setPen(QPen(kTorque, 2.5));
+        p.setPen(QPen(kTorque, 2.5 * lineScale_));
         p.setBrush(Qt::NoBrush);
         const double start = 90.0;  // Qt angles: degrees counter-clockwise from 3 o'clock
         const double sweep = -deg;  // Qt's positive sweep is counter-clockwise
@@ -119,8 +124,11 @@ void ArmView::paintEvent(QPaintEvent*) {
         head.closeSubpath();
         p.fillPath(head, kTorque);
         p.setPen(kTorque);
-        p.drawText(joints[j] + QPointF(rad + 4, -rad),
-                   QString("Γ%1 = %2 N·m").arg(j + 1).arg(sample_.tau[j], 0, 'f', 2));
+        // Beside the joint, kept inside the view however narrow it is.
+        const QString label = QString("Γ%1 = %2 N·m").arg(j + 1).arg(sample_.tau[j], 0, 'f', 2);
+        const double w = p.fontMetrics().horizontalAdvance(label);
+        const double x = std::clamp(joints[j].x() + rad + 4, 2.0, std::max(2.0, width() - w - 2));
+        p.drawText(QPointF(x, joints[j].y() - rad), label);
     }
 }
 

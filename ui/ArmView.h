@@ -25,6 +25,9 @@ class ArmView : public QWidget {
     /// The pose and torques of the latest sample; the trace grows with each call.
     void setSample(const Sample& s);
     void clearTrace();
+    /// Pens this many times their width (presentation mode: thicker lines).
+    void setLineScale(double k);
+    [[nodiscard]] double lineScale() const { return lineScale_; }
     /// The sample drawn, if any.
     [[nodiscard]] bool hasSample() const { return haveSample_; }
     [[nodiscard]] const Sample& sample() const { return sample_; }
@@ -37,6 +40,7 @@ class ArmView : public QWidget {
     ArmModel model_;
     Sample sample_;
     bool haveSample_ = false;
+    double lineScale_ = 1.0;
     std::deque<std::pair<double, QPointF>> trace_;  // (t, tip position in m)
 };
 

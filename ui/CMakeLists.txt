@@ -17,12 +17,15 @@ target_sources(slidingarm_ui PRIVATE
   GuiMain.cpp GuiMain.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
+  NiceTicks.cpp NiceTicks.h
   PlotExport.cpp PlotExport.h
   PlotSamples.cpp PlotSamples.h
   Plot.h QtChartsPlot.cpp
+  Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
   RunHistory.cpp RunHistory.h
   SampleBatch.h
+  ScreenFit.cpp ScreenFit.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

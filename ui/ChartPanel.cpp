@@ -117,6 +117,10 @@ void ChartPanel::clear() {
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
 }
 
+void ChartPanel::setStyle(double textPixels, double lineWidth) {
+    for (auto& p : plots_) p->setStyle(textPixels, lineWidth);
+}
+
 void ChartPanel::flushChanges() {
     for (auto& p : plots_) p->flushChanges();
 }

@@ -27,6 +27,8 @@ class ChartPanel : public QWidget {
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
     void clear();
+    /// Every chart's text, px, and curve width, px (Plot::setStyle).
+    void setStyle(double textPixels, double lineWidth);
     /// Hands every chart's queued changes to its widget now, so that a synchronous
     /// paint right after draws them (the window's timed frames).
     void flushChanges();

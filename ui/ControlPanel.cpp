@@ -201,7 +201,15 @@ void ControlPanel::refresh() {
 
 void ControlPanel::showSectionsOf(ControllerKind k) {
     const ControllerEntry& law = controllerEntry(k);
-    for (const SectionBox& s : sections_) s.box->setVisible(relevant(law, s.name, s.fuzzyModel));
+    for (const SectionBox& s : sections_) {
+        const bool gains = s.name == "controller" || (isGainSection(s.name) && !s.fuzzyModel);
+        s.box->setVisible(relevant(law, s.name, s.fuzzyModel) && (gains || !gainsOnly_));
+    }
+}
+
+void ControlPanel::setGainsOnly(bool on) {
+    gainsOnly_ = on;
+    showSectionsOf(scenario_.control.controller.kind);
 }
 
 void ControlPanel::setScenario(const Scenario& s) {

@@ -37,6 +37,10 @@ class ControlPanel : public QWidget {
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
     /// The settings that wait for a reset were applied: clears the note.
     void resetApplied();
+    /// On: only the controller's section and the running law's gains show
+    /// (presentation mode); off: every section that applies.
+    void setGainsOnly(bool on);
+    [[nodiscard]] bool gainsOnly() const { return gainsOnly_; }
     /// The message shown after a refused value, or "" when the last change was accepted.
     [[nodiscard]] QString refusal() const;
 
@@ -87,6 +91,7 @@ class ControlPanel : public QWidget {
     QLabel* message_ = nullptr;
     QLabel* resetNote_ = nullptr;
     QVBoxLayout* layout_ = nullptr;
+    bool gainsOnly_ = false;
 };
 
 }  // namespace sa::ui

@@ -10,6 +10,7 @@
 
 #include "Export.h"
 #include "MainWindow.h"
+#include "Presentation.h"
 #include "Profiling.h"
 
 #ifndef SLIDINGARM_VERSION
@@ -53,6 +54,7 @@ void describeOptions(QCommandLineParser& args) {
          "COUNT"},
         {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
         {"fresh", "Ignore the settings and layout saved last time."},
+        {"presentation", "Open in presentation mode (F11): full screen, larger text."},
     });
 }
 
@@ -120,6 +122,7 @@ int guiMain(int argc, char** argv) {
         }
     }
     window.show();
+    if (args.isSet("presentation")) window.presentation().setPresenting(true);
 
     const QString shot = args.value("screenshot");
     const bool quit = args.isSet("quit");

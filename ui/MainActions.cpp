@@ -19,6 +19,7 @@
 #include "ControlPanel.h"
 #include "Export.h"
 #include "MainWindow.h"
+#include "Presentation.h"
 #include "io/ScenarioIo.h"
 
 #ifndef SLIDINGARM_VERSION
@@ -34,6 +35,8 @@ bool MainActions::offersSpeed(double factor) {
 MainActions::MainActions(MainWindow& w) : QObject(&w), w_(w) {
     buildMenus();
     buildToolbar();
+    presentation_ = new Presentation(w);
+    w_.menuBar()->insertMenu(help_->menuAction(), presentation_->menu());
     // A number field takes every plain key it is offered, Space included, ahead of
     // the window's shortcuts; this filter sees the keys first.
     qApp->installEventFilter(this);
@@ -80,9 +83,9 @@ void MainActions::buildMenus() {
     reset_ = sim->addAction(tr("&Reset"), QKeySequence(tr("Ctrl+R")), &w_, &MainWindow::reset);
     reset_->setObjectName("reset");
 
-    QMenu* help = w_.menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About slidingarm"), this, &MainActions::about);
-    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+    help_ = w_.menuBar()->addMenu(tr("&Help"));
+    help_->addAction(tr("&About slidingarm"), this, &MainActions::about);
+    help_->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }
 
 void MainActions::buildToolbar() {

@@ -8,15 +8,17 @@
 class QAction;
 class QComboBox;
 class QDoubleSpinBox;
+class QMenu;
 
 namespace sa::ui {
 
 class MainWindow;
+class Presentation;
 
-/// Builds the File, Simulation and Help menus and the simulation toolbar into a
-/// MainWindow, and acts on them through the window's public interface. Space
-/// (run/pause), Ctrl+. (step) and Ctrl+R (reset) work whatever has focus in the
-/// window, a number field included; Esc leaves a field.
+/// Builds the File, Simulation, View (Presentation) and Help menus and the simulation toolbar into
+/// a MainWindow, and acts on them through the window's public interface. Space (run/pause), Ctrl+.
+/// (step) and Ctrl+R (reset) work whatever has focus in the window, a number field included; Esc
+/// leaves a field.
 class MainActions : public QObject {
     Q_OBJECT
   public:
@@ -37,6 +39,8 @@ class MainActions : public QObject {
     void showRunnable(bool on);
     void showSpeed(double factor);
     void showTimeWindow(double seconds);
+    /// The View menu.
+    [[nodiscard]] Presentation& presentation() const { return *presentation_; }
 
   protected:
     bool eventFilter(QObject* watched, QEvent* e) override;
@@ -51,6 +55,8 @@ class MainActions : public QObject {
     void about();
 
     MainWindow& w_;
+    Presentation* presentation_ = nullptr;
+    QMenu* help_ = nullptr;
     QAction* run_ = nullptr;
     QAction* step_ = nullptr;
     QAction* reset_ = nullptr;

@@ -3,6 +3,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -14,6 +15,8 @@
 #include "ControlPanel.h"
 #include "FuzzyView.h"
 #include "MainActions.h"
+#include "Presentation.h"
+#include "ScreenFit.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
@@ -53,15 +56,28 @@ MainWindow::MainWindow(bool restoreSettings, QWidget* parent) : QMainWindow(pare
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
     markDirty();
-    resize(1600, 960);
-    resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
-                {400, 330}, Qt::Horizontal);
+    fitScreen();
     if (restoreSettings) restore();
 }
 
 // The thread ends (quit + wait) before the panels that its queued batches would reach.
 MainWindow::~MainWindow() {
     sim_.reset();
+}
+
+// Opens inside the screen's available area, in its logical pixels (so a scale factor
+// shrinks what fits); on a narrow screen the fuzzy model's dock is a tab of the settings.
+void MainWindow::fitScreen() {
+    auto* settings = findChild<QDockWidget*>("settingsDock");
+    auto* fuzzy = findChild<QDockWidget*>("fuzzyDock");
+    const QRect available = screen()->availableGeometry();
+    if (available.width() < kCompactWidth) {
+        tabifyDockWidget(settings, fuzzy);
+        settings->raise();
+    }
+    setGeometry(openingGeometry(available, {1600, 960}, minimumSizeHint()));
+    if (available.width() >= kCompactWidth)
+        resizeDocks({settings, fuzzy}, {400, 330}, Qt::Horizontal);
 }
 
 void MainWindow::buildPanels() {
@@ -78,7 +94,7 @@ void MainWindow::buildPanels() {
     auto* scroll = new QScrollArea;
     scroll->setWidget(controls_);
     scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(380);
+    scroll->setMinimumWidth(340);
     auto* controlDock = new QDockWidget(tr("Settings"), this);
     controlDock->setObjectName("settingsDock");
     controlDock->setWidget(scroll);
@@ -229,7 +245,12 @@ void MainWindow::updateStatus() {
                            .arg(metrics_[1].rmsError, 0, 'e', 3));
 }
 
+Presentation& MainWindow::presentation() const {
+    return actions_->presentation();
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+    presentation().setPresenting(false);  // the geometry saved is the window's, not full screen
     persist();
     setAutoRefresh(false);
     sim_.reset();  // stop the worker before the window goes
@@ -244,6 +265,7 @@ void MainWindow::restore() {
     bool ok = false;
     const double speed = s.value("view/speed").toDouble(&ok);
     if (ok && MainActions::offersSpeed(speed)) setSpeed(speed);
+    presentation().setTextScale(s.value("view/textScale", 1.0).toDouble());
 }
 
 void MainWindow::persist() {
@@ -253,6 +275,7 @@ void MainWindow::persist() {
     s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
     s.setValue("view/windowSeconds", windowSeconds_);
     s.setValue("view/speed", speed_);
+    s.setValue("view/textScale", presentation().textScale());
 }
 
 }  // namespace sa::ui

@@ -22,6 +22,7 @@ class ChartPanel;
 class ControlPanel;
 class FuzzyView;
 class MainActions;
+class Presentation;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -64,6 +65,9 @@ class MainWindow : public QMainWindow {
     [[nodiscard]] const RunHistory& history() const { return history_; }
     [[nodiscard]] ChartPanel& charts() const { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
+    [[nodiscard]] ArmView& arm() const { return *arm_; }
+    /// The View menu's state: presentation mode and text size.
+    [[nodiscard]] Presentation& presentation() const;
     /// The settings the loop reported with its latest batch.
     [[nodiscard]] const Scenario& applied() const { return applied_; }
     [[nodiscard]] double simTime() const { return simTime_; }
@@ -82,6 +86,7 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildPanels();
+    void fitScreen();
     void take(const SampleBatch& b);
     void post(const Scenario& s);
     void updateStatus();

@@ -7,6 +7,7 @@
 #include <QList>
 #include <QPointF>
 #include <QString>
+#include <QStringList>
 #include <memory>
 #include <span>
 
@@ -37,6 +38,11 @@ class Plot {
     /// curve's geometry is computed once per frame rather than once per change.
     virtual void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
                           bool niceX = false) = 0;
+    /// Text of titles, legend and tick labels, px, and the curves' pen width, px
+    /// (wider than 1 px costs frame time: presentation mode).
+    virtual void setStyle(double textPixels, double lineWidth) = 0;
+    /// The tick labels of the x (or y) axis, in increasing order.
+    [[nodiscard]] virtual QStringList tickLabels(bool x) const = 0;
     /// The axes' ranges as shown (after rounding).
     [[nodiscard]] virtual AxisRanges ranges() const = 0;
     /// Hands the chart's queued changes (layout, scene updates) to its widget now,

@@ -6,46 +6,44 @@
 //   labels out again (one rich-text layout per label);
 // - a pen wider than 1 px is stroked as a polygon (joins, atan2) at every paint,
 //   where a 1 px pen takes the raster engine's fast line drawer.
+//
+// The ticks are the project's own (NiceTicks.h), shown through QCategoryAxis with
+// each label on its value: QValueAxis sums its tick interval from the axis' end and
+// prints the noise (-2.77556e-17 for zero), and it puts more labels on a narrow axis
+// than fit there, so Qt Charts elides them (-0.…).
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QCoreApplication>
+#include <QFontMetricsF>
+#include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QLineSeries>
 #include <QPen>
-#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "NiceTicks.h"
 #include "Plot.h"
 
 namespace sa::ui {
 
 namespace {
 
-// 1, 2, 2.5 or 5 × 10^k: the smallest such number not below x (x > 0).
-double niceStep(double x) {
-    const double z = std::pow(10.0, std::floor(std::log10(x)));
-    for (double m : {1.0, 2.0, 2.5, 5.0})
-        if (x <= m * z * (1 + 1e-9)) return m * z;
-    return 10.0 * z;
-}
-
-// Tick-friendly axis for data in [lo, hi]: ticks every `step` (about four
-// intervals over the data), ends rounded out to half steps.
-struct NiceAxis {
-    double min, max, step;
-};
-NiceAxis niceAxis(double lo, double hi) {
-    if (!(hi > lo)) hi = lo + 1.0;
-    const double step = niceStep((hi - lo) / 4.0);
-    const double half = step / 2.0;
-    return {std::floor(lo / half) * half, std::ceil(hi / half) * half, step};
-}
-
+// Qt Charts gives each label an equal share of its axis, less this padding on
+// either side (ChartAxisElement::labelPadding), and elides what does not fit; a few
+// px more cover its text items' margins.
+constexpr double kLabelPadding = 4.0;
+constexpr double kLabelSlack = 3.0;
+// A chart's least height in lines of its label font (measured: 170 px keeps the x
+// axis' labels whole at 12 px, 160 px elides them).
+constexpr double kMinimumLines = 13.0;
 // Pen width of the live curves: 1 px keeps the raster engine's fast line drawer
 // (1.5 px measured ~1.5 ms more per frame, stroked as polygons).
 constexpr double kPenWidth = 1.0;
+
+using Axis = QCategoryAxis;
 
 class QtChartsPlot final : public Plot {
   public:
@@ -55,26 +53,33 @@ class QtChartsPlot final : public Plot {
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
         chart_->legend()->setAlignment(Qt::AlignTop);
-        chart_->setMargins(QMargins(4, 4, 4, 4));
-        x_ = new QValueAxis;
-        y_ = new QValueAxis;
-        x_->setTitleText(xLabel);
-        y_->setTitleText(yLabel);
-        for (QValueAxis* a : {x_, y_}) {
-            a->setLabelFormat("%g");
-            // Ticks at multiples of a round step, wherever the range ends: a scrolling
-            // window keeps its labels (5, 7.5, 10, ...) instead of 5.0137, 7.5137, ...
-            a->setTickType(QValueAxis::TicksDynamic);
-            a->setTickAnchor(0.0);
-            a->setTickInterval(0.25);  // for the default range [0, 1]
+        // The frame around the chart's background: room the axes' labels need more.
+        chart_->layout()->setContentsMargins(0, 0, 0, 0);
+        chart_->setBackgroundRoundness(0);
+        x_.axis = new Axis;
+        y_.axis = new Axis;
+        x_.horizontal = true;
+        x_.axis->setTitleText(xLabel);
+        y_.axis->setTitleText(yLabel);
+        for (Axis* a : {x_.axis, y_.axis}) {
+            a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+            a->setRange(0.0, 1.0);
         }
-        chart_->addAxis(x_, Qt::AlignBottom);
-        chart_->addAxis(y_, Qt::AlignLeft);
+        chart_->addAxis(x_.axis, Qt::AlignBottom);
+        chart_->addAxis(y_.axis, Qt::AlignLeft);
+        // A label's share of the axis changes with the plot area (a resize, the other
+        // axis' labels growing): the ticks are chosen again then.
+        QObject::connect(chart_, &QChart::plotAreaChanged, chart_, [this] {
+            fit(x_);
+            fit(y_);
+        });
+        fit(x_);
+        fit(y_);
         // Antialiased 1 px lines take the raster engine's fast (cosmetic) path too:
         // measured ~1-3 ms more per frame than aliased ones, for smooth curves. (At
         // 1.5 px antialiasing cost several times more.)
         view_->setRenderHint(QPainter::Antialiasing, true);
-        view_->setMinimumSize(240, 160);
+        setStyle(QFontInfo(view_->font()).pixelSize(), kPenWidth);
     }
 
     int addSeries(const QString& name, const QColor& color, bool dashed) override {
@@ -84,24 +89,51 @@ class QtChartsPlot final : public Plot {
         pen.setWidthF(kPenWidth);
         if (dashed) pen.setStyle(Qt::DashLine);
         s->setPen(pen);
+        pens_.push_back(pen);
         s->setUseOpenGL(false);  // raster: offscreen runs and grabs need it (docs/model.md §5)
         chart_->addSeries(s);
-        s->attachAxis(x_);
-        s->attachAxis(y_);
+        s->attachAxis(x_.axis);
+        s->attachAxis(y_.axis);
         series_.push_back(s);
         return static_cast<int>(series_.size()) - 1;
     }
 
     void setPoints(int i, const QList<QPointF>& points) override { series_.at(i)->replace(points); }
 
-    void setXRange(double min, double max, bool nice) override {
-        if (nice) {
-            applyNice(*x_, min, max);
-        } else {
-            setAxis(*x_, min, max, niceStep(std::max(max - min, 1e-12) / 4.0));
+    void setXRange(double min, double max, bool nice) override { setAxis(x_, min, max, nice); }
+    void setYRange(double min, double max) override { setAxis(y_, min, max, true); }
+
+    void setStyle(double textPixels, double lineWidth) override {
+        QFont label = chart_->titleFont();
+        label.setBold(false);
+        label.setPixelSize(std::max(1, qRound(textPixels)));
+        QFont title = label;
+        title.setBold(true);
+        title.setPixelSize(std::max(1, qRound(textPixels * 1.15)));
+        chart_->setTitleFont(title);
+        chart_->legend()->setFont(label);
+        for (Axis* a : {x_.axis, y_.axis}) {
+            a->setLabelsFont(label);
+            a->setTitleFont(label);
         }
+        for (std::size_t i = 0; i < series_.size(); ++i) {
+            QPen pen = pens_[i];
+            pen.setWidthF(lineWidth);
+            series_[i]->setPen(pen);
+        }
+        // The x axis' last label is centred on the plot's right end: room for its half.
+        const int m = qRound(textPixels / 3);
+        chart_->setMargins(QMargins(m, m, qRound(textPixels * 1.4), m));
+        // Title, legend, the x axis' labels and title and a plot area in between: below
+        // this height Qt Charts elides the x axis' labels.
+        const QFontMetricsF fm(label);
+        view_->setMinimumSize(240, int(std::ceil(kMinimumLines * fm.height())));
+        fit(x_);
+        fit(y_);
     }
-    void setYRange(double min, double max) override { applyNice(*y_, min, max); }
+    [[nodiscard]] QStringList tickLabels(bool x) const override {
+        return (x ? x_ : y_).axis->categoriesLabels();
+    }
 
     void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
                   bool niceX) override {
@@ -124,7 +156,7 @@ class QtChartsPlot final : public Plot {
     }
 
     [[nodiscard]] AxisRanges ranges() const override {
-        return {x_->min(), x_->max(), y_->min(), y_->max()};
+        return {x_.axis->min(), x_.axis->max(), y_.axis->min(), y_.axis->max()};
     }
     [[nodiscard]] int plotWidth() const override {
         const int w = qRound(chart_->plotArea().width());
@@ -137,27 +169,56 @@ class QtChartsPlot final : public Plot {
     [[nodiscard]] QWidget* widget() override { return view_; }
 
   private:
-    // Only what changed, each change being a relayout; a finer step after the range
-    // has narrowed and a coarser one before it widens, so no layout sees many ticks.
-    static void setAxis(QValueAxis& a, double min, double max, double step) {
-        const bool finer = step < a.tickInterval();
-        if (!finer && a.tickInterval() != step) a.setTickInterval(step);
-        if (a.min() != min || a.max() != max) a.setRange(min, max);
-        if (finer) a.setTickInterval(step);
+    // An axis and the data it was last given: its ends and ticks follow from both
+    // and from the room its labels have.
+    struct AxisState {
+        Axis* axis = nullptr;
+        bool horizontal = false;
+        bool roundEnds = false;  // free ends (a y axis, the phase plane's x)
+        double lo = 0.0, hi = 1.0;
+    };
+
+    void setAxis(AxisState& a, double min, double max, bool roundEnds) {
+        if (a.lo == min && a.hi == max && a.roundEnds == roundEnds) return;
+        a.lo = min, a.hi = max, a.roundEnds = roundEnds;
+        fit(a);
     }
-    // Rounds [min, max] to a tick-friendly axis. The rounded ends change only when
-    // the data crosses a half step, so most frames leave the axis as it is (each
-    // change lays it out again).
-    static void applyNice(QValueAxis& a, double min, double max) {
-        const NiceAxis n = niceAxis(min, max);
-        setAxis(a, n.min, n.max, n.step);
+
+    // The finest nice ticks whose labels each fit their share of the axis; only what
+    // changed is set, each change being a relayout. With rounded ends, they change
+    // only when the data crosses a half step, so most frames leave the axis alone.
+    void fit(AxisState& a) {
+        const QRectF area = chart_->plotArea();
+        double length = a.horizontal ? area.width() : area.height();
+        if (!(length > 0)) length = a.horizontal ? view_->width() : view_->height();
+        const QFontMetricsF fm(a.axis->labelsFont());
+        const AxisTicks t = fitTicks(a.lo, a.hi, a.roundEnds, [&](const Ticks& t) {
+            double need = fm.height();
+            if (a.horizontal)
+                for (double v : t.values)
+                    need = std::max(need, fm.horizontalAdvance(tickLabel(v, t.step)));
+            // Qt Charts shares the axis among the labels and one more point.
+            return length / double(t.values.size() + 1) >= need + 2 * kLabelPadding + kLabelSlack;
+        });
+        Axis& axis = *a.axis;
+        if (axis.min() != t.lo || axis.max() != t.hi) axis.setRange(t.lo, t.hi);
+        QStringList labels;
+        for (double v : t.ticks.values) labels << tickLabel(v, t.ticks.step);
+        if (labels == axis.categoriesLabels()) return;
+        for (const QString& l : axis.categoriesLabels()) axis.remove(l);
+        if (labels.isEmpty()) return;
+        // The first category starts a step before the first tick, outside the range,
+        // so no grid line is drawn there; each label sits on its category's end.
+        axis.setStartValue(t.ticks.values.front() - t.ticks.step);
+        for (qsizetype i = 0; i < labels.size(); ++i)
+            axis.append(labels[i], t.ticks.values[std::size_t(i)]);
     }
 
     QChart* chart_;  // owned by view_
     QChartView* view_;
-    QValueAxis* x_ = nullptr;
-    QValueAxis* y_ = nullptr;
+    AxisState x_, y_;
     std::vector<QLineSeries*> series_;
+    std::vector<QPen> pens_;  // as added, before setStyle()
 };
 
 }  // namespace

@@ -11,3 +11,13 @@ slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_chart_labels SOURCES test_chart_labels.cpp AxisLabels.h
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
+slidingarm_add_test(test_ui_nice_ticks SOURCES test_nice_ticks.cpp
+  LIBS slidingarm_ui LABELS ui)
+# The window on a 1280 × 720 screen, and on 1920 × 1080 at scale 1.5 (the same logical size).
+slidingarm_add_test(test_ui_window_fit SOURCES test_window_fit.cpp AxisLabels.h
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
+add_test(NAME test_ui_window_fit_scaled COMMAND test_ui_window_fit 1920x1080@1.5)
+set_tests_properties(test_ui_window_fit_scaled PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)

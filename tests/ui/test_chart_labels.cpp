@@ -1,0 +1,125 @@
+// The charts' tick labels as a reader sees them: nice numbers, zero printed "0",
+// none elided, at any chart size down to the smallest and for the default scenario.
+#include <QTest>
+#include <cmath>
+#include <vector>
+
+#include "AxisLabels.h"
+#include "ChartPanel.h"
+#include "io/ScenarioIo.h"
+#include "sim/Simulation.h"
+
+using sa::Sample;
+using sa::ui::ChartPanel;
+
+namespace {
+
+// 10 s at 1 kHz: every curve a sine of amplitude a (the phase plane ±a by ±5a).
+std::vector<Sample> sines(double a) {
+    std::vector<Sample> s(10'000);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        Sample& x = s[i];
+        x.t = i * 1e-3;
+        const double u = std::sin(2.0 * x.t), v = std::cos(3.0 * x.t);
+        x.q[0] = x.qd[0] = a * u, x.q[1] = x.qd[1] = a * v;
+        x.e[0] = a * u, x.e[1] = a * v;
+        x.tau[0] = a * u, x.tau[1] = a * v;
+        x.s[0] = a * u, x.s[1] = a * v;
+        x.de[0] = 5 * a * v, x.de[1] = -5 * a * u;
+    }
+    return s;
+}
+
+// Every axis of every chart of the panel; a failure names chart, axis and labels.
+void verifyAllAxes(ChartPanel& panel, const QString& what) {
+    QStringList wrong;
+    for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+        const sa::test::AxisLabels l =
+            sa::test::axisLabels(panel.plot(ChartPanel::Chart(c)).widget());
+        for (const auto& [axis, labels] : {std::pair{"x", l.x}, std::pair{"y", l.y}}) {
+            const QString w = sa::test::checkTicks(labels);
+            if (!w.isEmpty())
+                wrong << QString("%1 chart, %2 axis: %3")
+                             .arg(ChartPanel::stem(ChartPanel::Chart(c)), axis, w);
+        }
+    }
+    QVERIFY2(wrong.isEmpty(), qPrintable(what + ":\n  " + wrong.join("\n  ")));
+}
+
+// The offscreen platform says so for any top-level window; nothing else may warn.
+void showPanel(ChartPanel& panel) {
+    QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+    panel.setAttribute(Qt::WA_DontShowOnScreen);
+    panel.show();
+}
+
+void showAt(ChartPanel& panel, QSize size, const std::vector<Sample>& s) {
+    panel.resize(size);
+    QCoreApplication::processEvents();
+    const double t1 = s.empty() ? 1.0 : s.back().t;
+    panel.showSamples(s, std::max(0.0, t1 - 10.0), std::max(t1, 10.0));
+    QCoreApplication::processEvents();  // the layout a frame leaves to the event loop
+    panel.flushChanges();
+}
+
+}  // namespace
+
+class TestChartLabels : public QObject {
+    Q_OBJECT
+  private slots:
+    void init() { QTest::failOnWarning(QRegularExpression(".*")); }
+
+    // Symmetric data put zero on a tick, where summing the step from the axis' end
+    // used to print -2.77556e-17; narrow charts used to elide (-0.…).
+    void ticksAreNiceAtEverySize_data() {
+        QTest::addColumn<double>("amplitude");
+        QTest::addColumn<QSize>("size");
+        for (double a : {0.3, 0.15, 0.07, 0.03, 1e-3, 2.5, 40.0, 7e3})
+            for (QSize z : {QSize(1100, 800), QSize(554, 888), QSize(484, 480), QSize(484, 510),
+                            QSize(484, 540), QSize(484, 600)})
+                QTest::addRow("a=%g %dx%d", a, z.width(), z.height()) << a << z;
+    }
+    void ticksAreNiceAtEverySize() {
+        QFETCH(double, amplitude);
+        QFETCH(QSize, size);
+        ChartPanel panel;
+        showPanel(panel);
+        showAt(panel, size, sines(amplitude));
+        verifyAllAxes(panel,
+                      QString("±%1 at %2×%3").arg(amplitude).arg(size.width()).arg(size.height()));
+    }
+
+    // The window's smallest chart: each chart's minimum size.
+    void smallestChartElidesNothing() {
+        ChartPanel panel;
+        showPanel(panel);
+        for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+            QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
+            QVERIFY(w->minimumWidth() <= 240 && w->minimumHeight() <= 200);
+            w->setFixedSize(w->minimumSize());
+        }
+        showAt(panel, panel.minimumSizeHint(), sines(0.05));
+        verifyAllAxes(panel, "smallest charts, ±0.05");
+        showAt(panel, panel.minimumSizeHint(), sines(0.0123));
+        verifyAllAxes(panel, "smallest charts, ±0.0123");
+    }
+
+    // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.
+    void paperSineShowsZeroAsZero() {
+        sa::Simulation sim(sa::io::loadScenario(":paper-sine").scenario);
+        for (int i = 0; i < 5000; ++i) sim.step();
+        ChartPanel panel;
+        showPanel(panel);
+        const std::vector<Sample>& s = sim.recorder().samples();
+        for (QSize z : {QSize(960, 540), QSize(1100, 800)}) {
+            panel.resize(z);
+            QCoreApplication::processEvents();
+            panel.showSamples(s, 0.0, s.back().t);
+            QCoreApplication::processEvents();
+            verifyAllAxes(panel, QString(":paper-sine at %1×%2").arg(z.width()).arg(z.height()));
+        }
+    }
+};
+
+QTEST_MAIN(TestChartLabels)
+#include "test_chart_labels.moc"

@@ -1,0 +1,173 @@
+// The window on a small screen and on a scaled one, offscreen: it opens inside the
+// available area, its minimum fits there, and at 1280 × 720 no panel is clipped and
+// no chart label elided. The screen comes from the offscreen platform's config file:
+// the argument "1280x720" (default) or "1920x1080@1.5" (QT_SCALE_FACTOR 1.5, the
+// same 1280 × 720 logical pixels).
+#include <QApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QScreen>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cstring>
+#include <vector>
+
+#include "ArmView.h"
+#include "AxisLabels.h"
+#include "ChartPanel.h"
+#include "FuzzyView.h"
+#include "MainWindow.h"
+#include "ScreenFit.h"
+#include "io/ScenarioIo.h"
+#include "sim/Simulation.h"
+
+using namespace sa;
+using sa::ui::MainWindow;
+
+namespace {
+
+// Every chart, dock and view lies inside the window and has at least its minimum size.
+QString clipped(MainWindow& w) {
+    QStringList out;
+    std::vector<QWidget*> panels{&w.charts(), w.findChild<ui::ArmView*>(),
+                                 w.findChild<ui::FuzzyView*>()};
+    for (int c = 0; c < ui::ChartPanel::ChartCount; ++c)
+        panels.push_back(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) panels.push_back(d);
+    for (QWidget* p : panels) {
+        if (!p || !p->isVisible()) continue;
+        // A dock behind another's tab is moved out of sight on purpose.
+        QWidget* dock = p;
+        while (dock && !qobject_cast<QDockWidget*>(dock)) dock = dock->parentWidget();
+        if (dock && !w.tabifiedDockWidgets(static_cast<QDockWidget*>(dock)).isEmpty() &&
+            dock->visibleRegion().isEmpty())
+            continue;
+        const QRect r(p->mapTo(&w, QPoint(0, 0)), p->size());
+        const QString name =
+            p->objectName().isEmpty() ? p->metaObject()->className() : p->objectName();
+        if (!w.rect().contains(r))
+            out << QString("%1 at %2,%3 %4×%5 leaves the window")
+                       .arg(name)
+                       .arg(r.x())
+                       .arg(r.y())
+                       .arg(r.width())
+                       .arg(r.height());
+        if (p->width() < p->minimumSizeHint().width() ||
+            p->height() < p->minimumSizeHint().height() || p->width() < p->minimumWidth() ||
+            p->height() < p->minimumHeight())
+            out << QString("%1 squeezed to %2×%3").arg(name).arg(p->width()).arg(p->height());
+    }
+    return out.join("; ");
+}
+
+}  // namespace
+
+class TestWindowFit : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        QTest::failOnWarning(QRegularExpression(".*"));
+    }
+
+    void openingGeometryCases() {
+        const QRect hd(0, 0, 1920, 1080), small(0, 0, 1280, 720);
+        // Room enough: the preferred size, centred.
+        QCOMPARE(ui::openingGeometry(hd, {1600, 960}, {1000, 600}), QRect(160, 60, 1600, 960));
+        // 92 % of 1280 × 720 = 1177 × 662, centred: (51, 29).
+        QCOMPARE(ui::openingGeometry(small, {1600, 960}, {1000, 600}), QRect(51, 29, 1177, 662));
+        // Never below the minimum, the top left corner kept on the screen.
+        QCOMPARE(ui::openingGeometry(small, {1600, 960}, {1300, 700}), QRect(0, 10, 1300, 700));
+        // An available area below a top panel.
+        QCOMPARE(ui::openingGeometry(QRect(0, 32, 1280, 688), {800, 600}, {400, 300}),
+                 QRect(240, 76, 800, 600));
+    }
+
+    void opensInsideTheAvailableArea() {
+        MainWindow w(false);
+        // The offscreen platform says so for any top-level window; nothing else may warn.
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QRect avail = w.screen()->availableGeometry();
+        QCOMPARE(avail.size(), QSize(1280, 720));  // logical pixels, scaled or not
+        const QSize min = w.minimumSizeHint().expandedTo(w.minimumSize());
+        QVERIFY2(min.width() <= avail.width() && min.height() <= avail.height(),
+                 qPrintable(QString("minimum %1×%2").arg(min.width()).arg(min.height())));
+        QVERIFY2(avail.contains(w.frameGeometry()),
+                 qPrintable(QString("frame %1,%2 %3×%4")
+                                .arg(w.frameGeometry().x())
+                                .arg(w.frameGeometry().y())
+                                .arg(w.frameGeometry().width())
+                                .arg(w.frameGeometry().height())));
+        // Little room: the fuzzy model sits in a tab beside the settings.
+        auto* fuzzy = w.findChild<QDockWidget*>("fuzzyDock");
+        QVERIFY(fuzzy);
+        QCOMPARE(w.tabifiedDockWidgets(fuzzy).size(), 1);
+    }
+
+    void nothingClippedAtTheWholeScreen() {
+        MainWindow w(false);
+        // The offscreen platform says so for any top-level window; nothing else may warn.
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        sa::Simulation sim(sa::io::loadScenario(":paper-sine").scenario);
+        for (int i = 0; i < 3000; ++i) sim.step();
+        const std::vector<Sample>& s = sim.recorder().samples();
+        for (QSize size : {QSize(1280, 720), w.minimumSizeHint()}) {
+            w.resize(size);
+            QCoreApplication::processEvents();
+            w.charts().showSamples(s, 0.0, 10.0);
+            QCoreApplication::processEvents();
+            const QString wrong = clipped(w);
+            QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+            for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+                const auto l =
+                    sa::test::axisLabels(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
+                for (const QStringList& axis : {l.x, l.y}) {
+                    const QString bad = sa::test::checkTicks(axis);
+                    QVERIFY2(bad.isEmpty(),
+                             qPrintable(QString("%1 at %2×%3: %4")
+                                            .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)))
+                                            .arg(w.width())
+                                            .arg(w.height())
+                                            .arg(bad)));
+                }
+            }
+        }
+    }
+};
+
+int main(int argc, char** argv) {
+    // The screen: WxH[@scale], from the first argument (QTest takes the rest).
+    QByteArray spec = "1280x720";
+    std::vector<char*> args{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        if (i == 1 && std::strchr(argv[i], 'x') && argv[i][0] != '-')
+            spec = argv[i];
+        else
+            args.push_back(argv[i]);
+    }
+    const QList<QByteArray> parts = spec.split('@');
+    const QList<QByteArray> wh = parts[0].split('x');
+    QTemporaryDir dir;
+    const QString config = QDir(dir.path()).filePath("screen.json");
+    QFile f(config);
+    if (!f.open(QIODevice::WriteOnly)) return 2;
+    f.write(QString(R"({"screens": [{"name": "test", "x": 0, "y": 0, "width": %1, "height": %2}]})")
+                .arg(wh.value(0).toInt())
+                .arg(wh.value(1).toInt())
+                .toUtf8());
+    f.close();
+    qputenv("QT_QPA_PLATFORM", ("offscreen:configfile=" + config).toUtf8());
+    if (parts.size() > 1) qputenv("QT_SCALE_FACTOR", parts[1]);
+    qputenv("XDG_RUNTIME_DIR", dir.path().toUtf8());  // private (0700), as Qt wants it
+    int n = int(args.size());
+    QApplication app(n, args.data());
+    TestWindowFit t;
+    return QTest::qExec(&t, n, args.data());
+}
+
+#include "test_window_fit.moc"
