@@ -32,7 +32,7 @@ Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
     QAction* smaller =
         menu_->addAction(tr("&Smaller text"), this, [this] { setTextScale(scale_ / kTextStep); });
     smaller->setObjectName("smallerText");
-    smaller->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Minus), QKeySequence::ZoomOut});
+    smaller->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Minus));  // also QKeySequence::ZoomOut
     QAction* normal =
         menu_->addAction(tr("&Normal text size"), this, [this] { setTextScale(1.0); });
     normal->setObjectName("normalText");

@@ -21,3 +21,5 @@ slidingarm_add_test(test_ui_window_fit SOURCES test_window_fit.cpp AxisLabels.h
 add_test(NAME test_ui_window_fit_scaled COMMAND test_ui_window_fit 1920x1080@1.5)
 set_tests_properties(test_ui_window_fit_scaled PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)
+slidingarm_add_test(test_ui_presentation SOURCES test_presentation.cpp AxisLabels.h
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
