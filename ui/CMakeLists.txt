@@ -23,6 +23,7 @@ target_sources(slidingarm_ui PRIVATE
   Plot.h QtChartsPlot.cpp
   Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
+  RecentRms.cpp RecentRms.h
   RunHistory.cpp RunHistory.h
   SampleBatch.h
   ScreenFit.cpp ScreenFit.h

@@ -16,6 +16,7 @@
 #include "FuzzyView.h"
 #include "MainActions.h"
 #include "Presentation.h"
+#include "RecentRms.h"
 #include "ScreenFit.h"
 #include "io/ScenarioIo.h"
 
@@ -240,9 +241,16 @@ void MainWindow::updateStatus() {
         rtf = (pace_.back().second - pace_.front().second) /
               (pace_.back().first - pace_.front().first);
     rtfLabel_->setText(tr("real-time factor %1×").arg(rtf, 0, 'f', 2));
-    rmsLabel_->setText(tr("RMS e₁ = %1 rad, e₂ = %2 rad")
-                           .arg(metrics_[0].rmsError, 0, 'e', 3)
-                           .arg(metrics_[1].rmsError, 0, 'e', 3));
+    QString rms = tr("RMS since reset e₁ = %1 rad, e₂ = %2 rad")
+                      .arg(metrics_[0].rmsError, 0, 'e', 3)
+                      .arg(metrics_[1].rmsError, 0, 'e', 3);
+    // Over the charts' time window too, where a gain change shows within seconds.
+    if (const auto recent = recentRms(history_.samples(), windowSeconds_))
+        rms += tr("; last %1 s e₁ = %2, e₂ = %3")
+                   .arg(windowSeconds_)
+                   .arg((*recent)[0], 0, 'e', 3)
+                   .arg((*recent)[1], 0, 'e', 3);
+    rmsLabel_->setText(rms);
 }
 
 Presentation& MainWindow::presentation() const {

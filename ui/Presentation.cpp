@@ -71,6 +71,9 @@ void Presentation::setPresenting(bool on) {
         w_.showNormal();
     }
     apply();
+    // The settings' rows grew with the text: the dock grows with them.
+    if (auto* settings = w_.findChild<QDockWidget*>("settingsDock"); settings && on)
+        w_.resizeDocks({settings}, {settings->widget()->sizeHint().width()}, Qt::Horizontal);
 }
 
 void Presentation::setTextScale(double k) {

@@ -86,7 +86,7 @@ class QtChartsPlot final : public Plot {
         auto* s = new QLineSeries;
         s->setName(name);
         QPen pen(color);
-        pen.setWidthF(kPenWidth);
+        pen.setWidthF(lineWidth_);
         if (dashed) pen.setStyle(Qt::DashLine);
         s->setPen(pen);
         pens_.push_back(pen);
@@ -116,6 +116,7 @@ class QtChartsPlot final : public Plot {
             a->setLabelsFont(label);
             a->setTitleFont(label);
         }
+        lineWidth_ = lineWidth;
         for (std::size_t i = 0; i < series_.size(); ++i) {
             QPen pen = pens_[i];
             pen.setWidthF(lineWidth);
@@ -218,7 +219,8 @@ class QtChartsPlot final : public Plot {
     QChartView* view_;
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
-    std::vector<QPen> pens_;  // as added, before setStyle()
+    std::vector<QPen> pens_;  // as added: colour and dash
+    double lineWidth_ = kPenWidth;
 };
 
 }  // namespace

@@ -23,3 +23,5 @@ set_tests_properties(test_ui_window_fit_scaled PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)
 slidingarm_add_test(test_ui_presentation SOURCES test_presentation.cpp AxisLabels.h
   LIBS slidingarm_ui slidingarm_io LABELS ui)
+slidingarm_add_test(test_ui_recent_rms SOURCES test_recent_rms.cpp
+  LIBS slidingarm_ui LABELS ui)
