@@ -12,6 +12,7 @@
 #include "Export.h"
 #include "GuiOptions.h"
 #include "MainWindow.h"
+#include "Presentation.h"
 #include "Profiling.h"
 
 #ifndef SLIDINGARM_VERSION
@@ -70,7 +71,9 @@ int guiMain(int argc, char** argv) {
         fail(error);
         return 2;
     }
+    if (o.size.isValid()) window.resize(o.size.expandedTo(window.minimumSizeHint()));
     window.show();
+    if (o.presentation) window.presentation().setPresenting(true);
 
     const QString& shot = o.screenshot;
     const bool quit = o.quit;

@@ -1,5 +1,7 @@
 #include "GuiOptions.h"
 
+#include <QRegularExpression>
+
 #include <cmath>
 
 #include "io/OptionText.h"
@@ -58,6 +60,11 @@ void describeGuiOptions(QCommandLineParser& p) {
          "COUNT"},
         {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
         {"fresh", "Ignore the settings and layout saved last time, and keep them as they are."},
+        {"presentation", "Open in presentation mode (F11): full screen, larger text."},
+        {"size",
+         "The window's size, e.g. 1600x960 (offscreen, the screen is 800x600); "
+         "never below its minimum.",
+         "WxH"},
     });
 }
 
@@ -80,6 +87,20 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
     o.screenshot = p.value("screenshot");
     o.quit = p.isSet("quit");
     o.fresh = p.isSet("fresh");
+    o.presentation = p.isSet("presentation");
+    if (p.isSet("size")) {
+        static const QRegularExpression form(QStringLiteral("^([0-9]{1,5})x([0-9]{1,5})$"));
+        const QRegularExpressionMatch m = form.match(p.value("size"));
+        const int w = m.hasMatch() ? m.captured(1).toInt() : 0;
+        const int h = m.hasMatch() ? m.captured(2).toInt() : 0;
+        if (w < 320 || w > 7680 || h < 240 || h > 4320) {
+            *error = io::optionError("--size", p.value("size"),
+                                     "must be WIDTHxHEIGHT with 320 <= WIDTH <= 7680 and "
+                                     "240 <= HEIGHT <= 4320");
+            return std::nullopt;
+        }
+        o.size = QSize(w, h);
+    }
     double latency = 0.0;
     if (!readNumber(p, "run-for", runForRange(), o.runFor, error) ||
         !readNumber(p, "profile-frames", {.min = 0.0, .max = 3600.0, .minOpen = true},

@@ -4,6 +4,7 @@
 /// a wrong one is refused (exit 2, one line naming it) and a test needs no display.
 
 #include <QCommandLineParser>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 
@@ -22,6 +23,8 @@ struct GuiOptions {
     double timeWindow = 0.0;  ///< the charts' time window; 0 keeps the saved one
     bool quit = false;
     bool fresh = false;
+    bool presentation = false;  ///< open in presentation mode (F11)
+    QSize size;                 ///< --size: the window's size; invalid to fit the screen
 
     /// A scripted run (run-for, screenshot, quit, a profile) neither reads nor
     /// writes the saved settings, and neither does --fresh.

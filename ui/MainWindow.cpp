@@ -3,6 +3,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSplitter>
@@ -15,7 +16,10 @@
 #include "ControlPanel.h"
 #include "FuzzyView.h"
 #include "MainActions.h"
+#include "Presentation.h"
+#include "RecentRms.h"
 #include "SavedSettings.h"
+#include "ScreenFit.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
@@ -49,9 +53,7 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &MainWindow::refreshFrame);
     markDirty();
-    resize(1600, 960);
-    resizeDocks({findChild<QDockWidget*>("settingsDock"), findChild<QDockWidget*>("fuzzyDock")},
-                {400, 330}, Qt::Horizontal);
+    fitScreen();
     if (useSaved_) restore();
     if (!notice.isEmpty()) {
         std::fprintf(stderr, "slidingarm gui: %s\n", qPrintable(notice));
@@ -62,6 +64,21 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
 // The thread ends (quit + wait) before the panels that its queued batches would reach.
 MainWindow::~MainWindow() {
     sim_.reset();
+}
+
+// Opens inside the screen's available area, in its logical pixels (so a scale factor
+// shrinks what fits); on a narrow screen the fuzzy model's dock is a tab of the settings.
+void MainWindow::fitScreen() {
+    auto* settings = findChild<QDockWidget*>("settingsDock");
+    auto* fuzzy = findChild<QDockWidget*>("fuzzyDock");
+    const QRect available = screen()->availableGeometry();
+    if (available.width() < kCompactWidth) {
+        tabifyDockWidget(settings, fuzzy);
+        settings->raise();
+    }
+    setGeometry(openingGeometry(available, {1600, 960}, minimumSizeHint()));
+    if (available.width() >= kCompactWidth)
+        resizeDocks({settings, fuzzy}, {400, 330}, Qt::Horizontal);
 }
 
 void MainWindow::buildPanels() {
@@ -78,7 +95,7 @@ void MainWindow::buildPanels() {
     auto* scroll = new QScrollArea;
     scroll->setWidget(controls_);
     scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(380);
+    scroll->setMinimumWidth(340);
     auto* controlDock = new QDockWidget(tr("Settings"), this);
     controlDock->setObjectName("settingsDock");
     controlDock->setWidget(scroll);
@@ -224,12 +241,24 @@ void MainWindow::updateStatus() {
         rtf = (pace_.back().second - pace_.front().second) /
               (pace_.back().first - pace_.front().first);
     rtfLabel_->setText(tr("real-time factor %1×").arg(rtf, 0, 'f', 2));
-    rmsLabel_->setText(tr("RMS e₁ = %1 rad, e₂ = %2 rad")
-                           .arg(metrics_[0].rmsError, 0, 'e', 3)
-                           .arg(metrics_[1].rmsError, 0, 'e', 3));
+    QString rms = tr("RMS since reset e₁ = %1 rad, e₂ = %2 rad")
+                      .arg(metrics_[0].rmsError, 0, 'e', 3)
+                      .arg(metrics_[1].rmsError, 0, 'e', 3);
+    // Over the charts' time window too, where a gain change shows within seconds.
+    if (const auto recent = recentRms(history_.samples(), windowSeconds_))
+        rms += tr("; last %1 s e₁ = %2, e₂ = %3")
+                   .arg(windowSeconds_)
+                   .arg((*recent)[0], 0, 'e', 3)
+                   .arg((*recent)[1], 0, 'e', 3);
+    rmsLabel_->setText(rms);
+}
+
+Presentation& MainWindow::presentation() const {
+    return actions_->presentation();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    presentation().setPresenting(false);  // the geometry saved is the window's, not full screen
     if (useSaved_) persist();
     setAutoRefresh(false);
     sim_.reset();  // stop the worker before the window goes
@@ -244,6 +273,7 @@ void MainWindow::restore() {
     bool ok = false;
     const double speed = s.value("view/speed").toDouble(&ok);
     if (ok && MainActions::offersSpeed(speed)) setSpeed(speed);
+    presentation().setTextScale(s.value("view/textScale", 1.0).toDouble());
 }
 
 void MainWindow::persist() {
@@ -253,6 +283,7 @@ void MainWindow::persist() {
     s.setValue("scenario/last", io::scenarioToJson(controls_->scenario()));
     s.setValue("view/windowSeconds", windowSeconds_);
     s.setValue("view/speed", speed_);
+    s.setValue("view/textScale", presentation().textScale());
 }
 
 }  // namespace sa::ui

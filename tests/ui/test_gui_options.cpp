@@ -44,6 +44,12 @@ class TestGuiOptions : public QObject {
             << QStringList{"--scenario", ""} << "--scenario = \"\": must not be empty";
         QTest::newRow("spaced value")
             << QStringList{"--speed", " 20"} << "--speed = \" 20\": must be 0 or lie in [0.1, 10]";
+        QTest::newRow("size word") << QStringList{"--size", "big"}
+                                   << "--size = big: must be WIDTHxHEIGHT with 320 <= WIDTH <= "
+                                      "7680 and 240 <= HEIGHT <= 4320";
+        QTest::newRow("size too small") << QStringList{"--size", "100x100"}
+                                        << "--size = 100x100: must be WIDTHxHEIGHT with 320 <= "
+                                           "WIDTH <= 7680 and 240 <= HEIGHT <= 4320";
         QTest::newRow("unknown option")
             << QStringList{"--bogus"} << "Unknown option 'bogus'. (see slidingarm gui --help)";
         QTest::newRow("stray argument")
@@ -63,16 +69,17 @@ class TestGuiOptions : public QObject {
 
     void acceptedValuesReadBack() {
         QString error;
-        const std::optional<GuiOptions> o =
-            parseGuiOptions({"slidingarm", "--run-for", "86400", "--speed", "0", "--time-window",
-                             "0.5", "--profile-latency", "3", "--scenario", ":paper-sine"},
-                            &error);
+        const std::optional<GuiOptions> o = parseGuiOptions(
+            {"slidingarm", "--run-for", "86400", "--speed", "0", "--time-window", "0.5",
+             "--profile-latency", "3", "--scenario", ":paper-sine", "--size", "1600x960"},
+            &error);
         QVERIFY2(o, qPrintable(error));
         QCOMPARE(o->runFor, 86400.0);
         QCOMPARE(o->speed, 0.0);
         QCOMPARE(o->timeWindow, 0.5);
         QCOMPARE(o->latencyCount, 3);
         QCOMPARE(o->scenario, ":paper-sine");
+        QCOMPARE(o->size, QSize(1600, 960));
         QVERIFY(o->scripted());
         QVERIFY(!o->usesSavedSettings());
     }
