@@ -8,6 +8,9 @@ add_library(slidingarm_cli STATIC
   cli/PresetsCommand.cpp
   cli/RunCommand.cpp
   cli/SchemaCommand.cpp
+  cli/SweepCommand.cpp
+  cli/SweepMerge.cpp
+  cli/SweepPlanOptions.cpp
   # `slidingarm bench` (app/bench/, docs/performance.md)
   cli/BenchCommand.cpp
   bench/Benchmarks.cpp

@@ -16,6 +16,7 @@ target_sources(slidingarm_io PRIVATE
   ScenarioSchema.cpp
   StagedFiles.cpp
   StreamedFile.cpp
+  SweepCsv.cpp
   StrictJson.cpp
   TrajectoryCsv.cpp)
 

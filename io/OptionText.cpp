@@ -17,17 +17,18 @@ QString optionError(const QString& option, const QString& value, const QString& 
         .arg(option, QString::fromStdString(shownValue(value)), rule);
 }
 
-QString repeatedOrEmptyOption(const QCommandLineParser& p) {
+QString repeatedOrEmptyOption(const QCommandLineParser& p, const QStringList& repeatable) {
     QStringList seen;
     for (const QString& n : p.optionNames()) {
         const QString option = (n.size() == 1 ? QStringLiteral("-") : QStringLiteral("--")) + n;
         const QStringList values = p.values(n);
-        if (seen.contains(n))
+        if (seen.contains(n) && !repeatable.contains(n))
             return optionError(option, values.isEmpty() ? QString() : values.back(),
                                QStringLiteral("given more than once"));
         seen << n;
-        if (!values.isEmpty() && values.front().trimmed().isEmpty())
-            return optionError(option, values.front(), QStringLiteral("must not be empty"));
+        for (const QString& v : values)
+            if (v.trimmed().isEmpty())
+                return optionError(option, v, QStringLiteral("must not be empty"));
     }
     return {};
 }

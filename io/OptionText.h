@@ -18,7 +18,8 @@ std::string shownValue(const QString& value);
 QString optionError(const QString& option, const QString& value, const QString& rule);
 
 /// The first usage error of a parsed command line, or an empty string: an option
-/// given twice (which one counts would be a guess) or an option with an empty value.
-QString repeatedOrEmptyOption(const QCommandLineParser& p);
+/// given twice (which one counts would be a guess; except the `repeatable` ones, whose
+/// every value counts) or an option with an empty value.
+QString repeatedOrEmptyOption(const QCommandLineParser& p, const QStringList& repeatable = {});
 
 }  // namespace sa::io

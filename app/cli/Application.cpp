@@ -37,6 +37,7 @@ void printUsage(bool toStderr) {
         "  slidingarm [gui [options]]          the window\n"
         "  slidingarm run SCENARIO [options]   one run: trajectory.csv, metrics.json\n"
         "  slidingarm compare SCENARIO [opts]  every controller: a Table I-style table\n"
+        "  slidingarm sweep SCENARIO --vary F=A:B:N  robustness maps over a grid or draws\n"
         "  slidingarm bench [options]          speed figures on this machine (bench.json)\n"
         "  slidingarm presets                  the shipped scenarios (:name)\n"
         "  slidingarm schema                   the JSON Schema of scenario files\n"

@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QRegularExpression>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "cli/ExitCodes.h"
@@ -24,11 +25,32 @@ QString controllerList() {
     return QString::fromStdString(joinOptions(controllerNames()));
 }
 
+bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& kinds) {
+    const QString option = QStringLiteral("controllers");
+    kinds.assign(allControllers().begin(), allControllers().end());
+    if (!given(p, option) || p.value(option).trimmed() == QStringLiteral("all")) return true;
+    kinds.clear();
+    for (const QString& name : p.value(option).split(',')) {
+        ControllerKind k{};
+        if (!parseController(name.trimmed().toStdString(), k)) {
+            printError(
+                QStringLiteral("command line: ") +
+                optionError(QStringLiteral("--controllers"), p.value(option),
+                            QStringLiteral("unknown controller %1; one of %2, or all")
+                                .arg(QString::fromStdString(shownValue(name)), controllerList())));
+            return false;
+        }
+        if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
+    }
+    return true;
+}
+
 void printError(const QString& message) {
     std::fprintf(stderr, "slidingarm: %s\n", qPrintable(message));
 }
 
-std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name) {
+std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name,
+                               const QStringList& repeatable) {
     const QCommandLineOption help({QStringLiteral("h"), QStringLiteral("help")},
                                   QStringLiteral("Shows this help."));
     const QCommandLineOption version(QStringLiteral("version"),
@@ -40,7 +62,7 @@ std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, c
                        .arg(QString::fromUtf8(name), p.errorText()));
         return kExitBadInput;
     }
-    if (const QString error = io::repeatedOrEmptyOption(p); !error.isEmpty()) {
+    if (const QString error = io::repeatedOrEmptyOption(p, repeatable); !error.isEmpty()) {
         printError(QStringLiteral("%1: %2 (see slidingarm %1 --help)")
                        .arg(QString::fromUtf8(name), error));
         return kExitBadInput;

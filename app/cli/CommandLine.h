@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "io/OptionText.h"
 #include "io/ScenarioIo.h"
@@ -25,7 +26,9 @@ using io::shownValue;
 /// exit code, on a usage error prints it and returns kExitBadInput; nullopt to go on.
 /// Refused as usage errors: an option given twice (which one counts would be a guess),
 /// an option with an empty value, an empty positional argument.
-std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name);
+/// Options in `repeatable` may be given more than once.
+std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name,
+                               const QStringList& repeatable = {});
 
 /// The options --plant, --duration (and --controller when withController).
 void addScenarioOptions(QCommandLineParser& p, bool withController);
@@ -39,6 +42,10 @@ QString outputDirectory(const QCommandLineParser& p, const QString& spec);
 
 /// The registry's controller names, "nftsmc-t2, nftsmc, ...", for help and messages.
 QString controllerList();
+
+/// --controllers: a comma-separated list of registry names, or "all" (also the
+/// default); false after printing the refusal.
+bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& kinds);
 
 /// Prints a message to stderr, one line.
 void printError(const QString& message);

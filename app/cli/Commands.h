@@ -27,6 +27,7 @@ struct RunRequest {
 /// nullopt when the run would start. The command-line fuzzer drives this.
 std::optional<int> parseRun(const QStringList& args, RunRequest& out);
 int compareCommand(const QStringList& args);
+int sweepCommand(const QStringList& args);
 int presetsCommand(const QStringList& args);
 int schemaCommand(const QStringList& args);
 int benchCommand(const QStringList& args);

@@ -13,6 +13,7 @@
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
 #include "cli/MetricsJson.h"
+#include "io/CsvCell.h"
 #include "io/StagedFiles.h"
 #include "params/Number.h"
 #include "run/Interrupt.h"
@@ -41,15 +42,10 @@ std::string runNote(const RunResult& r) {
     return r.lateNote + "; " + r.settleNote;
 }
 
-// A CSV cell (RFC 4180): quoted when it holds a comma, a quote or a line break.
 std::string csvField(const std::string& text) {
-    if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"') out += '"';
-        out += c;
-    }
-    return out + '"';
+    std::string out;
+    io::appendCsvCell(out, text);
+    return out;
 }
 
 QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
@@ -155,26 +151,8 @@ int compareCommand(const QStringList& args) {
     }
     const QString spec = p.positionalArguments().front();
 
-    std::vector<ControllerKind> kinds(allControllers().begin(), allControllers().end());
-    if (p.isSet(QStringLiteral("controllers"))) {
-        kinds.clear();
-        for (const QString& name : p.value(QStringLiteral("controllers")).split(',')) {
-            ControllerKind k{};
-            if (!parseController(name.trimmed().toStdString(), k)) {
-                std::string names;
-                for (const ControllerKind known : allControllers())
-                    names += (names.empty() ? "" : ", ") + std::string(toString(known));
-                printError(QStringLiteral("command line: ") +
-                           optionError(QStringLiteral("--controllers"),
-                                       p.value(QStringLiteral("controllers")),
-                                       QStringLiteral("unknown controller %1; one of %2")
-                                           .arg(QString::fromStdString(shownValue(name)),
-                                                QString::fromStdString(names))));
-                return kExitBadInput;
-            }
-            if (std::find(kinds.begin(), kinds.end(), k) == kinds.end()) kinds.push_back(k);
-        }
-    }
+    std::vector<ControllerKind> kinds;
+    if (!readControllers(p, kinds)) return kExitBadInput;
     io::ScenarioFile file;
     try {
         file = loadWithOverrides(spec, p);

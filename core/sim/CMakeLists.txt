@@ -3,4 +3,5 @@ target_sources(slidingarm_core PRIVATE
   Metrics.cpp
   Reference.cpp
   Scenario.cpp
-  Simulation.cpp)
+  Simulation.cpp
+  FieldPath.cpp)

@@ -1,0 +1,293 @@
+// `slidingarm sweep SCENARIO --vary FIELD=FROM:TO:N ... | --monte-carlo N --spread ...`:
+// robustness maps, every listed controller at every point, metrics only.
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFile>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/CommandLine.h"
+#include "cli/Commands.h"
+#include "cli/ExitCodes.h"
+#include "cli/SweepPlanOptions.h"
+#include "io/JsonWriter.h"
+#include "io/ScenarioJson.h"
+#include "io/StagedFiles.h"
+#include "io/StreamedFile.h"
+#include "io/SweepCsv.h"
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
+
+namespace sa::cli {
+
+namespace {
+
+struct Tally {
+    std::size_t finished = 0, diverged = 0, refused = 0;
+};
+
+QByteArray sweepJson(const SweepPlan& plan, const QString& spec, RunRange range, std::size_t done,
+                     double wall, const std::map<ControllerKind, Tally>& tally) {
+    io::JsonWriter w;
+    w.beginObject();
+    w.key("slidingarm");
+    w.value(SLIDINGARM_VERSION);
+    w.key("source");
+    w.value(spec.toStdString());
+    w.key("controllers");
+    w.beginArray();
+    for (const ControllerKind k : plan.controllers) w.value(toString(k));
+    w.endArray();
+    if (plan.draws > 0) {
+        w.key("monteCarlo");
+        w.beginObject();
+        w.key("draws");
+        w.value(static_cast<double>(plan.draws));
+        w.key("seed");
+        w.value(std::to_string(plan.seed));  // a string: 64 bits do not fit a double
+        w.key("spreads");
+        w.beginArray();
+        for (const SweepSpread& s : plan.spreads) {
+            w.beginObject();
+            w.key("field");
+            w.value(s.field.path);
+            w.key("base");
+            w.value(s.field.get(plan.base));
+            w.key("halfWidth");
+            w.value(s.halfWidth);
+            w.endObject();
+        }
+        w.endArray();
+        w.endObject();
+    } else {
+        w.key("grid");
+        w.beginArray();
+        for (const SweepAxis& a : plan.grid) {
+            w.beginObject();
+            w.key("field");
+            w.value(a.field.path);
+            w.key("from");
+            w.value(a.from);
+            w.key("to");
+            w.value(a.to);
+            w.key("count");
+            w.value(static_cast<double>(a.count));
+            w.endObject();
+        }
+        w.endArray();
+    }
+    w.key("points");
+    w.value(static_cast<double>(plan.pointCount()));
+    w.key("runs");
+    w.value(static_cast<double>(plan.runCount()));
+    w.key("runsDone");
+    w.value(static_cast<double>(done));
+    w.key("firstRun");
+    w.value(static_cast<double>(range.begin));
+    w.key("endRun");
+    w.value(static_cast<double>(range.end));
+    w.key("wallSeconds");
+    w.value(wall);
+    w.key("status");
+    w.beginObject();
+    for (const auto& [k, t] : tally) {
+        w.key(toString(k));
+        w.beginObject();
+        w.key("finished");
+        w.value(static_cast<double>(t.finished));
+        w.key("diverged");
+        w.value(static_cast<double>(t.diverged));
+        w.key("refused");
+        w.value(static_cast<double>(t.refused));
+        w.endObject();
+    }
+    w.endObject();
+    w.key("scenario");
+    w.beginObject();
+    w.key("schema");
+    w.value(io::kSchemaVersion);
+    io::writeSections(w, plan.base);
+    w.endObject();
+    w.endObject();
+    return w.bytes();
+}
+
+// Points done of total, runs per second and the time left, on one terminal line.
+class Progress {
+  public:
+    Progress(std::size_t total, bool show) : total_(total), show_(show) {}
+    void update(std::size_t done) {
+        if (!show_) return;
+        const double s = seconds();
+        const double rate = s > 0 ? static_cast<double>(done) / s : 0.0;
+        const double left = rate > 0 ? static_cast<double>(total_ - done) / rate : 0.0;
+        std::fprintf(stderr, "\rsweep: %zu of %zu runs, %.0f runs/s, %.0f s left   ", done, total_,
+                     rate, left);
+        std::fflush(stderr);
+    }
+    void end() {
+        if (show_) std::fputs("\n", stderr);
+    }
+    [[nodiscard]] double seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+  private:
+    std::size_t total_;
+    bool show_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace
+
+int sweepMerge(const QCommandLineParser& p);
+
+int sweepCommand(const QStringList& args) {
+    QCommandLineParser p;
+    p.setApplicationDescription(
+        QStringLiteral("Runs every listed controller over a grid or random draws of scenario "
+                       "fields; writes DIR/sweep.csv (one row per run and joint) and "
+                       "DIR/sweep.json."));
+    p.addPositionalArgument(QStringLiteral("SCENARIO"),
+                            QStringLiteral("Scenario file, or :preset (see slidingarm presets)."));
+    p.addOption({QStringLiteral("out"),
+                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
+                 QStringLiteral("DIR")});
+    p.addOption(
+        {QStringLiteral("controllers"),
+         QStringLiteral("Comma-separated controllers, or all (default): %1.").arg(controllerList()),
+         QStringLiteral("a,b,...|all")});
+    p.addOption({QStringLiteral("jobs"), QStringLiteral("Threads (default 0: one per core)."),
+                 QStringLiteral("J")});
+    p.addOption({QStringLiteral("quiet"), QStringLiteral("No progress line on the terminal.")});
+    p.addOption({QStringLiteral("keep-partial"),
+                 QStringLiteral("When interrupted, writes what was done as DIR/sweep.partial.csv "
+                                "and .json; by default nothing.")});
+    p.addOption({QStringLiteral("merge"),
+                 QStringLiteral("Joins the sweep.csv of shard folders (the positional "
+                                "arguments) into DIR/sweep.csv, in run order.")});
+    addSweepPlanOptions(p);
+    addScenarioOptions(p, false);
+    if (const auto code =
+            parseOrExit(p, args, "sweep", {QStringLiteral("vary"), QStringLiteral("spread")}))
+        return *code;
+    if (p.isSet(QStringLiteral("merge"))) return sweepMerge(p);
+    if (p.positionalArguments().size() != 1) {
+        printError(QStringLiteral("sweep: expects one SCENARIO (see slidingarm sweep --help)"));
+        return kExitBadInput;
+    }
+    const QString spec = p.positionalArguments().front();
+
+    SweepPlan plan;
+    if (!readControllers(p, plan.controllers)) return kExitBadInput;
+    std::size_t jobs = 0;
+    if (p.isSet(QStringLiteral("jobs"))) {
+        bool ok = false;
+        const uint j = p.value(QStringLiteral("jobs")).toUInt(&ok);
+        if (!ok || j > 1024) {
+            printError(QStringLiteral("command line: ") +
+                       optionError("--jobs", p.value(QStringLiteral("jobs")),
+                                   "must be a whole number in [0, 1024]"));
+            return kExitBadInput;
+        }
+        jobs = j;
+    }
+    try {
+        plan.base = loadWithOverrides(spec, p).scenario;
+    } catch (const io::ScenarioError& e) {
+        printError(QString::fromStdString(e.what()));
+        return kExitBadInput;
+    }
+    QString error;
+    if (const auto refusal = readSweepPlan(p, plan)) {
+        printError(QStringLiteral("command line: ") + *refusal);
+        return kExitBadInput;
+    }
+    const auto range = readShard(p, plan, &error);
+    if (!range) {
+        printError(QStringLiteral("command line: ") + error);
+        return kExitBadInput;
+    }
+    const QString dir = outputDirectory(p, spec);
+
+    installInterruptHandlers();
+    std::printf("slidingarm sweep %s: %zu points x %zu controllers = %zu runs", qPrintable(spec),
+                plan.pointCount(), plan.controllers.size(), plan.runCount());
+    if (p.isSet(QStringLiteral("shard")))
+        std::printf(" (shard %s: runs %zu to %zu)", qPrintable(p.value(QStringLiteral("shard"))),
+                    range->begin, range->end);
+    std::printf(", %zu threads\n", threadCount(jobs, range->end - range->begin));
+    std::fflush(stdout);
+
+    io::StreamedFile csv(QDir(dir).filePath(QStringLiteral("sweep.csv")));
+    if (!csv.open(&error)) {
+        printError(error);
+        return kExitFailure;
+    }
+    csv.append(io::sweepCsvHeader(plan.variedPaths()));
+    std::map<ControllerKind, Tally> tally;
+    for (const ControllerKind k : plan.controllers) tally[k];
+    Progress progress(range->end - range->begin,
+                      ::isatty(STDERR_FILENO) && !p.isSet(QStringLiteral("quiet")));
+    std::size_t done = 0;
+    std::string rows;
+    done = runSweep(plan, range->begin, range->end, jobs, [&](std::span<const SweepRun> chunk) {
+        rows.clear();
+        for (const SweepRun& r : chunk) {
+            io::appendSweepRows(rows, r);
+            Tally& t = tally[r.controller];
+            if (!r.refusal.empty())
+                ++t.refused;
+            else if (r.result.status == RunStatus::Diverged)
+                ++t.diverged;
+            else
+                ++t.finished;
+        }
+        csv.append(rows);
+        done += chunk.size();
+        progress.update(done);
+    });
+    progress.end();
+    const double wall = progress.seconds();
+
+    const int signal = interruptSignal();
+    if (signal != 0 && !p.isSet(QStringLiteral("keep-partial"))) {
+        csv.discard();
+        printError(QStringLiteral("%1: interrupted by %2 after %3 of %4 runs; nothing written "
+                                  "(--keep-partial keeps what was done)")
+                       .arg(spec, QString::fromUtf8(signalName(signal)))
+                       .arg(done)
+                       .arg(range->end - range->begin));
+        return interruptedExitCode(signal);
+    }
+    const QString stem = signal != 0 ? QStringLiteral("sweep.partial") : QStringLiteral("sweep");
+    io::StagedFiles files;  // the .csv and the .json replace the old pair together
+    if (!csv.stageAs(files, QDir(dir).filePath(stem + ".csv"), &error) ||
+        !files.stage(QDir(dir).filePath(stem + ".json"),
+                     sweepJson(plan, spec, *range, done, wall, tally), &error) ||
+        !files.commit(&error)) {
+        printError(error);
+        return kExitFailure;
+    }
+    for (const auto& [k, t] : tally)
+        std::printf("  %-10s %zu finished, %zu diverged, %zu refused\n", toString(k).data(),
+                    t.finished, t.diverged, t.refused);
+    std::printf("%zu runs in %.2f s (%.0f runs/s); wrote %s.csv and %s.json\n", done, wall,
+                wall > 0 ? static_cast<double>(done) / wall : 0.0,
+                qPrintable(QDir(dir).filePath(stem)), qPrintable(QDir(dir).filePath(stem)));
+    if (signal != 0) {
+        printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.json")
+                       .arg(spec, QString::fromUtf8(signalName(signal)), stem));
+        return interruptedExitCode(signal);
+    }
+    return kExitOk;
+}
+
+}  // namespace sa::cli

@@ -1,0 +1,126 @@
+#include "run/Sweep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "run/Interrupt.h"
+#include "run/ParallelRunner.h"
+
+namespace sa {
+
+namespace {
+
+// SplitMix64 (Steele, Lea, Flood 2014): a counter-based generator, so the draws of a
+// point follow from (seed, point) without generating the points before it.
+std::uint64_t splitMix(std::uint64_t& state) {
+    std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+// Uniform in [0, 1) with 53 random bits.
+double unit(std::uint64_t& state) {
+    return static_cast<double>(splitMix(state) >> 11) * 0x1.0p-53;
+}
+
+}  // namespace
+
+double SweepAxis::value(std::size_t i) const {
+    if (count <= 1) return from;
+    if (i + 1 == count) return to;  // exactly TO, whatever the rounding of the steps
+    return from + (to - from) * static_cast<double>(i) / static_cast<double>(count - 1);
+}
+
+std::size_t SweepPlan::pointCount() const {
+    if (draws > 0) return draws;
+    if (grid.empty()) return 1;
+    std::size_t n = 1;
+    for (const SweepAxis& a : grid) n *= a.count;
+    return n;
+}
+
+std::vector<std::string> SweepPlan::variedPaths() const {
+    std::vector<std::string> paths;
+    if (draws > 0)
+        for (const SweepSpread& s : spreads) paths.push_back(s.field.path);
+    else
+        for (const SweepAxis& a : grid) paths.push_back(a.field.path);
+    return paths;
+}
+
+std::vector<double> SweepPlan::values(std::size_t point) const {
+    std::vector<double> v;
+    if (draws > 0) {
+        std::uint64_t state = seed;
+        splitMix(state);
+        state ^= point * 0xD1B54A32D192ED03ull;  // a stream per point
+        for (const SweepSpread& s : spreads) {
+            const double base = s.field.get(this->base);
+            v.push_back(base + s.halfWidth * (2.0 * unit(state) - 1.0));
+        }
+        return v;
+    }
+    v.resize(grid.size());
+    for (std::size_t k = grid.size(); k-- > 0;) {  // last axis fastest
+        v[k] = grid[k].value(point % grid[k].count);
+        point /= grid[k].count;
+    }
+    return v;
+}
+
+Scenario SweepPlan::scenarioOf(std::size_t run) const {
+    const std::size_t point = run / controllers.size();
+    Scenario s = base;
+    s.control.controller.kind = controllers[run % controllers.size()];
+    const std::vector<double> v = values(point);
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        const ScenarioField& f = draws > 0 ? spreads[k].field : grid[k].field;
+        f.set(s, f.info.integer ? std::round(v[k]) : v[k]);
+    }
+    return s;
+}
+
+std::size_t runSweep(const SweepPlan& plan, std::size_t begin, std::size_t end, std::size_t jobs,
+                     const std::function<void(std::span<const SweepRun>)>& onChunk,
+                     std::size_t chunk) {
+    std::vector<SweepRun> runs;
+    std::size_t done = begin;
+    while (done < end) {
+        const std::size_t n = std::min(chunk, end - done);
+        runs.assign(n, SweepRun{});
+        forEachParallel(n, jobs, [&](std::size_t i) {
+            SweepRun& r = runs[i];
+            r.run = done + i;
+            r.point = r.run / plan.controllers.size();
+            r.controller = plan.controllers[r.run % plan.controllers.size()];
+            r.values = plan.values(r.point);
+            const Scenario s = plan.scenarioOf(r.run);
+            try {
+                validate(s);
+            } catch (const ValidationError& e) {
+                r.refusal = e.what();
+                return;
+            }
+            if (interruptSignal() != 0) return;
+            r.result = simulate(s);
+            r.result.scenario = Scenario{};
+        });
+        if (interruptSignal() != 0) {
+            // Only whole chunks count: the runs of this one may be cut.
+            return done - begin;
+        }
+        onChunk(runs);
+        done += n;
+    }
+    return done - begin;
+}
+
+RunRange shardRange(std::size_t runs, std::size_t k, std::size_t n) {
+    const auto at = [&](std::size_t i) {
+        return runs / n * i + runs % n * i / n;  // floor(runs · i / n) without overflow
+    };
+    return {at(k - 1), at(k)};
+}
+
+}  // namespace sa

@@ -1,0 +1,50 @@
+#include "sim/FieldPath.h"
+
+#include <type_traits>
+
+namespace sa {
+
+namespace {
+
+std::string joined(std::string_view section, std::string_view name) {
+    std::string p(section);
+    p += '.';
+    p += name;
+    return p;
+}
+
+}  // namespace
+
+std::optional<ScenarioField> findScenarioField(std::string_view path, FieldLookup* kind) {
+    std::optional<ScenarioField> found;
+    FieldLookup what = FieldLookup::Unknown;
+    visitSections([&](auto section) {
+        using T = std::remove_cvref_t<decltype(section.in(std::declval<Scenario&>()))>;
+        for (const Field<T>& f : T::fields()) {
+            if (found || joined(section.name, f.info.name) != path) continue;
+            what = FieldLookup::Numeric;
+            found = ScenarioField{
+                .path = std::string(path),
+                .info = f.info,
+                .flag = f.isFlag(),
+                .get = [section, f](const Scenario& s) { return f.get(section.in(s)); },
+                .set = [section, f](Scenario& s, double v) { f.set(section.in(s), v); }};
+        }
+        for (const ChoiceField<T>& c : T::choices())
+            if (joined(section.name, c.name) == path) what = FieldLookup::Choice;
+    });
+    if (kind) *kind = what;
+    return found;
+}
+
+std::vector<std::string> scenarioFieldPaths() {
+    std::vector<std::string> paths;
+    visitSections([&](auto section) {
+        using T = std::remove_cvref_t<decltype(section.in(std::declval<Scenario&>()))>;
+        for (const Field<T>& f : T::fields())
+            if (!f.isFlag()) paths.push_back(joined(section.name, f.info.name));
+    });
+    return paths;
+}
+
+}  // namespace sa
