@@ -19,7 +19,7 @@ std::vector<QList<QPointF>> decimateMinMax(std::span<const Sample> samples,
         return out;
     }
     for (QList<QPointF>& o : out) o.reserve(2 * (columns + 1));
-    // One pass over the samples (168 B each) for every value: a 60 s window at
+    // One pass over the samples (184 B each) for every value: a 60 s window at
     // 1 kHz is 10 MB, read once per frame rather than once per curve.
     const double perSecond = columns / (t1 - t0);  // column k = floor(t * perSecond)
     std::vector<std::size_t> lo(m), hi(m);

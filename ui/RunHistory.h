@@ -10,7 +10,7 @@
 
 namespace sa::ui {
 
-/// Every sample since the last reset, up to a cap. A Sample is 168 bytes, so
+/// Every sample since the last reset, up to a cap. A Sample is 184 bytes, so
 /// the default cap of 120,000 samples (2 simulated minutes at 1 kHz) is about
 /// 20 MB: a run of any length keeps the window's memory bounded. Beyond the cap
 /// the oldest half is dropped, so the charts keep scrolling; truncated() then

@@ -10,5 +10,7 @@ target_sources(slidingarm_core PRIVATE
   Ntsmc.cpp
   ReachingLaw.cpp
   Smc.cpp
+  Sta.cpp
+  SuperTwisting.cpp
   SwitchingFunction.cpp
   Tsmc.cpp)

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "control/SuperTwisting.h"
 #include "params/Number.h"
 
 namespace sa {
@@ -28,7 +29,9 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
          [](ControllerChoice& c, std::string_view s) { return parseController(s, c.kind); }},
         {"switching",
          "the switching function in place of sign(S) of eq. (18): sign chatters, sat and tanh "
-         "trade a small residual error inside the boundary layer φ for a smooth torque",
+         "trade a small residual error inside the boundary layer φ for a smooth torque, fuzzy "
+         "is the three-rule type-1 fuzzy function N/Z/P → −1/0/+1 over the same layer "
+         "(Hamzaoui et al. 2004)",
          kSwitchingNames.names(), [](const ControllerChoice& c) { return toString(c.switching); },
          [](ControllerChoice& c, std::string_view s) { return parseSwitching(s, c.switching); }},
     }};
@@ -177,6 +180,117 @@ std::span<const Field<CtcParams>> CtcParams::fields() {
                                .doc = "velocity gain of ë = −k_d ė − k_p e"}),
     }};
     return table;
+}
+
+std::span<const Field<StaParams>> StaParams::fields() {
+    static const std::array<Field<StaParams>, 3> table{{
+        field<&StaParams::L>(
+            {.name = "L",
+             .symbol = "L",
+             .unit = "rad/s³",
+             .range = {.min = 0.0, .max = 1.0e5, .minOpen = true},
+             .doc = "bound on the derivative of the perturbation D of ṡ = u + D that the "
+                    "super-twisting gains are sized for: k₁ = c₁√L, k₂ = c₂L"}),
+        field<&StaParams::c1>(
+            {.name = "c1",
+             .symbol = "c₁",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "k₁ = c₁√L, the gain on |s|^½ sign(s); with c₂ it must pass the Lyapunov "
+                    "certificate of docs/model.md §6 (e.g. c₁ = c₂ = 3)"}),
+        field<&StaParams::c2>(
+            {.name = "c2",
+             .symbol = "c₂",
+             .range = {.min = 0.0, .max = 100.0, .minOpen = true},
+             .doc = "k₂ = c₂L, the rate of the integral v̇ = −k₂ sign(s); Levant's classic "
+                    "c₁ = 1.5, c₂ = 1.1 is not certified by the quadratic function used here"}),
+    }};
+    return table;
+}
+
+double StaParams::k1() const {
+    return c1 * std::sqrt(L);
+}
+
+double StaParams::k2() const {
+    return c2 * L;
+}
+
+void StaParams::check(std::string_view section) const {
+    const StaCertificate cert = staCertificate(k1(), k2(), L);
+    if (cert.gamma > 0.0) return;
+    const std::string name = qualified(section, "c2");
+    std::string msg = name;
+    msg += " = ";
+    msg += number(c2);
+    msg += " with c1 = ";
+    msg += number(c1);
+    msg += ": the super-twisting Lyapunov function does not certify finite time (its "
+           "derivative is not negative in every direction for |Ḋ| ≤ L); raise c1 or c2";
+    throw ValidationError(name, msg);
+}
+
+std::span<const Field<FsmcParams>> FsmcParams::fields() {
+    static const std::array<Field<FsmcParams>, 8> table{{
+        field<&FsmcParams::gammaF>(
+            {.name = "gammaF",
+             .symbol = "γ_f",
+             .range = {.min = 0.0, .max = 1.0e6},
+             .doc = "adaptation rate of the approximator f̂ = θ_fᵀξ: θ̇_f = γ_f s ξ (0 freezes it)"}),
+        field<&FsmcParams::gammaG>(
+            {.name = "gammaG",
+             .symbol = "γ_g",
+             .range = {.min = 0.0, .max = 1.0e6},
+             .doc = "adaptation rate of the input gain ĝ = θ_gᵀξ: θ̇_g = γ_g s ξ u (0 freezes it)"}),
+        field<&FsmcParams::gammaK>(
+            {.name = "gammaK",
+             .symbol = "γ_K",
+             .range = {.min = 0.0, .max = 1.0e6},
+             .doc = "adaptation rate of the switching gain: K̂̇ = γ_K s w(s/φ) (0 freezes it)"}),
+        field<&FsmcParams::fMax>({.name = "fMax",
+                                  .symbol = "M_f",
+                                  .unit = "rad/s²",
+                                  .range = {.min = 0.0, .max = 1.0e6, .minOpen = true},
+                                  .doc = "projection bound on every θ_f: |θ_f,j| ≤ M_f"}),
+        field<&FsmcParams::gMin>(
+            {.name = "gMin",
+             .symbol = "g_min",
+             .unit = "rad/(s²·N·m)",
+             .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
+             .doc = "projection bound θ_g,j ≥ g_min > 0, so ĝ never reaches 0 (u = …/ĝ)"}),
+        field<&FsmcParams::gMax>({.name = "gMax",
+                                  .symbol = "g_max",
+                                  .unit = "rad/(s²·N·m)",
+                                  .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
+                                  .doc = "projection bound θ_g,j ≤ g_max"}),
+        field<&FsmcParams::g0>(
+            {.name = "g0",
+             .symbol = "g₀",
+             .unit = "rad/(s²·N·m)",
+             .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
+             .doc = "initial θ_g,j (θ_f starts at 0, K̂ at 0): the only prior the model-free law "
+                    "has, a unit input gain; takes effect at the next reset",
+             .needsReset = true}),
+        field<&FsmcParams::kMax>({.name = "kMax",
+                                  .symbol = "K_max",
+                                  .unit = "rad/s²",
+                                  .range = {.min = 0.0, .max = 1.0e6},
+                                  .doc = "projection bound 0 ≤ K̂ ≤ K_max on the switching gain"}),
+    }};
+    return table;
+}
+
+void FsmcParams::check(std::string_view section) const {
+    if (gMin <= g0 && g0 <= gMax) return;
+    const std::string name = qualified(section, "g0");
+    std::string msg = name;
+    msg += " = ";
+    msg += number(g0);
+    msg += ": must lie in [gMin, gMax] = [";
+    msg += number(gMin);
+    msg += ", ";
+    msg += number(gMax);
+    msg += "]";
+    throw ValidationError(name, msg);
 }
 
 }  // namespace sa

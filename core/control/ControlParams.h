@@ -3,6 +3,7 @@
 /// Every controller gain, grouped by the term it belongs to. Controllers that
 /// share a term share its values, so a comparison is fair by construction.
 
+#include <cmath>
 #include <span>
 #include <string_view>
 
@@ -114,6 +115,46 @@ struct CtcParams {
     bool operator==(const CtcParams&) const = default;
 };
 
+/// The super-twisting law (Levant 1993) on the linear surface s = ė + λe:
+/// u = −k₁|s|^½ sign(s) + v, v̇ = −k₂ sign(s), with k₁ = c₁√L and k₂ = c₂L from the bound
+/// L on the derivative of the perturbation of ṡ (docs/model.md §6).
+struct StaParams {
+    double L = 10.0;   ///< bound on |Ḋ|, rad/s³
+    double c1 = 3.0;   ///< k₁ = c₁√L
+    double c2 = 3.0;   ///< k₂ = c₂L
+
+    static std::span<const Field<StaParams>> fields();
+    static std::span<const ChoiceField<StaParams>> choices() { return {}; }
+    /// The quadratic Lyapunov function of docs/model.md §6 must certify finite time.
+    void check(std::string_view section) const;
+
+    [[nodiscard]] double k1() const;  ///< c₁√L, (rad/s)^½/s
+    [[nodiscard]] double k2() const;  ///< c₂L, rad/s³
+
+    bool operator==(const StaParams&) const = default;
+};
+
+/// The adaptive, model-free fuzzy SMC (docs/model.md §7): per joint, ë = f + g u with
+/// f̂ = θ_fᵀξ(q), ĝ = θ_gᵀξ(q) on 25 fuzzy basis functions, adapted by Lyapunov laws with
+/// projection, and a fuzzy switching term with an adaptive gain K̂.
+struct FsmcParams {
+    double gammaF = 500.0;  ///< adaptation rate of θ_f, 1/s³ per (rad/s)
+    double gammaG = 0.5;    ///< adaptation rate of θ_g
+    double gammaK = 20.0;   ///< adaptation rate of K̂
+    double fMax = 50.0;     ///< projection bound |θ_f| ≤ fMax, rad/s²
+    double gMin = 0.2;      ///< projection bound θ_g ≥ gMin, rad/s² per N·m
+    double gMax = 5.0;      ///< projection bound θ_g ≤ gMax, rad/s² per N·m
+    double g0 = 1.0;        ///< initial θ_g (θ_f starts at 0, K̂ at 0), rad/s² per N·m
+    double kMax = 20.0;     ///< projection bound 0 ≤ K̂ ≤ kMax, rad/s²
+
+    static std::span<const Field<FsmcParams>> fields();
+    static std::span<const ChoiceField<FsmcParams>> choices() { return {}; }
+    /// gMin ≤ g0 ≤ gMax
+    void check(std::string_view section) const;
+
+    bool operator==(const FsmcParams&) const = default;
+};
+
 /// All gains of all controllers: the part of a scenario a controller reads, and
 /// what the window changes live.
 struct ControlParams {
@@ -124,6 +165,8 @@ struct ControlParams {
     TsmcParams tsmc;
     NtsmcParams ntsmc;
     CtcParams ctc;
+    StaParams sta;
+    FsmcParams fsmc;
 
     bool operator==(const ControlParams&) const = default;
 };

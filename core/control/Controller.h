@@ -26,17 +26,31 @@ struct ControlOutput {
     Vec2 sliding = Vec2::Zero();     ///< the sliding variable S per joint (eq. 9), or the law's own
 };
 
-/// State, reference and time in; torque out.
+/// State, reference and time in; torque out. A law with internal state (the integral of
+/// sta, the adaptive parameters of fsmc) keeps compute() a pure function of that state and
+/// changes it only in advance(), which the loop calls once per control step; reset() puts
+/// it back and setParams() keeps it (docs/model.md §6).
 class Controller {
   public:
     virtual ~Controller() = default;
     [[nodiscard]] virtual ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                                 double t) const = 0;
-    /// Returns internal state (an integral, a filter) to its value at t = 0; called when a
-    /// run resets. None of the shipped laws keeps any.
+    /// Moves the internal state over one control period dt, after compute() at the same
+    /// (x, r); `applied` is the torque that was held on the plant (after any limit).
+    /// Stateless laws do nothing.
+    virtual void advance(const ArmState& /*x*/, const ReferenceSample& /*r*/,
+                         const Vec2& /*applied*/, double /*dt*/) {}
+    /// Returns internal state to its value at t = 0; called when a run resets.
     virtual void reset() {}
-    /// Takes new gains at once (live tweaking); the caller validated them.
+    /// Per joint, the Euclidean norm of the internal state (|v| of sta, ‖θ‖ of fsmc);
+    /// zero for a stateless law.
+    [[nodiscard]] virtual Vec2 stateNorm() const { return Vec2::Zero(); }
+    /// Takes new gains at once (live tweaking); the caller validated them. Keeps the
+    /// internal state.
     virtual void setParams(const ControlParams& p) = 0;
+    /// Takes a new nominal model (the arm or the fuzzy model changed) and keeps the
+    /// internal state; a model-free law ignores it.
+    virtual void setModel(std::shared_ptr<const NominalModel> /*model*/) {}
     [[nodiscard]] virtual ControllerKind kind() const = 0;
 };
 

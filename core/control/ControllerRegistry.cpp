@@ -9,6 +9,7 @@
 #include "control/Nftsmc.h"
 #include "control/Ntsmc.h"
 #include "control/Smc.h"
+#include "control/Sta.h"
 #include "control/Tsmc.h"
 
 namespace sa {
@@ -39,8 +40,8 @@ constexpr std::array kControllers{
                     .make = &make<Nftsmc, K::Nftsmc>},
     ControllerEntry{.kind = K::Fsmc,
                     .name = "fsmc",
-                    .title = "Fuzzy SMC, linear surface (Hamzaoui et al. 2004)",
-                    .sections = {"reaching", "linear"},
+                    .title = "Adaptive fuzzy SMC, model-free (Hamzaoui et al. 2004)",
+                    .sections = {"reaching", "linear", "fsmc"},
                     .make = &make<Fsmc>},
     ControllerEntry{.kind = K::Tsmc,
                     .name = "tsmc",
@@ -57,6 +58,11 @@ constexpr std::array kControllers{
                     .title = "Classic SMC with a boundary layer (Slotine & Li)",
                     .sections = {"reaching", "linear"},
                     .make = &make<Smc>},
+    ControllerEntry{.kind = K::Sta,
+                    .name = "sta",
+                    .title = "Super-twisting algorithm (Levant 1993)",
+                    .sections = {"linear", "sta"},
+                    .make = &make<Sta>},
     ControllerEntry{.kind = K::Ctc,
                     .name = "ctc",
                     .title = "Computed torque with a PD loop",

@@ -20,10 +20,11 @@ struct ControlParams;
 enum class ControllerKind {
     NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
     Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
-    Fsmc,      ///< "fsmc": linear surface, fuzzy switching function (Hamzaoui et al. 2004)
+    Fsmc,      ///< "fsmc": adaptive model-free fuzzy SMC (Hamzaoui et al. 2004, paper's ref. [2])
     Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
     Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
     Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
+    Sta,       ///< "sta": super-twisting algorithm on a linear surface (Levant 1993)
     Ctc,       ///< "ctc": computed-torque PD
 };
 

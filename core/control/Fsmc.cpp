@@ -1,49 +1,115 @@
 #include "control/Fsmc.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#include "control/LinearSurfaceSmc.h"
+#include "control/SwitchingFunction.h"
 
 namespace sa {
 
 namespace {
 
-/// The aggregated output set at y for input 0 ≤ x ≤ 1: only Z (firing 1 − x) and
-/// P (firing x) fire, each output triangle clipped at its rule's firing.
-double aggregated(double x, double y) {
-    const double z = std::min(std::max(0.0, 1.0 - std::abs(y)), 1.0 - x);
-    const double p = std::min(std::max(0.0, 1.0 - std::abs(y - 1.0)), x);
-    return std::max(z, p);
+constexpr double kCentre0 = -2.0;  // rad, the first set's centre; spacing 1 rad
+constexpr double kSigma = 0.5;     // rad
+
+double dot(const Fsmc::Basis& a, const Fsmc::Basis& b) {
+    double v = 0.0;
+    for (int j = 0; j < Fsmc::kRules; ++j) v += a[j] * b[j];
+    return v;
 }
 
 }  // namespace
 
-double fuzzySwitching(double x) {
-    if (std::isnan(x)) return 0.0;
-    // The rule base is symmetric: compute for |x| and restore the sign.
-    const double a = std::min(std::abs(x), 1.0);  // P is shouldered: nothing changes beyond 1
-    // Every kink of the aggregated set: feet, peaks, clip corners and crossings of the
-    // sides. Between consecutive kinks the set is linear, so the integrals below are exact.
-    std::array<double, 10> kink{-1.0, -a, 0.0, a, 0.5, 1.0 - a, 1.0, 1.0 + a, 2.0 - a, 2.0};
-    std::sort(kink.begin(), kink.end());
-    double area = 0.0, moment = 0.0;
-    for (std::size_t i = 0; i + 1 < kink.size(); ++i) {
-        const double y0 = kink[i], y1 = kink[i + 1], h = y1 - y0;
-        if (h <= 0.0) continue;
-        const double m0 = aggregated(a, y0), m1 = aggregated(a, y1);
-        area += 0.5 * h * (m0 + m1);
-        // ∫ y μ(y) dy of a linear μ on [y0, y1]
-        moment += h / 6.0 * (2.0 * y0 * m0 + y0 * m1 + y1 * m0 + 2.0 * y1 * m1);
-    }
-    const double y = moment / area;  // area ≥ 1/2 for every a in [0, 1]: never 0
-    return x < 0.0 ? -y : y;
+Fsmc::Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel>) : params_(p) {
+    reset();
 }
 
-Fsmc::Fsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : LinearSurfaceSmc(ControllerKind::Fsmc, p, std::move(model)) {}
+Fsmc::Basis Fsmc::basis(const Vec2& q) {
+    std::array<std::array<double, kSetsPerAngle>, 2> mu{};
+    for (int a = 0; a < 2; ++a) {
+        for (int k = 0; k < kSetsPerAngle; ++k) {
+            const double z = (q(a) - (kCentre0 + k)) / kSigma;
+            mu[a][k] = std::exp(-0.5 * z * z);
+        }
+    }
+    Basis xi{};
+    double sum = 0.0;
+    for (int i = 0; i < kSetsPerAngle; ++i) {
+        for (int j = 0; j < kSetsPerAngle; ++j) {
+            xi[i * kSetsPerAngle + j] = mu[0][i] * mu[1][j];
+            sum += xi[i * kSetsPerAngle + j];
+        }
+    }
+    // Far outside every set all memberships underflow: fall back to the nearest corner
+    // rule rather than divide by zero.
+    if (!(sum > 0.0)) {
+        const auto nearest = [](double v) {
+            return std::clamp(static_cast<int>(std::lround(v - kCentre0)), 0, kSetsPerAngle - 1);
+        };
+        xi.fill(0.0);
+        xi[nearest(q(0)) * kSetsPerAngle + nearest(q(1))] = 1.0;
+        return xi;
+    }
+    for (double& v : xi) v /= sum;
+    return xi;
+}
 
-double Fsmc::switchingTerm(double s, double layer) const {
-    return fuzzySwitching(s / layer);
+ControlOutput Fsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
+    const ControlParams& p = params_;
+    const double lambda = p.linear.lambda;
+    const double layer = LinearSurfaceSmc::layerWidth(p);  // λφ, the same layer as smc's
+    const Basis xi = basis(x.q);
+    ControlOutput out;
+    for (int i = 0; i < 2; ++i) {
+        const double de = x.dq(i) - r.dq(i);
+        const double s = de + lambda * (x.q(i) - r.q(i));
+        const Joint& jp = joints_[static_cast<std::size_t>(i)];
+        const double f = dot(jp.thetaF, xi);
+        const double g = std::max(dot(jp.thetaG, xi), p.fsmc.gMin);  // ≥ gMin by projection
+        const double w = fuzzySwitching(s / layer);
+        out.sliding(i) = s;
+        out.equivalent(i) = (r.ddq(i) - lambda * de - f) / g;
+        out.switching(i) = -(p.reaching.k01 * s + jp.k * w) / g;
+    }
+    out.torque = out.equivalent + out.switching;
+    return out;
+}
+
+void Fsmc::advance(const ArmState& x, const ReferenceSample& r, const Vec2& applied, double dt) {
+    const ControlParams& p = params_;
+    const FsmcParams& a = p.fsmc;
+    const double layer = LinearSurfaceSmc::layerWidth(p);
+    const Basis xi = basis(x.q);
+    for (int i = 0; i < 2; ++i) {
+        const double s = (x.dq(i) - r.dq(i)) + p.linear.lambda * (x.q(i) - r.q(i));
+        const double u = applied(i);
+        Joint& jp = joints_[static_cast<std::size_t>(i)];
+        // Explicit Euler on the Lyapunov laws, then the projection onto each box (for a
+        // box the projection is the clamp, and a step that leaves the box is cut back).
+        for (int j = 0; j < kRules; ++j) {
+            jp.thetaF[j] = std::clamp(jp.thetaF[j] + dt * a.gammaF * s * xi[j], -a.fMax, a.fMax);
+            jp.thetaG[j] = std::clamp(jp.thetaG[j] + dt * a.gammaG * s * xi[j] * u, a.gMin, a.gMax);
+        }
+        jp.k = std::clamp(jp.k + dt * a.gammaK * s * fuzzySwitching(s / layer), 0.0, a.kMax);
+    }
+}
+
+void Fsmc::reset() {
+    for (Joint& jp : joints_) {
+        jp.thetaF.fill(0.0);
+        jp.thetaG.fill(params_.fsmc.g0);
+        jp.k = 0.0;
+    }
+}
+
+Vec2 Fsmc::stateNorm() const {
+    Vec2 n;
+    for (int i = 0; i < 2; ++i) {
+        const Joint& jp = joints_[static_cast<std::size_t>(i)];
+        n(i) = std::sqrt(dot(jp.thetaF, jp.thetaF) + dot(jp.thetaG, jp.thetaG) + jp.k * jp.k);
+    }
+    return n;
 }
 
 }  // namespace sa

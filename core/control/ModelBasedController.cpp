@@ -11,4 +11,9 @@ ModelBasedController::ModelBasedController(ControllerKind kind, const ControlPar
     if (!model_) throw std::invalid_argument(std::string(toString(kind)) + ": no nominal model");
 }
 
+void ModelBasedController::setModel(std::shared_ptr<const NominalModel> model) {
+    if (!model) throw std::invalid_argument(std::string(toString(kind_)) + ": no nominal model");
+    model_ = std::move(model);
+}
+
 }  // namespace sa

@@ -14,6 +14,8 @@ namespace sa {
 class ModelBasedController : public Controller {
   public:
     void setParams(const ControlParams& p) override { params_ = p; }
+    /// Throws std::invalid_argument when there is no model.
+    void setModel(std::shared_ptr<const NominalModel> model) override;
     [[nodiscard]] ControllerKind kind() const override { return kind_; }
 
   protected:

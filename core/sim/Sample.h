@@ -18,6 +18,9 @@ struct Sample {
     std::array<double, 2> tauSw{};      ///< switching part Γs
     std::array<double, 2> s{};          ///< sliding variable
     std::array<double, 2> dist{};       ///< external disturbance Γ_ext, N·m
+    /// Norm of the controller's internal state per joint, as compute() saw it (|v| of
+    /// sta, ‖θ‖ of fsmc; 0 for a stateless law).
+    std::array<double, 2> stateNorm{};
 };
 
 }  // namespace sa

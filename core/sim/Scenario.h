@@ -105,6 +105,8 @@ constexpr void visitSections(Fn&& fn) {
     fn(Section<&S::control, &C::tsmc>{"tsmc", "Terminal surface (TSMC)"});
     fn(Section<&S::control, &C::ntsmc>{"ntsmc", "Nonsingular terminal surface (NTSMC)"});
     fn(Section<&S::control, &C::ctc>{"ctc", "Computed torque"});
+    fn(Section<&S::control, &C::sta>{"sta", "Super-twisting (STA)"});
+    fn(Section<&S::control, &C::fsmc>{"fsmc", "Adaptive fuzzy SMC (model-free)"});
 }
 
 /// Applies fn(sectionName, sectionStruct&) to every parameter struct of a scenario,

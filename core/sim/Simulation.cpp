@@ -83,12 +83,11 @@ ArmState Simulation::state() const {
     return plant_->state();
 }
 
-void Simulation::rebuildModelAndController() {
+void Simulation::rebuildModel() {
     if (usesFuzzyModel(active_.control.controller.kind))
         model_ = std::make_shared<FuzzyNominalModel>(active_.arm, active_.fuzzy);
     else
         model_ = std::make_shared<ExactNominalModel>(active_.arm);
-    controller_ = makeController(active_.control, model_);
 }
 
 void Simulation::reset() {
@@ -96,7 +95,8 @@ void Simulation::reset() {
     dt_ = 1.0 / active_.loop.rate;
     plant_ = makePlant(active_.plant, perturbed(active_.arm, active_.uncertainty));
     plant_->reset(initialState(active_));
-    rebuildModelAndController();
+    rebuildModel();
+    controller_ = makeController(active_.control, model_);
     controller_->reset();
     metrics_ = Metrics(active_.loop.settleWindow, active_.loop.settleTolerance);
     recorder_.clear();
@@ -124,16 +124,21 @@ void Simulation::setScenario(const Scenario& s) {
 
     const bool armChanged = next.arm != active_.arm;
     const bool plantArmChanged = armChanged || next.uncertainty != active_.uncertainty;
-    const bool modelChanged = armChanged || next.fuzzy != active_.fuzzy ||
-                              next.control.controller.kind != active_.control.controller.kind;
+    const bool kindChanged = next.control.controller.kind != active_.control.controller.kind;
+    const bool modelChanged = kindChanged || armChanged || next.fuzzy != active_.fuzzy;
 
     pending_ = s;
     active_ = next;
     if (plantArmChanged) plant_->setArm(perturbed(active_.arm, active_.uncertainty));
-    if (modelChanged)
-        rebuildModelAndController();
-    else
+    if (modelChanged) rebuildModel();
+    if (kindChanged) {
+        controller_ = makeController(active_.control, model_);  // a new law starts afresh
+    } else {
+        // The same law keeps its internal state (integral, adaptive parameters): only a
+        // field whose table says needsReset waits for reset(), and keepResetOnly held it.
+        if (modelChanged) controller_->setModel(model_);
         controller_->setParams(active_.control);
+    }
 }
 
 const Sample& Simulation::step() {
@@ -142,9 +147,11 @@ const Sample& Simulation::step() {
     const ArmState x = plant_->state();
     const ReferenceSample r = evaluateReference(active_.reference, t_, startPose(active_));
     const ControlOutput out = controller_->compute(x, r, t_);
+    const Vec2 stateNorm = controller_->stateNorm();
     Vec2 tau = out.torque;
     const double limit = active_.loop.torqueLimit;
     if (limit > 0.0) tau = tau.cwiseMax(-limit).cwiseMin(limit);
+    controller_->advance(x, r, tau, dt_);  // once per control step, with the held torque
     const Vec2 d = disturbance(active_.disturbance, t_);
 
     // Zero-order hold: τ + Γ_ext(t) acts on the plant for the whole control period.
@@ -159,6 +166,7 @@ const Sample& Simulation::step() {
         smp.tauSw[j] = out.switching[j];
         smp.s[j] = out.sliding[j];
         smp.dist[j] = d[j];
+        smp.stateNorm[j] = stateNorm[j];
     }
     recorder_.add(smp);
     metrics_.add(smp, dt_);

@@ -29,7 +29,8 @@ class Simulation {
     void reset();
 
     /// Takes a new scenario. Gains, switching, disturbance, reference, uncertainty,
-    /// torque limit and the fuzzy model act from the next step; plant kind, substeps,
+    /// torque limit and the fuzzy model act from the next step, and the controller keeps
+    /// its internal state unless the law itself changes; plant kind, substeps,
     /// initial state and rate wait for reset(). Throws ValidationError and keeps the
     /// old settings when s is invalid.
     void setScenario(const Scenario& s);
@@ -59,7 +60,7 @@ class Simulation {
     [[nodiscard]] const Sample& lastSample() const { return last_; }
 
   private:
-    void rebuildModelAndController();
+    void rebuildModel();
 
     Scenario active_;   // what the loop runs now
     Scenario pending_;  // latest settings; reset-only fields move to active_ at reset()

@@ -3,12 +3,14 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 #include <memory>
 
 #include "ClosedLoop.h"
 #include "Tolerance.h"
 #include "control/ComputedTorque.h"
 #include "control/Fsmc.h"
+#include "control/LinearSurfaceSmc.h"
 #include "control/Nftsmc.h"
 #include "control/Ntsmc.h"
 #include "control/Smc.h"
@@ -56,6 +58,24 @@ sa::Vec2 reaching(const sa::ReachingParams& r, const sa::Vec2& S, const sa::Vec2
                   const sa::ArmState& x) {
     const double K = r.k02 + r.a0 + r.a1 * x.q.norm() + r.a2 * x.dq.squaredNorm();
     return r.k01 * S + K * w;
+}
+
+/// The fsmc law as it shipped before fsmc became the adaptive model-free law: the
+/// linear-surface law on the nominal model with the three-rule fuzzy switching function
+/// hard-wired. Kept here as the reference that smc with switching "fuzzy" must reproduce.
+class LegacyFsmc final : public sa::LinearSurfaceSmc {
+  public:
+    LegacyFsmc(const sa::ControlParams& p, std::shared_ptr<const sa::NominalModel> m)
+        : LinearSurfaceSmc(sa::ControllerKind::Smc, p, std::move(m)) {}
+
+  private:
+    [[nodiscard]] double switchingTerm(double s, double layer) const override {
+        return sa::fuzzySwitching(s / layer);
+    }
+};
+
+bool sameBits(const sa::Vec2& a, const sa::Vec2& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * 2) == 0;
 }
 
 }  // namespace
@@ -173,6 +193,51 @@ class TestControlLaws : public QObject {
             }
         }
         QVERIFY(std::abs(wSat(0) - wFuzzy(0)) > 1e-3);  // the two laws really differ
+    }
+    void smcWithFuzzySwitchingIsTheLegacyFsmc() {
+        // The paper's comparison (masses × 1.1, Γext, 20 s at 1 kHz), closed through RK4:
+        // at every step smc with switching "fuzzy" gives the legacy fsmc torque to the bit.
+        sa::ControlParams p;
+        p.controller.kind = sa::ControllerKind::Smc;
+        p.controller.switching = sa::SwitchingKind::Fuzzy;
+        const LegacyFsmc legacy(p, exactModel());
+        const auto smc = sa::makeController(p, exactModel());
+        sa::ArmParams plant;
+        plant.m1 *= 1.1;
+        plant.m2 *= 1.1;
+        const sa::ArmModel truth(plant);
+        sa::ArmState x{{0.2, 0.8}, {0.0, 0.0}};
+        const double dt = 1e-3;
+        long differing = 0;
+        for (long i = 0; i < 20000; ++i) {
+            const double t = i * dt;
+            const sa::ReferenceSample r = sa::test::paperSine(t);
+            const sa::ControlOutput a = legacy.compute(x, r, t);
+            const sa::ControlOutput b = smc->compute(x, r, t);
+            if (!sameBits(a.torque, b.torque) || !sameBits(a.sliding, b.sliding)) ++differing;
+            const sa::Vec2 tau = a.torque + sa::test::paperDisturbance(t);
+            // One RK4 step of the true arm under the held torque.
+            auto f = [&](const sa::ArmState& s) { return truth.acceleration(s, tau); };
+            const sa::Vec2 a1 = f(x);
+            const sa::ArmState x2{x.q + 0.5 * dt * x.dq, x.dq + 0.5 * dt * a1};
+            const sa::Vec2 a2 = f(x2);
+            const sa::ArmState x3{x.q + 0.5 * dt * x2.dq, x.dq + 0.5 * dt * a2};
+            const sa::Vec2 a3 = f(x3);
+            const sa::ArmState x4{x.q + dt * x3.dq, x.dq + dt * a3};
+            const sa::Vec2 a4 = f(x4);
+            x = {x.q + dt / 6 * (x.dq + 2 * x2.dq + 2 * x3.dq + x4.dq),
+                 x.dq + dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4)};
+        }
+        QCOMPARE(differing, 0L);
+        QVERIFY((x.q - sa::test::paperSine(20.0).q).norm() < 0.01);  // it did track
+        // And the choice matters: inside a wide layer sat gives another torque.
+        p.controller.boundaryLayer = 2.0;
+        const auto fuzzyWide = sa::makeController(p, exactModel());
+        p.controller.switching = sa::SwitchingKind::Saturation;
+        const auto satWide = sa::makeController(p, exactModel());
+        const sa::ReferenceSample r = sa::test::paperSine(kTime);
+        QVERIFY(!sameBits(satWide->compute(kState, r, kTime).torque,
+                          fuzzyWide->compute(kState, r, kTime).torque));
     }
     void tsmcReachesAsDesigned() {
         // ṡ = ë + bγ|e|^(γ−1) ė = −k01 s − K sw(s) wherever the cap is inactive.
