@@ -21,9 +21,8 @@ const char* trajectoryCsvHeader() {
 void appendCsvRow(std::string& out, const Sample& s) {
     constexpr NumberForm form = NumberForm::Shortest;  // the file's format: keep it
     appendNumber(out, s.t, form);
-    for (const auto* v :
-         {&s.q, &s.dq, &s.qd, &s.e, &s.tau, &s.s, &s.dqd, &s.de, &s.tauEq, &s.tauSw, &s.dist,
-          &s.stateNorm}) {
+    for (const auto* v : {&s.q, &s.dq, &s.qd, &s.e, &s.tau, &s.s, &s.dqd, &s.de, &s.tauEq, &s.tauSw,
+                          &s.dist, &s.stateNorm}) {
         out += ',';
         appendNumber(out, (*v)[0], form);
         out += ',';

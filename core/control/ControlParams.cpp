@@ -224,8 +224,9 @@ void StaParams::check(std::string_view section) const {
     msg += number(c2);
     msg += " with c1 = ";
     msg += number(c1);
-    msg += ": the super-twisting Lyapunov function does not certify finite time (its "
-           "derivative is not negative in every direction for |Ḋ| ≤ L); raise c1 or c2";
+    msg +=
+        ": the super-twisting Lyapunov function does not certify finite time (its "
+        "derivative is not negative in every direction for |Ḋ| ≤ L); raise c1 or c2";
     throw ValidationError(name, msg);
 }
 

@@ -119,9 +119,9 @@ struct CtcParams {
 /// u = −k₁|s|^½ sign(s) + v, v̇ = −k₂ sign(s), with k₁ = c₁√L and k₂ = c₂L from the bound
 /// L on the derivative of the perturbation of ṡ (docs/model.md §6).
 struct StaParams {
-    double L = 10.0;   ///< bound on |Ḋ|, rad/s³
-    double c1 = 3.0;   ///< k₁ = c₁√L
-    double c2 = 3.0;   ///< k₂ = c₂L
+    double L = 10.0;  ///< bound on |Ḋ|, rad/s³
+    double c1 = 3.0;  ///< k₁ = c₁√L
+    double c2 = 3.0;  ///< k₂ = c₂L
 
     static std::span<const Field<StaParams>> fields();
     static std::span<const ChoiceField<StaParams>> choices() { return {}; }

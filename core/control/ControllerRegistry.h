@@ -24,13 +24,14 @@ enum class ControllerKind {
     Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
     Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
     Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
-    Sta,       ///< "sta": super-twisting algorithm on a linear surface (Levant 1993)
     Ctc,       ///< "ctc": computed-torque PD
+    Sta,       ///< "sta": super-twisting algorithm on a linear surface (Levant 1993)
 };
 
 /// One control law as everything outside its own files sees it.
 struct ControllerEntry {
-    /// Builds the law on a nominal model; throws std::invalid_argument when there is none.
+    /// Builds the law on a nominal model; throws std::invalid_argument when there is none
+    /// and the law is not modelFree.
     using Factory = std::unique_ptr<Controller> (*)(const ControlParams&,
                                                     std::shared_ptr<const NominalModel>);
 
@@ -40,6 +41,8 @@ struct ControllerEntry {
     /// True when the law runs on the type-2 fuzzy nominal model (the scenario's "fuzzy"
     /// section); every other law runs on the exact nominal model.
     bool fuzzyModel = false;
+    /// True when the law reads no nominal model at all (fsmc): its factory accepts none.
+    bool modelFree = false;
     /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
     /// the slots after the last one stay empty.
     std::array<std::string_view, 4> sections{};

@@ -46,8 +46,8 @@ StaCertificate staCertificate(double k1, double k2, double L) {
         w = std::fmin(w, minEigen(n11, n12, n22));
     }
     c.wMin = w;
-    const double lmax = 0.5 * (c.p11 + c.p22) +
-                        std::sqrt(0.25 * (c.p11 - c.p22) * (c.p11 - c.p22) + c.p12 * c.p12);
+    const double lmax =
+        0.5 * (c.p11 + c.p22) + std::sqrt(0.25 * (c.p11 - c.p22) * (c.p11 - c.p22) + c.p12 * c.p12);
     // V̇ ≤ −wMin ‖ζ‖²/|ζ₁| ≤ −wMin ‖ζ‖ ≤ −(wMin/√λmax) V^½.
     c.gamma = w / std::sqrt(lmax);
     return c;

@@ -47,7 +47,7 @@ struct ClosedLoopResult {
 
 /// Runs c on the case; `nominal` is the model the controller believes in and
 /// `reaching` its bound (only used to report how well eq. (8) holds).
-inline ClosedLoopResult runClosedLoop(const Controller& c, const ClosedLoopCase& k,
+inline ClosedLoopResult runClosedLoop(Controller& c, const ClosedLoopCase& k,
                                       const ArmParams& nominal = {},
                                       const ReachingParams& reaching = {}) {
     const ArmModel plant(k.plant);
@@ -69,6 +69,7 @@ inline ClosedLoopResult runClosedLoop(const Controller& c, const ClosedLoopCase&
         sumSq += e.cwiseProduct(e);
         if (t >= k.settle) res.maxErrorAfter = res.maxErrorAfter.cwiseMax(e.cwiseAbs());
         const Vec2 tau = c.compute(x, r, t).torque;  // held for dt: zero-order hold
+        c.advance(x, r, tau, dt);                    // the law's state, once per step
         res.maxTorque = res.maxTorque.cwiseMax(tau.cwiseAbs());
         // D of eq. (7): the true acceleration minus the nominal model's, under the same Γ.
         const Vec2 D = deriv(x, tau, t) - model.acceleration(x, tau);

@@ -168,7 +168,7 @@ class TestControlLaws : public QObject {
         SA_COMPARE_NEAR((out.sliding - (de + p.ctc.kp / p.ctc.kd * e)).norm(), 0.0, 1e-15);
     }
     void linearLawsReachAsDesigned() {
-        // smc and fsmc: ṡ = ë + λė = −k01 s − K w(s) on the exact model.
+        // smc with sat and with fuzzy switching: ṡ = ë + λė = −k01 s − K w(s) on the exact model.
         sa::ControlParams p;
         p.controller.boundaryLayer = 2.0;  // keep s inside the layer, where w is not ±1
         const sa::ReferenceSample r = sa::test::paperSine(kTime);
@@ -178,7 +178,9 @@ class TestControlLaws : public QObject {
         SA_COMPARE_NEAR(sa::Smc::layerWidth(p), phi, 1e-15);
         QVERIFY(s.cwiseAbs().maxCoeff() < phi);
         const sa::Smc smc(p, exactModel());
-        const sa::Fsmc fsmc(p, exactModel());
+        sa::ControlParams pf = p;
+        pf.controller.switching = sa::SwitchingKind::Fuzzy;
+        const sa::Smc fsmc(pf, exactModel());
         const sa::Vec2 wSat(std::clamp(s(0) / phi, -1.0, 1.0), std::clamp(s(1) / phi, -1.0, 1.0));
         const sa::Vec2 wFuzzy(sa::fuzzySwitching(s(0) / phi), sa::fuzzySwitching(s(1) / phi));
         for (const auto& [law, w] : {std::pair<const sa::Controller*, sa::Vec2>{&smc, wSat},

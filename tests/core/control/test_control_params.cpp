@@ -50,7 +50,10 @@ class TestControlParams : public QObject {
         QVERIFY(c.kind == sa::ControllerKind::Tsmc);
         QVERIFY(sw->set(c, "tanh"));
         QVERIFY(c.switching == sa::SwitchingKind::Tanh);
-        QVERIFY(!sw->set(c, "fuzzy"));
+        QVERIFY(sw->set(c, "fuzzy"));
+        QVERIFY(c.switching == sa::SwitchingKind::Fuzzy);
+        QVERIFY(!sw->set(c, "relay"));
+        QVERIFY(c.switching == sa::SwitchingKind::Fuzzy);
     }
     void tablesAndDefaults() {
         checkTable<sa::ControllerChoice>("controller");

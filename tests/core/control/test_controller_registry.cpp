@@ -59,7 +59,12 @@ class TestControllerRegistry : public QObject {
             QVERIFY(sa::makeController(s.control, modelFor(e, s))->kind() == e.kind);
             const sa::ControlOutput out = c->compute(x, sa::test::paperSine(0.9), 0.9);
             QVERIFY2(out.torque.allFinite() && out.torque.norm() > 0.0, e.name.data());
-            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, e.make(s.control, nullptr));
+            if (e.modelFree)  // it reads no model, so it needs none
+                QVERIFY(
+                    e.make(s.control, nullptr)->compute(x, sa::test::paperSine(0.9), 0.9).torque ==
+                    out.torque);
+            else
+                QVERIFY_THROWS_EXCEPTION(std::invalid_argument, e.make(s.control, nullptr));
         }
         sa::ControlParams p;
         p.controller.kind = static_cast<sa::ControllerKind>(99);
