@@ -29,7 +29,7 @@ struct ControlOutput {
 /// State, reference and time in; torque out. A law with internal state (the integral of
 /// sta, the adaptive parameters of fsmc) keeps compute() a pure function of that state and
 /// changes it only in advance(), which the loop calls once per control step; reset() puts
-/// it back and setParams() keeps it (docs/model.md §6).
+/// it back and setParams() keeps it (docs/model.md §8).
 class Controller {
   public:
     virtual ~Controller() = default;
