@@ -317,7 +317,7 @@ class TestCli : public QObject {
             << QByteArray("{}") << QStringList{"--duration", "abc"} << "--duration";
         QTest::newRow("unknown controller")
             << QByteArray("{}") << QStringList{"--controller", "pid"}
-            << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc";
+            << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc, sta";
         QTest::newRow("unknown plant")
             << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant = ode: must be";
         QTest::newRow("plant with a space") << QByteArray("{}") << QStringList{"--plant", " bullet"}

@@ -115,6 +115,8 @@ class TestFsmc : public QObject {
         sa::Scenario frozen = s;
         frozen.control.fsmc.gammaF = frozen.control.fsmc.gammaG = frozen.control.fsmc.gammaK = 0.0;
         const auto w = run(frozen);
+        std::printf("fsmc nominal, 60 s: rms adaptive (%.5f, %.5f), frozen (%.4f, %.4f) rad\n",
+                    rms(v, 0, 60, 0), rms(v, 0, 60, 1), rms(w, 0, 60, 0), rms(w, 0, 60, 1));
         for (int j = 0; j < 2; ++j) QVERIFY(rms(w, 0, 60, j) > 10.0 * rms(v, 0, 60, j));
     }
     void resetClearsTheParameters() {
