@@ -256,20 +256,22 @@ std::span<const Field<FsmcParams>> FsmcParams::fields() {
             {.name = "gMin",
              .symbol = "g_min",
              .unit = "rad/(s²·N·m)",
-             .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
-             .doc = "projection bound θ_g,j ≥ g_min > 0, so ĝ never reaches 0 (u = …/ĝ)"}),
+             .range = {.min = 0.0, .max = 1.0, .minOpen = true},
+             .doc = "projection bound θ_g,j ≥ g_min > 0, so ĝ never reaches 0 (u = …/ĝ); at "
+                    "most 1, so the box [g_min, g_max] always holds the unit gain"}),
         field<&FsmcParams::gMax>({.name = "gMax",
                                   .symbol = "g_max",
                                   .unit = "rad/(s²·N·m)",
-                                  .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
-                                  .doc = "projection bound θ_g,j ≤ g_max"}),
+                                  .range = {.min = 1.0, .max = 1.0e3},
+                                  .doc = "projection bound θ_g,j ≤ g_max, at least 1"}),
         field<&FsmcParams::g0>(
             {.name = "g0",
              .symbol = "g₀",
              .unit = "rad/(s²·N·m)",
              .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
-             .doc = "initial θ_g,j (θ_f starts at 0, K̂ at 0): the only prior the model-free law "
-                    "has, a unit input gain; takes effect at the next reset",
+             .doc = "initial θ_g,j (θ_f starts at 0, K̂ at 0), projected into [g_min, g_max] "
+                    "like every later value: the only prior the model-free law has, a unit "
+                    "input gain; takes effect at the next reset",
              .needsReset = true}),
         field<&FsmcParams::kMax>({.name = "kMax",
                                   .symbol = "K_max",
@@ -278,20 +280,6 @@ std::span<const Field<FsmcParams>> FsmcParams::fields() {
                                   .doc = "projection bound 0 ≤ K̂ ≤ K_max on the switching gain"}),
     }};
     return table;
-}
-
-void FsmcParams::check(std::string_view section) const {
-    if (gMin <= g0 && g0 <= gMax) return;
-    const std::string name = qualified(section, "g0");
-    std::string msg = name;
-    msg += " = ";
-    msg += number(g0);
-    msg += ": must lie in [gMin, gMax] = [";
-    msg += number(gMin);
-    msg += ", ";
-    msg += number(gMax);
-    msg += "]";
-    throw ValidationError(name, msg);
 }
 
 }  // namespace sa

@@ -149,8 +149,8 @@ struct FsmcParams {
 
     static std::span<const Field<FsmcParams>> fields();
     static std::span<const ChoiceField<FsmcParams>> choices() { return {}; }
-    /// gMin ≤ g0 ≤ gMax
-    void check(std::string_view section) const;
+    /// No cross-field rule: gMin ≤ 1 ≤ gMax by their ranges, and g0 is projected.
+    void check(std::string_view) const {}
 
     bool operator==(const FsmcParams&) const = default;
 };

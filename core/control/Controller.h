@@ -55,7 +55,8 @@ class Controller {
 };
 
 /// Builds the controller p.controller.kind on the given nominal model, through its
-/// registry entry; throws std::invalid_argument when there is no model or no such law.
+/// registry entry; throws std::invalid_argument when there is no such law, or no model for a
+/// law that reads one (every law but the model-free fsmc).
 std::unique_ptr<Controller> makeController(const ControlParams& p,
                                            std::shared_ptr<const NominalModel> model);
 

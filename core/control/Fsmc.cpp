@@ -98,7 +98,7 @@ void Fsmc::advance(const ArmState& x, const ReferenceSample& r, const Vec2& appl
 void Fsmc::reset() {
     for (Joint& jp : joints_) {
         jp.thetaF.fill(0.0);
-        jp.thetaG.fill(params_.fsmc.g0);
+        jp.thetaG.fill(std::clamp(params_.fsmc.g0, params_.fsmc.gMin, params_.fsmc.gMax));
         jp.k = 0.0;
     }
 }

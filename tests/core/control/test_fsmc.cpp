@@ -132,6 +132,13 @@ class TestFsmc : public QObject {
             for (double v : j.thetaF) QCOMPARE(v, 0.0);
             QCOMPARE(j.k, 0.0);
         }
+        // An initial θ_g outside its box starts projected onto it.
+        sa::Scenario high = paperCase(sa::ControllerKind::Fsmc, 1.0);
+        high.control.fsmc.g0 = 7.0;
+        high.control.fsmc.gMax = 5.0;
+        const sa::Simulation projected(high);
+        for (const sa::Fsmc::Joint& j : fsmcOf(projected).parameters())
+            for (double v : j.thetaG) QCOMPARE(v, 5.0);
     }
     void liveChangesKeepTheState_data() {
         QTest::addColumn<int>("kind");
