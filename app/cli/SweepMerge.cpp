@@ -31,6 +31,13 @@ bool readFile(const QString& path, QByteArray& out, QString* error) {
     return true;
 }
 
+// value(), not operator[]: on a non-const object that would insert the missing keys.
+bool samePlan(const QJsonObject& a, const QJsonObject& b) {
+    for (const char* key : {"grid", "monteCarlo", "scenario", "controllers", "runs"})
+        if (a.value(key) != b.value(key)) return false;
+    return true;
+}
+
 }  // namespace
 
 int sweepMerge(const QCommandLineParser& p) {
@@ -58,10 +65,7 @@ int sweepMerge(const QCommandLineParser& p) {
         if (summary.isEmpty()) {
             header = head;
             summary = meta;
-        } else if (head != header || meta["grid"] != summary["grid"] ||
-                   meta["monteCarlo"] != summary["monteCarlo"] ||
-                   meta["scenario"] != summary["scenario"] ||
-                   meta["controllers"] != summary["controllers"]) {
+        } else if (head != header || !samePlan(meta, summary)) {
             printError(QStringLiteral("%1: not a shard of the same sweep as %2 (its plan, "
                                       "scenario or columns differ)")
                            .arg(d, dirs.front()));
@@ -88,7 +92,7 @@ int sweepMerge(const QCommandLineParser& p) {
             rows.emplace_back(run, line);
         }
     }
-    const auto runs = static_cast<unsigned long long>(summary["runs"].toDouble());
+    const auto runs = static_cast<unsigned long long>(summary.value("runs").toDouble());
     if (from.size() != runs) {
         printError(QStringLiteral("the shards hold %1 of the sweep's %2 runs; merge all of them")
                        .arg(from.size())

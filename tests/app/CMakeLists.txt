@@ -13,3 +13,8 @@ target_compile_definitions(test_cli PRIVATE
 slidingarm_add_test(test_bench_cli SOURCES test_bench_cli.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
 add_dependencies(test_bench_cli slidingarm)
 target_compile_definitions(test_bench_cli PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+
+# `slidingarm sweep`: grids against single runs, shards, Monte Carlo, bad plans.
+slidingarm_add_test(test_sweep SOURCES test_sweep.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_sweep slidingarm)
+target_compile_definitions(test_sweep PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")

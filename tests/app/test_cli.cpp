@@ -11,43 +11,12 @@
 
 #include <cmath>
 
+#include "RunProgram.h"
 #include "ScenarioCompare.h"
 #include "Tolerance.h"
 #include "io/ScenarioIo.h"
 
 namespace {
-
-struct Result {
-    int code = -1;
-    QString out, err;
-};
-
-Result slidingarm(const QStringList& args, const QString& workDir = {}) {
-    QProcess p;
-    if (!workDir.isEmpty()) p.setWorkingDirectory(workDir);
-    p.start(QStringLiteral(SLIDINGARM_EXE), args);
-    if (!p.waitForFinished(300'000)) return {};
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
-QByteArray readAll(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-QJsonObject readJson(const QString& path) {
-    return QJsonDocument::fromJson(readAll(path)).object();
-}
-
-QString writeScenario(const QTemporaryDir& dir, const char* name, const QByteArray& json) {
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    f.open(QIODevice::WriteOnly);
-    f.write(json);
-    return path;
-}
 
 // The CSV as columns of numbers, by header name.
 struct Csv {
@@ -365,7 +334,8 @@ class TestCli : public QObject {
             << QByteArray("{}") << QStringList{"--duration", "abc"} << "--duration";
         QTest::newRow("unknown controller")
             << QByteArray("{}") << QStringList{"--controller", "pid"}
-            << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc, sta";
+            << "--controller = pid: must be one of nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, smc, ctc, "
+               "sta";
         QTest::newRow("unknown plant")
             << QByteArray("{}") << QStringList{"--plant", "ode"} << "--plant = ode: must be";
         QTest::newRow("plant with a space") << QByteArray("{}") << QStringList{"--plant", " bullet"}

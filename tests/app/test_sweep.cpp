@@ -1,0 +1,214 @@
+// `slidingarm sweep` as a user runs it: a grid's points equal single `run`s of the
+// same scenarios; shards merged equal one process; Monte Carlo draws follow from the
+// seed; diverged and refused points are results; bad plans exit 2 naming the option.
+#include <QDir>
+#include <QJsonArray>
+#include <QTest>
+
+#include <cmath>
+#include <map>
+
+#include "RunProgram.h"
+
+namespace {
+
+// sweep.csv's rows as cells by column name.
+struct Table {
+    QStringList header;
+    std::vector<QStringList> rows;
+    [[nodiscard]] QString cell(std::size_t row, const QString& column) const {
+        return rows.at(row).at(header.indexOf(column));
+    }
+};
+
+Table readTable(const QString& path) {
+    Table t;
+    const QList<QByteArray> lines = readAll(path).trimmed().split('\n');
+    t.header = QString::fromUtf8(lines.front()).split(',');
+    for (qsizetype i = 1; i < lines.size(); ++i)
+        t.rows.push_back(QString::fromUtf8(lines[i]).split(','));
+    return t;
+}
+
+// The base scenario with row i's varied values, as a file for `run`.
+QString pointScenario(const QTemporaryDir& dir, QJsonObject s, const Table& t, std::size_t i) {
+    for (const QString& path : {QString("uncertainty.percent"), QString("disturbance.amplitude")}) {
+        const QStringList parts = path.split('.');
+        QJsonObject section = s[parts[0]].toObject();
+        section[parts[1]] = t.cell(i, path).toDouble();
+        s[parts[0]] = section;
+    }
+    return writeScenario(dir, "point.json", QJsonDocument(s).toJson());
+}
+
+const QStringList kGrid{"--vary", "uncertainty.percent=-10:10:3", "--vary",
+                        "disturbance.amplitude=0.5:2:3"};
+
+}  // namespace
+
+class TestSweep : public QObject {
+    Q_OBJECT
+  private slots:
+    void gridPointsEqualSingleRuns() {
+        QTemporaryDir dir;
+        const Result r = slidingarm(
+            QStringList{"sweep", ":paper-sine", "--controllers", "smc,nftsmc-t2", "--duration", "1",
+                        "--plant", "analytic", "--quiet", "--out", dir.filePath("sweep")} +
+            kGrid);
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("9 points x 2 controllers = 18 runs"), qPrintable(r.out));
+        const Table t = readTable(dir.filePath("sweep/sweep.csv"));
+        // The scenario as swept (the preset with --duration and --plant applied).
+        const QJsonObject base = readJson(dir.filePath("sweep/sweep.json"))["scenario"].toObject();
+        QCOMPARE(base["loop"].toObject()["duration"].toDouble(), 1.0);
+        QCOMPARE(t.rows.size(), std::size_t(36));
+        QCOMPARE(t.cell(0, "uncertainty.percent"), "-10");
+        QCOMPARE(t.cell(35, "disturbance.amplitude"), "2");
+        for (std::size_t i = 0; i < t.rows.size(); i += 2) {
+            const QString one = dir.filePath(QString("one%1").arg(i));
+            const Result single = slidingarm({"run", pointScenario(dir, base, t, i), "--controller",
+                                              t.cell(i, "controller"), "--out", one});
+            QVERIFY2(single.code == 0, qPrintable(single.err));
+            const QJsonArray joints = readJson(one + "/metrics.json")["joints"].toArray();
+            for (int j = 0; j < 2; ++j) {
+                const QJsonObject m = joints[j].toObject();
+                for (const char* key : {"rmsError", "torqueEnergy", "chattering", "maxTorque"}) {
+                    const double a = t.cell(i + j, key).toDouble(), b = m[key].toDouble();
+                    QVERIFY2(std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b)),
+                             qPrintable(
+                                 QString("row %1 %2: %3 vs %4").arg(i + j).arg(key).arg(a).arg(b)));
+                }
+                QCOMPARE(t.cell(i + j, "status"), "finished");
+            }
+        }
+    }
+
+    void shardsMergedEqualOneProcess() {
+        QTemporaryDir dir;
+        const QStringList common =
+            QStringList{"sweep", ":paper-sine", "--controllers", "smc,tsmc,sta", "--duration",
+                        "0.5",   "--plant",     "analytic",      "--quiet"} +
+            kGrid;
+        QCOMPARE(slidingarm(common + QStringList{"--out", dir.filePath("whole")}).code, 0);
+        for (const char* k : {"1", "2", "3"})
+            QCOMPARE(slidingarm(common + QStringList{"--shard", QString(k) + "/3", "--out",
+                                                     dir.filePath(QString("part") + k)})
+                         .code,
+                     0);
+        // Given out of order: the merge puts the rows in run order.
+        const Result m =
+            slidingarm({"sweep", "--merge", dir.filePath("part3"), dir.filePath("part1"),
+                        dir.filePath("part2"), "--out", dir.filePath("merged")});
+        QVERIFY2(m.code == 0, qPrintable(m.err));
+        const QByteArray whole = readAll(dir.filePath("whole/sweep.csv"));
+        QVERIFY(whole.count('\n') == 1 + 27 * 2);
+        QCOMPARE(readAll(dir.filePath("merged/sweep.csv")), whole);
+        QVERIFY(readAll(dir.filePath("part1/sweep.csv")) != whole);
+        // A missing shard is refused.
+        const Result partial = slidingarm({"sweep", "--merge", dir.filePath("part1"),
+                                           dir.filePath("part2"), "--out", dir.filePath("m2")});
+        QCOMPARE(partial.code, 2);
+        QVERIFY2(partial.err.contains("the shards hold"), qPrintable(partial.err));
+    }
+
+    void monteCarloFollowsTheSeed() {
+        QTemporaryDir dir;
+        auto draw = [&](const QString& seed, const QString& out) {
+            return slidingarm({"sweep", ":paper-sine", "--controllers", "smc", "--duration", "0.2",
+                               "--plant", "analytic", "--quiet", "--monte-carlo", "40", "--seed",
+                               seed, "--spread", "uncertainty.percent=±20", "--spread",
+                               "disturbance.amplitude=±0.5", "--out", dir.filePath(out)});
+        };
+        QCOMPARE(draw("7", "a").code, 0);
+        QCOMPARE(draw("7", "b").code, 0);
+        QCOMPARE(draw("8", "c").code, 0);
+        const QByteArray a = readAll(dir.filePath("a/sweep.csv"));
+        QCOMPARE(readAll(dir.filePath("b/sweep.csv")), a);
+        QVERIFY(readAll(dir.filePath("c/sweep.csv")) != a);
+        const Table t = readTable(dir.filePath("a/sweep.csv"));
+        QCOMPARE(t.rows.size(), std::size_t(80));
+        // Uniform within the spreads around :paper-sine's 10 % and 1 N·m: all inside,
+        // spread over both halves.
+        int above = 0;
+        for (std::size_t i = 0; i < t.rows.size(); i += 2) {
+            const double u = t.cell(i, "uncertainty.percent").toDouble();
+            const double d = t.cell(i, "disturbance.amplitude").toDouble();
+            QVERIFY(u >= -10 && u <= 30);
+            QVERIFY(d >= 0.5 && d <= 1.5);
+            above += u > 10;
+        }
+        QVERIFY(above > 5 && above < 35);
+        const QJsonObject meta = readJson(dir.filePath("a/sweep.json"));
+        QCOMPARE(meta["monteCarlo"].toObject()["seed"].toString(), "7");
+    }
+
+    // A point that diverges or breaks a cross-field rule is a row, not an abort.
+    void divergedAndRefusedPointsAreResults() {
+        QTemporaryDir dir;
+        const QString file = writeScenario(
+            dir, "s.json",
+            R"({"ctc": {"kp": 400, "kd": 40}, "loop": {"duration": 20, "divergeLimit": 100}})");
+        // At 1 kHz the loop holds; sampled at 5 Hz the same gains are unstable.
+        const Result r =
+            slidingarm({"sweep", file, "--controllers", "ctc", "--plant", "analytic", "--quiet",
+                        "--vary", "loop.rate=1000:5:2", "--out", dir.filePath("d")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        const Table t = readTable(dir.filePath("d/sweep.csv"));
+        QCOMPARE(t.cell(0, "status"), "finished");
+        QCOMPARE(t.cell(2, "status"), "diverged");
+        QVERIFY(t.cell(2, "time").toDouble() < 20);
+        // (the message is quoted: it holds commas; the split here cuts it at the first)
+        QVERIFY(t.cell(2, "message").startsWith("\"diverged at t = "));
+
+        const Result a =
+            slidingarm({"sweep", ":paper-sine", "--controllers", "nftsmc", "--duration", "0.1",
+                        "--quiet", "--vary", "nftsmc.alpha=1.2:2:2", "--out", dir.filePath("a")});
+        QVERIFY2(a.code == 0, qPrintable(a.err));
+        const Table ta = readTable(dir.filePath("a/sweep.csv"));
+        QCOMPARE(ta.cell(0, "status"), "refused");
+        QVERIFY2(ta.cell(0, "message").contains("nftsmc.alpha"), qPrintable(ta.cell(0, "message")));
+        QCOMPARE(ta.cell(2, "status"), "finished");
+    }
+
+    void badPlansExitWith2_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("named");
+        QTest::newRow("unknown field") << QStringList{"--vary", "foo.bar=1:2:3"}
+                                       << "--vary = foo.bar=1:2:3: unknown field foo.bar";
+        QTest::newRow("not numeric")
+            << QStringList{"--vary", "plant.kind=1:2:3"} << "plant.kind is not a number";
+        QTest::newRow("outside the range")
+            << QStringList{"--vary", "uncertainty.percent=-60:10:3"}
+            << "uncertainty.percent = -60 lies outside the field's range [-50, 100]";
+        QTest::newRow("N < 1") << QStringList{"--vary", "uncertainty.percent=0:10:0"}
+                               << "N must be a whole number of at least 1";
+        QTest::newRow("malformed")
+            << QStringList{"--vary", "uncertainty.percent=0:10"} << "must be FIELD=FROM:TO:N";
+        QTest::newRow("over 10^6 points")
+            << QStringList{"--vary", "arm.m1=1:2:1001", "--vary", "arm.m2=1:2:1000"}
+            << "the grid has 1001000 points, more than 10^6; give --force";
+        QTest::newRow("no plan") << QStringList{} << "give either --vary";
+        QTest::newRow("spread too wide")
+            << QStringList{"--monte-carlo", "5", "--spread", "uncertainty.percent=±70"}
+            << "reaches -60, outside the field's range";
+        QTest::newRow("bad shard") << QStringList{"--vary", "arm.m1=1:2:2", "--shard", "3/2"}
+                                   << "--shard = 3/2: must be K/N";
+        QTest::newRow("unknown controller")
+            << QStringList{"--vary", "arm.m1=1:2:2", "--controllers", "pid"}
+            << "unknown controller pid";
+    }
+    void badPlansExitWith2() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, named);
+        QTemporaryDir dir;
+        const Result r =
+            slidingarm(QStringList{"sweep", ":paper-sine", "--out", dir.path()} + args);
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains(named), qPrintable(r.err));
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY(!QFile::exists(dir.filePath("sweep.csv")));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSweep)
+#include "test_sweep.moc"
