@@ -82,3 +82,9 @@ set_tests_properties(packaging_tgz PROPERTIES TIMEOUT 300)
 get_property(pkg_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${pkg_tests} APPEND PROPERTY LABELS packaging)
 set_property(TEST ${pkg_tests} APPEND PROPERTY ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+
+# The shipped Slurm array script, run as two array tasks and merged (docs/cli.md, sweep).
+add_test(NAME packaging_sweep_shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep-shards.sh $<TARGET_FILE:slidingarm>
+          ${PROJECT_SOURCE_DIR}/packaging/cluster/sweep-slurm.sh)
+set_tests_properties(packaging_sweep_shards PROPERTIES LABELS "packaging;app" TIMEOUT 300)
