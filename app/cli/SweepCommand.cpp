@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFile>
+#include <QJsonDocument>
 
 #include <unistd.h>
 
@@ -16,6 +17,7 @@
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
+#include "cli/SweepFiles.h"
 #include "cli/SweepPlanOptions.h"
 #include "io/JsonWriter.h"
 #include "io/ScenarioJson.h"
@@ -147,8 +149,6 @@ class Progress {
 
 }  // namespace
 
-int sweepMerge(const QCommandLineParser& p);
-
 int sweepCommand(const QStringList& args) {
     QCommandLineParser p;
     p.setApplicationDescription(
@@ -170,6 +170,10 @@ int sweepCommand(const QStringList& args) {
     p.addOption({QStringLiteral("keep-partial"),
                  QStringLiteral("When interrupted, writes what was done as DIR/sweep.partial.csv "
                                 "and .json; by default nothing.")});
+    p.addOption({QStringLiteral("resume"),
+                 QStringLiteral("Finishes the sweep interrupted in DIR (its sweep.partial.csv, "
+                                "kept with --keep-partial); give the same plan again."),
+                 QStringLiteral("DIR")});
     p.addOption({QStringLiteral("merge"),
                  QStringLiteral("Joins the sweep.csv of shard folders (the positional "
                                 "arguments) into DIR/sweep.csv, in run order.")});
@@ -215,7 +219,12 @@ int sweepCommand(const QStringList& args) {
         printError(QStringLiteral("command line: ") + error);
         return kExitBadInput;
     }
-    const QString dir = outputDirectory(p, spec);
+    const bool resume = p.isSet(QStringLiteral("resume"));
+    if (resume && p.isSet(QStringLiteral("out"))) {
+        printError(QStringLiteral("command line: --resume DIR writes to DIR; drop --out"));
+        return kExitBadInput;
+    }
+    const QString dir = resume ? p.value(QStringLiteral("resume")) : outputDirectory(p, spec);
 
     installInterruptHandlers();
     std::printf("slidingarm sweep %s: %zu points x %zu controllers = %zu runs", qPrintable(spec),
@@ -231,14 +240,52 @@ int sweepCommand(const QStringList& args) {
         printError(error);
         return kExitFailure;
     }
-    csv.append(io::sweepCsvHeader(plan.variedPaths()));
+    const std::string header = io::sweepCsvHeader(plan.variedPaths());
+    csv.append(header);
     std::map<ControllerKind, Tally> tally;
     for (const ControllerKind k : plan.controllers) tally[k];
-    Progress progress(range->end - range->begin,
+    std::size_t begin = range->begin, resumed = 0;
+    if (resume) {
+        // The rows an interrupted run kept are whole chunks, in run order: carry them
+        // over and go on from the first run they lack.
+        QByteArray rowsKept, metaKept;
+        if (!readWholeFile(QDir(dir).filePath("sweep.partial.csv"), rowsKept, &error) ||
+            !readWholeFile(QDir(dir).filePath("sweep.partial.json"), metaKept, &error)) {
+            printError(error + QStringLiteral(" (nothing to resume)"));
+            return kExitBadInput;
+        }
+        const QJsonObject kept = QJsonDocument::fromJson(metaKept).object();
+        const QJsonObject now =
+            QJsonDocument::fromJson(sweepJson(plan, spec, *range, 0, 0, tally)).object();
+        if (!rowsKept.startsWith(QByteArray::fromStdString(header)) || !samePlan(kept, now) ||
+            kept.value("firstRun") != now.value("firstRun") ||
+            kept.value("endRun") != now.value("endRun")) {
+            printError(QStringLiteral("%1: the interrupted sweep there had another plan, "
+                                      "scenario or shard; give the same arguments again")
+                           .arg(dir));
+            return kExitBadInput;
+        }
+        const QByteArray body = rowsKept.mid(static_cast<qsizetype>(header.size()));
+        resumed = static_cast<std::size_t>(body.count('\n')) / 2;
+        const std::size_t column = 2 + plan.variedPaths().size();  // controller, joint, status
+        for (const QByteArray& line : body.split('\n')) {
+            const QList<QByteArray> cells = line.split(',');
+            if (cells.size() <= qsizetype(column + 2) || cells[column + 1] != "1") continue;
+            ControllerKind k{};
+            if (!parseController(cells[column].toStdString(), k)) continue;
+            const QByteArray& status = cells[column + 2];
+            Tally& t = tally[k];
+            (status == "refused" ? t.refused : status == "diverged" ? t.diverged : t.finished)++;
+        }
+        csv.append(std::string_view(body.constData(), static_cast<std::size_t>(body.size())));
+        begin += resumed;
+        std::printf("resuming after %zu runs done\n", resumed);
+    }
+    Progress progress(range->end - range->begin - resumed,
                       ::isatty(STDERR_FILENO) && !p.isSet(QStringLiteral("quiet")));
-    std::size_t done = 0;
+    std::size_t done = resumed, fresh = 0;
     std::string rows;
-    done = runSweep(plan, range->begin, range->end, jobs, [&](std::span<const SweepRun> chunk) {
+    done += runSweep(plan, begin, range->end, jobs, [&](std::span<const SweepRun> chunk) {
         rows.clear();
         for (const SweepRun& r : chunk) {
             io::appendSweepRows(rows, r);
@@ -251,8 +298,8 @@ int sweepCommand(const QStringList& args) {
                 ++t.finished;
         }
         csv.append(rows);
-        done += chunk.size();
-        progress.update(done);
+        fresh += chunk.size();
+        progress.update(fresh);
     });
     progress.end();
     const double wall = progress.seconds();
@@ -276,11 +323,15 @@ int sweepCommand(const QStringList& args) {
         printError(error);
         return kExitFailure;
     }
+    if (resume && signal == 0) {
+        QFile::remove(QDir(dir).filePath("sweep.partial.csv"));
+        QFile::remove(QDir(dir).filePath("sweep.partial.json"));
+    }
     for (const auto& [k, t] : tally)
         std::printf("  %-10s %zu finished, %zu diverged, %zu refused\n", toString(k).data(),
                     t.finished, t.diverged, t.refused);
     std::printf("%zu runs in %.2f s (%.0f runs/s); wrote %s.csv and %s.json\n", done, wall,
-                wall > 0 ? static_cast<double>(done) / wall : 0.0,
+                wall > 0 ? static_cast<double>(fresh) / wall : 0.0,
                 qPrintable(QDir(dir).filePath(stem)), qPrintable(QDir(dir).filePath(stem)));
     if (signal != 0) {
         printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.json")

@@ -15,13 +15,12 @@
 
 #include "cli/CommandLine.h"
 #include "cli/ExitCodes.h"
+#include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 
 namespace sa::cli {
 
-namespace {
-
-bool readFile(const QString& path, QByteArray& out, QString* error) {
+bool readWholeFile(const QString& path, QByteArray& out, QString* error) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         *error = path + QStringLiteral(": ") + f.errorString();
@@ -38,8 +37,6 @@ bool samePlan(const QJsonObject& a, const QJsonObject& b) {
     return true;
 }
 
-}  // namespace
-
 int sweepMerge(const QCommandLineParser& p) {
     const QStringList dirs = p.positionalArguments();
     if (dirs.isEmpty() || !p.isSet(QStringLiteral("out"))) {
@@ -54,8 +51,8 @@ int sweepMerge(const QCommandLineParser& p) {
     QString error;
     for (const QString& d : dirs) {
         QByteArray csv, json;
-        if (!readFile(QDir(d).filePath("sweep.csv"), csv, &error) ||
-            !readFile(QDir(d).filePath("sweep.json"), json, &error)) {
+        if (!readWholeFile(QDir(d).filePath("sweep.csv"), csv, &error) ||
+            !readWholeFile(QDir(d).filePath("sweep.json"), json, &error)) {
             printError(error);
             return kExitBadInput;
         }

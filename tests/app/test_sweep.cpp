@@ -6,6 +6,9 @@
 #include <QTest>
 
 #include <cmath>
+#include <csignal>
+
+#include <signal.h>
 #include <map>
 
 #include "RunProgram.h"
@@ -168,6 +171,54 @@ class TestSweep : public QObject {
         QCOMPARE(ta.cell(0, "status"), "refused");
         QVERIFY2(ta.cell(0, "message").contains("nftsmc.alpha"), qPrintable(ta.cell(0, "message")));
         QCOMPARE(ta.cell(2, "status"), "finished");
+    }
+
+    // Interrupted with --keep-partial, then --resume: the same sweep.csv as one
+    // uninterrupted run, without redoing the runs kept.
+    void resumeEqualsUninterrupted() {
+        QTemporaryDir dir;
+        const QStringList plan{"sweep",
+                               ":paper-sine",
+                               "--plant",
+                               "analytic",
+                               "--duration",
+                               "2",
+                               "--quiet",
+                               "--vary",
+                               "uncertainty.percent=-40:40:41",
+                               "--vary",
+                               "disturbance.amplitude=0:10:11"};
+        QCOMPARE(slidingarm(plan + QStringList{"--out", dir.filePath("whole")}).code, 0);
+        QProcess p;
+        p.start(QStringLiteral(SLIDINGARM_EXE),
+                plan + QStringList{"--keep-partial", "--out", dir.filePath("cut")});
+        QVERIFY(p.waitForReadyRead(60'000));  // the first line: the runs have started
+        QTest::qWait(700);
+        ::kill(static_cast<pid_t>(p.processId()), SIGINT);
+        QVERIFY(p.waitForFinished(60'000));
+        QCOMPARE(p.exitCode(), 130);
+        const QByteArray kept = readAll(dir.filePath("cut/sweep.partial.csv"));
+        QVERIFY(!kept.isEmpty());
+        const qsizetype keptRows = kept.count('\n') - 1;
+        const Result r = slidingarm(plan + QStringList{"--resume", dir.filePath("cut")});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains(QString("resuming after %1 runs done").arg(keptRows / 2)),
+                 qPrintable(r.out));
+        QCOMPARE(readAll(dir.filePath("cut/sweep.csv")), readAll(dir.filePath("whole/sweep.csv")));
+        QVERIFY(!QFile::exists(dir.filePath("cut/sweep.partial.csv")));
+        // The tallies count the carried runs too.
+        const QJsonObject status = readJson(dir.filePath("cut/sweep.json"))["status"].toObject();
+        QCOMPARE(status["smc"].toObject()["finished"].toInt(), 451);
+        // Another plan is refused.
+        QVERIFY(
+            QFile::copy(dir.filePath("whole/sweep.csv"), dir.filePath("whole/sweep.partial.csv")));
+        QVERIFY(QFile::copy(dir.filePath("whole/sweep.json"),
+                            dir.filePath("whole/sweep.partial.json")));
+        const Result other =
+            slidingarm({"sweep", ":paper-sine", "--plant", "analytic", "--duration", "2", "--vary",
+                        "arm.m1=1:2:3", "--resume", dir.filePath("whole")});
+        QCOMPARE(other.code, 2);
+        QVERIFY2(other.err.contains("had another plan"), qPrintable(other.err));
     }
 
     void badPlansExitWith2_data() {
