@@ -56,25 +56,28 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
     plots_.push_back(makePlot(tr("Torques"), t, tr("Γ [N·m]"), this));
     plots_.push_back(makePlot(tr("Sliding variables"), t, tr("S"), this));
     plots_.push_back(makePlot(tr("Phase plane"), tr("e [rad]"), tr("ė [rad/s]"), this));
+    plots_.push_back(makePlot(tr("Controller state"), t, tr("norm"), this));
     Plot& q = *plots_[Positions];
     q.addSeries("q₁", kJoint1);
     q.addSeries("q₁d", kJoint1.lighter(150), true);
     q.addSeries("q₂", kJoint2);
     q.addSeries("q₂d", kJoint2.lighter(150), true);
-    for (Chart c : {Errors, Torques, Sliding, Phase}) {
+    for (Chart c : {Errors, Torques, Sliding, Phase, State}) {
         plots_[c]->addSeries(c == Phase ? "joint 1" : "1", kJoint1);
         plots_[c]->addSeries(c == Phase ? "joint 2" : "2", kJoint2);
     }
     // Positions across the top; errors, torques, S and the phase plane below.
     grid->addWidget(plots_[Positions]->widget(), 0, 0, 1, 2);
-    for (int c = Errors; c < ChartCount; ++c)
+    for (int c = Errors; c < State; ++c)
         grid->addWidget(plots_[c]->widget(), 1 + (c - Errors) / 2, (c - Errors) % 2);
+    grid->addWidget(plots_[State]->widget(), 0, 1);
+    plots_[State]->widget()->hide();
 }
 
 ChartPanel::~ChartPanel() = default;
 
 const char* ChartPanel::stem(Chart c) {
-    static const char* names[] = {"positions", "errors", "torques", "sliding", "phase"};
+    static const char* names[] = {"positions", "errors", "torques", "sliding", "phase", "state"};
     return names[c];
 }
 
@@ -105,7 +108,11 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
                    decimateStride(
                        samples, [](const Sample& s) { return s.e[1]; },
                        [](const Sample& s) { return s.de[1]; }, phasePoints)};
+    static constexpr SampleValue kState[] = {[](const Sample& s) { return s.stateNorm[0]; },
+                                             [](const Sample& s) { return s.stateNorm[1]; }};
+    if (showsState()) data[State] = decimateMinMax(samples, kState, t0, t1, columns(State));
     for (int c = 0; c < ChartCount; ++c) {
+        if (c == State && !showsState()) continue;
         AxisRanges r = fit(data[c]);
         if (c != Phase) r.x0 = t0, r.x1 = t1;
         plots_[c]->setFrame(data[c], r, c == Phase);
@@ -115,6 +122,19 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
 void ChartPanel::clear() {
     for (auto& p : plots_)
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+}
+
+void ChartPanel::setStateName(const QString& name) {
+    if (name == stateName_) return;
+    stateName_ = name;
+    auto* grid = static_cast<QGridLayout*>(layout());
+    QWidget* positions = plots_[Positions]->widget();
+    grid->removeWidget(positions);
+    grid->addWidget(positions, 0, 0, 1, name.isEmpty() ? 2 : 1);
+    plots_[State]->setTitle(name);
+    plots_[State]->widget()->setVisible(!name.isEmpty());
+    if (name.isEmpty())
+        for (int i = 0; i < plots_[State]->seriesCount(); ++i) plots_[State]->setPoints(i, {});
 }
 
 void ChartPanel::setStyle(double textPixels, double lineWidth) {

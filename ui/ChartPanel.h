@@ -18,7 +18,9 @@ namespace sa::ui {
 class ChartPanel : public QWidget {
     Q_OBJECT
   public:
-    enum Chart { Positions, Errors, Torques, Sliding, Phase, ChartCount };
+    /// State, the last, is the running law's own state (Controller::stateNorm); it shows
+    /// beside the positions only for a law that has one. Exports draw the five before it.
+    enum Chart { Positions, Errors, Torques, Sliding, Phase, State, ChartCount };
 
     explicit ChartPanel(QWidget* parent = nullptr);
     ~ChartPanel() override;
@@ -27,6 +29,10 @@ class ChartPanel : public QWidget {
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
     void clear();
+    /// Shows the State chart, titled with what the state is (ControllerEntry::stateName),
+    /// or hides it for an empty name.
+    void setStateName(const QString& name);
+    [[nodiscard]] bool showsState() const { return !stateName_.isEmpty(); }
     /// Every chart's text, px, and curve width, px (Plot::setStyle).
     void setStyle(double textPixels, double lineWidth);
     /// Hands every chart's queued changes to its widget now, so that a synchronous
@@ -44,6 +50,7 @@ class ChartPanel : public QWidget {
 
   private:
     std::vector<std::unique_ptr<Plot>> plots_;
+    QString stateName_;
 };
 
 }  // namespace sa::ui

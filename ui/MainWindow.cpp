@@ -20,6 +20,7 @@
 #include "RecentRms.h"
 #include "SavedSettings.h"
 #include "ScreenFit.h"
+#include "control/ControllerRegistry.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::ui {
@@ -197,6 +198,9 @@ void MainWindow::take(const SampleBatch& b) {
     metrics_ = b.metrics;
     applied_ = b.applied;
     appliedGen_ = b.generation;
+    // The law that ran this batch decides whether its own state has a chart.
+    const std::string_view state = controllerEntry(applied_.control.controller.kind).stateName;
+    charts_->setStateName(QString::fromUtf8(state.data(), qsizetype(state.size())));
     if (b.status != status_) actions_->showRunnable(b.status == RunStatus::Running);
     status_ = b.status;
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);

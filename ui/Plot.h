@@ -55,6 +55,7 @@ class Plot {
     [[nodiscard]] virtual QList<QPointF> points(int series) const = 0;
     [[nodiscard]] virtual int seriesCount() const = 0;
     [[nodiscard]] virtual QString title() const = 0;
+    virtual void setTitle(const QString& title) = 0;
     /// The widget that shows the chart; owned by the Plot's parent.
     [[nodiscard]] virtual QWidget* widget() = 0;
 };

@@ -36,7 +36,7 @@ bool writePlots(const std::vector<Sample>& samples, const QString& dir, QString*
     panel.setAttribute(Qt::WA_DontShowOnScreen);
     panel.resize(kWidth, kHeight);
     const double t1 = samples.empty() ? 1.0 : std::max(samples.back().t, 1e-6);
-    for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+    for (int c = 0; c < ChartPanel::State; ++c) {
         QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
         w->setParent(nullptr);  // each chart alone, at full size
         w->setAttribute(Qt::WA_DontShowOnScreen);
@@ -47,19 +47,18 @@ bool writePlots(const std::vector<Sample>& samples, const QString& dir, QString*
     panel.showSamples(samples, 0.0, t1);
     // A figure of a whole run, not a scrolling window: round the time axis to tick-friendly
     // numbers (0, 5, 10, ... rather than 4.99975, 9.9995, ...).
-    for (int c = 0; c < ChartPanel::ChartCount; ++c)
+    for (int c = 0; c < ChartPanel::State; ++c)
         if (ChartPanel::Chart(c) != ChartPanel::Phase)
             panel.plot(ChartPanel::Chart(c)).setXRange(0.0, t1, true);
     QCoreApplication::processEvents();
     bool ok = true;
-    for (int c = 0; c < ChartPanel::ChartCount && ok; ++c) {
+    for (int c = 0; c < ChartPanel::State && ok; ++c) {
         QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
         const QString stem = QDir(dir).filePath(ChartPanel::stem(ChartPanel::Chart(c)));
         ok = writeWidgetImage(*w, stem + ".png", error) &&
              writeWidgetImage(*w, stem + ".svg", error);
     }
-    for (int c = 0; c < ChartPanel::ChartCount; ++c)
-        delete panel.plot(ChartPanel::Chart(c)).widget();
+    for (int c = 0; c < ChartPanel::State; ++c) delete panel.plot(ChartPanel::Chart(c)).widget();
     return ok;
 }
 

@@ -44,7 +44,7 @@ Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) menu_->addAction(d->toggleViewAction());
     for (QToolBar* t : w.findChildren<QToolBar*>()) menu_->addAction(t->toggleViewAction());
     QMenu* charts = menu_->addMenu(tr("&Charts"));
-    for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+    for (int c = 0; c < ChartPanel::State; ++c) {  // State follows the law, not a menu
         Plot& plot = w.charts().plot(ChartPanel::Chart(c));
         QAction* a = charts->addAction(plot.title());
         a->setObjectName(QString("chart.") + ChartPanel::stem(ChartPanel::Chart(c)));

@@ -167,6 +167,7 @@ class QtChartsPlot final : public Plot {
     [[nodiscard]] QList<QPointF> points(int i) const override { return series_.at(i)->points(); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }
+    void setTitle(const QString& title) override { chart_->setTitle(title); }
     [[nodiscard]] QWidget* widget() override { return view_; }
 
   private:

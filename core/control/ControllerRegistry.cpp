@@ -42,6 +42,7 @@ constexpr std::array kControllers{
                     .name = "fsmc",
                     .title = "Adaptive fuzzy SMC, model-free (Hamzaoui et al. 2004)",
                     .modelFree = true,
+                    .stateName = "Adaptive parameters ‖θ‖",
                     .sections = {"reaching", "linear", "fsmc"},
                     .make = &make<Fsmc>},
     ControllerEntry{.kind = K::Tsmc,
@@ -67,6 +68,7 @@ constexpr std::array kControllers{
     ControllerEntry{.kind = K::Sta,
                     .name = "sta",
                     .title = "Super-twisting algorithm (Levant 1993)",
+                    .stateName = "Integral term |v|",
                     .sections = {"linear", "sta"},
                     .make = &make<Sta>},
 };

@@ -43,6 +43,9 @@ struct ControllerEntry {
     bool fuzzyModel = false;
     /// True when the law reads no nominal model at all (fsmc): its factory accepts none.
     bool modelFree = false;
+    /// What the law's state is, when it has one (Controller::advance): the norm per
+    /// joint that Controller::stateNorm() gives, e.g. "|v|"; empty for a stateless law.
+    std::string_view stateName{};
     /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
     /// the slots after the last one stay empty.
     std::array<std::string_view, 4> sections{};

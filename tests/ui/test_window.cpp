@@ -371,6 +371,47 @@ class TestWindow : public QObject {
         QVERIFY(svg.isValid());
         QVERIFY(svg.defaultSize().width() > 0);
     }
+
+    // A law with state of its own (the adaptive fsmc, sta's integral) gets a chart of
+    // its norm per joint beside the positions, drawing the samples' stateNorm; a
+    // stateless law hides it.
+    void theLawsOwnStateHasAChart() {
+        MainWindow w(false);
+        ui::ChartPanel& charts = w.charts();
+        ui::Plot& state = charts.plot(ui::ChartPanel::State);
+        Scenario s = quickScenario();
+        s.control.controller.kind = ControllerKind::Fsmc;
+        w.useScenario(s);
+        w.setRunning(true);
+        QTRY_VERIFY(w.history().samples().size() > 300);
+        w.setRunning(false);
+        settle();
+        w.refreshFrame();
+        QVERIFY(charts.showsState());
+        QVERIFY(!state.widget()->isHidden());
+        QCOMPARE(state.title(), "Adaptive parameters ‖θ‖");
+        // The curve is the history's stateNorm of joint 1: its last point is the last sample's.
+        const QList<QPointF> curve = state.points(0);
+        QVERIFY(!curve.isEmpty());
+        const Sample& last = w.history().samples().back();
+        QVERIFY(last.stateNorm[0] > 0.0);
+        QCOMPARE(curve.back().y(), last.stateNorm[0]);
+
+        s.control.controller.kind = ControllerKind::Sta;
+        w.useScenario(s);
+        w.step();
+        QTRY_VERIFY(w.applied().control.controller.kind == ControllerKind::Sta);
+        settle();
+        QCOMPARE(state.title(), "Integral term |v|");
+
+        s.control.controller.kind = ControllerKind::NftsmcT2;
+        w.useScenario(s);
+        w.step();
+        QTRY_VERIFY(w.applied().control.controller.kind == ControllerKind::NftsmcT2);
+        settle();
+        QVERIFY(!charts.showsState());
+        QVERIFY(state.widget()->isHidden());
+    }
 };
 
 QTEST_MAIN(TestWindow)
