@@ -10,14 +10,18 @@ target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_V
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
   ChartPanel.cpp ChartPanel.h
+  ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
   Export.cpp Export.h
+  FieldRow.cpp FieldRow.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
+  NumberFormat.cpp NumberFormat.h
+  ParamRow.cpp ParamRow.h
   PlotExport.cpp PlotExport.h
   PlotSamples.cpp PlotSamples.h
   Plot.h QtChartsPlot.cpp
@@ -25,6 +29,8 @@ target_sources(slidingarm_ui PRIVATE
   RunHistory.cpp RunHistory.h
   SavedSettings.cpp SavedSettings.h
   SampleBatch.h
+  SectionBox.cpp SectionBox.h
+  SliderScale.cpp SliderScale.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

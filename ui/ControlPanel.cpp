@@ -1,18 +1,16 @@
 #include "ControlPanel.h"
 
-#include <QCheckBox>
-#include <QComboBox>
-#include <QDoubleSpinBox>
 #include <QFormLayout>
-#include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QSignalBlocker>
-#include <QSlider>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <algorithm>
-#include <cmath>
 #include <type_traits>
+
+#include "ChoiceRow.h"
+#include "ParamRow.h"
+#include "SectionBox.h"
 
 namespace sa::ui {
 
@@ -29,193 +27,232 @@ bool relevant(const ControllerEntry& law, std::string_view section, bool fuzzyMo
     return !isGainSection(section) || law.reads(section);
 }
 
+// Where a section goes: the law and its gains, then what the law is up against, then the
+// rest (folded at first).
+int rank(std::string_view section) {
+    if (section == "controller") return 0;
+    if (isGainSection(section)) return 1;
+    if (section == "disturbance") return 2;
+    if (section == "uncertainty") return 3;
+    return 4;
+}
+
+// "<i>φ</i> boundary layer ⟲": the paper's symbol and a short name.
+QString labelText(std::string_view symbol, std::string_view label, std::string_view name,
+                  bool needsReset) {
+    QString words = str(label.empty() ? name : label);
+    QString text;
+    if (symbol.empty()) {
+        if (!words.isEmpty()) words[0] = words[0].toUpper();
+        text = words.toHtmlEscaped();
+    } else {
+        text = "<i>" + str(symbol).toHtmlEscaped() + "</i>&nbsp;" + words.toHtmlEscaped();
+    }
+    return needsReset ? text + "&nbsp;⟲" : text;
+}
+
+QString tipText(std::string_view title, std::string_view unit, std::string_view doc,
+                const std::string& range, bool needsReset) {
+    return QString("<b>%1</b> %2<br>%3%4%5")
+        .arg(str(title).toHtmlEscaped(), unit.empty() ? "" : "[" + str(unit) + "]",
+             str(doc).toHtmlEscaped(), range.empty() ? "" : "<br>range " + str(range),
+             needsReset ? QObject::tr("<br>⟲ Applies at the next reset.") : "");
+}
+
+// The struct's own rule for fields that have no effect now (sa::ReferenceParams::uses).
+template <class T>
+bool appliesIn(const T& s, std::string_view name) {
+    if constexpr (requires { s.uses(name); })
+        return s.uses(name);
+    else
+        return true;
+}
+
 }  // namespace
 
 ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
-    layout_ = new QVBoxLayout(this);
-    message_ = new QLabel(this);
-    message_->setObjectName("refusal");
-    message_->setWordWrap(true);
-    message_->setStyleSheet("color: #b00020; font-weight: bold;");
-    message_->hide();
-    resetNote_ = new QLabel(tr("⟲ Some changes apply at the next reset."), this);
-    resetNote_->setObjectName("resetNote");
-    resetNote_->setStyleSheet("color: #8a6d00;");
-    resetNote_->hide();
-    layout_->addWidget(message_);
-    layout_->addWidget(resetNote_);
+    auto* layout = new QVBoxLayout(this);
+    auto* top = new QHBoxLayout;
+    auto* all = new QPushButton(tr("All settings to defaults"), this);
+    all->setObjectName("allDefaults");
+    all->setToolTip(tr("Put every setting of every section back to its default"));
+    connect(all, &QPushButton::clicked, this, &ControlPanel::restoreAllDefaults);
+    top->addStretch(1);
+    top->addWidget(all);
+    layout->addLayout(top);
+    sectionsLayout_ = new QVBoxLayout;
+    layout->addLayout(sectionsLayout_);
+    layout->addStretch(1);
     visitSections([this](auto section) { addSection(section); });
-    layout_->addStretch(1);
-    showSectionsOf(scenario_.control.controller.kind);
+    for (Section& s : sections_) s.box->setCollapsed(rank(s.name) > 3);
+    arrange();
     refresh();
 }
+
+ControlPanel::~ControlPanel() = default;
 
 // S is a Section of the scenario (sim/Scenario.h): every row reaches its field through
 // S::in, fixed here once.
 template <class S>
 void ControlPanel::addSection(S section) {
     using T = std::remove_cvref_t<decltype(S::in(scenario_))>;
-    auto* box = new QGroupBox(str(section.title), this);
-    box->setObjectName(str(section.name));
-    auto* form = new QFormLayout(box);
-    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    static const Scenario defaults{};
+    auto* box = new SectionBox(str(section.name), str(section.title), this);
+    QFormLayout* form = box->form();
+    const std::string_view sectionName = section.name;
+    auto add = [&](std::unique_ptr<Row> row, const QString& label, const QString& tip) {
+        auto* text = new QLabel(label, box);
+        text->setToolTip(tip);
+        text->setBuddy(row->widget);
+        row->widget->setToolTip(tip);
+        row->section = sectionName;
+        row->box = box;
+        form->addRow(text, row->widget);
+        rows_.push_back(std::move(row));
+    };
     for (const ChoiceField<T>& c : T::choices()) {
-        auto row = std::make_unique<ChoiceRow>();
+        auto row = std::make_unique<Row>();
         row->key = qualified(section.name, c.name);
         row->needsReset = c.needsReset;
-        row->get = [&c](const Scenario& s) { return c.get(S::in(s)); };
-        row->set = [&c](Scenario& s, std::string_view v) { return c.set(S::in(s), v); };
-        row->combo = new QComboBox(box);
-        row->combo->setObjectName(QString::fromStdString(row->key));
-        for (std::string_view o : c.options) row->combo->addItem(str(o));
-        // The laws' options are the registry's names: each tells its title on hover.
-        if (c.options.data() == controllerNames().data())
-            for (int i = 0; i < row->combo->count(); ++i)
-                row->combo->setItemData(i, str(controllers()[std::size_t(i)].title),
-                                        Qt::ToolTipRole);
-        row->combo->setToolTip(str(c.doc) +
-                               (c.needsReset ? tr("\nApplies at the next reset.") : ""));
-        ChoiceRow* r = row.get();
-        connect(r->combo, &QComboBox::currentTextChanged, this,
-                [this, r](const QString& o) { chosen(*r, o); });
-        form->addRow(str(c.name) + (c.needsReset ? " ⟲" : ""), r->combo);
-        choices_.push_back(std::move(row));
+        auto* w = new ChoiceRow(QString::fromStdString(row->key), c.options, c.optionTitles, box);
+        row->widget = w;
+        row->display = [&c, w](const Scenario& s) { w->display(c.get(S::in(s))); };
+        row->differs = [&c](const Scenario& a, const Scenario& b) {
+            return c.get(S::in(a)) != c.get(S::in(b));
+        };
+        row->applies = [&c](const Scenario& s) { return appliesIn(S::in(s), c.name); };
+        Row* r = row.get();
+        connect(w, &ChoiceRow::chosen, this, [this, r, &c](const QString& option) {
+            Scenario candidate = scenario_;
+            if (!c.set(S::in(candidate), option.toStdString()) || !accept(candidate, r, nullptr))
+                refresh();
+        });
+        add(std::move(row), labelText({}, c.label, c.name, c.needsReset),
+            tipText(c.label.empty() ? c.name : c.label, {}, c.doc, {}, c.needsReset));
     }
     for (const Field<T>& f : T::fields()) {
-        auto row = std::make_unique<NumberRow>();
+        auto row = std::make_unique<Row>();
         row->key = qualified(section.name, f.info.name);
-        row->info = f.info;
-        row->get = [&f](const Scenario& s) { return f.get(S::in(s)); };
-        row->set = [&f](Scenario& s, double v) { f.set(S::in(s), v); };
-        if (f.isFlag()) {
-            row->check = new QCheckBox(box);
-            row->check->setObjectName(QString::fromStdString(row->key));
-        }
-        buildNumber(*row, form);
-        numbers_.push_back(std::move(row));
+        row->needsReset = f.info.needsReset;
+        auto* w = new ParamRow(QString::fromStdString(row->key), f.info, f.get(S::in(defaults)),
+                               f.isFlag(), box);
+        row->widget = w;
+        row->display = [&f, w](const Scenario& s) { w->display(f.get(S::in(s))); };
+        row->differs = [&f](const Scenario& a, const Scenario& b) {
+            return f.get(S::in(a)) != f.get(S::in(b));
+        };
+        row->applies = [&f](const Scenario& s) { return appliesIn(S::in(s), f.info.name); };
+        Row* r = row.get();
+        connect(w, &ParamRow::edited, this, [this, r, &f](double v) {
+            Scenario candidate = scenario_;
+            f.set(S::in(candidate), v);
+            if (!accept(candidate, r, nullptr)) refresh();
+        });
+        const ParamInfo& in = f.info;
+        add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
+            tipText(in.symbol.empty() ? in.name : in.symbol, in.unit, in.doc, in.range.describe(),
+                    in.needsReset));
     }
-    layout_->addWidget(box);
-    sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box});
+    connect(box, &SectionBox::defaultsRequested, this,
+            [this, sectionName] { restoreSectionDefaults(sectionName); });
+    sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,
+                         [](Scenario& s) { S::in(s) = S::in(defaults); }});
 }
 
-void ControlPanel::buildNumber(NumberRow& row, QFormLayout* form) {
-    const ParamInfo& in = row.info;
-    QString label = str(in.symbol.empty() ? in.name : in.symbol);
-    if (!in.symbol.empty() && in.symbol != in.name) label += " (" + str(in.name) + ")";
-    if (in.needsReset) label += " ⟲";
-    const QString tip = QString("<b>%1</b> %2<br>%3<br>range %4%5")
-                            .arg(str(in.symbol), in.unit.empty() ? "" : "[" + str(in.unit) + "]",
-                                 str(in.doc), str(in.range.describe()),
-                                 in.needsReset ? tr("<br>Applies at the next reset.") : "");
-    const QString key = QString::fromStdString(row.key);
-    NumberRow* r = &row;
-    if (row.check) {
-        row.check->setToolTip(tip);
-        connect(row.check, &QCheckBox::toggled, this,
-                [this, r](bool on) { edited(*r, on ? 1 : 0); });
-        form->addRow(label, row.check);
-        return;
-    }
-    // The slider spans the range, or a practical part of an unbounded one
-    // around the default value; the spin box accepts the whole range.
-    const double def = std::abs(row.get(Scenario{}));
-    const Range& rg = in.range;
-    row.lo = std::isfinite(rg.min) ? rg.min : -std::max(10.0, 10.0 * def);
-    row.hi = std::isfinite(rg.max) ? rg.max : std::max(row.lo + 10.0, 10.0 * std::max(def, 1.0));
-    row.spin = new QDoubleSpinBox;
-    row.spin->setObjectName(key);
-    row.spin->setDecimals(in.integer ? 0 : 4);
-    row.spin->setRange(std::isfinite(rg.min) ? rg.min : -1e9, std::isfinite(rg.max) ? rg.max : 1e9);
-    row.spin->setSingleStep(in.integer ? 1.0 : (row.hi - row.lo) / 100.0);
-    row.spin->setKeyboardTracking(false);
-    row.spin->setSuffix(in.unit.empty() ? "" : " " + str(in.unit));
-    row.spin->setToolTip(tip);
-    row.slider = new QSlider(Qt::Horizontal);
-    row.slider->setObjectName(key + "/slider");
-    row.slider->setRange(
-        0, in.integer ? int(std::min(row.hi - row.lo, double(kSliderSteps))) : kSliderSteps);
-    row.slider->setToolTip(tip);
-    connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, r](double v) { edited(*r, v); });
-    connect(row.slider, &QSlider::valueChanged, this, [r](int pos) {
-        const double v = r->lo + (r->hi - r->lo) * pos / std::max(1, r->slider->maximum());
-        r->spin->setValue(r->info.integer ? std::round(v) : v);
-    });
-    auto* line = new QHBoxLayout;
-    line->addWidget(row.slider, 3);
-    line->addWidget(row.spin, 2);
-    form->addRow(label, line);
-}
-
-void ControlPanel::edited(NumberRow& row, double v) {
-    Scenario candidate = scenario_;
-    row.set(candidate, v);
-    if (!accept(candidate, row.info.needsReset, row.key)) refresh();
-}
-
-void ControlPanel::chosen(ChoiceRow& row, const QString& option) {
-    Scenario candidate = scenario_;
-    if (!row.set(candidate, option.toStdString()) || !accept(candidate, row.needsReset, row.key))
-        refresh();
-}
-
-// Validates the whole scenario, so cross-field rules (α > β) are checked too;
-// a refused value is named in the panel and the previous one comes back.
-bool ControlPanel::accept(const Scenario& candidate, bool needsReset, const std::string& key) {
+// Validates the whole scenario, so cross-field rules (α > β) are checked too; a refused
+// value is named under its field (or its section) and the previous one comes back.
+bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box) {
     try {
         validate(candidate);
     } catch (const ValidationError& e) {
-        message_->setText(tr("Refused: %1").arg(QString::fromUtf8(e.what())));
-        message_->show();
+        refusal_ = tr("Refused: %1").arg(QString::fromUtf8(e.what()));
+        if (origin)
+            origin->widget->refuse(refusal_);
+        else if (box)
+            box->setNote(refusal_);
         return false;
     }
-    (void)key;
-    message_->clear();
-    message_->hide();
+    refusal_.clear();
+    if (origin) origin->widget->accepted();
+    if (box) box->setNote({});
+    for (auto& r : rows_) {
+        if (!r->differs(scenario_, candidate)) continue;
+        r->widget->accepted();
+        if (r->needsReset) r->widget->setPendingReset(true);
+    }
+    const bool fuzzyBefore = usesFuzzyModel();
     const bool kindChanged = candidate.control.controller.kind != scenario_.control.controller.kind;
     scenario_ = candidate;
-    if (needsReset) resetNote_->show();
-    if (kindChanged) showSectionsOf(scenario_.control.controller.kind);
+    if (kindChanged) arrange();
     refresh();
     emit scenarioChanged(scenario_);
+    if (usesFuzzyModel() != fuzzyBefore) emit fuzzyModelUsed(usesFuzzyModel());
     return true;
 }
 
 void ControlPanel::refresh() {
-    for (auto& r : numbers_) {
-        const double v = r->get(scenario_);
-        if (r->check) {
-            const QSignalBlocker b(r->check);
-            r->check->setChecked(v != 0.0);
-            continue;
-        }
-        const QSignalBlocker b1(r->spin), b2(r->slider);
-        r->spin->setValue(v);
-        const double u = std::clamp((v - r->lo) / (r->hi - r->lo), 0.0, 1.0);
-        r->slider->setValue(int(std::lround(u * r->slider->maximum())));
-    }
-    for (auto& c : choices_) {
-        const QSignalBlocker b(c->combo);
-        c->combo->setCurrentText(str(c->get(scenario_)));
+    const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
+    for (const Section& s : sections_) s.box->setVisible(relevant(law, s.name, s.fuzzyModel));
+    for (auto& r : rows_) {
+        r->display(scenario_);
+        r->box->form()->setRowVisible(r->widget, r->applies(scenario_));
     }
 }
 
-void ControlPanel::showSectionsOf(ControllerKind k) {
-    const ControllerEntry& law = controllerEntry(k);
-    for (const SectionBox& s : sections_) s.box->setVisible(relevant(law, s.name, s.fuzzyModel));
+// The controller, then the gain sections in the order the law lists them, then the rest
+// by rank; sections the law does not read stay in place, hidden.
+void ControlPanel::arrange() {
+    const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
+    auto order = [&](const Section& s) {
+        const auto gains = law.gainSections();
+        const auto at = std::find(gains.begin(), gains.end(), s.name);
+        return std::pair(rank(s.name),
+                         at == gains.end() ? int(gains.size()) : int(at - gains.begin()));
+    };
+    std::vector<const Section*> sorted;
+    for (const Section& s : sections_) sorted.push_back(&s);
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [&](const Section* a, const Section* b) { return order(*a) < order(*b); });
+    for (const Section* s : sorted) sectionsLayout_->removeWidget(s->box);
+    for (const Section* s : sorted) sectionsLayout_->addWidget(s->box);
+}
+
+void ControlPanel::restoreSectionDefaults(std::string_view name) {
+    for (const Section& s : sections_) {
+        if (s.name != name) continue;
+        Scenario candidate = scenario_;
+        s.restoreDefaults(candidate);
+        if (!accept(candidate, nullptr, s.box)) refresh();
+        return;
+    }
+}
+
+void ControlPanel::restoreAllDefaults() {
+    if (!accept(Scenario{}, nullptr, nullptr)) refresh();
 }
 
 void ControlPanel::setScenario(const Scenario& s) {
+    const bool fuzzyBefore = usesFuzzyModel();
+    const bool kindChanged = s.control.controller.kind != scenario_.control.controller.kind;
     scenario_ = s;
-    showSectionsOf(s.control.controller.kind);
+    for (auto& r : rows_) r->widget->accepted();
+    for (const Section& sec : sections_) sec.box->setNote({});
+    refusal_.clear();
+    if (kindChanged) arrange();
     refresh();
+    if (usesFuzzyModel() != fuzzyBefore) emit fuzzyModelUsed(usesFuzzyModel());
 }
 
 void ControlPanel::resetApplied() {
-    resetNote_->hide();
+    for (auto& r : rows_) r->widget->setPendingReset(false);
 }
 
 QString ControlPanel::refusal() const {
-    return message_->isHidden() ? QString() : message_->text();
+    return refusal_;
+}
+
+bool ControlPanel::usesFuzzyModel() const {
+    return sa::usesFuzzyModel(scenario_.control.controller.kind);
 }
 
 }  // namespace sa::ui

@@ -1,92 +1,83 @@
 #pragma once
 /// @file ControlPanel.h
-/// Every parameter of a scenario as a slider with a spin box (or a box, or a
-/// list), generated from the core's parameter tables: a new gain appears here
-/// without a line of UI code.
+/// Every parameter of a scenario as a slider with a spin box (or a box, or a list),
+/// generated from the core's parameter tables: a new gain appears here without a line of
+/// UI code. The controller and the gains it reads come first, then the disturbance and the
+/// uncertainty; the other sections start folded.
 
 #include <QString>
 #include <QWidget>
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/Scenario.h"
 
-class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QGroupBox;
-class QLabel;
-class QSlider;
-class QFormLayout;
 class QVBoxLayout;
 
 namespace sa::ui {
 
+class FieldRow;
+class SectionBox;
+
 class ControlPanel : public QWidget {
     Q_OBJECT
   public:
-    /// Slider positions per parameter.
-    static constexpr int kSliderSteps = 1000;
-
     explicit ControlPanel(QWidget* parent = nullptr);
+    ~ControlPanel() override;
 
-    /// Shows s in every editor; emits nothing.
+    /// Shows s in every editor; emits nothing but fuzzyModelUsed when that changes.
     void setScenario(const Scenario& s);
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
-    /// The settings that wait for a reset were applied: clears the note.
+    /// The settings that wait for a reset were applied: clears their notes.
     void resetApplied();
     /// The message shown after a refused value, or "" when the last change was accepted.
     [[nodiscard]] QString refusal() const;
+    /// True while the selected law runs on the type-2 fuzzy nominal model.
+    [[nodiscard]] bool usesFuzzyModel() const;
+    /// Every field of the section `name` back to its default, validated as one change.
+    void restoreSectionDefaults(std::string_view name);
+    /// Every field back to its default, validated as one change.
+    void restoreAllDefaults();
 
   signals:
     /// A validated change; the caller posts it to the simulation.
     void scenarioChanged(const sa::Scenario& s);
+    /// The selected law now does (or no longer does) run on the fuzzy nominal model.
+    void fuzzyModelUsed(bool used);
 
   private:
-    struct NumberRow {
-        std::string key;  // "section.name", also the editors' object names
-        ParamInfo info;
-        std::function<double(const Scenario&)> get;
-        std::function<void(Scenario&, double)> set;
-        QDoubleSpinBox* spin = nullptr;
-        QSlider* slider = nullptr;
-        QCheckBox* check = nullptr;
-        double lo = 0.0, hi = 1.0;  // the slider's span
-    };
-    struct ChoiceRow {
-        std::string key;
+    /// One field's editors and how they reach the scenario.
+    struct Row {
+        std::string key;  // "section.name"
+        std::string_view section;
         bool needsReset = false;
-        std::function<std::string_view(const Scenario&)> get;
-        std::function<bool(Scenario&, std::string_view)> set;
-        QComboBox* combo = nullptr;
+        FieldRow* widget = nullptr;
+        SectionBox* box = nullptr;
+        std::function<void(const Scenario&)> display;
+        std::function<bool(const Scenario&, const Scenario&)> differs;
+        std::function<bool(const Scenario&)> applies;
     };
-
-    /// The group box of one section of the scenario, and whether it holds the fuzzy
-    /// model's parameters.
-    struct SectionBox {
+    struct Section {
         std::string_view name;
         bool fuzzyModel = false;
-        QGroupBox* box = nullptr;
+        SectionBox* box = nullptr;
+        std::function<void(Scenario&)> restoreDefaults;
     };
 
     template <class S>
     void addSection(S section);
-    void buildNumber(NumberRow& row, QFormLayout* form);
-    void edited(NumberRow& row, double v);
-    void chosen(ChoiceRow& row, const QString& option);
-    bool accept(const Scenario& candidate, bool needsReset, const std::string& key);
+    bool accept(const Scenario& candidate, Row* origin, SectionBox* box);
     void refresh();
-    void showSectionsOf(ControllerKind k);
+    void arrange();
 
     Scenario scenario_;
-    std::vector<std::unique_ptr<NumberRow>> numbers_;
-    std::vector<std::unique_ptr<ChoiceRow>> choices_;
-    std::vector<SectionBox> sections_;
-    QLabel* message_ = nullptr;
-    QLabel* resetNote_ = nullptr;
-    QVBoxLayout* layout_ = nullptr;
+    std::vector<std::unique_ptr<Row>> rows_;
+    std::vector<Section> sections_;
+    QString refusal_;
+    QVBoxLayout* sectionsLayout_ = nullptr;
 };
 
 }  // namespace sa::ui

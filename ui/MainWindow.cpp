@@ -89,6 +89,8 @@ void MainWindow::buildPanels() {
     fuzzyDock->setObjectName("fuzzyDock");
     fuzzyDock->setWidget(fuzzy_);
     addDockWidget(Qt::RightDockWidgetArea, fuzzyDock);
+    // The fuzzy model's view shows while the selected law runs on that model.
+    connect(controls_, &ControlPanel::fuzzyModelUsed, fuzzyDock, &QDockWidget::setVisible);
 
     timeLabel_ = new QLabel;
     rtfLabel_ = new QLabel;

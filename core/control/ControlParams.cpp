@@ -11,6 +11,7 @@ std::span<const Field<ControllerChoice>> ControllerChoice::fields() {
         field<&ControllerChoice::boundaryLayer>(
             {.name = "boundaryLayer",
              .symbol = "φ",
+             .label = "boundary layer",
              .unit = "rad",
              .range = {.min = 0.0, .max = 2.0, .minOpen = true},
              .doc = "boundary layer of sat and tanh (and fsmc's fuzzy switching), given as the "
@@ -25,14 +26,22 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
     static const std::array<ChoiceField<ControllerChoice>, 2> table{{
         {"kind", "the control law", controllerNames(),
          [](const ControllerChoice& c) { return toString(c.kind); },
-         [](ControllerChoice& c, std::string_view s) { return parseController(s, c.kind); }},
+         [](ControllerChoice& c, std::string_view s) { return parseController(s, c.kind); }, false,
+         "control law", controllerTitles()},
         {"switching",
          "the switching function in place of sign(S) of eq. (18): sign chatters, sat and tanh "
          "trade a small residual error inside the boundary layer φ for a smooth torque",
          kSwitchingNames.names(), [](const ControllerChoice& c) { return toString(c.switching); },
-         [](ControllerChoice& c, std::string_view s) { return parseSwitching(s, c.switching); }},
+         [](ControllerChoice& c, std::string_view s) { return parseSwitching(s, c.switching); },
+         false, "switching function", kSwitchingNames.titles()},
     }};
     return table;
+}
+
+bool ControllerChoice::uses(std::string_view name) const {
+    if (name == "switching" || name == "boundaryLayer")
+        return controllerEntry(kind).reads("reaching");
+    return true;
 }
 
 std::span<const Field<ReachingParams>> ReachingParams::fields() {
@@ -40,6 +49,7 @@ std::span<const Field<ReachingParams>> ReachingParams::fields() {
         field<&ReachingParams::k01>(
             {.name = "k01",
              .symbol = "k₀₁",
+             .label = "linear reaching gain",
              .unit = "1/s² or 1/s",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc = "linear reaching gain of eq. (18), positive for V̇ < 0 in eq. (20); per unit of "
@@ -47,23 +57,27 @@ std::span<const Field<ReachingParams>> ReachingParams::fields() {
         field<&ReachingParams::k02>(
             {.name = "k02",
              .symbol = "k₀₂",
+             .label = "constant reaching gain",
              .unit = "rad/s²",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc = "constant reaching gain of eq. (18) on top of the uncertainty bound; positive "
                     "for finite-time reaching, eqs. (21)–(23)"}),
         field<&ReachingParams::a0>({.name = "a0",
                                     .symbol = "a₀",
+                                    .label = "constant bound",
                                     .unit = "rad/s²",
                                     .range = {.min = 0.0, .max = 1000.0},
                                     .doc = "constant part of the bound |D| ≤ a₀ + a₁‖q‖ + a₂‖q̇‖² "
                                            "on the lumped uncertainty, eq. (8)"}),
         field<&ReachingParams::a1>({.name = "a1",
                                     .symbol = "a₁",
+                                    .label = "position bound",
                                     .unit = "1/s²",
                                     .range = {.min = 0.0, .max = 1000.0},
                                     .doc = "position part of the uncertainty bound, eq. (8)"}),
         field<&ReachingParams::a2>({.name = "a2",
                                     .symbol = "a₂",
+                                    .label = "velocity bound",
                                     .unit = "1/rad",
                                     .range = {.min = 0.0, .max = 1000.0},
                                     .doc = "velocity part of the uncertainty bound, eq. (8)"}),
@@ -76,22 +90,26 @@ std::span<const Field<NftsmcParams>> NftsmcParams::fields() {
         field<&NftsmcParams::k1>(
             {.name = "k1",
              .symbol = "k₁",
+             .label = "fast-term weight",
              .unit = "rad^(1−α)",
              .range = {.min = 0.0, .max = 100.0, .minOpen = true},
              .doc = "weight of the fast term k₁|e|^α sign(e) of the surface, eq. (9)"}),
         field<&NftsmcParams::k2>(
             {.name = "k2",
              .symbol = "k₂",
+             .label = "terminal-term weight",
              .unit = "s^β·rad^(1−β)",
              .range = {.min = 0.0, .max = 100.0, .minOpen = true},
              .doc = "weight of the terminal term k₂|ė|^β sign(ė) of the surface, eq. (9)"}),
         field<&NftsmcParams::alpha>({.name = "alpha",
                                      .symbol = "α",
+                                     .label = "fast-term exponent",
                                      .range = {.min = 1.0, .max = 10.0, .minOpen = true},
                                      .doc = "exponent of the fast term, α > β, eq. (9)"}),
         field<&NftsmcParams::beta>(
             {.name = "beta",
              .symbol = "β",
+             .label = "terminal exponent",
              .range = {.min = 1.0, .max = 2.0, .minOpen = true, .maxOpen = true},
              .doc = "exponent of the terminal term, 1 < β < 2, eq. (9)"}),
     }};
@@ -115,6 +133,7 @@ std::span<const Field<LinearSurfaceParams>> LinearSurfaceParams::fields() {
         field<&LinearSurfaceParams::lambda>(
             {.name = "lambda",
              .symbol = "λ",
+             .label = "surface slope",
              .unit = "1/s",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc = "slope of the linear surface s = ė + λe of smc and fsmc; on the surface e "
@@ -127,16 +146,19 @@ std::span<const Field<TsmcParams>> TsmcParams::fields() {
     static const std::array<Field<TsmcParams>, 3> table{{
         field<&TsmcParams::b>({.name = "b",
                                .symbol = "b",
+                               .label = "surface weight",
                                .unit = "rad^(1−γ)/s",
                                .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
                                .doc = "weight of the terminal surface s = ė + b|e|^γ sign(e)"}),
         field<&TsmcParams::gamma>(
             {.name = "gamma",
              .symbol = "γ",
+             .label = "terminal exponent",
              .range = {.min = 0.0, .max = 1.0, .minOpen = true, .maxOpen = true},
              .doc = "exponent of the terminal surface, 0 < γ < 1 (γ = q/p, e.g. 3/5)"}),
         field<&TsmcParams::maxSingular>(
             {.name = "maxSingular",
+             .label = "singular-term cap",
              .unit = "rad^(γ−1)",
              .range = {.min = 1.0, .max = 1.0e6},
              .doc = "cap on |e|^(γ−1) in the equivalent control: the term b γ |e|^(γ−1) ė is "
@@ -150,6 +172,7 @@ std::span<const Field<NtsmcParams>> NtsmcParams::fields() {
         field<&NtsmcParams::b>(
             {.name = "b",
              .symbol = "b",
+             .label = "surface weight",
              .unit = "(rad/s)^(p/q)/rad",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc =
@@ -157,6 +180,7 @@ std::span<const Field<NtsmcParams>> NtsmcParams::fields() {
         field<&NtsmcParams::pq>(
             {.name = "pq",
              .symbol = "p/q",
+             .label = "surface exponent",
              .range = {.min = 1.0, .max = 2.0, .minOpen = true, .maxOpen = true},
              .doc = "exponent of the surface, 1 < p/q < 2 (odd p, q, e.g. 5/3)"}),
     }};
@@ -167,11 +191,13 @@ std::span<const Field<CtcParams>> CtcParams::fields() {
     static const std::array<Field<CtcParams>, 2> table{{
         field<&CtcParams::kp>({.name = "kp",
                                .symbol = "k_p",
+                               .label = "position gain",
                                .unit = "1/s²",
                                .range = {.min = 0.0, .max = 1.0e4, .minOpen = true},
                                .doc = "position gain of ë = −k_d ė − k_p e"}),
         field<&CtcParams::kd>({.name = "kd",
                                .symbol = "k_d",
+                               .label = "velocity gain",
                                .unit = "1/s",
                                .range = {.min = 0.0, .max = 1.0e3, .minOpen = true},
                                .doc = "velocity gain of ë = −k_d ė − k_p e"}),

@@ -24,6 +24,9 @@ struct ControllerChoice {
     static std::span<const Field<ControllerChoice>> fields();
     static std::span<const ChoiceField<ControllerChoice>> choices();
     void check(std::string_view) const {}
+    /// True when the field or choice `name` has an effect with the law: the switching
+    /// function and φ only for a law with a reaching law; the window hides the ones that have none.
+    [[nodiscard]] bool uses(std::string_view name) const;
 
     bool operator==(const ControllerChoice&) const = default;
 };

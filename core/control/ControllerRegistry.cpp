@@ -80,6 +80,7 @@ constexpr std::array<T, kControllers.size()> column(Get get) {
 }
 constexpr auto kKinds = column<ControllerKind>([](const ControllerEntry& e) { return e.kind; });
 constexpr auto kNames = column<std::string_view>([](const ControllerEntry& e) { return e.name; });
+constexpr auto kTitles = column<std::string_view>([](const ControllerEntry& e) { return e.title; });
 
 const ControllerEntry* entryOf(ControllerKind k) {
     const auto i = static_cast<std::size_t>(k);
@@ -112,6 +113,10 @@ bool isGainSection(std::string_view section) {
 
 std::span<const std::string_view> controllerNames() {
     return kNames;
+}
+
+std::span<const std::string_view> controllerTitles() {
+    return kTitles;
 }
 
 std::span<const ControllerKind> allControllers() {

@@ -70,6 +70,8 @@ bool isGainSection(std::string_view section);
 
 /// The names of controllers(), in its order: the options of controller.kind.
 std::span<const std::string_view> controllerNames();
+/// The titles of controllers(), in its order: the options' titles of controller.kind.
+std::span<const std::string_view> controllerTitles();
 /// The kinds of controllers(), in its order.
 std::span<const ControllerKind> allControllers();
 /// The name of k, "?" for a value that names no law.

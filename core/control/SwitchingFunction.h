@@ -16,9 +16,9 @@ enum class SwitchingKind {
 
 /// The names of the switching functions in scenario files and on the command line.
 inline constexpr auto kSwitchingNames = enumNames<SwitchingKind>({
-    {SwitchingKind::Sign, "sign"},
-    {SwitchingKind::Saturation, "sat"},
-    {SwitchingKind::Tanh, "tanh"},
+    {SwitchingKind::Sign, "sign", "Sign sign(S)"},
+    {SwitchingKind::Saturation, "sat", "Saturation sat(S/φ)"},
+    {SwitchingKind::Tanh, "tanh", "Hyperbolic tangent tanh(S/φ)"},
 });
 
 std::string_view toString(SwitchingKind k);

@@ -22,9 +22,9 @@ enum class PlantKind {
 
 /// The names of the plants in scenario files and on the command line.
 inline constexpr auto kPlantKindNames = enumNames<PlantKind>({
-    {PlantKind::Bullet, "bullet"},
-    {PlantKind::Analytic, "analytic"},
-    {PlantKind::Paper, "paper"},
+    {PlantKind::Bullet, "bullet", "Bullet btMultiBody"},
+    {PlantKind::Analytic, "analytic", "RK4 on the correct model"},
+    {PlantKind::Paper, "paper", "RK4 on the paper's printed equations"},
 });
 
 std::string_view toString(PlantKind k);
@@ -40,6 +40,9 @@ struct PlantParams {
     static std::span<const Field<PlantParams>> fields();
     static std::span<const ChoiceField<PlantParams>> choices();
     void check(std::string_view) const {}
+    /// True when the field or choice `name` has an effect with the simulator
+    /// (bulletRK4 only for Bullet); the window hides the ones that have none.
+    [[nodiscard]] bool uses(std::string_view name) const;
 
     bool operator==(const PlantParams&) const = default;
 };

@@ -36,22 +36,26 @@ std::span<const Field<FuzzyModelParams>> FuzzyModelParams::fields() {
     static const std::array<Field<FuzzyModelParams>, 4> table{{
         field<&FuzzyModelParams::setsPerJoint>(
             {.name = "setsPerJoint",
+             .label = "sets per joint",
              .range = {.min = 2.0, .max = 7.0},
              .doc = "IT2 sets per joint; the rule base has setsPerJoint² rules (3 gives the "
                     "paper's nine rules, section V)"}),
         field<&FuzzyModelParams::footprint>(
             {.name = "footprint",
              .symbol = "FOU",
+             .label = "footprint of uncertainty",
              .range = {.min = 0.0, .max = 0.9},
              .doc = "footprint of uncertainty: upper supports widened, lower ones narrowed by this "
                     "fraction of the spacing (Fig. 2); 0 is a type-1 model"}),
         field<&FuzzyModelParams::domain>(
             {.name = "domain",
+             .label = "rule domain",
              .unit = "rad",
              .range = {.min = 0.0, .max = kPi, .minOpen = true},
              .doc = "q1, q2 range covered by the rules, [−domain, domain] (π/2 in section V)"}),
         field<&FuzzyModelParams::exactCoriolis>(
             {.name = "exactCoriolis",
+             .label = "exact Coriolis term",
              .range = {.min = 0.0, .max = 1.0},
              .doc = "add the exact nominal C0 q̇ (the local linear models have none)"}),
     }};
@@ -65,7 +69,7 @@ std::span<const ChoiceField<FuzzyModelParams>> FuzzyModelParams::choices() {
          "EIASC, Nie–Tan, or the type-1 system of the upper memberships",
          kTypeReducerNames.names(), [](const FuzzyModelParams& p) { return toString(p.reducer); },
          [](FuzzyModelParams& p, std::string_view s) { return parseTypeReducer(s, p.reducer); },
-         false},
+         false, "type reducer", kTypeReducerNames.titles()},
     }};
     return table;
 }

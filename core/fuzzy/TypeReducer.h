@@ -21,12 +21,12 @@ enum class TypeReducerKind {
 
 /// The names of the type reducers in scenario files and on the command line.
 inline constexpr auto kTypeReducerNames = enumNames<TypeReducerKind>({
-    {TypeReducerKind::Paper, "paper"},
-    {TypeReducerKind::KarnikMendel, "km"},
-    {TypeReducerKind::EnhancedKM, "ekm"},
-    {TypeReducerKind::Eiasc, "eiasc"},
-    {TypeReducerKind::NieTan, "nie-tan"},
-    {TypeReducerKind::Type1, "type1"},
+    {TypeReducerKind::Paper, "paper", "The paper's, eqs. (1)–(2)"},
+    {TypeReducerKind::KarnikMendel, "km", "Karnik–Mendel"},
+    {TypeReducerKind::EnhancedKM, "ekm", "Enhanced Karnik–Mendel"},
+    {TypeReducerKind::Eiasc, "eiasc", "EIASC"},
+    {TypeReducerKind::NieTan, "nie-tan", "Nie–Tan"},
+    {TypeReducerKind::Type1, "type1", "Type-1, upper memberships"},
 });
 
 std::string_view toString(TypeReducerKind k);

@@ -10,11 +10,12 @@
 
 namespace sa {
 
-/// One value of an enum and its name.
+/// One value of an enum, its name and, optionally, its title for people.
 template <class E>
 struct EnumName {
     E value;
     std::string_view name;
+    std::string_view title{};  ///< e.g. "Saturation sat(S/φ)" for "sat"; "" where the name says it
 };
 
 /// A constexpr table of an enum's values and names; build it with sa::enumNames<E>().
@@ -25,6 +26,7 @@ class EnumNames {
         for (std::size_t i = 0; i < N; ++i) {
             values_[i] = pairs[i].value;
             names_[i] = pairs[i].name;
+            titles_[i] = pairs[i].title;
         }
     }
 
@@ -46,12 +48,15 @@ class EnumNames {
     }
     /// All names in table order: the options of a choice.
     [[nodiscard]] constexpr std::span<const std::string_view> names() const { return names_; }
+    /// All titles in table order ("" where a value has none).
+    [[nodiscard]] constexpr std::span<const std::string_view> titles() const { return titles_; }
     /// All values in table order.
     [[nodiscard]] constexpr std::span<const E> values() const { return values_; }
 
   private:
     std::array<E, N> values_{};
     std::array<std::string_view, N> names_{};
+    std::array<std::string_view, N> titles_{};
 };
 
 /// The table of E's names, e.g.

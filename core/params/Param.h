@@ -30,6 +30,7 @@ struct Range {
 struct ParamInfo {
     std::string_view name{};    ///< key in scenario files and on the command line, e.g. "beta"
     std::string_view symbol{};  ///< the paper's symbol, e.g. "β"
+    std::string_view label{};   ///< a short name for people, e.g. "terminal exponent"
     std::string_view unit{};    ///< SI unit, "" for dimensionless
     Range range{};              ///< admissible values
     std::string_view doc{};     ///< meaning, with the paper's equation number where it has one
@@ -103,6 +104,15 @@ struct ChoiceField {
     /// Returns false when the option is unknown; leaves s unchanged then.
     bool (*set)(T&, std::string_view);
     bool needsReset = false;
+    std::string_view label{};  ///< a short name for people, e.g. "switching function"
+    /// The options' names for people, in the order of `options` (e.g. "Saturation" for
+    /// "sat"); empty, or an empty entry, where the option's own name says it.
+    std::span<const std::string_view> optionTitles{};
+
+    /// The title of option i, or "" when it has none.
+    [[nodiscard]] std::string_view optionTitle(std::size_t i) const {
+        return i < optionTitles.size() ? optionTitles[i] : std::string_view{};
+    }
 };
 
 /// The options of a choice, joined for messages: "sign, sat, tanh".
@@ -118,6 +128,8 @@ void checkRange(std::string_view section, const ParamInfo& info, double v);
 ///   static std::span<const ChoiceField<T>> choices();   (may be empty)
 ///   void check(std::string_view section) const;          (cross-field rules)
 ///   bool operator==(const T&) const = default;           (what a change compares)
+/// and may provide
+///   bool uses(std::string_view name) const;              (false: the field has no effect now)
 template <class T>
 void validate(const T& s, std::string_view section) {
     for (const auto& f : T::fields()) {

@@ -11,12 +11,14 @@ std::span<const Field<DisturbanceParams>> DisturbanceParams::fields() {
     static const std::array<Field<DisturbanceParams>, 2> table{{
         field<&DisturbanceParams::amplitude>({.name = "amplitude",
                                               .symbol = "A",
+                                              .label = "scale",
                                               .range = {.min = 0.0, .max = 1000.0},
                                               .doc = "scale of Γ_ext = A (0.2 sin ωt + 0.1 sin "
                                                      "2ωt); 1 is the paper's, 0 turns it off"}),
         field<&DisturbanceParams::frequency>(
             {.name = "frequency",
              .symbol = "ω",
+             .label = "frequency",
              .unit = "rad/s",
              .range = {.min = 0.0, .max = 1000.0},
              .doc = "angular frequency of Γ_ext; 1 is the paper's"}),

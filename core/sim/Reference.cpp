@@ -65,29 +65,35 @@ std::span<const Field<ReferenceParams>> ReferenceParams::fields() {
     static const std::array<Field<ReferenceParams>, 6> table{{
         field<&ReferenceParams::amplitude1>({.name = "amplitude1",
                                              .symbol = "A₁",
+                                             .label = "joint 1 amplitude",
                                              .unit = "rad",
                                              .range = {.min = 0.0, .max = pi},
                                              .doc = "amplitude of joint 1 (sine, square, sines)"}),
         field<&ReferenceParams::amplitude2>({.name = "amplitude2",
                                              .symbol = "A₂",
+                                             .label = "joint 2 amplitude",
                                              .unit = "rad",
                                              .range = {.min = 0.0, .max = pi},
                                              .doc = "amplitude of joint 2 (sine, square, sines)"}),
         field<&ReferenceParams::frequency>(
             {.name = "frequency",
              .symbol = "ω",
+             .label = "frequency",
              .unit = "rad/s",
              .range = {.min = 0.0, .max = 100.0, .minOpen = true},
              .doc = "angular frequency; the square's period is 2π/ω"}),
         field<&ReferenceParams::riseTime>({.name = "riseTime",
+                                           .label = "edge duration",
                                            .unit = "s",
                                            .range = {.min = 0.0, .max = 100.0, .minOpen = true},
                                            .doc = "duration of each quintic edge (square, step)"}),
         field<&ReferenceParams::step1>({.name = "step1",
+                                        .label = "joint 1 target",
                                         .unit = "rad",
                                         .range = {.min = -pi, .max = pi},
                                         .doc = "target of joint 1 (step)"}),
         field<&ReferenceParams::step2>({.name = "step2",
+                                        .label = "joint 2 target",
                                         .unit = "rad",
                                         .range = {.min = -pi, .max = pi},
                                         .doc = "target of joint 2 (step)"}),
@@ -99,9 +105,18 @@ std::span<const ChoiceField<ReferenceParams>> ReferenceParams::choices() {
     static const std::array<ChoiceField<ReferenceParams>, 1> table{{
         {"kind", "the desired trajectory q_d(t)", kReferenceNames.names(),
          [](const ReferenceParams& p) { return toString(p.kind); },
-         [](ReferenceParams& p, std::string_view s) { return parseReference(s, p.kind); }},
+         [](ReferenceParams& p, std::string_view s) { return parseReference(s, p.kind); }, false,
+         "trajectory", kReferenceNames.titles()},
     }};
     return table;
+}
+
+bool ReferenceParams::uses(std::string_view name) const {
+    const bool step = kind == ReferenceKind::Step;
+    if (name == "step1" || name == "step2") return step;
+    if (name == "riseTime") return step || kind == ReferenceKind::Square;
+    if (name == "amplitude1" || name == "amplitude2" || name == "frequency") return !step;
+    return true;
 }
 
 void ReferenceParams::check(std::string_view section) const {

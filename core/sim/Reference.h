@@ -22,10 +22,10 @@ enum class ReferenceKind {
 
 /// The names of the references in scenario files.
 inline constexpr auto kReferenceNames = enumNames<ReferenceKind>({
-    {ReferenceKind::PaperSine, "sine"},
-    {ReferenceKind::Square, "square"},
-    {ReferenceKind::Step, "step"},
-    {ReferenceKind::SumOfSines, "sines"},
+    {ReferenceKind::PaperSine, "sine", "Sine and cosine (the paper's)"},
+    {ReferenceKind::Square, "square", "Square wave, smooth edges"},
+    {ReferenceKind::Step, "step", "One smooth step"},
+    {ReferenceKind::SumOfSines, "sines", "Sum of three sines"},
 });
 
 std::string_view toString(ReferenceKind k);
@@ -45,6 +45,9 @@ struct ReferenceParams {
     static std::span<const ChoiceField<ReferenceParams>> choices();
     /// riseTime fits in half a period of the square wave.
     void check(std::string_view section) const;
+    /// True when the field or choice `name` has an effect with the kind of trajectory
+    /// (the step's targets only for a step); the window hides the ones that have none.
+    [[nodiscard]] bool uses(std::string_view name) const;
 
     bool operator==(const ReferenceParams&) const = default;
 };

@@ -13,3 +13,5 @@ slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_gui_options SOURCES test_gui_options.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
+  LIBS slidingarm_ui LABELS ui)

@@ -1,24 +1,104 @@
 // The control panel against the registry and the section list, offscreen: each law shows
-// the sections it reads, and every editor writes the field it names.
+// the sections it reads, every editor writes the field it names, the law and its gains
+// come first, a refusal shows under its field, sliders put a default inside their span,
+// labels are words, fields that do nothing hide, defaults come back per section and for
+// all, and the fuzzy dock follows the law.
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
+#include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
+#include <QLayout>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
 #include <QTest>
+#include <QTextDocument>
+#include <QToolButton>
 #include <cmath>
 #include <string>
 #include <type_traits>
 #include <utility>
 
 #include "ControlPanel.h"
+#include "MainWindow.h"
 #include "control/ControllerRegistry.h"
 #include "sim/Scenario.h"
 
 using namespace sa;
 
+namespace {
+
+QString str(std::string_view s) {
+    return QString::fromUtf8(s.data(), qsizetype(s.size()));
+}
+
+// Lays the panel out without showing it, tall enough for every section.
+void layOut(ui::ControlPanel& panel) {
+    panel.resize(420, 6000);
+    for (int pass = 0; pass < 3; ++pass) {
+        QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+        for (QLayout* l : panel.findChildren<QLayout*>()) l->activate();
+        panel.layout()->activate();
+    }
+}
+
+int top(const ui::ControlPanel& panel, const QWidget* w) {
+    return w->mapTo(&panel, QPoint(0, 0)).y();
+}
+
+// Opens the section's box if it can be folded and is.
+void unfold(ui::ControlPanel& panel, const QString& section) {
+    if (auto* fold = panel.findChild<QToolButton*>(section + "/fold"))
+        if (!fold->isChecked()) fold->click();
+}
+
+// The label beside editor w in its section's form, or nullptr.
+QLabel* labelOf(QWidget* w) {
+    for (QFormLayout* form : w->window()->findChildren<QFormLayout*>()) {
+        for (int i = 0; i < form->rowCount(); ++i) {
+            QLayoutItem* field = form->itemAt(i, QFormLayout::FieldRole);
+            QLayoutItem* label = form->itemAt(i, QFormLayout::LabelRole);
+            if (!field || !label) continue;
+            bool holds =
+                field->widget() && (field->widget() == w || field->widget()->isAncestorOf(w));
+            if (!holds && field->layout())
+                for (int k = 0; k < field->layout()->count(); ++k)
+                    if (field->layout()->itemAt(k)->widget() == w) holds = true;
+            if (holds) return qobject_cast<QLabel*>(label->widget());
+        }
+    }
+    return nullptr;
+}
+
+// Every numeric field as (section, field info, default value), for a loop over tables.
+template <class Fn>
+void forEachNumber(Fn&& fn) {
+    const Scenario defaults;
+    visitSections([&](auto section) {
+        using T = std::remove_cvref_t<decltype(section.in(defaults))>;
+        for (const Field<T>& f : T::fields())
+            fn(section.name, f.info, f.get(section.in(defaults)), f.isFlag());
+    });
+}
+
+}  // namespace
+
 class TestControlPanel : public QObject {
     Q_OBJECT
   private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
+    }
+    void init() { QTest::failOnWarning(QRegularExpression(".*")); }
+
     void eachLawShowsTheSectionsItReads() {
         ui::ControlPanel panel;
         for (const ControllerEntry& law : controllers()) {
@@ -41,20 +121,6 @@ class TestControlPanel : public QObject {
                          qPrintable(QString::fromUtf8(law.name.data()) + " / " + name));
             });
         }
-    }
-    void theKindListTitlesEveryLaw() {
-        ui::ControlPanel panel;
-        auto* kind = panel.findChild<QComboBox*>("controller.kind");
-        QVERIFY(kind);
-        QCOMPARE(std::size_t(kind->count()), controllers().size());
-        for (int i = 0; i < kind->count(); ++i) {
-            const ControllerEntry& law = controllers()[std::size_t(i)];
-            QCOMPARE(kind->itemText(i), QString::fromUtf8(law.name.data(), law.name.size()));
-            QCOMPARE(kind->itemData(i, Qt::ToolTipRole).toString(),
-                     QString::fromUtf8(law.title.data(), law.title.size()));
-        }
-        kind->setCurrentText("ctc");
-        QVERIFY(panel.scenario().control.controller.kind == ControllerKind::Ctc);
     }
     void everyEditorWritesItsOwnField() {
         // A step up (or down at the top) of each number changes that field, in its section.
@@ -92,6 +158,258 @@ class TestControlPanel : public QObject {
                 QVERIFY2(same, key.c_str());
             }
         });
+    }
+
+    // 1. The law and the gains it reads, then disturbance and uncertainty, then the rest,
+    // folded.
+    void theLawAndItsGainsComeFirst() {
+        ui::ControlPanel panel;
+        for (const ControllerEntry& law : controllers()) {
+            Scenario s;
+            s.control.controller.kind = law.kind;
+            panel.setScenario(s);
+            layOut(panel);
+            auto y = [&](std::string_view name) {
+                auto* box = panel.findChild<QGroupBox*>(str(name));
+                return box ? top(panel, box) : -1;
+            };
+            int last = y("controller");
+            for (std::string_view gains : law.gainSections()) {
+                QVERIFY2(y(gains) > last, qPrintable(str(law.name) + " / " + str(gains)));
+                last = y(gains);
+            }
+            QVERIFY2(y("disturbance") > last, qPrintable(str(law.name)));
+            QVERIFY(y("uncertainty") > y("disturbance"));
+            visitSections([&](auto section) {
+                const QString name = str(section.name);
+                if (section.name == "controller" || isGainSection(section.name) ||
+                    section.name == "disturbance" || section.name == "uncertainty")
+                    return;
+                auto* box = panel.findChild<QGroupBox*>(name);
+                QVERIFY(box);
+                if (!box->isVisibleTo(&panel)) return;  // the fuzzy model of a law without it
+                QVERIFY2(y(section.name) > y("uncertainty"), qPrintable(name));
+            });
+        }
+        // The rest starts folded: its fields are out of sight until the box is opened; the
+        // gains are in sight.
+        ui::ControlPanel fresh;
+        QVERIFY(fresh.findChild<QWidget*>("reaching.k01")->isVisibleTo(&fresh));
+        QVERIFY(fresh.findChild<QWidget*>("disturbance.amplitude")->isVisibleTo(&fresh));
+        for (const char* folded : {"loop.duration", "plant.substeps", "initial.q1", "arm.m1",
+                                   "reference.amplitude1", "fuzzy.footprint"})
+            QVERIFY2(!fresh.findChild<QWidget*>(folded)->isVisibleTo(&fresh), folded);
+        unfold(fresh, "loop");
+        QVERIFY(fresh.findChild<QWidget*>("loop.duration")->isVisibleTo(&fresh));
+        auto* fold = fresh.findChild<QToolButton*>("loop/fold");
+        fold->click();  // and folds again
+        QVERIFY(!fresh.findChild<QWidget*>("loop.duration")->isVisibleTo(&fresh));
+    }
+
+    // 2. The refusal and the reset note sit under the field, and stay until its next
+    // accepted edit.
+    void aRefusalShowsUnderItsField() {
+        ui::ControlPanel panel;
+        layOut(panel);
+        auto* alpha = panel.findChild<QDoubleSpinBox*>("nftsmc.alpha");
+        auto* beta = panel.findChild<QDoubleSpinBox*>("nftsmc.beta");
+        auto* box = panel.findChild<QGroupBox*>("nftsmc");
+        QVERIFY(alpha && beta && box);
+        const double was = alpha->value();
+        alpha->setValue(panel.scenario().control.nftsmc.beta - 0.2);  // α ≤ β
+        QVERIFY2(panel.refusal().contains("nftsmc.alpha"), qPrintable(panel.refusal()));
+        QCOMPARE(alpha->value(), was);
+        layOut(panel);
+        auto shownUnderAlpha = [&] {
+            for (QLabel* l : panel.findChildren<QLabel*>()) {
+                if (!l->isVisibleTo(&panel) || !l->text().contains("nftsmc.alpha")) continue;
+                if (box->isAncestorOf(l) && top(panel, l) > top(panel, alpha) &&
+                    top(panel, l) < top(panel, beta))
+                    return true;
+            }
+            return false;
+        };
+        QVERIFY(shownUnderAlpha());
+        // Another field's accepted edit leaves it; alpha's own accepted edit clears it.
+        auto* k1 = panel.findChild<QDoubleSpinBox*>("nftsmc.k1");
+        k1->setValue(k1->value() + k1->singleStep());
+        QVERIFY(panel.refusal().isEmpty());
+        QVERIFY(shownUnderAlpha());
+        alpha->setValue(was + 0.5);
+        QVERIFY(panel.refusal().isEmpty());
+        QVERIFY(!shownUnderAlpha());
+
+        // "Applies at the next reset" likewise, under the control rate, until the reset.
+        unfold(panel, "loop");
+        auto* rate = panel.findChild<QDoubleSpinBox*>("loop.rate");
+        auto* loop = panel.findChild<QGroupBox*>("loop");
+        QVERIFY(rate && loop);
+        rate->setValue(500.0);
+        QCOMPARE(panel.scenario().loop.rate, 500.0);
+        layOut(panel);
+        // The note belongs to the rate's own row (the folded box was never laid out).
+        auto noteUnderRate = [&] {
+            for (QLabel* l : panel.findChildren<QLabel*>())
+                if (l->isVisibleTo(&panel) && l->text().contains("reset") &&
+                    loop->isAncestorOf(l) && rate->parentWidget() != loop &&
+                    rate->parentWidget()->isAncestorOf(l) && l->y() >= rate->y())
+                    return true;
+            return false;
+        };
+        QVERIFY(noteUnderRate());
+        panel.resetApplied();
+        QVERIFY(!noteUnderRate());
+    }
+
+    // 3. Sliders of fields that span decades put the default well inside, not at an end.
+    void aDefaultSitsInsideItsSlider() {
+        ui::ControlPanel panel;
+        forEachNumber([&](std::string_view section, const ParamInfo& in, double def, bool flag) {
+            if (flag) return;
+            const QString key = str(qualified(section, in.name));
+            auto* slider = panel.findChild<QSlider*>(key + "/slider");
+            QVERIFY2(slider, qPrintable(key));
+            const double u = double(slider->value() - slider->minimum()) /
+                             (slider->maximum() - slider->minimum());
+            if (def > in.range.min && def < in.range.max)
+                QVERIFY2(u > 0.0 && u < 1.0, qPrintable(key + " at " + QString::number(u)));
+        });
+        for (const char* key :
+             {"disturbance.amplitude", "loop.duration", "controller.boundaryLayer"}) {
+            auto* slider = panel.findChild<QSlider*>(QString(key) + "/slider");
+            const double u = double(slider->value()) / slider->maximum();
+            QVERIFY2(u > 0.1 && u < 0.9, qPrintable(QString(key) + " at " + QString::number(u)));
+        }
+        // Dragging the amplitude's handle to the middle gives a value of the default's order,
+        // not half the range.
+        auto* amp = panel.findChild<QSlider*>("disturbance.amplitude/slider");
+        amp->setValue(amp->maximum() / 2);
+        const double a = panel.scenario().disturbance.amplitude;
+        QVERIFY2(a > 1.0 && a < 100.0, qPrintable(QString::number(a)));
+    }
+
+    // 4. Labels are the paper's symbol and words; decimals fit the default; fields that do
+    // nothing are hidden.
+    void labelsAreWords() {
+        ui::ControlPanel panel;
+        const QRegularExpression identifier("\\b[a-z]+[A-Z0-9][A-Za-z0-9]*\\b");
+        const QRegularExpression word("[A-Za-z]{3,}");
+        forEachNumber([&](std::string_view section, const ParamInfo& in, double def, bool flag) {
+            const QString key = str(qualified(section, in.name));
+            QWidget* editor = flag ? static_cast<QWidget*>(panel.findChild<QCheckBox*>(key))
+                                   : panel.findChild<QDoubleSpinBox*>(key);
+            QVERIFY2(editor, qPrintable(key));
+            QLabel* label = labelOf(editor);
+            QVERIFY2(label, qPrintable(key));
+            QTextDocument doc;
+            doc.setHtml(label->text());
+            const QString text =
+                label->textFormat() == Qt::PlainText ? label->text() : doc.toPlainText();
+            QVERIFY2(!identifier.match(text).hasMatch(), qPrintable(key + ": " + text));
+            QVERIFY2(word.match(text).hasMatch(), qPrintable(key + ": " + text));
+            if (!in.symbol.empty())
+                QVERIFY2(text.contains(str(in.symbol)), qPrintable(key + ": " + text));
+            if (flag || def == 0.0) return;
+            // Three significant digits of the default, no more decimals than that.
+            auto* spin = static_cast<QDoubleSpinBox*>(editor);
+            const int most = std::max(0, 2 - int(std::floor(std::log10(std::abs(def)))));
+            QVERIFY2(in.integer ? spin->decimals() == 0 : spin->decimals() <= most,
+                     qPrintable(key + ": " + QString::number(spin->decimals())));
+            QVERIFY2(std::abs(spin->value() - def) <= 0.005 * std::abs(def), qPrintable(key));
+        });
+        // The lists' options are words too: the law by its title with its code beside.
+        auto* kind = panel.findChild<QComboBox*>("controller.kind");
+        QVERIFY(kind);
+        QCOMPARE(std::size_t(kind->count()), controllers().size());
+        for (int i = 0; i < kind->count(); ++i) {
+            const ControllerEntry& law = controllers()[std::size_t(i)];
+            QCOMPARE(kind->itemText(i), str(law.title) + " (" + str(law.name) + ")");
+        }
+        kind->setCurrentIndex(int(ControllerKind::Ctc));
+        QVERIFY(panel.scenario().control.controller.kind == ControllerKind::Ctc);
+        auto* switching = panel.findChild<QComboBox*>("controller.switching");
+        QVERIFY(switching);
+        QVERIFY(switching->itemText(switching->findText("sat", Qt::MatchContains))
+                    .contains("Saturation"));
+    }
+    void fieldsThatDoNothingHide() {
+        ui::ControlPanel panel;
+        unfold(panel, "reference");
+        unfold(panel, "plant");
+        auto shown = [&](const char* key) {
+            auto* w = panel.findChild<QWidget*>(key);
+            return w && w->isVisibleTo(&panel);
+        };
+        auto choose = [&](const char* key, const char* option) {
+            auto* c = panel.findChild<QComboBox*>(key);
+            QVERIFY(c);
+            c->setCurrentIndex(c->findText(option, Qt::MatchContains));
+        };
+        QVERIFY(panel.scenario().reference.kind == ReferenceKind::PaperSine);
+        QVERIFY(shown("reference.amplitude1") && shown("reference.frequency"));
+        QVERIFY(!shown("reference.step1") && !shown("reference.step2"));
+        QVERIFY(!shown("reference.riseTime"));
+        choose("reference.kind", "(step)");
+        QVERIFY(panel.scenario().reference.kind == ReferenceKind::Step);
+        QVERIFY(shown("reference.step1") && shown("reference.riseTime"));
+        QVERIFY(!shown("reference.amplitude1") && !shown("reference.frequency"));
+        choose("reference.kind", "(square)");
+        QVERIFY(shown("reference.amplitude1") && shown("reference.riseTime"));
+        QVERIFY(!shown("reference.step2"));
+        // RK4 of Bullet only for the Bullet plant; the switching function not for ctc.
+        QVERIFY(shown("plant.bulletRK4"));
+        choose("plant.kind", "(analytic)");
+        QVERIFY(!shown("plant.bulletRK4"));
+        QVERIFY(shown("controller.switching") && shown("controller.boundaryLayer"));
+        choose("controller.kind", "(ctc)");
+        QVERIFY(!shown("controller.switching") && !shown("controller.boundaryLayer"));
+    }
+
+    // 5. Defaults per section and for all, each as one validated change.
+    void defaultsComeBackAsOneChange() {
+        ui::ControlPanel panel;
+        Scenario s;
+        s.disturbance.amplitude = 7.0;
+        s.disturbance.frequency = 3.0;
+        s.loop.rate = 200.0;
+        s.control.nftsmc.k1 = 4.0;
+        panel.setScenario(s);
+        QSignalSpy changes(&panel, &ui::ControlPanel::scenarioChanged);
+        auto* section = panel.findChild<QToolButton*>("disturbance/defaults");
+        QVERIFY(section);
+        section->click();
+        QCOMPARE(changes.count(), 1);
+        QVERIFY(panel.scenario().disturbance == DisturbanceParams{});
+        QCOMPARE(panel.scenario().loop.rate, 200.0);  // other sections keep their values
+        QCOMPARE(panel.scenario().control.nftsmc.k1, 4.0);
+        auto* all = panel.findChild<QPushButton*>("allDefaults");
+        QVERIFY(all);
+        all->click();
+        QCOMPARE(changes.count(), 2);
+        QVERIFY(panel.scenario() == Scenario{});
+        QVERIFY(panel.refusal().isEmpty());
+        // The rate waits for a reset: its note says so.
+        bool note = false;
+        for (QLabel* l : panel.findChild<QGroupBox*>("loop")->findChildren<QLabel*>())
+            if (!l->isHidden() && l->text().contains("reset")) note = true;
+        QVERIFY(note);
+    }
+
+    // 6. The fuzzy dock shows only for a law that runs on the fuzzy model.
+    void theFuzzyDockFollowsTheLaw() {
+        ui::MainWindow w(false);
+        auto* dock = w.findChild<QDockWidget*>("fuzzyDock");
+        auto* kind = w.controls().findChild<QComboBox*>("controller.kind");
+        QVERIFY(dock && kind);
+        for (const ControllerEntry& law : controllers()) {
+            kind->setCurrentIndex(int(law.kind));
+            QVERIFY(w.controls().scenario().control.controller.kind == law.kind);
+            QVERIFY2(dock->isHidden() == !law.fuzzyModel, law.name.data());
+        }
+        Scenario s;
+        s.control.controller.kind = ControllerKind::Ctc;
+        w.useScenario(s);
+        QVERIFY(dock->isHidden());
     }
 };
 
