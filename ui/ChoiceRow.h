@@ -22,12 +22,16 @@ class ChoiceRow : public FieldRow {
 
     /// Selects the option called name; emits nothing.
     void display(std::string_view name);
+    /// The characters of the longest option as the list shows it.
+    [[nodiscard]] int longestOption() const;
 
   signals:
     /// The user chose the option called name.
     void chosen(const QString& name);
 
   private:
+    void tellCurrent();
+
     QComboBox* combo_ = nullptr;
 };
 

@@ -100,14 +100,22 @@ void ControlPanel::addSection(S section) {
     auto* box = new SectionBox(str(section.name), str(section.title), this);
     QFormLayout* form = box->form();
     const std::string_view sectionName = section.name;
-    auto add = [&](std::unique_ptr<Row> row, const QString& label, const QString& tip) {
+    // A wide row (a list of long titles) puts its label above the editors.
+    auto add = [&](std::unique_ptr<Row> row, const QString& label, const QString& tip,
+                   bool wide = false) {
         auto* text = new QLabel(label, box);
         text->setToolTip(tip);
         text->setBuddy(row->widget);
         row->widget->setToolTip(tip);
+        row->label = text;
         row->section = sectionName;
         row->box = box;
-        form->addRow(text, row->widget);
+        if (wide) {
+            form->addRow(text);
+            form->addRow(row->widget);
+        } else {
+            form->addRow(text, row->widget);
+        }
         rows_.push_back(std::move(row));
     };
     for (const ChoiceField<T>& c : T::choices()) {
@@ -127,8 +135,9 @@ void ControlPanel::addSection(S section) {
             if (!c.set(S::in(candidate), option.toStdString()) || !accept(candidate, r, nullptr))
                 refresh();
         });
+        const bool wide = w->longestOption() > 32;
         add(std::move(row), labelText({}, c.label, c.name, c.needsReset),
-            tipText(c.label.empty() ? c.name : c.label, {}, c.doc, {}, c.needsReset));
+            tipText(c.label.empty() ? c.name : c.label, {}, c.doc, {}, c.needsReset), wide);
     }
     for (const Field<T>& f : T::fields()) {
         auto row = std::make_unique<Row>();
@@ -153,6 +162,14 @@ void ControlPanel::addSection(S section) {
             tipText(in.symbol.empty() ? in.name : in.symbol, in.unit, in.doc, in.range.describe(),
                     in.needsReset));
     }
+    // The spin boxes of a section share one width, so their sliders line up; one with a
+    // long unit keeps its own rather than squeezing every slider.
+    const int cap = fontMetrics().horizontalAdvance(QString(14, QChar('0')));
+    int spinWidth = 0;
+    for (ParamRow* p : box->findChildren<ParamRow*>())
+        if (p->spinWidthHint() <= cap) spinWidth = std::max(spinWidth, p->spinWidthHint());
+    for (ParamRow* p : box->findChildren<ParamRow*>())
+        if (p->spinWidthHint() <= cap) p->setSpinWidth(spinWidth);
     connect(box, &SectionBox::defaultsRequested, this,
             [this, sectionName] { restoreSectionDefaults(sectionName); });
     sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,
@@ -195,7 +212,9 @@ void ControlPanel::refresh() {
     for (const Section& s : sections_) s.box->setVisible(relevant(law, s.name, s.fuzzyModel));
     for (auto& r : rows_) {
         r->display(scenario_);
-        r->box->form()->setRowVisible(r->widget, r->applies(scenario_));
+        const bool applies = r->applies(scenario_);
+        r->box->form()->setRowVisible(r->widget, applies);
+        r->box->form()->setRowVisible(r->label, applies);  // its own row when wide
     }
 }
 

@@ -55,6 +55,7 @@ class ControlPanel : public QWidget {
         std::string_view section;
         bool needsReset = false;
         FieldRow* widget = nullptr;
+        QWidget* label = nullptr;
         SectionBox* box = nullptr;
         std::function<void(const Scenario&)> display;
         std::function<bool(const Scenario&, const Scenario&)> differs;

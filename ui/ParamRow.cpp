@@ -5,11 +5,32 @@
 #include <QHBoxLayout>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QWheelEvent>
 #include <cmath>
 
 #include "NumberFormat.h"
 
 namespace sa::ui {
+
+namespace {
+
+// The wheel scrolls the panel past a field, and turns the field only once it has focus: a
+// gain does not change under the pointer on its way down the panel.
+template <class Editor>
+class FocusWheel : public Editor {
+  public:
+    using Editor::Editor;
+
+  protected:
+    void wheelEvent(QWheelEvent* e) override {
+        if (this->hasFocus())
+            Editor::wheelEvent(e);
+        else
+            e->ignore();
+    }
+};
+
+}  // namespace
 
 ParamRow::ParamRow(const QString& key, const ParamInfo& info, double def, bool flag,
                    QWidget* parent)
@@ -25,7 +46,8 @@ ParamRow::ParamRow(const QString& key, const ParamInfo& info, double def, bool f
     }
     // The box holds only values its decimals can show and the range admits.
     const Range rg = shownRange(info, decimalsFor(info, def));
-    spin_ = new QDoubleSpinBox(this);
+    spin_ = new FocusWheel<QDoubleSpinBox>(this);
+    spin_->setFocusPolicy(Qt::StrongFocus);
     spin_->setObjectName(key);
     spin_->setDecimals(decimalsFor(info, def));
     spin_->setRange(std::isfinite(rg.min) ? rg.min : -1e9, std::isfinite(rg.max) ? rg.max : 1e9);
@@ -34,14 +56,24 @@ ParamRow::ParamRow(const QString& key, const ParamInfo& info, double def, bool f
     spin_->setSuffix(info.unit.empty()
                          ? ""
                          : " " + QString::fromUtf8(info.unit.data(), qsizetype(info.unit.size())));
-    slider_ = new QSlider(Qt::Horizontal, this);
+    slider_ = new FocusWheel<QSlider>(this);
+    slider_->setOrientation(Qt::Horizontal);
+    slider_->setFocusPolicy(Qt::StrongFocus);
     slider_->setObjectName(key + "/slider");
     slider_->setRange(0, scale_.steps());
     connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) { emit edited(v); });
     connect(slider_, &QSlider::valueChanged, this,
             [this](int pos) { spin_->setValue(scale_.valueAt(pos)); });
-    line()->addWidget(slider_, 3);
-    line()->addWidget(spin_, 2);
+    line()->addWidget(slider_, 1);
+    line()->addWidget(spin_);
+}
+
+int ParamRow::spinWidthHint() const {
+    return spin_ ? spin_->sizeHint().width() : 0;
+}
+
+void ParamRow::setSpinWidth(int width) {
+    if (spin_) spin_->setMinimumWidth(width);
 }
 
 void ParamRow::display(double v) {

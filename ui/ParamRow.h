@@ -27,6 +27,10 @@ class ParamRow : public FieldRow {
     /// Shows v in the editors; emits nothing.
     void display(double v);
     [[nodiscard]] const SliderScale& scale() const { return scale_; }
+    /// The width the spin box asks for (0 for a box to tick), and a width to give it: the
+    /// rows of a section share one, so their sliders line up.
+    [[nodiscard]] int spinWidthHint() const;
+    void setSpinWidth(int width);
 
   signals:
     /// The user set v (not yet validated).

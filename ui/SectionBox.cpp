@@ -19,13 +19,11 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     fold_ = new QToolButton(this);
     fold_->setObjectName(name + "/fold");
     fold_->setAutoRaise(true);
-    fold_->setCheckable(true);
-    fold_->setChecked(true);
     fold_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     fold_->setArrowType(Qt::DownArrow);
     fold_->setText(tr("Hide"));
     fold_->setToolTip(tr("Show or hide the fields of this section"));
-    connect(fold_, &QToolButton::toggled, this, [this](bool open) { setCollapsed(!open); });
+    connect(fold_, &QToolButton::clicked, this, [this] { setCollapsed(!collapsed()); });
     auto* defaults = new QToolButton(this);
     defaults->setObjectName(name + "/defaults");
     defaults->setAutoRaise(true);
@@ -53,9 +51,6 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
 
 void SectionBox::setCollapsed(bool collapsed) {
     body_->setVisible(!collapsed);
-    fold_->blockSignals(true);
-    fold_->setChecked(!collapsed);
-    fold_->blockSignals(false);
     fold_->setArrowType(collapsed ? Qt::RightArrow : Qt::DownArrow);
     fold_->setText(collapsed ? tr("Show") : tr("Hide"));
 }

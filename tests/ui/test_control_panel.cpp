@@ -3,6 +3,7 @@
 // come first, a refusal shows under its field, sliders put a default inside their span,
 // labels are words, fields that do nothing hide, defaults come back per section and for
 // all, and the fuzzy dock follows the law.
+#include <QAbstractSpinBox>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
@@ -21,6 +22,7 @@
 #include <QTest>
 #include <QTextDocument>
 #include <QToolButton>
+#include <QWheelEvent>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -55,8 +57,11 @@ int top(const ui::ControlPanel& panel, const QWidget* w) {
 
 // Opens the section's box if it can be folded and is.
 void unfold(ui::ControlPanel& panel, const QString& section) {
-    if (auto* fold = panel.findChild<QToolButton*>(section + "/fold"))
-        if (!fold->isChecked()) fold->click();
+    auto* fold = panel.findChild<QToolButton*>(section + "/fold");
+    auto* box = panel.findChild<QGroupBox*>(section);
+    // A field of the box, out of sight while the box is folded.
+    auto* field = box ? box->findChild<QAbstractSpinBox*>() : nullptr;
+    if (fold && field && !field->isVisibleTo(box)) fold->click();
 }
 
 // The label beside editor w in its section's form, or nullptr.
@@ -286,6 +291,25 @@ class TestControlPanel : public QObject {
         amp->setValue(amp->maximum() / 2);
         const double a = panel.scenario().disturbance.amplitude;
         QVERIFY2(a > 1.0 && a < 100.0, qPrintable(QString::number(a)));
+    }
+
+    // The wheel on its way down the panel turns no field it passes over.
+    void theWheelScrollsPastUnfocusedFields() {
+        ui::ControlPanel panel;
+        const Scenario before = panel.scenario();
+        for (const char* key :
+             {"disturbance.amplitude/slider", "disturbance.frequency", "controller.switching"}) {
+            auto* w = panel.findChild<QWidget*>(key);
+            QVERIFY2(w, key);
+            QVERIFY(!w->hasFocus());
+            for (int delta : {-120, 120, -120}) {
+                QWheelEvent wheel(QPointF(5, 5), w->mapToGlobal(QPointF(5, 5)), QPoint(),
+                                  QPoint(0, delta), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase,
+                                  false);
+                QCoreApplication::sendEvent(w, &wheel);
+            }
+            QVERIFY2(panel.scenario() == before, key);
+        }
     }
 
     // 4. Labels are the paper's symbol and words; decimals fit the default; fields that do
