@@ -104,6 +104,7 @@ void ControlPanel::addSection(S section) {
     auto add = [&](std::unique_ptr<Row> row, const QString& label, const QString& tip,
                    bool wide = false) {
         auto* text = new QLabel(label, box);
+        text->setTextFormat(Qt::RichText);
         text->setToolTip(tip);
         text->setBuddy(row->widget);
         row->widget->setToolTip(tip);

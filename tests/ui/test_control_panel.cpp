@@ -328,8 +328,12 @@ class TestControlPanel : public QObject {
             QTextDocument doc;
             doc.setHtml(label->text());
             const QString text =
-                label->textFormat() == Qt::PlainText ? label->text() : doc.toPlainText();
+                label->textFormat() == Qt::RichText ||
+                        (label->textFormat() == Qt::AutoText && Qt::mightBeRichText(label->text()))
+                    ? doc.toPlainText()
+                    : label->text();  // what the label shows
             QVERIFY2(!identifier.match(text).hasMatch(), qPrintable(key + ": " + text));
+            QVERIFY2(!text.contains(QRegularExpression("&[a-z]+;")), qPrintable(key + ": " + text));
             QVERIFY2(word.match(text).hasMatch(), qPrintable(key + ": " + text));
             if (!in.symbol.empty())
                 QVERIFY2(text.contains(str(in.symbol)), qPrintable(key + ": " + text));
