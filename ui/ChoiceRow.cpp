@@ -4,6 +4,8 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QSignalBlocker>
+#include <QStyleOptionComboBox>
+#include <QStylePainter>
 #include <QWheelEvent>
 #include <algorithm>
 
@@ -16,11 +18,23 @@ QString str(std::string_view s) {
 }
 
 // As the numbers' editors: the wheel scrolls the panel past the list until it has focus.
+// A title too long for the box loses its middle, so the code at its end stays in sight:
+// "Nonsingular fast terminal…model (nftsmc-t2)".
 class FocusWheelCombo : public QComboBox {
   public:
     using QComboBox::QComboBox;
 
   protected:
+    void paintEvent(QPaintEvent*) override {
+        QStylePainter p(this);
+        QStyleOptionComboBox opt;
+        initStyleOption(&opt);
+        p.drawComplexControl(QStyle::CC_ComboBox, opt);
+        const QRect field =
+            style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, this);
+        opt.currentText = fontMetrics().elidedText(opt.currentText, Qt::ElideMiddle, field.width());
+        p.drawControl(QStyle::CE_ComboBoxLabel, opt);
+    }
     void wheelEvent(QWheelEvent* e) override {
         if (hasFocus())
             QComboBox::wheelEvent(e);

@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <type_traits>
@@ -46,7 +47,10 @@ QString labelText(std::string_view symbol, std::string_view label, std::string_v
         if (!words.isEmpty()) words[0] = words[0].toUpper();
         text = words.toHtmlEscaped();
     } else {
-        text = "<i>" + str(symbol).toHtmlEscaped() + "</i>&nbsp;" + words.toHtmlEscaped();
+        // "k_p" of the tables is k with a subscript p, as the paper prints it.
+        QString sym = str(symbol).toHtmlEscaped();
+        sym.replace(QRegularExpression("_(\\w+)"), "<sub>\\1</sub>");
+        text = "<i>" + sym + "</i>&nbsp;" + words.toHtmlEscaped();
     }
     return needsReset ? text + "&nbsp;⟲" : text;
 }

@@ -335,8 +335,8 @@ class TestControlPanel : public QObject {
             QVERIFY2(!identifier.match(text).hasMatch(), qPrintable(key + ": " + text));
             QVERIFY2(!text.contains(QRegularExpression("&[a-z]+;")), qPrintable(key + ": " + text));
             QVERIFY2(word.match(text).hasMatch(), qPrintable(key + ": " + text));
-            if (!in.symbol.empty())
-                QVERIFY2(text.contains(str(in.symbol)), qPrintable(key + ": " + text));
+            if (!in.symbol.empty())  // k_p is printed k with a subscript p
+                QVERIFY2(text.contains(str(in.symbol).remove('_')), qPrintable(key + ": " + text));
             if (flag || def == 0.0) return;
             // Three significant digits of the default, no more decimals than that.
             auto* spin = static_cast<QDoubleSpinBox*>(editor);
