@@ -1,5 +1,7 @@
 // Scenario tables: defaults valid, errors name their fields.
 #include <QTest>
+#include <string>
+#include <type_traits>
 
 #include "Tolerance.h"
 #include "sim/Scenario.h"
@@ -90,6 +92,48 @@ class TestScenario : public QObject {
         s = {};
         s.control.nftsmc.beta = 2.3;  // the paper's 1 < β < 2
         SA_EXPECT_FIELD_ERROR(sa::validate(s), "nftsmc.beta");
+    }
+
+    // The window labels each field and option in words: every row of every table has them.
+    void everyFieldAndOptionHasWords() {
+        sa::visitSections([](auto section) {
+            using T = std::remove_cvref_t<decltype(section.in(std::declval<sa::Scenario&>()))>;
+            for (const sa::Field<T>& f : T::fields())
+                QVERIFY2(!f.info.label.empty(), sa::qualified(section.name, f.info.name).c_str());
+            for (const sa::ChoiceField<T>& c : T::choices()) {
+                const std::string key = sa::qualified(section.name, c.name);
+                QVERIFY2(!c.label.empty(), key.c_str());
+                QVERIFY2(c.optionTitles.size() == c.options.size(), key.c_str());
+                for (std::size_t i = 0; i < c.options.size(); ++i)
+                    QVERIFY2(!c.optionTitle(i).empty(),
+                             (key + " " + std::string(c.options[i])).c_str());
+            }
+        });
+    }
+
+    // The fields a reference kind reads, as its doc comments say (Reference.h).
+    void eachReferenceUsesItsOwnFields() {
+        using K = sa::ReferenceKind;
+        const auto uses = [](K kind, const char* field) {
+            sa::ReferenceParams p;
+            p.kind = kind;
+            return p.uses(field);
+        };
+        for (K k : {K::PaperSine, K::Square, K::SumOfSines}) {
+            QVERIFY(uses(k, "amplitude1") && uses(k, "amplitude2") && uses(k, "frequency"));
+            QVERIFY(!uses(k, "step1") && !uses(k, "step2"));
+        }
+        QVERIFY(!uses(K::PaperSine, "riseTime") && !uses(K::SumOfSines, "riseTime"));
+        QVERIFY(uses(K::Square, "riseTime"));
+        QVERIFY(uses(K::Step, "riseTime") && uses(K::Step, "step1") && uses(K::Step, "step2"));
+        QVERIFY(!uses(K::Step, "amplitude1") && !uses(K::Step, "frequency"));
+        // Every field of the table is used by some kind, and the kind itself always.
+        for (const auto& f : sa::ReferenceParams::fields()) {
+            bool some = false;
+            for (K k : sa::kReferenceNames.values()) some = some || uses(k, f.info.name.data());
+            QVERIFY2(some, f.info.name.data());
+        }
+        for (K k : sa::kReferenceNames.values()) QVERIFY(uses(k, "kind"));
     }
 };
 
