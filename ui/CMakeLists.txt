@@ -15,6 +15,7 @@ target_sources(slidingarm_ui PRIVATE
   Decimate.cpp Decimate.h
   Export.cpp Export.h
   FieldRow.cpp FieldRow.h
+  FieldText.cpp FieldText.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h

@@ -4,12 +4,12 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <type_traits>
 
 #include "ChoiceRow.h"
+#include "FieldText.h"
 #include "ParamRow.h"
 #include "SectionBox.h"
 
@@ -19,48 +19,6 @@ namespace {
 
 QString str(std::string_view s) {
     return QString::fromUtf8(s.data(), qsizetype(s.size()));
-}
-
-// A law's gain sections show while it runs and hide for the other laws; the fuzzy
-// model's section shows while a law runs on that model; every other section always shows.
-bool relevant(const ControllerEntry& law, std::string_view section, bool fuzzyModelSection) {
-    if (fuzzyModelSection) return law.fuzzyModel;
-    return !isGainSection(section) || law.reads(section);
-}
-
-// Where a section goes: the law and its gains, then what the law is up against, then the
-// rest (folded at first).
-int rank(std::string_view section) {
-    if (section == "controller") return 0;
-    if (isGainSection(section)) return 1;
-    if (section == "disturbance") return 2;
-    if (section == "uncertainty") return 3;
-    return 4;
-}
-
-// "<i>φ</i> boundary layer ⟲": the paper's symbol and a short name.
-QString labelText(std::string_view symbol, std::string_view label, std::string_view name,
-                  bool needsReset) {
-    QString words = str(label.empty() ? name : label);
-    QString text;
-    if (symbol.empty()) {
-        if (!words.isEmpty()) words[0] = words[0].toUpper();
-        text = words.toHtmlEscaped();
-    } else {
-        // "k_p" of the tables is k with a subscript p, as the paper prints it.
-        QString sym = str(symbol).toHtmlEscaped();
-        sym.replace(QRegularExpression("_(\\w+)"), "<sub>\\1</sub>");
-        text = "<i>" + sym + "</i>&nbsp;" + words.toHtmlEscaped();
-    }
-    return needsReset ? text + "&nbsp;⟲" : text;
-}
-
-QString tipText(std::string_view title, std::string_view unit, std::string_view doc,
-                const std::string& range, bool needsReset) {
-    return QString("<b>%1</b> %2<br>%3%4%5")
-        .arg(str(title).toHtmlEscaped(), unit.empty() ? "" : "[" + str(unit) + "]",
-             str(doc).toHtmlEscaped(), range.empty() ? "" : "<br>range " + str(range),
-             needsReset ? QObject::tr("<br>⟲ Applies at the next reset.") : "");
 }
 
 // The struct's own rule for fields that have no effect now (sa::ReferenceParams::uses).
