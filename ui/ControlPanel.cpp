@@ -126,13 +126,13 @@ void ControlPanel::addSection(S section) {
                     in.needsReset));
     }
     // The spin boxes of a section share one width, so their sliders line up; one with a
-    // long unit keeps its own rather than squeezing every slider.
+    // long unit asks for more but may shrink to that width (the tooltip has the unit).
     const int cap = fontMetrics().horizontalAdvance(QString(14, QChar('0')));
     int spinWidth = 0;
     for (ParamRow* p : box->findChildren<ParamRow*>())
         if (p->spinWidthHint() <= cap) spinWidth = std::max(spinWidth, p->spinWidthHint());
     for (ParamRow* p : box->findChildren<ParamRow*>())
-        if (p->spinWidthHint() <= cap) p->setSpinWidth(spinWidth);
+        p->setSpinWidth(p->spinWidthHint() <= cap ? spinWidth : cap);
     connect(box, &SectionBox::defaultsRequested, this,
             [this, sectionName] { restoreSectionDefaults(sectionName); });
     sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,

@@ -59,6 +59,8 @@ ParamRow::ParamRow(const QString& key, const ParamInfo& info, double def, bool f
     slider_ = new FocusWheel<QSlider>(this);
     slider_->setOrientation(Qt::Horizontal);
     slider_->setFocusPolicy(Qt::StrongFocus);
+    // A handle's travel to drag, however long the unit beside it.
+    slider_->setMinimumWidth(fontMetrics().horizontalAdvance(QString(6, QChar('0'))));
     slider_->setObjectName(key + "/slider");
     slider_->setRange(0, scale_.steps());
     connect(spin_, &QDoubleSpinBox::valueChanged, this, [this](double v) { emit edited(v); });

@@ -3,8 +3,11 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMouseEvent>
+#include <QStyleOptionGroupBox>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace sa::ui {
 
@@ -15,7 +18,8 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     column->setContentsMargins(6, 2, 6, 4);
     column->setSpacing(2);
 
-    auto* header = new QHBoxLayout;
+    // The buttons sit on the title's line, beside and across from it (placeHeader), so a
+    // folded section takes one line.
     fold_ = new QToolButton(this);
     fold_->setObjectName(name + "/fold");
     fold_->setAutoRaise(true);
@@ -24,16 +28,13 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     fold_->setText(tr("Hide"));
     fold_->setToolTip(tr("Show or hide the fields of this section"));
     connect(fold_, &QToolButton::clicked, this, [this] { setCollapsed(!collapsed()); });
-    auto* defaults = new QToolButton(this);
+    defaults_ = new QToolButton(this);
+    auto* defaults = defaults_;
     defaults->setObjectName(name + "/defaults");
     defaults->setAutoRaise(true);
     defaults->setText(tr("Defaults"));
     defaults->setToolTip(tr("Put every field of this section back to its default"));
     connect(defaults, &QToolButton::clicked, this, &SectionBox::defaultsRequested);
-    header->addWidget(fold_);
-    header->addStretch(1);
-    header->addWidget(defaults);
-    column->addLayout(header);
 
     note_ = new QLabel(this);
     note_->setObjectName(name + "/note");
@@ -49,10 +50,41 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     column->addWidget(body_);
 }
 
+void SectionBox::placeHeader() {
+    QStyleOptionGroupBox opt;
+    initStyleOption(&opt);
+    const QRect title =
+        style()->subControlRect(QStyle::CC_GroupBox, &opt, QStyle::SC_GroupBoxLabel, this);
+    const int h = std::max(title.height(), fontMetrics().height()) + 2;
+    for (QToolButton* b : {fold_, defaults_}) b->resize(b->sizeHint().width(), h);
+    const int y = title.center().y() - h / 2;
+    fold_->move(title.right() + 6, y);
+    defaults_->move(width() - defaults_->sizeHint().width() - 2, y);
+}
+
+void SectionBox::resizeEvent(QResizeEvent* e) {
+    QGroupBox::resizeEvent(e);
+    placeHeader();
+}
+
+void SectionBox::mousePressEvent(QMouseEvent* e) {
+    // A click on the title folds or opens the box, as its arrow does.
+    QStyleOptionGroupBox opt;
+    initStyleOption(&opt);
+    const QRect title =
+        style()->subControlRect(QStyle::CC_GroupBox, &opt, QStyle::SC_GroupBoxLabel, this);
+    if (e->button() == Qt::LeftButton && title.contains(e->position().toPoint()))
+        setCollapsed(!collapsed());
+    else
+        QGroupBox::mousePressEvent(e);
+}
+
 void SectionBox::setCollapsed(bool collapsed) {
     body_->setVisible(!collapsed);
     fold_->setArrowType(collapsed ? Qt::RightArrow : Qt::DownArrow);
     fold_->setText(collapsed ? tr("Show") : tr("Hide"));
+    setFlat(collapsed);  // a folded section is its title line, without an empty frame
+    placeHeader();
 }
 
 bool SectionBox::collapsed() const {

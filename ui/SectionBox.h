@@ -31,8 +31,15 @@ class SectionBox : public QGroupBox {
     /// The user asked for the section's defaults.
     void defaultsRequested();
 
+  protected:
+    void resizeEvent(QResizeEvent* e) override;
+    void mousePressEvent(QMouseEvent* e) override;
+
   private:
+    void placeHeader();
+
     QToolButton* fold_ = nullptr;
+    QToolButton* defaults_ = nullptr;
     QWidget* body_ = nullptr;
     QFormLayout* form_ = nullptr;
     QLabel* note_ = nullptr;

@@ -49,7 +49,7 @@ std::span<const Field<ReachingParams>> ReachingParams::fields() {
         field<&ReachingParams::k01>(
             {.name = "k01",
              .symbol = "k₀₁",
-             .label = "linear reaching gain",
+             .label = "linear gain",
              .unit = "1/s² or 1/s",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc = "linear reaching gain of eq. (18), positive for V̇ < 0 in eq. (20); per unit of "
@@ -57,7 +57,7 @@ std::span<const Field<ReachingParams>> ReachingParams::fields() {
         field<&ReachingParams::k02>(
             {.name = "k02",
              .symbol = "k₀₂",
-             .label = "constant reaching gain",
+             .label = "constant gain",
              .unit = "rad/s²",
              .range = {.min = 0.0, .max = 1000.0, .minOpen = true},
              .doc = "constant reaching gain of eq. (18) on top of the uncertainty bound; positive "
@@ -90,20 +90,20 @@ std::span<const Field<NftsmcParams>> NftsmcParams::fields() {
         field<&NftsmcParams::k1>(
             {.name = "k1",
              .symbol = "k₁",
-             .label = "fast-term weight",
+             .label = "fast weight",
              .unit = "rad^(1−α)",
              .range = {.min = 0.0, .max = 100.0, .minOpen = true},
              .doc = "weight of the fast term k₁|e|^α sign(e) of the surface, eq. (9)"}),
         field<&NftsmcParams::k2>(
             {.name = "k2",
              .symbol = "k₂",
-             .label = "terminal-term weight",
+             .label = "terminal weight",
              .unit = "s^β·rad^(1−β)",
              .range = {.min = 0.0, .max = 100.0, .minOpen = true},
              .doc = "weight of the terminal term k₂|ė|^β sign(ė) of the surface, eq. (9)"}),
         field<&NftsmcParams::alpha>({.name = "alpha",
                                      .symbol = "α",
-                                     .label = "fast-term exponent",
+                                     .label = "fast exponent",
                                      .range = {.min = 1.0, .max = 10.0, .minOpen = true},
                                      .doc = "exponent of the fast term, α > β, eq. (9)"}),
         field<&NftsmcParams::beta>(
