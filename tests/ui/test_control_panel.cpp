@@ -19,6 +19,8 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStyle>
+#include <QStyleOptionGroupBox>
 #include <QTest>
 #include <QTextDocument>
 #include <QToolButton>
@@ -209,6 +211,28 @@ class TestControlPanel : public QObject {
         auto* fold = fresh.findChild<QToolButton*>("loop/fold");
         fold->click();  // and folds again
         QVERIFY(!fresh.findChild<QWidget*>("loop.duration")->isVisibleTo(&fresh));
+        // A click on a title folds its box too; a box keeps its state through a change of
+        // law, a loaded scenario and a reset to defaults.
+        auto* disturbance = fresh.findChild<QGroupBox*>("disturbance");
+        layOut(fresh);
+        QStyleOptionGroupBox opt;
+        opt.initFrom(disturbance);
+        opt.text = disturbance->title();
+        opt.subControls = QStyle::SC_GroupBoxLabel;
+        const QRect title = disturbance->style()->subControlRect(
+            QStyle::CC_GroupBox, &opt, QStyle::SC_GroupBoxLabel, disturbance);
+        QTest::mouseClick(disturbance, Qt::LeftButton, {}, title.center());
+        auto* amplitude = fresh.findChild<QWidget*>("disturbance.amplitude");
+        QVERIFY(!amplitude->isVisibleTo(&fresh));
+        fresh.findChild<QComboBox*>("controller.kind")->setCurrentIndex(int(ControllerKind::Smc));
+        Scenario s;
+        s.control.controller.kind = ControllerKind::Tsmc;
+        fresh.setScenario(s);
+        fresh.findChild<QPushButton*>("allDefaults")->click();
+        QVERIFY(!amplitude->isVisibleTo(&fresh));
+        QVERIFY(!fresh.findChild<QWidget*>("loop.duration")->isVisibleTo(&fresh));
+        QTest::mouseClick(disturbance, Qt::LeftButton, {}, title.center());
+        QVERIFY(amplitude->isVisibleTo(&fresh));
     }
 
     // 2. The refusal and the reset note sit under the field, and stay until its next
