@@ -10,15 +10,20 @@ target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_V
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
   ChartPanel.cpp ChartPanel.h
+  ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
   Export.cpp Export.h
+  FieldRow.cpp FieldRow.h
+  FieldText.cpp FieldText.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
+  NumberFormat.cpp NumberFormat.h
+  ParamRow.cpp ParamRow.h
   PlotExport.cpp PlotExport.h
   PlotSamples.cpp PlotSamples.h
   Plot.h QtChartsPlot.cpp
@@ -29,6 +34,8 @@ target_sources(slidingarm_ui PRIVATE
   SavedSettings.cpp SavedSettings.h
   SampleBatch.h
   ScreenFit.cpp ScreenFit.h
+  SectionBox.cpp SectionBox.h
+  SliderScale.cpp SliderScale.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

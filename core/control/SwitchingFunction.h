@@ -17,10 +17,10 @@ enum class SwitchingKind {
 
 /// The names of the switching functions in scenario files and on the command line.
 inline constexpr auto kSwitchingNames = enumNames<SwitchingKind>({
-    {SwitchingKind::Sign, "sign"},
-    {SwitchingKind::Saturation, "sat"},
-    {SwitchingKind::Tanh, "tanh"},
-    {SwitchingKind::Fuzzy, "fuzzy"},
+    {SwitchingKind::Sign, "sign", "Sign sign(S)"},
+    {SwitchingKind::Saturation, "sat", "Saturation sat(S/φ)"},
+    {SwitchingKind::Tanh, "tanh", "Hyperbolic tangent tanh(S/φ)"},
+    {SwitchingKind::Fuzzy, "fuzzy", "Fuzzy, three rules"},
 });
 
 std::string_view toString(SwitchingKind k);

@@ -27,3 +27,5 @@ slidingarm_add_test(test_ui_presentation SOURCES test_presentation.cpp AxisLabel
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_recent_rms SOURCES test_recent_rms.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
+  LIBS slidingarm_ui LABELS ui)

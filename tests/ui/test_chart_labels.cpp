@@ -34,6 +34,8 @@ std::vector<Sample> sines(double a) {
 void verifyAllAxes(ChartPanel& panel, const QString& what) {
     QStringList wrong;
     for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+        if (panel.plot(ChartPanel::Chart(c)).widget()->isHidden())
+            continue;  // State, stateless law
         const sa::test::AxisLabels l =
             sa::test::axisLabels(panel.plot(ChartPanel::Chart(c)).widget());
         for (const auto& [axis, labels] : {std::pair{"x", l.x}, std::pair{"y", l.y}}) {

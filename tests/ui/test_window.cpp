@@ -207,10 +207,10 @@ class TestWindow : public QObject {
         QFile pdf(dir.filePath("c.pdf"));
         QVERIFY(pdf.open(QIODevice::ReadOnly) && pdf.read(5) == "%PDF-");
         QVERIFY(!ui::writeWidgetImage(w.charts(), dir.filePath("c.bmpx"), &error));
-        // writePlots: the same charts, one PNG and one SVG each.
+        // writePlots: the same charts (the five of every law), one PNG and one SVG each.
         const QString plots = dir.filePath("plots");
         QVERIFY2(ui::writePlots(w.history().samples(), plots, &error), qPrintable(error));
-        for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+        for (int c = 0; c < ui::ChartPanel::State; ++c) {
             const QString stem =
                 QDir(plots).filePath(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)));
             QVERIFY2(!QImage(stem + ".png").isNull(), qPrintable(stem));

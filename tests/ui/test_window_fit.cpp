@@ -33,7 +33,8 @@ QString clipped(MainWindow& w) {
     std::vector<QWidget*> panels{&w.charts(), w.findChild<ui::ArmView*>(),
                                  w.findChild<ui::FuzzyView*>()};
     for (int c = 0; c < ui::ChartPanel::ChartCount; ++c)
-        panels.push_back(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
+        if (!w.charts().plot(ui::ChartPanel::Chart(c)).widget()->isHidden())
+            panels.push_back(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) panels.push_back(d);
     for (QWidget* p : panels) {
         if (!p || !p->isVisible()) continue;
@@ -124,6 +125,7 @@ class TestWindowFit : public QObject {
             const QString wrong = clipped(w);
             QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
             for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+                if (w.charts().plot(ui::ChartPanel::Chart(c)).widget()->isHidden()) continue;
                 const auto l =
                     sa::test::axisLabels(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
                 for (const QStringList& axis : {l.x, l.y}) {
