@@ -7,6 +7,8 @@
 #include <limits>
 
 #include "Decimate.h"
+#include "control/ControllerRegistry.h"
+#include "control/SurfaceCurve.h"
 
 namespace sa::ui {
 
@@ -14,6 +16,7 @@ namespace {
 
 const QColor kJoint1(0x1f, 0x77, 0xb4);
 const QColor kJoint2(0xd6, 0x27, 0x28);
+const QColor kGuide(0x70, 0x70, 0x70);  // the surface and the boundary layer
 
 // Pixels per min/max column of the time charts.
 constexpr int kColumnPixels = 2;
@@ -66,6 +69,9 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
         plots_[c]->addSeries(c == Phase ? "joint 1" : "1", kJoint1);
         plots_[c]->addSeries(c == Phase ? "joint 2" : "2", kJoint2);
     }
+    // What a lecturer points at: the band the boundary layer allows, the surface itself.
+    plots_[Sliding]->addSeries(tr("±φ"), kGuide, true);
+    plots_[Phase]->addSeries(tr("S = 0"), kGuide, true);
     // Positions across the top; errors, torques, S and the phase plane below.
     grid->addWidget(plots_[Positions]->widget(), 0, 0, 1, 2);
     for (int c = Errors; c < State; ++c)
@@ -111,9 +117,25 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
     static constexpr SampleValue kState[] = {[](const Sample& s) { return s.stateNorm[0]; },
                                              [](const Sample& s) { return s.stateNorm[1]; }};
     if (showsState()) data[State] = decimateMinMax(samples, kState, t0, t1, columns(State));
+    // The boundary layer as the outline of a band: +φ across the window, then −φ back
+    // (the two joining segments lie on the chart's edges).
+    const double phi = law_.controller.boundaryLayer;
+    if (law_.controller.switching != SwitchingKind::Sign &&
+        law_.controller.kind != ControllerKind::Ctc)
+        data[Sliding].push_back({{t0, phi}, {t1, phi}, {t1, -phi}, {t0, -phi}, {t0, phi}});
+    else
+        data[Sliding].push_back({});
+    data[Phase].push_back({});
     for (int c = 0; c < ChartCount; ++c) {
         if (c == State && !showsState()) continue;
         AxisRanges r = fit(data[c]);
+        if (c == Phase) {
+            // S = 0 over the plane as shown, clipped to it: it never widens the axes.
+            const double limit = std::max(std::abs(r.y0), std::abs(r.y1));
+            for (const auto& [e, de] :
+                 surfaceCurve(controllerEntry(law_.controller.kind), law_, r.x0, r.x1, 121, limit))
+                data[Phase].back().append(QPointF(e, de));
+        }
         if (c != Phase) r.x0 = t0, r.x1 = t1;
         plots_[c]->setFrame(data[c], r, c == Phase);
     }
@@ -122,6 +144,10 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
 void ChartPanel::clear() {
     for (auto& p : plots_)
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+}
+
+void ChartPanel::setLaw(const ControlParams& p) {
+    law_ = p;
 }
 
 void ChartPanel::setStateName(const QString& name) {

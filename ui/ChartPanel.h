@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "Plot.h"
+#include "control/ControlParams.h"
 #include "sim/Sample.h"
 
 class QPainter;
@@ -29,6 +30,9 @@ class ChartPanel : public QWidget {
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
     void clear();
+    /// The running law and its gains: the phase plane draws its surface S = 0, the S
+    /// chart its boundary layer ±φ (for the switching functions that have one).
+    void setLaw(const ControlParams& p);
     /// Shows the State chart, titled with what the state is (ControllerEntry::stateName),
     /// or hides it for an empty name.
     void setStateName(const QString& name);
@@ -51,6 +55,7 @@ class ChartPanel : public QWidget {
   private:
     std::vector<std::unique_ptr<Plot>> plots_;
     QString stateName_;
+    ControlParams law_;
 };
 
 }  // namespace sa::ui

@@ -203,6 +203,7 @@ void MainWindow::take(const SampleBatch& b) {
     // The law that ran this batch decides whether its own state has a chart.
     const std::string_view state = controllerEntry(applied_.control.controller.kind).stateName;
     charts_->setStateName(QString::fromUtf8(state.data(), qsizetype(state.size())));
+    charts_->setLaw(applied_.control);
     if (b.status != status_) actions_->showRunnable(b.status == RunStatus::Running);
     status_ = b.status;
     pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);

@@ -2,6 +2,7 @@ target_sources(slidingarm_core PRIVATE
   ComputedTorque.cpp
   ControlParams.cpp
   ControllerRegistry.cpp
+  SurfaceCurve.cpp
   FiniteTimeBound.cpp
   Fsmc.cpp
   LinearSurfaceSmc.cpp

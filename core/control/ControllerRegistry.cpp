@@ -24,6 +24,20 @@ std::unique_ptr<Controller> make(const ControlParams& p, std::shared_ptr<const N
 
 using K = ControllerKind;
 
+// The sliding variables of the surfaces, per joint (the laws' own, eq. (9) for the NFTSMC).
+double nftsmcSurface(const ControlParams& p, double e, double de) {
+    return Nftsmc::slidingSurface(p.nftsmc, e, de);
+}
+double tsmcSurface(const ControlParams& p, double e, double de) {
+    return Tsmc::slidingSurface(p.tsmc, e, de);
+}
+double ntsmcSurface(const ControlParams& p, double e, double de) {
+    return Ntsmc::slidingSurface(p.ntsmc, e, de);
+}
+double linearSurface(const ControlParams& p, double e, double de) {
+    return de + p.linear.lambda * e;
+}
+
 // The registry: one entry per law, in the order the comparison lists them and the enum
 // declares them.
 constexpr std::array kControllers{
@@ -31,11 +45,13 @@ constexpr std::array kControllers{
                     .name = "nftsmc-t2",
                     .title = "Nonsingular fast terminal SMC, type-2 fuzzy model",
                     .fuzzyModel = true,
+                    .surface = &nftsmcSurface,
                     .sections = {"reaching", "nftsmc"},
                     .make = &make<Nftsmc, K::NftsmcT2>},
     ControllerEntry{.kind = K::Nftsmc,
                     .name = "nftsmc",
                     .title = "Nonsingular fast terminal SMC, exact model",
+                    .surface = &nftsmcSurface,
                     .sections = {"reaching", "nftsmc"},
                     .make = &make<Nftsmc, K::Nftsmc>},
     ControllerEntry{.kind = K::Fsmc,
@@ -43,21 +59,25 @@ constexpr std::array kControllers{
                     .title = "Adaptive fuzzy SMC, model-free (Hamzaoui et al. 2004)",
                     .modelFree = true,
                     .stateName = "Adaptive parameters ‖θ‖",
+                    .surface = &linearSurface,
                     .sections = {"reaching", "linear", "fsmc"},
                     .make = &make<Fsmc>},
     ControllerEntry{.kind = K::Tsmc,
                     .name = "tsmc",
                     .title = "Terminal SMC",
+                    .surface = &tsmcSurface,
                     .sections = {"reaching", "tsmc"},
                     .make = &make<Tsmc>},
     ControllerEntry{.kind = K::Ntsmc,
                     .name = "ntsmc",
                     .title = "Nonsingular terminal SMC (Feng, Yu, Man 2002)",
+                    .surface = &ntsmcSurface,
                     .sections = {"reaching", "ntsmc"},
                     .make = &make<Ntsmc>},
     ControllerEntry{.kind = K::Smc,
                     .name = "smc",
                     .title = "Classic SMC with a boundary layer (Slotine & Li)",
+                    .surface = &linearSurface,
                     .sections = {"reaching", "linear"},
                     .make = &make<Smc>},
     ControllerEntry{.kind = K::Ctc,
@@ -69,6 +89,7 @@ constexpr std::array kControllers{
                     .name = "sta",
                     .title = "Super-twisting algorithm (Levant 1993)",
                     .stateName = "Integral term |v|",
+                    .surface = &linearSurface,
                     .sections = {"linear", "sta"},
                     .make = &make<Sta>},
 };

@@ -46,6 +46,9 @@ struct ControllerEntry {
     /// What the law's state is, when it has one (Controller::advance): the norm per
     /// joint that Controller::stateNorm() gives, e.g. "|v|"; empty for a stateless law.
     std::string_view stateName{};
+    /// The law's sliding variable S(e, ė) of one joint (increasing in ė), or null for a
+    /// law without a surface (ctc): what the phase plane draws as S = 0.
+    double (*surface)(const ControlParams&, double e, double de) = nullptr;
     /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
     /// the slots after the last one stay empty.
     std::array<std::string_view, 4> sections{};

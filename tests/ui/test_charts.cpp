@@ -77,7 +77,10 @@ class TestCharts : public QObject {
             QCOMPARE(r.x0, t0);
             QCOMPARE(r.x1, t1);
             double lo = 1e300, hi = -1e300;
-            for (int i = 0; i < p.seriesCount(); ++i) {
+            // The data's curves; the S chart's last series is the ±φ band (test_window).
+            QCOMPARE(std::size_t(p.seriesCount()),
+                     c.values.size() + (c.chart == ChartPanel::Sliding ? 1 : 0));
+            for (int i = 0; i < int(c.values.size()); ++i) {
                 const QList<QPointF> shown = p.points(i);
                 // About one point per pixel of the plot area: a min/max pair per 2-px column.
                 QVERIFY2(shown.size() <= 2 * (std::max(100, width / 2) + 1),

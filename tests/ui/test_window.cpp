@@ -23,6 +23,7 @@
 #include "PlotExport.h"
 #include "Tolerance.h"
 #include "control/Controller.h"
+#include "control/ControllerRegistry.h"
 #include "sim/Reference.h"
 #include "sim/Simulation.h"
 
@@ -411,6 +412,39 @@ class TestWindow : public QObject {
         settle();
         QVERIFY(!charts.showsState());
         QVERIFY(state.widget()->isHidden());
+    }
+
+    // The phase plane draws the running law's surface S = 0 (its points satisfy the
+    // law's own S to rounding) and the S chart the boundary layer ±φ, which a sign
+    // switching function does not have.
+    void theSurfaceAndTheBoundaryLayerAreDrawn() {
+        MainWindow w(false);
+        Scenario s = quickScenario();  // nftsmc, sat, φ = 0.01
+        w.useScenario(s);
+        w.setRunning(true);
+        QTRY_VERIFY(w.history().samples().size() > 300);
+        w.setRunning(false);
+        settle();
+        w.refreshFrame();
+        const ui::Plot& phase = w.charts().plot(ui::ChartPanel::Phase);
+        const QList<QPointF> surface = phase.points(2);
+        QVERIFY(surface.size() > 20);
+        const ControllerEntry& law = controllerEntry(ControllerKind::Nftsmc);
+        for (const QPointF& p : surface)
+            QVERIFY(std::abs(law.surface(w.applied().control, p.x(), p.y())) < 1e-9);
+        const ui::Plot& sliding = w.charts().plot(ui::ChartPanel::Sliding);
+        const QList<QPointF> band = sliding.points(2);
+        QCOMPARE(band.size(), 5);
+        QCOMPARE(band[0].y(), s.control.controller.boundaryLayer);
+        QCOMPARE(band[2].y(), -s.control.controller.boundaryLayer);
+
+        s.control.controller.switching = SwitchingKind::Sign;
+        w.useScenario(s);
+        w.step();
+        QTRY_VERIFY(w.applied().control.controller.switching == SwitchingKind::Sign);
+        settle();
+        w.refreshFrame();
+        QVERIFY(w.charts().plot(ui::ChartPanel::Sliding).points(2).isEmpty());
     }
 };
 

@@ -88,10 +88,10 @@ class TestWorker : public QObject {
         wall.start();
         QTest::qWait(2500);
         const double elapsed = wall.nsecsElapsed() * 1e-9;
-        const double dt = 1.0 / rate;
-        // At most one period behind wall time, with 0.3 s of slack for a busy machine;
-        // never ahead of it.
-        QVERIFY2(got.time >= elapsed - dt - 0.3 && got.time <= elapsed + 1e-9,
+        // Steps are taken (the freeze kept t at 0), never ahead of wall time. How closely
+        // sim time follows wall time is the Pacer's, tested with its own clock in
+        // tests/core/run/test_pacer: here wall time is the machine's, so no lower bound.
+        QVERIFY2(got.time > 0.0 && got.time <= elapsed + 1e-9,
                  qPrintable(QString("sim time %1 s after %2 s of wall time at %3 Hz")
                                 .arg(got.time)
                                 .arg(elapsed)

@@ -7,3 +7,4 @@ slidingarm_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS slidingar
 slidingarm_add_test(test_controller_registry SOURCES test_controller_registry.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_sta SOURCES test_sta.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_fsmc SOURCES test_fsmc.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_surface_curve SOURCES test_surface_curve.cpp LIBS slidingarm::core LABELS core)
