@@ -28,3 +28,11 @@ qt_add_resources(slidingarm_io slidingarm_presets
   PREFIX /scenarios
   BASE ${PROJECT_SOURCE_DIR}/resources/scenarios
   FILES ${SLIDINGARM_PRESETS})
+
+if(SLIDINGARM_ASAN)
+  # RapidJSON 1.1.0 (Debian 12) adds to its parse stack's pointer while it is still null,
+  # before the stack's first allocation (internal/stack.h:117), which UBSan reports as
+  # pointer-overflow on the first key of any document; later releases compare sizes
+  # instead. Only that check, only in the one file that includes RapidJSON.
+  set_source_files_properties(StrictJson.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=pointer-overflow)
+endif()
