@@ -31,6 +31,13 @@ std::string position(const QByteArray& text, qsizetype offset) {
     return "line " + std::to_string(line) + ", column " + std::to_string(col);
 }
 
+// A number literal as a message shows it: whole up to 40 characters, else its start
+// and its length, so a message stays one readable line whatever the document holds.
+std::string excerpt(const char* s, std::size_t n) {
+    if (n <= 40) return std::string(s, n);
+    return std::string(s, 32) + "… (" + std::to_string(n) + " characters)";
+}
+
 // Builds QJsonValues from RapidJSON's SAX events. Numbers arrive as their text
 // (kParseNumbersAsStringsFlag) and are converted by std::from_chars, which rounds
 // correctly. A handler that returns false stops the parse; `failure` then says why.
@@ -45,7 +52,7 @@ class Builder : public rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Builder> 
         double v = 0.0;
         const auto [end, ec] = std::from_chars(s, s + n, v);
         if (ec != std::errc() || end != s + n || !std::isfinite(v)) {
-            failure = "the number " + std::string(s, n) + " is not a finite double (at " +
+            failure = "the number " + excerpt(s, n) + " is not a finite double (at " +
                       position(text_, static_cast<qsizetype>(stream_.Tell())) + ")";
             return false;
         }

@@ -184,6 +184,10 @@ class TestScenarioIo : public QObject {
             << "must lie in";
         QTest::newRow("overflowing number") << QByteArray(R"({"arm": {"m1": 1e999}})") << ""
                                             << "";
+        // The fuzzer's finding: a 2 KB literal that underflows was echoed whole.
+        QTest::newRow("huge number literal")
+            << ("{\"arm\": {\"m1\": -1.0e-" + QByteArray(1500, '9') + "}}") << ""
+            << "the number -1.0e-99999999999999999999999999… (1506 characters) is not";
         QTest::newRow("schema 2") << QByteArray(R"({"schema": 2})") << "schema"
                                   << "reads schema 1";
         QTest::newRow("schema string") << QByteArray(R"({"schema": "1"})") << "schema"
@@ -252,6 +256,7 @@ class TestScenarioIo : public QObject {
             QCOMPARE(QString::fromStdString(e.field()), field);
             if (!field.isEmpty()) QVERIFY2(what.contains(field), qPrintable(what));
             QVERIFY2(what.contains(why), qPrintable(what));
+            QVERIFY2(what.size() < 512, qPrintable(what));  // one readable line
         }
     }
 
