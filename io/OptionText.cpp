@@ -12,6 +12,16 @@ std::string shownValue(const QString& value) {
     return plain ? value.toStdString() : jsonQuoted(value.toStdString());
 }
 
+std::string shownKey(const QString& key) {
+    constexpr qsizetype kLongest = 40;
+    bool plain = key.size() <= kLongest && !key.isEmpty() && key.trimmed() == key;
+    for (const QChar c : key) plain = plain && c.isPrint() && c != u'"';
+    if (plain) return key.toStdString();
+    std::string out = jsonQuoted(key.left(kLongest).toStdString());
+    if (key.size() > kLongest) out += "...";
+    return out;
+}
+
 QString optionError(const QString& option, const QString& value, const QString& rule) {
     return QStringLiteral("%1 = %2: %3")
         .arg(option, QString::fromStdString(shownValue(value)), rule);

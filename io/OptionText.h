@@ -14,6 +14,11 @@ namespace sa::io {
 /// surrounding space or holds control characters (so " bullet" cannot read as bullet).
 std::string shownValue(const QString& value);
 
+/// A key of a JSON file as a message shows it: as written when it is a plain short
+/// name, else quoted with escapes and cut at 40 characters ("..."), so a message stays
+/// one short line whatever the file holds.
+std::string shownKey(const QString& key);
+
 /// "OPTION = VALUE: RULE", the form of every refused option.
 QString optionError(const QString& option, const QString& value, const QString& rule);
 

@@ -1,5 +1,7 @@
 #include "io/ScenarioIo.h"
 
+#include "io/OptionText.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -39,18 +41,6 @@ std::string describeJson(const QJsonValue& v) {
         default:
             return "undefined";
     }
-}
-
-// A key as a message shows it: as written when it is a plain short name, else
-// quoted with escapes and cut, so a message stays one short line whatever the file holds.
-std::string shownKey(const QString& key) {
-    constexpr qsizetype kLongest = 40;
-    bool plain = key.size() <= kLongest && !key.isEmpty() && key.trimmed() == key;
-    for (const QChar c : key) plain = plain && c.isPrint() && c != u'"';
-    if (plain) return key.toStdString();
-    std::string out = jsonQuoted(key.left(kLongest).toStdString());
-    if (key.size() > kLongest) out += "...";
-    return out;
 }
 
 // One line: control characters (a newline in a file name) are escaped.

@@ -1,5 +1,7 @@
 #include "io/StrictJson.h"
 
+#include "io/OptionText.h"
+
 #include <QHash>
 #include <QJsonArray>
 #include <QJsonObject>
@@ -122,13 +124,22 @@ class Builder : public rapidjson::BaseReaderHandler<rapidjson::UTF8<>, Builder> 
         for (const Frame& f : stack_) {
             if (&f == &stack_.back()) break;
             if (f.isObject) {
-                out += f.key.toStdString() + '.';
+                out += shownKey(f.key) + '.';
             } else {
                 if (!out.empty()) out.pop_back();  // the '.' before an index
                 out += '[' + std::to_string(f.array.size()) + "].";
             }
         }
-        return out + key;
+        out += shownKey(QString::fromStdString(key));
+        // A deep path keeps its end, the part that names what is duplicated.
+        constexpr std::size_t kLongestPath = 160;
+        if (out.size() > kLongestPath) {
+            std::size_t from = out.size() - kLongestPath;
+            while (from < out.size() && (static_cast<unsigned char>(out[from]) & 0xC0) == 0x80)
+                ++from;  // not inside a UTF-8 sequence
+            out = "…" + out.substr(from);
+        }
+        return out;
     }
 
     const QByteArray& text_;

@@ -188,6 +188,11 @@ class TestScenarioIo : public QObject {
         QTest::newRow("huge number literal")
             << ("{\"arm\": {\"m1\": -1.0e-" + QByteArray(1500, '9') + "}}") << ""
             << "the number -1.0e-99999999999999999999999999… (1506 characters) is not";
+        // The second finding: a duplicate 600-character key was echoed whole.
+        QTest::newRow("duplicate huge key") << ("{\"loop\": {\"" + QByteArray(600, 'w') +
+                                                "\": 1, \"" + QByteArray(600, 'w') + "\": 2}}")
+                                            << ""
+                                            << "...: duplicate key at line 1";
         QTest::newRow("schema 2") << QByteArray(R"({"schema": 2})") << "schema"
                                   << "reads schema 1";
         QTest::newRow("schema string") << QByteArray(R"({"schema": "1"})") << "schema"
