@@ -70,13 +70,15 @@ std::vector<double> SweepPlan::values(std::size_t point) const {
 }
 
 Scenario SweepPlan::scenarioOf(std::size_t run) const {
-    const std::size_t point = run / controllers.size();
+    return scenarioWith(values(run / controllers.size()), controllers[run % controllers.size()]);
+}
+
+Scenario SweepPlan::scenarioWith(const std::vector<double>& v, ControllerKind k) const {
     Scenario s = base;
-    s.control.controller.kind = controllers[run % controllers.size()];
-    const std::vector<double> v = values(point);
-    for (std::size_t k = 0; k < v.size(); ++k) {
-        const ScenarioField& f = draws > 0 ? spreads[k].field : grid[k].field;
-        f.set(s, f.info.integer ? std::round(v[k]) : v[k]);
+    s.control.controller.kind = k;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const ScenarioField& f = draws > 0 ? spreads[i].field : grid[i].field;
+        f.set(s, f.info.integer ? std::round(v[i]) : v[i]);
     }
     return s;
 }
@@ -95,7 +97,7 @@ std::size_t runSweep(const SweepPlan& plan, std::size_t begin, std::size_t end, 
             r.point = r.run / plan.controllers.size();
             r.controller = plan.controllers[r.run % plan.controllers.size()];
             r.values = plan.values(r.point);
-            const Scenario s = plan.scenarioOf(r.run);
+            const Scenario s = plan.scenarioWith(r.values, r.controller);  // values drawn once
             try {
                 validate(s);
             } catch (const ValidationError& e) {

@@ -51,6 +51,8 @@ struct SweepPlan {
     [[nodiscard]] std::vector<double> values(std::size_t point) const;
     /// The scenario of run r, not yet validated.
     [[nodiscard]] Scenario scenarioOf(std::size_t run) const;
+    /// The base scenario with the varied values v (as values() gives them) and law k.
+    [[nodiscard]] Scenario scenarioWith(const std::vector<double>& v, ControllerKind k) const;
 };
 
 /// One run's outcome.
