@@ -23,6 +23,8 @@ packages=(
   libqt6opengl6-dev  # Qt6Charts' CMake package needs Qt6OpenGL; qt6-base-dev only recommends it
   libbullet-dev libeigen3-dev
   rapidjson-dev  # the strict JSON reader of scenario files (io/StrictJson.cpp)
+  libnlopt-cxx-dev  # the optimizer behind `slidingarm tune`
+  libboost-dev  # Boost.Math: the beta quantiles of Clopper-Pearson intervals in sweeps
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
 )
 if ((test)); then
