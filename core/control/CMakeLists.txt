@@ -1,5 +1,6 @@
 target_sources(slidingarm_core PRIVATE
   ComputedTorque.cpp
+  Controller.cpp
   ControlParams.cpp
   ControllerRegistry.cpp
   SurfaceCurve.cpp

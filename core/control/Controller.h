@@ -3,7 +3,9 @@
 /// The one interface every control law implements.
 
 #include <memory>
+#include <span>
 #include <string_view>
+#include <vector>
 
 #include "control/ControlParams.h"
 #include "dynamics/NominalModel.h"
@@ -29,7 +31,8 @@ struct ControlOutput {
 /// State, reference and time in; torque out. A law with internal state (the integral of
 /// sta, the adaptive parameters of fsmc) keeps compute() a pure function of that state and
 /// changes it only in advance(), which the loop calls once per control step; reset() puts
-/// it back and setParams() keeps it (docs/model.md §8).
+/// it back, setParams() keeps it, and saveState()/loadState() carry it into a snapshot and
+/// out of it bit for bit (docs/model.md §8).
 class Controller {
   public:
     virtual ~Controller() = default;
@@ -45,6 +48,12 @@ class Controller {
     /// Per joint, the Euclidean norm of the internal state (|v| of sta, ‖θ‖ of fsmc);
     /// zero for a stateless law.
     [[nodiscard]] virtual Vec2 stateNorm() const { return Vec2::Zero(); }
+    /// The internal state as plain numbers, in an order only the law knows; empty for a
+    /// stateless law. What a snapshot keeps of the controller.
+    [[nodiscard]] virtual std::vector<double> saveState() const { return {}; }
+    /// Puts back exactly the state saveState() gave (of a law of the same kind); throws
+    /// std::invalid_argument when the count of numbers does not fit.
+    virtual void loadState(std::span<const double> state) { expectStateSize(state, 0); }
     /// Takes new gains at once (live tweaking); the caller validated them. Keeps the
     /// internal state.
     virtual void setParams(const ControlParams& p) = 0;
@@ -52,6 +61,10 @@ class Controller {
     /// internal state; a model-free law ignores it.
     virtual void setModel(std::shared_ptr<const NominalModel> /*model*/) {}
     [[nodiscard]] virtual ControllerKind kind() const = 0;
+
+  protected:
+    /// Throws std::invalid_argument unless state holds n numbers.
+    void expectStateSize(std::span<const double> state, std::size_t n) const;
 };
 
 /// Builds the controller p.controller.kind on the given nominal model, through its

@@ -1,5 +1,8 @@
 #include "dynamics/AnalyticPlant.h"
 
+#include <stdexcept>
+#include <string>
+
 namespace sa {
 
 AnalyticPlant::AnalyticPlant(const ArmParams& arm, CoriolisForm form, int substeps)
@@ -28,6 +31,17 @@ void AnalyticPlant::advance(const Vec2& torque, double dt) {
         x_.q += (h / 6.0) * (k1.q + 2.0 * k2.q + 2.0 * k3.q + k4.q);
         x_.dq += (h / 6.0) * (k1.dq + 2.0 * k2.dq + 2.0 * k3.dq + k4.dq);
     }
+}
+
+std::vector<double> AnalyticPlant::saveState() const {
+    return {x_.q(0), x_.q(1), x_.dq(0), x_.dq(1)};
+}
+
+void AnalyticPlant::loadState(std::span<const double> state) {
+    if (state.size() != 4)
+        throw std::invalid_argument("analytic plant: a state of " + std::to_string(state.size()) +
+                                    " numbers, expected 4");
+    x_ = {Vec2(state[0], state[1]), Vec2(state[2], state[3])};
 }
 
 std::string_view AnalyticPlant::name() const {

@@ -21,6 +21,9 @@ class AnalyticPlant final : public Plant {
     /// Holds Γ for dt, in `substeps` RK4 steps; allocates nothing.
     void advance(const Vec2& torque, double dt) override;
     [[nodiscard]] ArmState state() const override { return x_; }
+    /// (q1, q2, q̇1, q̇2): RK4 keeps nothing else between steps.
+    [[nodiscard]] std::vector<double> saveState() const override;
+    void loadState(std::span<const double> state) override;
     void setArm(const ArmParams& p) override { model_ = ArmModel(p, model_.coriolisForm()); }
     /// "analytic", or "paper (as printed)" for the printed Coriolis sign.
     [[nodiscard]] std::string_view name() const override;

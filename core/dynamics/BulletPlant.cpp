@@ -2,6 +2,9 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <stdexcept>
+#include <string>
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -115,6 +118,18 @@ void BulletPlant::stepWorld(double h) {
 
 ArmState BulletPlant::state() const {
     return w_->state();
+}
+
+std::vector<double> BulletPlant::saveState() const {
+    const ArmState x = state();
+    return {x.q(0), x.q(1), x.dq(0), x.dq(1)};
+}
+
+void BulletPlant::loadState(std::span<const double> state) {
+    if (state.size() != 4)
+        throw std::invalid_argument("bullet plant: a state of " + std::to_string(state.size()) +
+                                    " numbers, expected 4");
+    reset({Vec2(state[0], state[1]), Vec2(state[2], state[3])});
 }
 
 void BulletPlant::setArm(const ArmParams& p) {

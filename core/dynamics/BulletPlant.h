@@ -30,6 +30,8 @@ class BulletPlant final : public Plant {
     /// Applies the joint torques before every internal step (Bullet clears them after each).
     void advance(const Vec2& torque, double dt) override;
     [[nodiscard]] ArmState state() const override;
+    [[nodiscard]] std::vector<double> saveState() const override;
+    void loadState(std::span<const double> state) override;
     /// Rebuilds the multibody with the new parameters at the current state.
     void setArm(const ArmParams& p) override;
     /// "bullet", or "bullet (RK4)" with Bullet's RK4 integration.

@@ -5,6 +5,7 @@
 #include <memory>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "dynamics/ArmParams.h"
 #include "dynamics/Types.h"
@@ -56,6 +57,13 @@ class Plant {
     /// Holds the generalized force Γ (N·m, absolute coordinates) for dt seconds.
     virtual void advance(const Vec2& torque, double dt) = 0;
     [[nodiscard]] virtual ArmState state() const = 0;
+    /// Everything the integrator keeps from one control step to the next, as plain numbers in
+    /// the plant's own coordinates (docs/model.md §9): what a snapshot keeps of the plant.
+    [[nodiscard]] virtual std::vector<double> saveState() const = 0;
+    /// Puts back exactly the state saveState() gave (of a plant of the same kind), so that the
+    /// next advance() is bit for bit the one it would have been; throws
+    /// std::invalid_argument when the count of numbers does not fit.
+    virtual void loadState(std::span<const double> state) = 0;
     /// Changes the physical parameters, keeping the current state (used for live uncertainty).
     virtual void setArm(const ArmParams& p) = 0;
     [[nodiscard]] virtual std::string_view name() const = 0;

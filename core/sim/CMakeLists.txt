@@ -4,4 +4,5 @@ target_sources(slidingarm_core PRIVATE
   Reference.cpp
   Scenario.cpp
   Simulation.cpp
+  SnapshotLog.cpp
   FieldPath.cpp)

@@ -40,6 +40,13 @@ void keepResetOnly(const Scenario& from, Scenario& to) {
     });
 }
 
+// The nominal model the scenario's law runs on.
+std::shared_ptr<const NominalModel> nominalModelOf(const Scenario& s) {
+    if (usesFuzzyModel(s.control.controller.kind))
+        return std::make_shared<FuzzyNominalModel>(s.arm, s.fuzzy);
+    return std::make_shared<ExactNominalModel>(s.arm);
+}
+
 bool stateOk(const ArmState& x, double limit) {
     for (int j = 0; j < 2; ++j) {
         // Written so that NaN fails too.
@@ -84,10 +91,7 @@ ArmState Simulation::state() const {
 }
 
 void Simulation::rebuildModel() {
-    if (usesFuzzyModel(active_.control.controller.kind))
-        model_ = std::make_shared<FuzzyNominalModel>(active_.arm, active_.fuzzy);
-    else
-        model_ = std::make_shared<ExactNominalModel>(active_.arm);
+    model_ = nominalModelOf(active_);
 }
 
 void Simulation::reset() {
@@ -139,6 +143,44 @@ void Simulation::setScenario(const Scenario& s) {
         if (modelChanged) controller_->setModel(model_);
         controller_->setParams(active_.control);
     }
+}
+
+Snapshot Simulation::snapshot() const {
+    return Snapshot{.scenario = active_,
+                    .t = t_,
+                    .step = steps_,
+                    .diverged = diverged_,
+                    .message = message_,
+                    .plant = plant_->saveState(),
+                    .controller = controller_->saveState(),
+                    .metrics = metrics_,
+                    .last = last_};
+}
+
+void Simulation::restore(const Snapshot& s) {
+    validate(s.scenario);
+    // Build everything first, so that a refused snapshot leaves the run as it was.
+    const Scenario& sc = s.scenario;
+    auto plant = makePlant(sc.plant, perturbed(sc.arm, sc.uncertainty));
+    plant->loadState(s.plant);
+    auto model = nominalModelOf(sc);
+    auto controller = makeController(sc.control, model);
+    controller->loadState(s.controller);
+
+    active_ = sc;
+    pending_ = sc;
+    dt_ = 1.0 / active_.loop.rate;
+    plant_ = std::move(plant);
+    model_ = std::move(model);
+    controller_ = std::move(controller);
+    metrics_ = s.metrics;
+    recorder_.clear();
+    recorder_.reserve(static_cast<std::size_t>(std::max(0L, totalSteps() - s.step)));
+    t_ = s.t;
+    steps_ = s.step;
+    diverged_ = s.diverged;
+    message_ = s.message;
+    last_ = s.last;
 }
 
 const Sample& Simulation::step() {

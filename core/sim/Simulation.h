@@ -10,6 +10,7 @@
 #include "sim/Metrics.h"
 #include "sim/Recorder.h"
 #include "sim/Scenario.h"
+#include "sim/Snapshot.h"
 
 namespace sa {
 
@@ -35,6 +36,19 @@ class Simulation {
     /// old settings when s is invalid.
     void setScenario(const Scenario& s);
     [[nodiscard]] const Scenario& scenario() const { return pending_; }
+    /// The settings the loop runs now (scenario() less the reset-only fields still waiting).
+    [[nodiscard]] const Scenario& activeScenario() const { return active_; }
+
+    /// The run as it stands between two steps, as a value (docs/model.md §9).
+    [[nodiscard]] Snapshot snapshot() const;
+    /// Puts the run back exactly to s: the active and the pending settings become
+    /// s.scenario, plant, controller, metrics and time are s's, and the next step() is bit
+    /// for bit the one that followed s. The recorder is left empty (the history before s
+    /// belongs to the caller) and records from the restored step on. Branching is
+    /// restore(s), then setScenario(changed). Throws ValidationError (s.scenario invalid) or
+    /// std::invalid_argument (a state that does not fit its plant or law) and then keeps
+    /// the run as it was.
+    void restore(const Snapshot& s);
 
     /// One control period; returns the sample recorded for it. Does nothing once
     /// the run diverged. Does not stop at the scenario's duration: see finished().
