@@ -112,4 +112,27 @@ Vec2 Fsmc::stateNorm() const {
     return n;
 }
 
+std::vector<double> Fsmc::saveState() const {
+    std::vector<double> out;
+    out.reserve(2 * (2 * kRules + 1));
+    for (const Joint& jp : joints_) {
+        out.insert(out.end(), jp.thetaF.begin(), jp.thetaF.end());
+        out.insert(out.end(), jp.thetaG.begin(), jp.thetaG.end());
+        out.push_back(jp.k);
+    }
+    return out;
+}
+
+void Fsmc::loadState(std::span<const double> state) {
+    expectStateSize(state, 2 * (2 * kRules + 1));
+    const double* in = state.data();
+    for (Joint& jp : joints_) {
+        std::copy_n(in, kRules, jp.thetaF.begin());
+        in += kRules;
+        std::copy_n(in, kRules, jp.thetaG.begin());
+        in += kRules;
+        jp.k = *in++;
+    }
+}
+
 }  // namespace sa

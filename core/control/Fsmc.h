@@ -41,6 +41,9 @@ class Fsmc final : public Controller {
     void reset() override;
     /// ‖(θ_f, θ_g, K̂)‖ per joint.
     [[nodiscard]] Vec2 stateNorm() const override;
+    /// Per joint θ_f (25), θ_g (25), K̂: 102 numbers.
+    [[nodiscard]] std::vector<double> saveState() const override;
+    void loadState(std::span<const double> state) override;
     void setParams(const ControlParams& p) override { params_ = p; }
     [[nodiscard]] ControllerKind kind() const override { return ControllerKind::Fsmc; }
 

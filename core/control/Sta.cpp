@@ -41,4 +41,9 @@ void Sta::advance(const ArmState& x, const ReferenceSample& r, const Vec2&, doub
     for (int i = 0; i < 2; ++i) v_(i) -= k2 * sign(s(i)) * dt;  // v̇ = −k₂ sign(s), explicit Euler
 }
 
+void Sta::loadState(std::span<const double> state) {
+    expectStateSize(state, 2);
+    v_ = Vec2(state[0], state[1]);
+}
+
 }  // namespace sa

@@ -21,6 +21,9 @@ class Sta final : public ModelBasedController {
                  double dt) override;
     void reset() override { v_.setZero(); }
     [[nodiscard]] Vec2 stateNorm() const override { return v_.cwiseAbs(); }
+    /// (v₁, v₂).
+    [[nodiscard]] std::vector<double> saveState() const override { return {v_(0), v_(1)}; }
+    void loadState(std::span<const double> state) override;
 
     /// The integral term v per joint, rad/s².
     [[nodiscard]] const Vec2& integral() const { return v_; }

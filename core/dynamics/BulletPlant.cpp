@@ -121,22 +121,36 @@ ArmState BulletPlant::state() const {
 }
 
 std::vector<double> BulletPlant::saveState() const {
-    const ArmState x = state();
-    return {x.q(0), x.q(1), x.dq(0), x.dq(1)};
+    // Bullet's own numbers, not the absolute angles: q2 − q1 would not give θ2 back to the bit.
+    const btMultiBody& b = *w_->body;
+    std::vector<double> out(kSavedNumbers);
+    out[0] = b.getJointPos(0);
+    out[1] = b.getJointPos(1);
+    const btScalar* v = b.getVelocityVector();  // base ω, base v, then θ̇1, θ̇2
+    for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(2 + i)] = v[i];
+    return out;
 }
 
 void BulletPlant::loadState(std::span<const double> state) {
-    if (state.size() != 4)
+    if (state.size() != kSavedNumbers)
         throw std::invalid_argument("bullet plant: a state of " + std::to_string(state.size()) +
-                                    " numbers, expected 4");
-    reset({Vec2(state[0], state[1]), Vec2(state[2], state[3])});
+                                    " numbers, expected " + std::to_string(kSavedNumbers));
+    btMultiBody& b = *w_->body;
+    b.clearForcesAndTorques();
+    b.clearConstraintForces();
+    b.setJointPos(0, state[0]);  // also recomputes the link's cached rotation and offset
+    b.setJointPos(1, state[1]);
+    b.setBaseOmega(btVector3(state[2], state[3], state[4]));
+    b.setBaseVel(btVector3(state[5], state[6], state[7]));
+    b.setJointVel(0, state[8]);
+    b.setJointVel(1, state[9]);
 }
 
 void BulletPlant::setArm(const ArmParams& p) {
-    const ArmState x = state();
+    const std::vector<double> x = saveState();
     arm_ = p;
     build();
-    w_->setState(x);
+    loadState(x);
 }
 
 std::pair<Vec2, Vec2> BulletPlant::massPositions() const {

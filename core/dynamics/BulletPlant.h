@@ -30,9 +30,14 @@ class BulletPlant final : public Plant {
     /// Applies the joint torques before every internal step (Bullet clears them after each).
     void advance(const Vec2& torque, double dt) override;
     [[nodiscard]] ArmState state() const override;
+    /// Numbers of saveState(): Bullet's relative joint angles θ1, θ2, then btMultiBody's whole
+    /// velocity vector (the fixed base's ω and v, then θ̇1, θ̇2). Between two steps Bullet keeps
+    /// nothing else that the next step reads (docs/model.md §9).
+    static constexpr std::size_t kSavedNumbers = 10;
     [[nodiscard]] std::vector<double> saveState() const override;
+    /// Puts those numbers back exactly and clears the applied forces.
     void loadState(std::span<const double> state) override;
-    /// Rebuilds the multibody with the new parameters at the current state.
+    /// Rebuilds the multibody with the new parameters at the current state (saveState's, exact).
     void setArm(const ArmParams& p) override;
     /// "bullet", or "bullet (RK4)" with Bullet's RK4 integration.
     [[nodiscard]] std::string_view name() const override {

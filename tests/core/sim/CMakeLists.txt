@@ -6,3 +6,4 @@ slidingarm_add_test(test_simulation SOURCES test_simulation.cpp LIBS slidingarm:
 slidingarm_add_test(test_plant_agreement SOURCES test_plant_agreement.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_no_allocation SOURCES test_no_allocation.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_range_ends SOURCES test_range_ends.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS slidingarm::core LABELS core)
