@@ -59,8 +59,9 @@ class SnapshotLog {
     [[nodiscard]] int thinnings() const { return thinnings_; }
     /// True when the cap stopped the log (nothing left to thin).
     [[nodiscard]] bool full() const { return full_; }
-    /// The last step seek() reaches exactly: past it the settings changed while the log
-    /// was full.
+    /// The last step seek() reaches exactly: the settings changed while the log was full,
+    /// and the log cannot tell whether the step at which it saw the change already ran the
+    /// new settings, so it stops one step before.
     [[nodiscard]] long exactUntil() const { return exactUntil_; }
 
   private:
