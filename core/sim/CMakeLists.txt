@@ -5,4 +5,5 @@ target_sources(slidingarm_core PRIVATE
   Scenario.cpp
   Simulation.cpp
   SnapshotLog.cpp
+  ScenarioDifference.cpp
   FieldPath.cpp)

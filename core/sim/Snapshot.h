@@ -17,15 +17,15 @@ namespace sa {
 /// disturbance are functions of t and the scenario and need nothing of their own; the
 /// recorded history is not part of it (it belongs to whoever keeps the run).
 struct Snapshot {
-    Scenario scenario;                 ///< the settings the loop runs (the active ones)
-    double t = 0.0;                    ///< s, = step × dt
-    long step = 0;                     ///< control steps taken
-    bool diverged = false;             ///< the run stopped at its divergence guard
-    std::string message;               ///< why, when diverged
-    std::vector<double> plant;         ///< Plant::saveState()
-    std::vector<double> controller;    ///< Controller::saveState()
-    Metrics metrics;                   ///< the accumulators, as after `step` steps
-    Sample last;                       ///< the sample of step `step` (the initial one at 0)
+    Scenario scenario;               ///< the settings the loop runs (the active ones)
+    double t = 0.0;                  ///< s, = step × dt
+    long step = 0;                   ///< control steps taken
+    bool diverged = false;           ///< the run stopped at its divergence guard
+    std::string message;             ///< why, when diverged
+    std::vector<double> plant;       ///< Plant::saveState()
+    std::vector<double> controller;  ///< Controller::saveState()
+    Metrics metrics;                 ///< the accumulators, as after `step` steps
+    Sample last;                     ///< the sample of step `step` (the initial one at 0)
 
     /// Bytes this snapshot holds, its heap parts included.
     [[nodiscard]] std::size_t bytes() const {

@@ -63,7 +63,8 @@ bool SnapshotLog::thin() {
     bytes_ = 0;
     for (Snapshot& s : log_) {
         // A snapshot off the new grid goes unless the settings changed there.
-        const bool keep = kept.empty() || s.step % stride_ == 0 || s.scenario != kept.back().scenario;
+        const bool keep =
+            kept.empty() || s.step % stride_ == 0 || s.scenario != kept.back().scenario;
         if (!keep) continue;
         bytes_ += s.bytes();
         kept.push_back(std::move(s));

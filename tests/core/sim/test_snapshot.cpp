@@ -60,8 +60,8 @@ class TestSnapshot : public QObject {
         QVERIFY(sameSample(b.lastSample(), a.recorder().samples()[kT1 - 1]));
         runTo(b, kT2);
         const long diff = firstDifference(b.recorder().samples(), original);
-        QVERIFY2(diff < 0, ("the resumed run differs at step " + std::to_string(kT1 + diff + 1))
-                               .c_str());
+        QVERIFY2(diff < 0,
+                 ("the resumed run differs at step " + std::to_string(kT1 + diff + 1)).c_str());
         QVERIFY(sameMetrics(b.metrics(), a.metrics()));
         QVERIFY(b.snapshot().plant == a.snapshot().plant);
         QVERIFY(b.snapshot().controller == a.snapshot().controller);
@@ -78,8 +78,10 @@ class TestSnapshot : public QObject {
         QTest::addColumn<int>("substeps");
         QTest::addColumn<bool>("rk4");
         QTest::newRow("bullet, RK4") << static_cast<int>(sa::PlantKind::Bullet) << 1 << true;
-        QTest::newRow("bullet, 3 substeps") << static_cast<int>(sa::PlantKind::Bullet) << 3 << false;
-        QTest::newRow("analytic, 3 substeps") << static_cast<int>(sa::PlantKind::Analytic) << 3 << false;
+        QTest::newRow("bullet, 3 substeps")
+            << static_cast<int>(sa::PlantKind::Bullet) << 3 << false;
+        QTest::newRow("analytic, 3 substeps")
+            << static_cast<int>(sa::PlantKind::Analytic) << 3 << false;
         QTest::newRow("paper") << static_cast<int>(sa::PlantKind::Paper) << 1 << false;
     }
     void resumingOnEveryPlantVariant() {
@@ -126,9 +128,9 @@ class TestSnapshot : public QObject {
         runTo(a, kT2);
         const std::vector<sa::Sample> original = tail(a.recorder().samples(), kT1);
 
-        for (const auto& [path, factor] : {std::pair<std::string, double>{gain, 2.0},
-                                           std::pair<std::string, double>{"uncertainty.percent",
-                                                                          3.0}}) {
+        for (const auto& [path, factor] :
+             {std::pair<std::string, double>{gain, 2.0},
+              std::pair<std::string, double>{"uncertainty.percent", 3.0}}) {
             const sa::Scenario changed = scaled(snap.scenario, path, factor);
             QVERIFY(changed != snap.scenario);
             sa::Simulation branch(s);

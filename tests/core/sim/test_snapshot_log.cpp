@@ -40,12 +40,12 @@ class TestSnapshotLog : public QObject {
     void seekGivesTheRecordedSample_data() {
         QTest::addColumn<int>("plant");
         QTest::addColumn<int>("law");
-        QTest::newRow("fsmc on bullet")
-            << static_cast<int>(sa::PlantKind::Bullet) << static_cast<int>(sa::ControllerKind::Fsmc);
+        QTest::newRow("fsmc on bullet") << static_cast<int>(sa::PlantKind::Bullet)
+                                        << static_cast<int>(sa::ControllerKind::Fsmc);
         QTest::newRow("nftsmc-t2 on bullet") << static_cast<int>(sa::PlantKind::Bullet)
                                              << static_cast<int>(sa::ControllerKind::NftsmcT2);
-        QTest::newRow("sta on analytic")
-            << static_cast<int>(sa::PlantKind::Analytic) << static_cast<int>(sa::ControllerKind::Sta);
+        QTest::newRow("sta on analytic") << static_cast<int>(sa::PlantKind::Analytic)
+                                         << static_cast<int>(sa::ControllerKind::Sta);
     }
     void seekGivesTheRecordedSample() {
         QFETCH(int, plant);
@@ -99,7 +99,7 @@ class TestSnapshotLog : public QObject {
         sa::SnapshotLog log;
         runLogged(original, log, 500);
 
-        for (long at : {150L, 200L}) {  // off the grid and on it
+        for (long at : {150L, 200L}) {        // off the grid and on it
             sa::SnapshotLog branchLog = log;  // the branch shares the history before `at`
             sa::Simulation branch(s);
             branch.restore(seek(log, at));
@@ -113,8 +113,8 @@ class TestSnapshotLog : public QObject {
             QVERIFY(sameSample(seek(branchLog, at - 7).last, recordedAt(original, at - 7)));
             QVERIFY(sameSample(seek(branchLog, at).last, recordedAt(original, at)));
             for (long n : {at + 1, at + 33, 449L}) {
-                const sa::Sample& branchSample = branch.recorder().samples()[
-                    static_cast<std::size_t>(n - at - 1)];
+                const sa::Sample& branchSample =
+                    branch.recorder().samples()[static_cast<std::size_t>(n - at - 1)];
                 QVERIFY(sameSample(seek(branchLog, n).last, branchSample));
                 QVERIFY(!sameSample(branchSample, recordedAt(original, n)));
             }
@@ -155,9 +155,10 @@ class TestSnapshotLog : public QObject {
             most = std::max(most, log.bytes());
             if (log.bytes() != summedBytes(log)) QFAIL("bytes() is not the sum of the snapshots");
         }
-        qInfo("fsmc snapshot: %zu bytes; 60 s in a cap of 40: %zu snapshots, %zu bytes at most, "
-              "stride %ld steps after %d thinnings",
-              one, log.size(), most, log.stride(), log.thinnings());
+        qInfo(
+            "fsmc snapshot: %zu bytes; 60 s in a cap of 40: %zu snapshots, %zu bytes at most, "
+            "stride %ld steps after %d thinnings",
+            one, log.size(), most, log.stride(), log.thinnings());
         QVERIFY(most <= log.cap());
         QVERIFY(!log.full());
         QCOMPARE(log.stride(), 100L << log.thinnings());
@@ -175,7 +176,8 @@ class TestSnapshotLog : public QObject {
                 sa::Simulation sim(disturbed(plant, law));
                 runTo(sim, 10);
                 const std::size_t one = sim.snapshot().bytes();
-                qInfo("%-9s on %-8s: %zu bytes per snapshot", std::string(sa::toString(law)).c_str(),
+                qInfo("%-9s on %-8s: %zu bytes per snapshot",
+                      std::string(sa::toString(law)).c_str(),
                       std::string(sa::toString(plant)).c_str(), one);
                 QVERIFY(6001 * one <= sa::SnapshotLog::kDefaultCapBytes);
             }

@@ -1,0 +1,73 @@
+#include "sim/ScenarioDifference.h"
+
+#include <charconv>
+#include <type_traits>
+
+#include "control/ControllerRegistry.h"
+
+namespace sa {
+
+namespace {
+
+// The shortest decimal that reads back to exactly v: two runs never look alike by rounding.
+std::string number(double v) {
+    char buf[32];
+    const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+    return ec == std::errc{} ? std::string(buf, end) : std::string("?");
+}
+
+template <class T>
+bool usesField(const T& s, std::string_view name) {
+    if constexpr (requires { s.uses(name); })
+        return s.uses(name);
+    else
+        return true;
+}
+
+// Sections that hold the law's own settings: named without their section.
+bool isControlSection(std::string_view section) {
+    return section == "controller" || isGainSection(section);
+}
+
+// True when the section has an effect on the law.
+bool matters(const ControllerEntry& law, std::string_view section) {
+    if (section == "fuzzy") return law.fuzzyModel;
+    return !isGainSection(section) || law.reads(section);
+}
+
+// Appends ", label = value" for every field of the section that differs.
+template <class T>
+void appendChanges(std::string& out, std::string_view section, const T& base, const T& run) {
+    const auto label = [&](std::string_view name) {
+        return isControlSection(section) ? std::string(name) : qualified(section, name);
+    };
+    for (const Field<T>& f : T::fields()) {
+        const double a = f.get(base), b = f.get(run);
+        if (a == b || !usesField(run, f.info.name)) continue;
+        out += ", " + label(f.info.name) + " = ";
+        out += f.isFlag() ? (b != 0.0 ? "on" : "off") : number(b);
+    }
+    for (const ChoiceField<T>& c : T::choices()) {
+        if (section == "controller" && c.name == "kind") continue;  // named first
+        const std::string_view a = c.get(base), b = c.get(run);
+        if (a == b || !usesField(run, c.name)) continue;
+        out += ", " + label(c.name) + " = " + std::string(b);
+    }
+}
+
+}  // namespace
+
+std::string describeDifference(const Scenario& base, const Scenario& run) {
+    const ControllerEntry& law = controllerEntry(run.control.controller.kind);
+    std::string out(law.name);
+    for (const bool controlPass : {true, false}) {
+        visitSections([&](auto section) {
+            if (isControlSection(section.name) != controlPass || !matters(law, section.name))
+                return;
+            appendChanges(out, section.name, section.in(base), section.in(run));
+        });
+    }
+    return out;
+}
+
+}  // namespace sa

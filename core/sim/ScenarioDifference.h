@@ -1,0 +1,21 @@
+#pragma once
+/// @file ScenarioDifference.h
+/// A run's name that says how its settings differ from a base scenario's.
+
+#include <string>
+
+#include "sim/Scenario.h"
+
+namespace sa {
+
+/// The run's controller, then each setting that differs from base and has an effect on that
+/// controller, in the order of the files with the controller's own sections first:
+/// "smc", "nftsmc-t2, k01 = 10", "fsmc, uncertainty.percent = 20", "smc, switching = sign".
+/// A gain is named by its own name (it is unique among the sections the law reads), any
+/// other field as "section.name"; numbers are written in their shortest exact form, flags as
+/// on / off. Sections the law does not read (another law's gains, the fuzzy model of a law
+/// on the exact model) and fields that have no effect (ControllerChoice::uses and the like)
+/// are left out.
+std::string describeDifference(const Scenario& base, const Scenario& run);
+
+}  // namespace sa
