@@ -2,6 +2,9 @@
 // for the paper's printed equations (docs/model.md §1), no allocation per step, reset and setArm.
 #include <QTest>
 
+#include <stdexcept>
+#include <vector>
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -134,6 +137,23 @@ class TestAnalyticPlant : public QObject {
         plant.advance(Vec2(2.0, 0.0), kDt);
         fresh.advance(Vec2(2.0, 0.0), kDt);
         QCOMPARE(plant.state().q, fresh.state().q);
+    }
+
+    void aLoadedStateContinuesBitForBit() {
+        sa::AnalyticPlant a(sa::ArmParams{}, sa::CoriolisForm::Correct, 3);
+        a.reset({sa::Vec2(0.1, 0.3), sa::Vec2(0.5, -0.5)});
+        for (int k = 0; k < 137; ++k) a.advance(sa::Vec2(0.7, -0.2), 1e-3);
+        const std::vector<double> saved = a.saveState();
+        QVERIFY(saved == (std::vector<double>{a.state().q(0), a.state().q(1), a.state().dq(0),
+                                              a.state().dq(1)}));
+        sa::AnalyticPlant b(sa::ArmParams{}, sa::CoriolisForm::Correct, 3);
+        b.loadState(saved);
+        for (int k = 0; k < 300; ++k) {
+            a.advance(sa::Vec2(0.7, -0.2), 1e-3);
+            b.advance(sa::Vec2(0.7, -0.2), 1e-3);
+        }
+        QVERIFY(a.saveState() == b.saveState());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, b.loadState(std::vector<double>(3)));
     }
 
     void names() {

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "Tolerance.h"
 #include "dynamics/AnalyticPlant.h"
@@ -201,6 +203,33 @@ class TestBulletPlant : public QObject {
         SA_COMPARE_NEAR(plant.state().dq(1), x.dq(1), 1e-15);
         std::mt19937 rng(9);
         compareAccelerations(plant, ArmModel(other), rng);
+    }
+
+    void aLoadedStateContinuesBitForBit() {
+        // Bullet's own numbers go in and out unchanged, and the world goes on from them as
+        // it would have: in a fresh plant, and in the same plant after setArm rebuilt it.
+        for (const bool rk4 : {false, true}) {
+            BulletPlant a(ArmParams{}, 2, rk4);
+            a.reset({Vec2(0.1, 0.3), Vec2(0.5, -0.5)});
+            const Vec2 tau(0.7, -0.2);
+            for (int k = 0; k < 137; ++k) a.advance(tau, kDt);
+            const std::vector<double> saved = a.saveState();
+            QCOMPARE(saved.size(), BulletPlant::kSavedNumbers);
+
+            BulletPlant b(ArmParams{}, 2, rk4);
+            b.loadState(saved);
+            QVERIFY(b.saveState() == saved);
+            // Rebuilt with the same arm before every step, a goes on exactly as b: the
+            // absolute angles would lose θ2's last bit now and then (θ2 ≠ (θ1 + θ2) − θ1).
+            for (int k = 0; k < 300; ++k) {
+                a.setArm(ArmParams{});
+                a.advance(tau, kDt);
+                b.advance(tau, kDt);
+                QVERIFY2(a.saveState() == b.saveState(), ("step " + std::to_string(k)).c_str());
+            }
+        }
+        BulletPlant p(ArmParams{}, 1);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, p.loadState(std::vector<double>(4)));
     }
 
     void uncertaintyScalesTheMasses() {
