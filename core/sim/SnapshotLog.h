@@ -13,21 +13,22 @@ namespace sa {
 
 class Simulation;
 
-/// The snapshots of one run, in step order. offer() the run once before its first step and
-/// after every step: it keeps a snapshot on the grid of `interval` of sim time and one
+/// The snapshots of one run, in step order. offer() the run before its first step and after
+/// every step (after a restore or a setScenario too, if you like: offering twice at one step
+/// keeps one snapshot). It keeps a snapshot on the grid of `interval` of sim time and one
 /// wherever the active settings changed (a snapshot's settings are those of the steps after
 /// it, so a re-simulation from the nearest earlier snapshot runs the very settings the run
 /// ran). When the next snapshot would pass the cap, the grid is thinned: every other grid
 /// snapshot goes and the interval doubles, so the whole run stays reachable at a longer
 /// re-simulation. Only when nothing is left to thin (every snapshot marks a change of the
 /// settings) is the log full(): it takes no more snapshots, and seek() refuses a step past
-/// a change it could not keep (exactUntil()).
+/// a change it could not keep (exactUntil()). Not thread-safe: it belongs with its run.
 class SnapshotLog {
   public:
     static constexpr double kDefaultInterval = 0.1;  ///< s of sim time
-    /// 16 MiB per run. A snapshot is about 1.1 KB (1.9 KB for fsmc, whose adaptive
+    /// 16 MiB per run. A snapshot is about 1.0 KB (1.8 KB for fsmc, whose adaptive
     /// parameters are 102 numbers): 10 simulated minutes at 0.1 s, the Recorder's default
-    /// cap at 1 kHz, are about 6,000 snapshots, 7–12 MB.
+    /// cap at 1 kHz, are 6,001 snapshots, 6–11 MB (test_snapshot_log checks every law).
     static constexpr std::size_t kDefaultCapBytes = std::size_t{16} << 20;
 
     /// Throws std::invalid_argument unless interval > 0 s.
