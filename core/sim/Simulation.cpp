@@ -75,6 +75,11 @@ Simulation::Simulation(const Scenario& s, std::size_t recordCap)
     reset();
 }
 
+Simulation::Simulation(const Snapshot& s, std::size_t recordCap)
+    : active_(s.scenario), pending_(s.scenario), recorder_(recordCap) {
+    restore(s);
+}
+
 Simulation::~Simulation() = default;
 
 long Simulation::totalSteps() const {

@@ -23,6 +23,9 @@ class Simulation {
   public:
     /// Validates s (throws ValidationError) and builds plant and controller.
     explicit Simulation(const Scenario& s, std::size_t recordCap = Recorder::kDefaultCap);
+    /// A run that goes on from a snapshot: as Simulation(s.scenario) then restore(s), with
+    /// plant and controller built once. Throws as restore() does.
+    explicit Simulation(const Snapshot& s, std::size_t recordCap = Recorder::kDefaultCap);
     ~Simulation();
 
     /// Back to t = 0 at the initial state; applies every setting, including

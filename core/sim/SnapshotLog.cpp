@@ -106,8 +106,7 @@ Snapshot seek(const SnapshotLog& log, long step) {
                      " while the snapshot log was full");
     const Snapshot* from = log.atOrBefore(step);
     if (!from) throw refuse("no snapshot at or before it");
-    Simulation scratch(from->scenario, 0);  // no recording: the sample is in the snapshot
-    scratch.restore(*from);
+    Simulation scratch(*from, 0);  // no recording: the sample is in the snapshot
     while (scratch.stepCount() < step && scratch.status() != RunStatus::Diverged) scratch.step();
     if (scratch.stepCount() < step)
         throw refuse("the run diverged at step " + std::to_string(scratch.stepCount()));

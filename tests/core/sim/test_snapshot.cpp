@@ -66,6 +66,13 @@ class TestSnapshot : public QObject {
         QVERIFY(b.snapshot().plant == a.snapshot().plant);
         QVERIFY(b.snapshot().controller == a.snapshot().controller);
 
+        // A Simulation built from the snapshot goes on alike.
+        sa::Simulation c(snap);
+        QCOMPARE(c.stepCount(), kT1);
+        QCOMPARE(c.activeScenario(), s);
+        runTo(c, kT2);
+        QCOMPARE(firstDifference(c.recorder().samples(), original), -1L);
+
         // Rewinding the run that went on, in its own (used) plant and law, gives it again.
         a.restore(snap);
         runTo(a, kT2);
