@@ -8,3 +8,4 @@ slidingarm_add_test(test_controller_registry SOURCES test_controller_registry.cp
 slidingarm_add_test(test_sta SOURCES test_sta.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_fsmc SOURCES test_fsmc.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_surface_curve SOURCES test_surface_curve.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_controller_state SOURCES test_controller_state.cpp LIBS slidingarm::core LABELS core)
