@@ -24,14 +24,10 @@ void SnapshotLog::offer(const Simulation& sim) {
         add(sim, true);
         return;
     }
-    Snapshot& last = log_.back();
+    const Snapshot& last = log_.back();
     const bool changed = sim.activeScenario() != last.scenario;
     if (n == last.step) {
-        if (changed) {
-            bytes_ -= last.bytes();
-            last = sim.snapshot();
-            bytes_ += last.bytes();
-        }
+        if (changed) replaceLast(sim);
         return;
     }
     if (changed || n % stride_ == 0) add(sim, changed);
@@ -52,6 +48,13 @@ void SnapshotLog::add(const Simulation& sim, bool changed) {
     }
     bytes_ += need;
     log_.push_back(std::move(s));
+}
+
+void SnapshotLog::replaceLast(const Simulation& sim) {
+    // As if the old snapshot of this step had never been: the new one marks a change.
+    bytes_ -= log_.back().bytes();
+    log_.pop_back();
+    add(sim, true);
 }
 
 bool SnapshotLog::thin() {

@@ -67,6 +67,7 @@ class SnapshotLog {
 
   private:
     void add(const Simulation& sim, bool changed);
+    void replaceLast(const Simulation& sim);
     bool thin();
 
     double interval_;

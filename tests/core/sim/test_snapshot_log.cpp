@@ -207,6 +207,36 @@ class TestSnapshotLog : public QObject {
         QVERIFY_THROWS_EXCEPTION(std::out_of_range, (void)seek(log, 30));
     }
 
+    void aBranchIntoABiggerStateKeepsTheCap() {
+        // A branch at a logged step replaces its snapshot; fsmc's is bigger than smc's.
+        const sa::Scenario s = disturbed(sa::PlantKind::Analytic, sa::ControllerKind::Smc);
+        sa::Simulation sim(s);
+        const std::size_t one = sim.snapshot().bytes();
+        sa::SnapshotLog log(0.1, 2 * one + 8);
+        runLogged(sim, log, 100);
+        QCOMPARE(log.size(), std::size_t{2});
+        sa::Scenario other = s;
+        other.control.controller.kind = sa::ControllerKind::Fsmc;
+        sim.setScenario(other);
+        log.offer(sim);
+        QVERIFY(log.bytes() <= log.cap());
+        QCOMPARE(log.bytes(), summedBytes(log));
+        QVERIFY(log.full());
+        QCOMPARE(log.exactUntil(), 99L);
+        QVERIFY(sameSample(seek(log, 99).last, recordedAt(sim, 99)));
+        QVERIFY_THROWS_EXCEPTION(std::out_of_range, (void)seek(log, 100));
+
+        // With room, the snapshot of that step is the branch's.
+        sa::Simulation again(s);
+        sa::SnapshotLog roomy;
+        runLogged(again, roomy, 100);
+        again.setScenario(other);
+        roomy.offer(again);
+        QCOMPARE(roomy.size(), std::size_t{2});
+        QCOMPARE(roomy.snapshots().back().scenario, again.activeScenario());
+        QCOMPARE(roomy.bytes(), summedBytes(roomy));
+    }
+
     void refusals() {
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sa::SnapshotLog(0.0));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, sa::SnapshotLog(-1.0));
