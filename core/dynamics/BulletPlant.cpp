@@ -2,6 +2,9 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <stdexcept>
+#include <string>
+
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
@@ -117,11 +120,37 @@ ArmState BulletPlant::state() const {
     return w_->state();
 }
 
+std::vector<double> BulletPlant::saveState() const {
+    // Bullet's own numbers, not the absolute angles: q2 − q1 would not give θ2 back to the bit.
+    const btMultiBody& b = *w_->body;
+    std::vector<double> out(kSavedNumbers);
+    out[0] = b.getJointPos(0);
+    out[1] = b.getJointPos(1);
+    const btScalar* v = b.getVelocityVector();  // base ω, base v, then θ̇1, θ̇2
+    for (int i = 0; i < 8; ++i) out[static_cast<std::size_t>(2 + i)] = v[i];
+    return out;
+}
+
+void BulletPlant::loadState(std::span<const double> state) {
+    if (state.size() != kSavedNumbers)
+        throw std::invalid_argument("bullet plant: a state of " + std::to_string(state.size()) +
+                                    " numbers, expected " + std::to_string(kSavedNumbers));
+    btMultiBody& b = *w_->body;
+    b.clearForcesAndTorques();
+    b.clearConstraintForces();
+    b.setJointPos(0, state[0]);  // also recomputes the link's cached rotation and offset
+    b.setJointPos(1, state[1]);
+    b.setBaseOmega(btVector3(state[2], state[3], state[4]));
+    b.setBaseVel(btVector3(state[5], state[6], state[7]));
+    b.setJointVel(0, state[8]);
+    b.setJointVel(1, state[9]);
+}
+
 void BulletPlant::setArm(const ArmParams& p) {
-    const ArmState x = state();
+    const std::vector<double> x = saveState();
     arm_ = p;
     build();
-    w_->setState(x);
+    loadState(x);
 }
 
 std::pair<Vec2, Vec2> BulletPlant::massPositions() const {

@@ -4,4 +4,6 @@ target_sources(slidingarm_core PRIVATE
   Reference.cpp
   Scenario.cpp
   Simulation.cpp
+  SnapshotLog.cpp
+  ScenarioDifference.cpp
   FieldPath.cpp)
