@@ -18,3 +18,6 @@ target_compile_definitions(test_bench_cli PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:
 slidingarm_add_test(test_sweep SOURCES test_sweep.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
 add_dependencies(test_sweep slidingarm)
 target_compile_definitions(test_sweep PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+
+# The window's lockstep of runs (core/run/RunSet) against `compare` on :paper-table1.
+slidingarm_add_test(test_run_set SOURCES test_run_set.cpp LIBS slidingarm_io LABELS app)
