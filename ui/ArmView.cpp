@@ -42,6 +42,12 @@ void ArmView::setSample(const Sample& s) {
     update();
 }
 
+void ArmView::setGhosts(std::vector<Ghost> ghosts, const QColor& selected) {
+    ghosts_ = std::move(ghosts);
+    selected_ = selected;
+    update();
+}
+
 void ArmView::setLineScale(double k) {
     lineScale_ = k;
     update();
@@ -88,10 +94,24 @@ void ArmView::paintEvent(QPaintEvent*) {
         p.drawLine(px(trace_[i - 1].second), px(trace_[i].second));
     }
 
+    // The other runs, translucent in their colours, behind the selected one.
+    for (const Ghost& g : ghosts_) {
+        const auto [e, t] = model_.forwardKinematics(Vec2(g.sample.q[0], g.sample.q[1]));
+        QColor c = g.colour;
+        c.setAlpha(110);
+        p.setPen(QPen(c, linkWidth, Qt::SolidLine, Qt::RoundCap));
+        p.setBrush(c);
+        p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(e)), px(toPoint(t))});
+        const double gr = 1.4 * linkWidth;
+        p.drawEllipse(px(toPoint(e)), gr, gr);
+        p.drawEllipse(px(toPoint(t)), gr, gr);
+    }
+
     // The links and the point masses at their tips (section V).
-    p.setPen(QPen(kLink, linkWidth, Qt::SolidLine, Qt::RoundCap));
+    const QColor link = selected_.isValid() ? selected_ : kLink;
+    p.setPen(QPen(link, linkWidth, Qt::SolidLine, Qt::RoundCap));
     p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(elbow)), px(toPoint(tip))});
-    p.setBrush(kLink);
+    p.setBrush(link);
     const double r = 1.8 * linkWidth;
     p.drawEllipse(px(toPoint(elbow)), r, r);
     p.drawEllipse(px(toPoint(tip)), r, r);

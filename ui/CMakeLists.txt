@@ -9,7 +9,7 @@ target_link_libraries(slidingarm_ui
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
-  ChartPanel.cpp ChartPanel.h
+  ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
   ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
@@ -20,6 +20,7 @@ target_sources(slidingarm_ui PRIVATE
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
+  MainRuns.cpp
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
@@ -31,6 +32,9 @@ target_sources(slidingarm_ui PRIVATE
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h
   RunHistory.cpp RunHistory.h
+  RunList.cpp RunList.h
+  RunsPanel.cpp RunsPanel.h
+  RunsTable.cpp RunsTable.h
   SavedSettings.cpp SavedSettings.h
   SampleBatch.h
   ScreenFit.cpp ScreenFit.h

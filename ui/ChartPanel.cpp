@@ -72,6 +72,21 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
     // What a lecturer points at: the band the boundary layer allows, the surface itself.
     plots_[Sliding]->addSeries(tr("±φ"), kGuide, true);
     plots_[Phase]->addSeries(tr("S = 0"), kGuide, true);
+    // The timeline's cursor, then two curves per run slot for overlays (after the curves
+    // above, so that their indices stay what they are for one run).
+    for (auto& p : plots_) {
+        cursorSeries_.push_back(p->addSeries(tr("cursor"), kGuide, false));
+        p->setSeriesLook(cursorSeries_.back(), tr("cursor"), kGuide, Qt::SolidLine, false);
+    }
+    for (auto& p : plots_) {
+        overlayFirst_.push_back(p->seriesCount());
+        for (int k = 0; k < kMaxRuns; ++k)
+            for (int j = 0; j < 2; ++j) {
+                const int i = p->addSeries(QString(), kGuide, j == 1);
+                p->setSeriesLook(i, QString(), kGuide, j == 1 ? Qt::DashLine : Qt::SolidLine,
+                                 false);
+            }
+    }
     // Positions across the top; errors, torques, S and the phase plane below.
     grid->addWidget(plots_[Positions]->widget(), 0, 0, 1, 2);
     for (int c = Errors; c < State; ++c)
@@ -137,6 +152,8 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
                 data[Phase].back().append(QPointF(e, de));
         }
         if (c != Phase) r.x0 = t0, r.x1 = t1;
+        data[c].resize(std::size_t(plots_[c]->seriesCount()));
+        addCursor(data[c], c, r);
         plots_[c]->setFrame(data[c], r, c == Phase);
     }
 }

@@ -3,7 +3,9 @@
 /// The charts of a run: positions with references, errors, torques, sliding
 /// variables S and the phase plane, in a grid. The window and `run --plots` share it.
 
+#include <QStringList>
 #include <QWidget>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -16,6 +18,13 @@ class QPainter;
 
 namespace sa::ui {
 
+/// One run's samples for an overlay frame, in its colour, named in the legend.
+struct RunCurves {
+    std::span<const Sample> samples;
+    QColor colour;
+    QString name;
+};
+
 class ChartPanel : public QWidget {
     Q_OBJECT
   public:
@@ -23,12 +32,26 @@ class ChartPanel : public QWidget {
     /// beside the positions only for a law that has one. Exports draw the five before it.
     enum Chart { Positions, Errors, Torques, Sliding, Phase, State, ChartCount };
 
+    /// Runs an overlay frame draws at most (RunSet::kMaxRuns).
+    static constexpr int kMaxRuns = 8;
+
     explicit ChartPanel(QWidget* parent = nullptr);
     ~ChartPanel() override;
 
     /// Shows the samples with t in [t0, t1] (the scrolling window, or a whole
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
+    /// Overlays several runs, each in its colour, joint 1 solid and joint 2 dashed, with
+    /// a legend by run on the positions chart and the first run's reference dotted. With
+    /// one run (or none) it is showSamples() of that run, in the joints' colours.
+    void showRuns(std::span<const RunCurves> runs, double t0, double t1);
+    /// A vertical cursor at time t in every time chart (the timeline's); NaN for none.
+    void setCursor(double t);
+    [[nodiscard]] double cursor() const { return cursor_; }
+    /// True while the last frame overlaid several runs.
+    [[nodiscard]] bool overlays() const { return overlay_; }
+    /// The series of run slot k, joint j (0 or 1) on chart c, in overlay frames.
+    [[nodiscard]] int overlaySeries(Chart c, int k, int j) const;
     void clear();
     /// The running law and its gains: the phase plane draws its surface S = 0, the S
     /// chart its boundary layer ±φ (for the switching functions that have one).
@@ -53,7 +76,16 @@ class ChartPanel : public QWidget {
     void renderAll(QPainter& p, const QRect& target);
 
   private:
+    // Restyles the charts for one run or for an overlay of these runs.
+    void styleFor(std::span<const RunCurves> runs);
+    // The cursor's line on chart c within the y range r.
+    void addCursor(std::vector<QList<QPointF>>& curves, int c, const AxisRanges& r) const;
+
     std::vector<std::unique_ptr<Plot>> plots_;
+    std::vector<int> cursorSeries_, overlayFirst_;  // per chart
+    double cursor_ = std::numeric_limits<double>::quiet_NaN();
+    bool overlay_ = false;
+    QStringList overlayLook_;  // names and colours the overlay series were styled with
     QString stateName_;
     ControlParams law_;
 };

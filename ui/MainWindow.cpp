@@ -18,6 +18,7 @@
 #include "MainActions.h"
 #include "Presentation.h"
 #include "RecentRms.h"
+#include "RunsPanel.h"
 #include "SavedSettings.h"
 #include "ScreenFit.h"
 #include "control/ControllerRegistry.h"
@@ -30,13 +31,17 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
     setWindowTitle(tr("slidingarm — type-2 fuzzy NFTSMC of a two-link arm"));
     QString notice;
     const Scenario start = useSaved_ ? readSavedScenario(&notice) : Scenario{};
-    sim_ = std::make_unique<SimulationThread>(start);
+    base_ = start;
+    sim_ = std::make_unique<SimulationThread>(start, nameOf(start));
     applied_ = start;
     connect(sim_->worker(), &SimulationWorker::batchReady, this, &MainWindow::take);
     connect(sim_->worker(), &SimulationWorker::diverged, this, [this](const QString& m) {
-        alertLabel_->setText(tr("Diverged: %1 — paused; Reset to start again").arg(m));
+        // One run of several stops; the window pauses when the worker has nothing left.
+        const bool all = !worker().running();
+        alertLabel_->setText(all ? tr("Diverged: %1 — paused; Reset to start again").arg(m)
+                                 : tr("Diverged: %1 — that run stopped").arg(m));
         alertLabel_->show();
-        setRunning(false);
+        if (all) setRunning(false);
     });
     connect(sim_->worker(), &SimulationWorker::settingsRefused, this, [this](const QString& m) {
         statusBar()->showMessage(tr("Settings refused by the loop: %1").arg(m), 8000);
@@ -105,6 +110,12 @@ void MainWindow::buildPanels() {
     fuzzy_ = new FuzzyView;
     auto* fuzzyDock = new QDockWidget(tr("Type-2 fuzzy model"), this);
     fuzzyDock->setObjectName("fuzzyDock");
+    runsPanel_ = new RunsPanel(runs_);
+    auto* runsDock = new QDockWidget(tr("Runs"), this);
+    runsDock->setObjectName("runsDock");
+    runsDock->setWidget(runsPanel_);
+    addDockWidget(Qt::BottomDockWidgetArea, runsDock);
+    connectRuns();
     fuzzyDock->setWidget(fuzzy_);
     addDockWidget(Qt::RightDockWidgetArea, fuzzyDock);
     // The fuzzy model's view shows while the selected law runs on that model.
@@ -122,14 +133,18 @@ void MainWindow::buildPanels() {
 
 void MainWindow::post(const Scenario& s) {
     if (!sim_) return;
-    posted_ = worker().submit(s);
+    posted_ = worker().submit(runs_.selectedId(), s);
     arm_->setArm(s.arm);
     fuzzy_->setModel(s.arm, s.fuzzy);
 }
 
+// A scenario loaded starts again with one run of it.
 void MainWindow::useScenario(const Scenario& s) {
+    base_ = s;
     controls_->setScenario(s);
-    post(s);
+    if (sim_) worker().replaceRuns({{s, nameOf(s)}});
+    arm_->setArm(s.arm);
+    fuzzy_->setModel(s.arm, s.fuzzy);
     reset();
 }
 
@@ -182,23 +197,16 @@ void MainWindow::setStopTime(double t) {
 void MainWindow::take(const SampleBatch& b) {
     if (!sim_) return;  // a batch still queued when the window closed
     if (b.reset) {
-        history_.clear();
         arm_->clearTrace();
         pace_.clear();
     }
-    const bool wasTruncated = history_.truncated();
-    history_.append(b.samples);
-    if (history_.truncated() && !wasTruncated)
-        statusBar()->showMessage(
-            tr("The run's history reached its cap of %1 samples: the oldest are being dropped, "
-               "so an export no longer starts at t = 0 (`slidingarm run` records runs of any "
-               "length).")
-                .arg(history_.cap()),
-            15000);
+    takeRuns(b);
     simTime_ = b.time;
-    current_ = b.current;
-    metrics_ = b.metrics;
-    applied_ = b.applied;
+    if (const RunView* r = runs_.selected()) {
+        current_ = r->current;
+        metrics_ = r->metrics;
+        applied_ = r->applied;
+    }
     appliedGen_ = b.generation;
     // The law that ran this batch decides whether its own state has a chart.
     const std::string_view state = controllerEntry(applied_.control.controller.kind).stateName;
@@ -216,11 +224,8 @@ void MainWindow::take(const SampleBatch& b) {
 bool MainWindow::refreshFrame() {
     if (!dirty_) return false;
     dirty_ = false;
-    const double t1 = std::max(simTime_, windowSeconds_);
-    const double t0 = t1 - windowSeconds_;
-    charts_->showSamples(history_.since(t0), t0, t1);
-    // The loop's state, also before its first step (at t = 0, after a reset).
-    arm_->setSample(current_);
+    // The charts and the arms of every shown run (MainRuns.cpp).
+    showRuns();
     fuzzy_->setInputs(current_.q[0], current_.q[1]);
     updateStatus();
     return true;
@@ -252,7 +257,7 @@ void MainWindow::updateStatus() {
                       .arg(metrics_[0].rmsError, 0, 'e', 3)
                       .arg(metrics_[1].rmsError, 0, 'e', 3);
     // Over the charts' time window too, where a gain change shows within seconds.
-    if (const auto recent = recentRms(history_.samples(), windowSeconds_))
+    if (const auto recent = recentRms(history().samples(), windowSeconds_))
         rms += tr("; last %1 s e₁ = %2, e₂ = %3")
                    .arg(windowSeconds_)
                    .arg((*recent)[0], 0, 'e', 3)

@@ -8,8 +8,11 @@
 #include <QTimer>
 #include <deque>
 #include <memory>
+#include <vector>
 
-#include "RunHistory.h"
+#include "control/ControllerRegistry.h"
+
+#include "RunList.h"
 #include "SampleBatch.h"
 #include "SimulationWorker.h"
 
@@ -23,6 +26,7 @@ class ControlPanel;
 class FuzzyView;
 class MainActions;
 class Presentation;
+class RunsPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -63,7 +67,27 @@ class MainWindow : public QMainWindow {
     void setAutoRefresh(bool on);
 
     [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
-    [[nodiscard]] const RunHistory& history() const { return history_; }
+    /// The selected run's history (an empty one when there is no run).
+    [[nodiscard]] const RunHistory& history() const;
+    /// Every run as the window knows it, and which one the settings panel edits.
+    [[nodiscard]] const RunList& runs() const { return runs_; }
+    [[nodiscard]] RunsPanel& runsPanel() const { return *runsPanel_; }
+    /// The scenario last loaded: run names say what differs from it.
+    [[nodiscard]] const Scenario& base() const { return base_; }
+
+    // The runs (MainRuns.cpp). A change reaches the worker at once and the window with
+    // its next batch.
+    /// Adds a run of the law on the selected run's settings; it catches up from t = 0.
+    void addRun(ControllerKind kind);
+    /// Replaces the runs by one per law, on the selected run's settings (Table I live).
+    void addAllControllers();
+    /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
+    void compare(const std::vector<ControllerKind>& kinds);
+    void removeRun(int id);
+    /// The settings panel edits this run from now on.
+    void selectRun(int id);
+    void setRunVisible(int id, bool shown);
+    void soloRun(int id);
     [[nodiscard]] ChartPanel& charts() const { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
     [[nodiscard]] ArmView& arm() const { return *arm_; }
@@ -89,6 +113,10 @@ class MainWindow : public QMainWindow {
     void buildPanels();
     void fitScreen();
     void take(const SampleBatch& b);
+    void takeRuns(const SampleBatch& b);
+    void connectRuns();
+    void showRuns();
+    [[nodiscard]] std::string nameOf(const Scenario& s) const;
     void post(const Scenario& s);
     void updateStatus();
     void markDirty();
@@ -96,7 +124,9 @@ class MainWindow : public QMainWindow {
     void persist();
 
     std::unique_ptr<SimulationThread> sim_;
-    RunHistory history_;
+    RunList runs_;
+    Scenario base_;
+    int editing_ = 0;  // the run whose settings the panel shows
     Scenario applied_;
     double simTime_ = 0.0;
     Sample current_;
@@ -117,6 +147,7 @@ class MainWindow : public QMainWindow {
     ArmView* arm_ = nullptr;
     ChartPanel* charts_ = nullptr;
     FuzzyView* fuzzy_ = nullptr;
+    RunsPanel* runsPanel_ = nullptr;
     MainActions* actions_ = nullptr;
     QTimer frameTimer_;
     QLabel* timeLabel_ = nullptr;

@@ -27,6 +27,11 @@ class Plot {
     virtual ~Plot() = default;
     /// Adds a curve; returns its index.
     virtual int addSeries(const QString& name, const QColor& color, bool dashed = false) = 0;
+    /// Restyles a curve: its name, colour and dash (Qt::SolidLine, DashLine, DotLine), and
+    /// whether the legend lists it.
+    virtual void setSeriesLook(int series, const QString& name, const QColor& color,
+                               Qt::PenStyle style, bool inLegend) = 0;
+    virtual void setLegendVisible(bool on) = 0;
     /// Replaces the whole curve at once (one replace() per frame).
     virtual void setPoints(int series, const QList<QPointF>& points) = 0;
     /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis,

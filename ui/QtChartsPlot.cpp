@@ -18,6 +18,8 @@
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QPen>
 #include <algorithm>
@@ -97,6 +99,19 @@ class QtChartsPlot final : public Plot {
         series_.push_back(s);
         return static_cast<int>(series_.size()) - 1;
     }
+
+    void setSeriesLook(int i, const QString& name, const QColor& color, Qt::PenStyle style,
+                       bool inLegend) override {
+        QLineSeries* s = series_.at(std::size_t(i));
+        QPen pen(color);
+        pen.setWidthF(lineWidth_);
+        pen.setStyle(style);
+        pens_[std::size_t(i)] = pen;
+        s->setPen(pen);
+        s->setName(name);
+        for (QLegendMarker* m : chart_->legend()->markers(s)) m->setVisible(inLegend);
+    }
+    void setLegendVisible(bool on) override { chart_->legend()->setVisible(on); }
 
     void setPoints(int i, const QList<QPointF>& points) override { series_.at(i)->replace(points); }
 

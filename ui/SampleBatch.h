@@ -5,6 +5,7 @@
 #include <QMetaType>
 #include <array>
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "sim/Metrics.h"
@@ -14,27 +15,53 @@
 
 namespace sa::ui {
 
-/// The samples stepped since the last batch, with the state they leave behind.
-struct SampleBatch {
-    using Clock = std::chrono::steady_clock;
-
+/// One run's samples stepped since the last batch, with the state they leave behind.
+struct RunBatch {
+    int id = 0;                   ///< the run's id in the worker's RunSet
+    std::string name;             ///< what differs from the loaded scenario, e.g. "smc"
     std::vector<Sample> samples;  ///< in time order; may be empty (e.g. after a reset)
-    bool reset = false;           ///< the run restarted before these samples
-    double time = 0.0;            ///< sim time after the last sample, s
-    /// The loop's latest sample: the last of `samples`, or before the first step
+    /// The run (re)started before these samples: at a reset, or new in the set; the
+    /// window's history of it starts again.
+    bool reset = false;
+    double time = 0.0;  ///< the run's sim time after the last sample, s
+    /// The run's latest sample: the last of `samples`, or before the first step
     /// (at start and after a reset) the initial state at t = 0, without torques.
     Sample current;
     long steps = 0;                         ///< control steps since the last reset
-    double dt = 1e-3;                       ///< control period the loop runs now, s
+    double dt = 1e-3;                       ///< control period the run steps at now, s
     std::array<JointMetrics, 2> metrics{};  ///< since the last reset
-    /// Finished (at loop.duration) or diverged: Run and Step do nothing until a reset.
+    /// Finished (at loop.duration) or diverged: the run steps no more until a reset.
     RunStatus status = RunStatus::Running;
-    /// The latest settings the loop took: those it runs now, and those that wait for
+    /// Behind the others (added or branched late), catching up.
+    bool lagging = false;
+    /// The latest settings the run took: those it runs now, and those that wait for
     /// the next reset (the plant, the initial state and every field its table marks
     /// needsReset, loop.rate among them), as Simulation::scenario() reports them.
     Scenario applied;
+};
+
+/// The whole set of runs after a batch of steps.
+struct SampleBatch {
+    using Clock = std::chrono::steady_clock;
+
+    /// Every run of the set, in its order; a run the batch does not list was removed.
+    std::vector<RunBatch> runs;
+    bool reset = false;  ///< the whole set restarted before these samples
+    double time = 0.0;   ///< the lockstep's sim time, s
+    long steps = 0;      ///< the lockstep's control steps since the last reset
+    double dt = 1e-3;    ///< the lockstep's control period, s
+    /// Running while some run in the lockstep can step; otherwise finished, or
+    /// diverged when every run that stopped did so by diverging.
+    RunStatus status = RunStatus::Running;
     quint64 generation = 0;       ///< the last mailbox generation applied
     Clock::time_point appliedAt;  ///< wall time at which that generation was applied
+
+    /// The run with this id, or nullptr.
+    [[nodiscard]] const RunBatch* find(int id) const {
+        for (const RunBatch& r : runs)
+            if (r.id == id) return &r;
+        return nullptr;
+    }
 };
 
 }  // namespace sa::ui

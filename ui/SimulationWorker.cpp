@@ -1,18 +1,19 @@
 #include "SimulationWorker.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "params/Param.h"
 
 namespace sa::ui {
 
 namespace {
-// The worker wakes this often while running: the loop then steps every control
-// period that wall time × speed says is due. Paused, it sleeps until a request
+// The worker wakes this often while running or catching up: the loop then steps every
+// control period that wall time × speed says is due. Paused, it sleeps until a request
 // (settings, Step, Reset, Run) wakes it.
 constexpr int kRunningTickMs = 1;
 // "As fast as possible" steps for this long, then returns to the event loop so
-// quit(), the mailbox and publishing stay responsive.
+// quit(), the mailbox and publishing stay responsive. Catching up does the same.
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
 // A paced tick never steps for longer than this; the stall rule does the rest.
 constexpr auto kPacedBudget = std::chrono::milliseconds(20);
@@ -24,23 +25,54 @@ double seconds(SampleBatch::Clock::time_point t) {
 }
 }  // namespace
 
-// The Simulation records nothing itself (cap 0): the window keeps the whole run
-// in its RunHistory, so the samples are not held twice.
-SimulationWorker::SimulationWorker(const Scenario& s) : sim_(s, 0) {
+// The Simulations record nothing themselves (cap 0): the window keeps every run in its
+// own history, so the samples are not held twice.
+SimulationWorker::SimulationWorker(const Scenario& s, const std::string& name) : runs_(0) {
     qRegisterMetaType<sa::ui::SampleBatch>();
-    pending_.reset = true;
+    const int id = runs_.add(s, name);
+    pending_[id].reset = true;
+    pendingReset_ = true;
 }
 
 SimulationWorker::~SimulationWorker() = default;
 
-quint64 SimulationWorker::submit(const Scenario& s) {
+quint64 SimulationWorker::submit(int run, const Scenario& s) {
     std::lock_guard lock(mailboxMutex_);
-    mailbox_ = s;
+    mailbox_[run] = s;
     const quint64 gen = posted_.load() + 1;
     posted_.store(gen);
     mailboxFull_.store(true, std::memory_order_release);
     wake();
     return gen;
+}
+
+quint64 SimulationWorker::submit(const Scenario& s) {
+    return submit(0, s);
+}
+
+void SimulationWorker::change(SetChange c) {
+    {
+        std::lock_guard lock(mailboxMutex_);
+        changes_.push_back(std::move(c));
+        mailboxFull_.store(true, std::memory_order_release);
+    }
+    wake();
+}
+
+void SimulationWorker::addRun(const Scenario& s, const std::string& name) {
+    change([s, name](RunSet& set) { set.add(s, name); });
+}
+
+void SimulationWorker::removeRun(int id) {
+    change([id](RunSet& set) { set.remove(id); });
+}
+
+void SimulationWorker::replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs) {
+    change([runs](RunSet& set) {
+        for (const auto& [s, name] : runs) validate(s);  // all or nothing
+        set.clear();
+        for (const auto& [s, name] : runs) set.add(s, name);
+    });
 }
 
 void SimulationWorker::setRunning(bool on) {
@@ -81,29 +113,70 @@ void SimulationWorker::start() {
 }
 
 void SimulationWorker::applyMailbox() {
-    std::optional<Scenario> s;
+    std::map<int, Scenario> settings;
+    std::vector<SetChange> changes;
     quint64 gen = 0;
     {
         std::lock_guard lock(mailboxMutex_);
-        s.swap(mailbox_);
+        settings.swap(mailbox_);
+        changes.swap(changes_);
         mailboxFull_.store(false, std::memory_order_relaxed);
         gen = posted_.load();
     }
-    if (!s) return;
-    try {
-        sim_.setScenario(*s);
-    } catch (const ValidationError& e) {
-        emit settingsRefused(QString::fromUtf8(e.what()));
+    for (SetChange& c : changes) {
+        std::vector<int> before;
+        for (const Run& r : runs_.runs()) before.push_back(r.id);
+        try {
+            c(runs_);
+        } catch (const std::exception& e) {  // ValidationError, a full set
+            emit settingsRefused(QString::fromUtf8(e.what()));
+        }
+        for (const Run& r : runs_.runs())
+            if (std::find(before.begin(), before.end(), r.id) == before.end())
+                pending_[r.id].reset = true;  // a new run: the window starts its history
+        setChanged_ = true;
     }
-    generation_ = gen;
-    appliedAt_ = Clock::now();
+    for (auto it = pending_.begin(); it != pending_.end();)
+        it = runs_.find(it->first) ? std::next(it) : pending_.erase(it);
+    for (const auto& [id, s] : settings) {
+        Run* r = id == 0 ? (runs_.size() > 0 ? runs_.find(runs_.runs().front().id) : nullptr)
+                         : runs_.find(id);
+        if (!r) continue;  // removed meanwhile
+        try {
+            r->sim->setScenario(s);
+        } catch (const ValidationError& e) {
+            emit settingsRefused(QString::fromUtf8(e.what()));
+        }
+    }
+    if (!settings.empty()) {
+        generation_ = gen;
+        appliedAt_ = Clock::now();
+    }
 }
 
 bool SimulationWorker::canStep() {
     // Settings posted since the last step act from the next one; a longer
     // loop.duration among them lets a finished run go on.
     if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
-    return sim_.status() == RunStatus::Running;
+    return runs_.running();
+}
+
+void SimulationWorker::collect(int id, const Sample& s) {
+    pending_[id].samples.push_back(s);
+}
+
+// Each run that diverged since the last look says so once.
+void SimulationWorker::checkDivergence() {
+    for (const Run& r : runs_.runs()) {
+        const RunStatus now = r.sim->status();
+        RunStatus& was = reported_[r.id];
+        if (now == RunStatus::Diverged && was != RunStatus::Diverged) {
+            if (!runs_.running()) running_.store(false);
+            const std::string who = runs_.size() > 1 ? r.name + ": " : std::string();
+            emit diverged(QString::fromStdString(who + r.sim->divergenceMessage()));
+        }
+        was = now;
+    }
 }
 
 void SimulationWorker::stepOnce() {
@@ -112,32 +185,62 @@ void SimulationWorker::stepOnce() {
         running_.store(false);
         return;
     }
-    pending_.samples.push_back(sim_.step());
+    runs_.step([this](int id, const Sample& s) { collect(id, s); });
     const double stop = stopAt_.load();
-    if (sim_.finished() || (stop >= 0.0 && sim_.time() >= stop - 0.5 * sim_.dt()))
+    if (!runs_.running() || (stop >= 0.0 && runs_.time() >= stop - 0.5 * runs_.dt()))
         running_.store(false);
-    if (sim_.status() == RunStatus::Diverged) {
-        running_.store(false);
-        emit diverged(QString::fromStdString(sim_.divergenceMessage()));
-    }
+    checkDivergence();
+}
+
+void SimulationWorker::catchUp(Clock::duration budget) {
+    const auto start = Clock::now();
+    while (runs_.anyLagging() && Clock::now() - start < budget)
+        runs_.catchUp(kStepsPerClockRead * 4, [this](int id, const Sample& s) { collect(id, s); });
+    checkDivergence();
+}
+
+bool SimulationWorker::hasNews() const {
+    bool any = setChanged_ || pendingReset_;
+    for (const auto& [id, p] : pending_) any = any || !p.samples.empty() || p.reset;
+    return any;
 }
 
 void SimulationWorker::publish(bool force) {
     const auto now = Clock::now();
-    if (!force && (pending_.samples.empty() ||
-                   now - lastPublish_ < std::chrono::duration<double>(kPublishSeconds)))
+    if (!force &&
+        (!hasNews() || now - lastPublish_ < std::chrono::duration<double>(kPublishSeconds)))
         return;
-    pending_.time = sim_.time();
-    pending_.steps = sim_.stepCount();
-    pending_.dt = sim_.dt();
-    pending_.metrics = sim_.metrics().joints();
-    pending_.current = sim_.lastSample();
-    pending_.status = sim_.status();
-    pending_.applied = sim_.scenario();
-    pending_.generation = generation_;
-    pending_.appliedAt = appliedAt_;
-    emit batchReady(std::move(pending_));
-    pending_ = SampleBatch{};
+    SampleBatch b;
+    b.reset = pendingReset_;
+    b.time = runs_.time();
+    b.steps = runs_.steps();
+    b.dt = runs_.dt();
+    bool anyDiverged = false;
+    for (const Run& r : runs_.runs()) {
+        RunBatch rb = std::move(pending_[r.id]);
+        rb.id = r.id;
+        rb.name = r.name;
+        rb.time = r.sim->time();
+        rb.steps = r.sim->stepCount();
+        rb.dt = r.sim->dt();
+        rb.metrics = r.sim->metrics().joints();
+        rb.current = r.sim->lastSample();
+        rb.status = r.sim->status();
+        rb.lagging = runs_.lagging(r);
+        rb.applied = r.sim->scenario();
+        anyDiverged = anyDiverged || rb.status == RunStatus::Diverged;
+        b.runs.push_back(std::move(rb));
+    }
+    b.status = runs_.running() || runs_.anyLagging()
+                   ? RunStatus::Running
+                   : (anyDiverged ? RunStatus::Diverged : RunStatus::Finished);
+    if (runs_.size() == 0) b.status = RunStatus::Finished;
+    b.generation = generation_;
+    b.appliedAt = appliedAt_;
+    pending_.clear();
+    pendingReset_ = false;
+    setChanged_ = false;
+    emit batchReady(std::move(b));
     publishedGen_ = generation_;
     lastPublish_ = now;
 }
@@ -148,23 +251,39 @@ void SimulationWorker::tick() {
     bool changed = false;
     if (resetRequested_.exchange(false)) {
         if (mailboxFull_.load()) applyMailbox();  // a reset applies the latest settings
-        sim_.reset();
-        pending_.samples.clear();
-        pending_.reset = true;
+        runs_.reset();
+        pending_.clear();
+        reported_.clear();
+        for (const Run& r : runs_.runs()) pending_[r.id].reset = true;
+        pendingReset_ = true;
         pacer_.restart();
         changed = true;
     }
-    // A finished or diverged run does not go on; the batch tells the window so.
+    if (mailboxFull_.load()) {
+        applyMailbox();
+        changed = changed || setChanged_;
+    }
+    // A finished or diverged set does not go on; the batch tells the window so.
     if (running_.load() && !canStep()) {
         running_.store(false);
         changed = true;
     }
     if (!running_.load()) {
-        timer_->stop();
         wasRunning_ = false;
         for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
+        // A run added while paused comes up to the others' time all the same.
+        if (runs_.anyLagging()) catchUp(kFastSlice);
+        if (runs_.anyLagging()) {
+            if (!timer_->isActive()) timer_->start();
+        } else {
+            timer_->stop();
+        }
         if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
-        if (changed || !pending_.samples.empty() || generation_ != publishedGen_) publish(true);
+        // Paused, a batch goes out for what changed only; catching up, at ≤ 60 Hz.
+        if (runs_.anyLagging())
+            publish(false);
+        else if (changed || hasNews() || generation_ != publishedGen_)
+            publish(true);
         return;
     }
     if (!timer_->isActive()) timer_->start();
@@ -175,17 +294,22 @@ void SimulationWorker::tick() {
     const double speed = speed_.load();
     const auto start = Clock::now();
     const auto budget = speed == kAsFastAsPossible ? kFastSlice : kPacedBudget;
-    const long due = pacer_.due(seconds(start), sim_.time(), sim_.dt(), speed);
+    const long due = pacer_.due(seconds(start), runs_.time(), runs_.dt(), speed);
     for (long done = 0; done < due && running_.load();) {
         const long chunk = std::min(due - done, kStepsPerClockRead);
         for (long i = 0; i < chunk && running_.load(); ++i) stepOnce();
         done += chunk;
         if (Clock::now() - start >= budget) break;
     }
+    // What is left of the tick's budget goes to the runs that lag.
+    if (runs_.anyLagging())
+        catchUp(std::max(Clock::duration(kFastSlice) - (Clock::now() - start),
+                         Clock::duration(std::chrono::milliseconds(2))));
     publish(changed || !running_.load());
 }
 
-SimulationThread::SimulationThread(const Scenario& s) : worker_(new SimulationWorker(s)) {
+SimulationThread::SimulationThread(const Scenario& s, const std::string& name)
+    : worker_(new SimulationWorker(s, name)) {
     thread_.setObjectName("simulation");
     worker_->moveToThread(&thread_);
     QObject::connect(&thread_, &QThread::started, worker_, &SimulationWorker::start);

@@ -1,6 +1,6 @@
 #pragma once
 /// @file SimulationWorker.h
-/// A thin QObject adapter that steps sa::Simulation on its own thread.
+/// A thin QObject adapter that steps a sa::RunSet on its own thread.
 
 #include <QObject>
 #include <QString>
@@ -8,22 +8,27 @@
 #include <QTimer>
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <vector>
 
 #include "SampleBatch.h"
 #include "run/Pacer.h"
-#include "sim/Simulation.h"
+#include "run/RunSet.h"
 
 namespace sa::ui {
 
-/// Owns the Simulation (plant and controller) and paces it against wall time (sa::Pacer).
-/// The UI never touches the Simulation: it writes settings into a mailbox
-/// (latest wins, applied at the start of the next control step), sets atomic
-/// flags, and receives SampleBatch snapshots over queued signals at ≤ 60 Hz.
-/// Paused, the worker sleeps: each request wakes it for one tick, so an idle
-/// window costs no CPU. Live in the worker's thread after moveToThread(); see SimulationThread.
+/// Owns the runs (each a Simulation: plant and controller) and paces their lockstep
+/// against wall time (sa::Pacer). The UI never touches a Simulation: it writes settings
+/// into a mailbox (latest wins per run, applied at the start of the next control step),
+/// queues changes to the set (add, remove), sets atomic flags, and receives SampleBatch
+/// snapshots over queued signals at ≤ 60 Hz. A run added late catches up as fast as the
+/// machine allows, running or paused, then joins the lockstep. Paused with nothing to
+/// catch up, the worker sleeps: each request wakes it for one tick, so an idle window
+/// costs no CPU. Lives in the worker's thread after moveToThread(); see SimulationThread.
 class SimulationWorker : public QObject {
     Q_OBJECT
   public:
@@ -31,14 +36,28 @@ class SimulationWorker : public QObject {
     static constexpr double kAsFastAsPossible = Pacer::kAsFastAsPossible;
     /// Shortest interval between two published batches (60 Hz).
     static constexpr double kPublishSeconds = 1.0 / 60.0;
+    /// A change to the set, run in the worker's thread between two steps.
+    using SetChange = std::function<void(RunSet&)>;
 
-    explicit SimulationWorker(const Scenario& s);
+    /// One run of s, named name.
+    explicit SimulationWorker(const Scenario& s, const std::string& name = {});
     ~SimulationWorker() override;
 
     // Thread-safe, called from the UI thread; none of them waits for a step.
-    /// Posts new settings; the latest posted wins. Returns its generation number.
+    /// Posts new settings for the run `run`; the latest posted for a run wins. Returns
+    /// its generation number (one count over all runs).
+    quint64 submit(int run, const Scenario& s);
+    /// The same for the first run of the set (a window with one run).
     quint64 submit(const Scenario& s);
-    /// Runs or pauses; a finished or diverged run pauses again at once (its batch says why).
+    /// Queues a change to the set (add, remove, branch); changes run in their order.
+    void change(SetChange c);
+    /// Adds a run of s at t = 0 (it catches up); refused with settingsRefused when the
+    /// set is full or s is invalid.
+    void addRun(const Scenario& s, const std::string& name);
+    void removeRun(int id);
+    /// Replaces every run by runs of these scenarios, at t = 0.
+    void replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs);
+    /// Runs or pauses; a finished or diverged set pauses again at once (its batch says why).
     void setRunning(bool on);
     [[nodiscard]] bool running() const { return running_.load(); }
     /// Sim time per wall time, 0.1 … 10, or kAsFastAsPossible.
@@ -57,9 +76,10 @@ class SimulationWorker : public QObject {
 
   signals:
     void batchReady(sa::ui::SampleBatch batch);
-    /// The run stopped on a non-finite or exploding state; the worker paused.
+    /// A run stopped on a non-finite or exploding state (it steps no more; the others
+    /// go on, and the worker pauses when none is left).
     void diverged(QString message);
-    /// Posted settings were invalid for the loop and were not applied.
+    /// Posted settings or a change to the set were refused and not applied.
     void settingsRefused(QString message);
 
   private:
@@ -68,16 +88,21 @@ class SimulationWorker : public QObject {
     void applyMailbox();
     bool canStep();
     void stepOnce();
+    void catchUp(std::chrono::steady_clock::duration budget);
     void publish(bool force);
+    [[nodiscard]] bool hasNews() const;
+    void collect(int id, const Sample& s);
+    void checkDivergence();
 
     using Clock = SampleBatch::Clock;
 
-    Simulation sim_;
+    RunSet runs_;
     QTimer* timer_ = nullptr;
 
-    // The mailbox: the mutex guards only these two members and is never held while stepping.
+    // The mailbox: the mutex guards only these members and is never held while stepping.
     mutable std::mutex mailboxMutex_;
-    std::optional<Scenario> mailbox_;
+    std::map<int, Scenario> mailbox_;  // by run id; 0: the first run
+    std::vector<SetChange> changes_;
     std::atomic<quint64> posted_{0};
     std::atomic<bool> mailboxFull_{false};
 
@@ -94,8 +119,11 @@ class SimulationWorker : public QObject {
     Clock::time_point appliedAt_;
     Pacer pacer_;
     bool wasRunning_ = false;
+    bool setChanged_ = false;  // runs added or removed since the last batch
     Clock::time_point lastPublish_;
-    SampleBatch pending_;
+    std::map<int, RunBatch> pending_;    // by run id: samples and reset flags not yet sent
+    std::map<int, RunStatus> reported_;  // each run's status as last checked
+    bool pendingReset_ = false;
 };
 
 /// Owns a SimulationWorker and the QThread it lives in; quit() + wait() on destruction.
@@ -103,7 +131,7 @@ class SimulationWorker : public QObject {
 /// first batch, the state at t = 0, then reaches them.
 class SimulationThread {
   public:
-    explicit SimulationThread(const Scenario& s);
+    explicit SimulationThread(const Scenario& s, const std::string& name = {});
     ~SimulationThread();
     SimulationThread(const SimulationThread&) = delete;
     SimulationThread& operator=(const SimulationThread&) = delete;

@@ -66,7 +66,7 @@ class TestWorkerLoad : public QObject {
         connect(w, &ui::SimulationWorker::batchReady, &context, [&](const ui::SampleBatch& b) {
             steps = b.steps;
             generation = b.generation;
-            appliedK1 = b.applied.control.nftsmc.k1;
+            appliedK1 = b.runs.front().applied.control.nftsmc.k1;
             // The settings a batch reports are those of its generation, never a mix.
             if (b.generation > 0 && appliedK1 != k1Of(b.generation)) ++torn;
         });

@@ -77,9 +77,12 @@ class TestCharts : public QObject {
             QCOMPARE(r.x0, t0);
             QCOMPARE(r.x1, t1);
             double lo = 1e300, hi = -1e300;
-            // The data's curves; the S chart's last series is the ±φ band (test_window).
-            QCOMPARE(std::size_t(p.seriesCount()),
-                     c.values.size() + (c.chart == ChartPanel::Sliding ? 1 : 0));
+            // The data's curves; the S chart's next series is the ±φ band (test_window).
+            // The timeline's cursor and the other runs' curves follow, empty for one run
+            // without a cursor.
+            const int own = int(c.values.size()) + (c.chart == ChartPanel::Sliding ? 1 : 0);
+            QCOMPARE(p.seriesCount(), own + 1 + 2 * ChartPanel::kMaxRuns);
+            for (int i = own; i < p.seriesCount(); ++i) QCOMPARE(p.pointCount(i), qsizetype(0));
             for (int i = 0; i < int(c.values.size()); ++i) {
                 const QList<QPointF> shown = p.points(i);
                 // About one point per pixel of the plot area: a min/max pair per 2-px column.

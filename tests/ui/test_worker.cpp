@@ -26,13 +26,16 @@ struct Received {
                              time = b.time;
                              steps = b.steps;
                              generation = b.generation;
-                             current = b.current;
+                             runs = int(b.runs.size());
                              if (b.reset) ++resets;
-                             if (!b.samples.empty()) lastSampleTime = b.samples.back().t;
+                             if (b.runs.empty()) return;
+                             const ui::RunBatch& r = b.runs.front();
+                             current = r.current;
+                             if (!r.samples.empty()) lastSampleTime = r.samples.back().t;
                          });
     }
     QObject context;
-    int batches = 0, resets = 0;
+    int batches = 0, resets = 0, runs = 0;
     Sample current;
     double time = 0.0, lastSampleTime = -1.0;
     long steps = 0;

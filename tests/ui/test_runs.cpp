@@ -1,0 +1,190 @@
+// Several runs in the window, through its model: the Runs table's figures are the core's
+// metrics, the charts overlay each run's own history, removing a run releases its history,
+// and a run added late catches up from t = 0.
+#include <QDir>
+#include <QStandardPaths>
+#include <QTest>
+#include <algorithm>
+
+#include "ArmView.h"
+#include "ChartPanel.h"
+#include "ControlPanel.h"
+#include "Decimate.h"
+#include "MainWindow.h"
+#include "RunsPanel.h"
+#include "RunsTable.h"
+#include "sim/Simulation.h"
+
+using namespace sa;
+using sa::ui::MainWindow;
+
+namespace {
+
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Nftsmc;
+    s.plant.kind = PlantKind::Analytic;
+    s.loop.duration = 2.0;
+    return s;
+}
+
+// Runs the window's set to t (as fast as it goes), paused there, every batch taken.
+void runTo(MainWindow& w, double t) {
+    w.setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+    w.setStopTime(t);
+    w.setRunning(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 20000);
+    for (int i = 0; i < 10; ++i) QTest::qWait(20);
+}
+
+// The run of s alone, stepped n times.
+std::array<JointMetrics, 2> alone(const Scenario& s, long n) {
+    Simulation sim(s, 0);
+    for (long i = 0; i < n; ++i) sim.step();
+    return sim.metrics().joints();
+}
+
+}  // namespace
+
+class TestRuns : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
+    }
+
+    void threeLawsSideBySide() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc, ControllerKind::Fsmc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(3));
+        runTo(w, 0.5);
+        const auto& runs = w.runs().runs();
+        QCOMPARE(runs[0].name, QString("nftsmc"));
+        QCOMPARE(runs[1].name, QString("smc"));
+        QCOMPARE(runs[2].name, QString("fsmc"));
+        QVERIFY(runs[0].colour != runs[1].colour && runs[1].colour != runs[2].colour &&
+                runs[0].colour != runs[2].colour);
+        // Each run's history is its own whole run, in lockstep.
+        for (const ui::RunView& r : runs) {
+            QCOMPARE(r.steps, 500L);
+            QCOMPARE(r.history.samples().size(), std::size_t(500));
+            QCOMPARE(r.history.samples().front().t, 0.0);
+        }
+
+        // The table's figures are the core's metrics of the same run alone.
+        const ui::RunsTable& table = w.runsPanel().table();
+        QCOMPARE(table.rowCount(), 3);
+        for (int row = 0; row < 3; ++row) {
+            const ui::RunView& r = runs[std::size_t(row)];
+            const auto m = alone(r.applied, r.steps);
+            QCOMPARE(*table.value(row, ui::RunsTable::Rms1), m[0].rmsError);
+            QCOMPARE(*table.value(row, ui::RunsTable::Rms2), m[1].rmsError);
+            QCOMPARE(*table.value(row, ui::RunsTable::Chatter1), m[0].chattering);
+            QCOMPARE(*table.value(row, ui::RunsTable::MaxTau2), m[1].maxTorque);
+            QCOMPARE(*table.value(row, ui::RunsTable::Energy1), m[0].torqueEnergy);
+            QVERIFY(!table.value(row, ui::RunsTable::Late1));  // before the settle window
+        }
+        // Its CSV holds the same numbers at full precision, and names with commas quoted.
+        const QList<QByteArray> lines = table.csv().trimmed().split('\n');
+        QCOMPARE(lines.size(), 4);
+        QVERIFY(lines[0].startsWith("run,t,rmsError1,rmsError2,"));
+        const QList<QByteArray> cells = lines[2].split(',');
+        QCOMPARE(cells[0], QByteArray("\"smc\""));
+        QCOMPARE(cells[2].toDouble(), runs[1].metrics[0].rmsError);
+        QCOMPARE(cells[4], QByteArray());  // max |e| late does not exist yet: empty
+        QVERIFY(table.markdown().contains("| smc |"));
+
+        // The charts overlay every run: its error curves are the decimation of its history.
+        w.refreshFrame();
+        const ui::ChartPanel& charts = w.charts();
+        QVERIFY(charts.overlays());
+        const ui::Plot& errors = charts.plot(ui::ChartPanel::Errors);
+        for (int k = 0; k < 3; ++k) {
+            const int i = charts.overlaySeries(ui::ChartPanel::Errors, k, 1);
+            QVERIFY(errors.pointCount(i) > 0);
+            const ui::RunView& r = runs[std::size_t(k)];
+            // Every point is a sample of this run's own history (e₂ at its time).
+            for (const QPointF& p : errors.points(i)) {
+                const Sample* at = ui::sampleAt(r.history, p.x());
+                QVERIFY(at && at->t == p.x());
+                QCOMPARE(at->e[1], p.y());
+            }
+        }
+        QCOMPARE(errors.pointCount(charts.overlaySeries(ui::ChartPanel::Errors, 3, 0)), 0);
+        // The arm view draws the other two as ghosts.
+        QCOMPARE(w.arm().ghosts().size(), std::size_t(2));
+
+        // Hidden, a run leaves the charts; solo, only it stays.
+        w.setRunVisible(runs[1].id, false);
+        w.refreshFrame();
+        QCOMPARE(w.arm().ghosts().size(), std::size_t(1));
+        w.soloRun(runs[2].id);
+        w.refreshFrame();
+        QVERIFY(!charts.overlays());
+    }
+
+    void removingARunReleasesItsHistory() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        runTo(w, 0.3);
+        const int gone = w.runs().runs()[1].id;
+        QCOMPARE(w.runs().samplesHeld(), std::size_t(600));
+        w.removeRun(gone);
+        QTRY_COMPARE(w.runs().size(), std::size_t(1));
+        QVERIFY(w.runs().find(gone) == nullptr);
+        QCOMPARE(w.runs().samplesHeld(), std::size_t(300));
+        QCOMPARE(w.runsPanel().table().rowCount(), 1);
+        // The last run stays.
+        w.removeRun(w.runs().runs()[0].id);
+        QTest::qWait(100);
+        QCOMPARE(w.runs().size(), std::size_t(1));
+    }
+
+    void aRunAddedLateCatchesUpFromZero() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        QTRY_COMPARE(w.runs().size(), std::size_t(1));
+        runTo(w, 0.4);
+        w.addRun(ControllerKind::Ctc);
+        // Paused, it catches up to the others' time and stops there.
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTRY_COMPARE(w.runs().runs()[1].steps, 400L);
+        QTest::qWait(100);
+        const ui::RunView& late = w.runs().runs()[1];
+        QCOMPARE(late.steps, 400L);
+        QVERIFY(!late.lagging);
+        QCOMPARE(late.history.samples().size(), std::size_t(400));
+        QCOMPARE(late.history.samples().front().t, 0.0);
+        QCOMPARE(late.metrics[0].rmsError, alone(late.applied, 400)[0].rmsError);
+        // And then goes on in lockstep.
+        runTo(w, 0.6);
+        QCOMPARE(w.runs().runs()[0].steps, 600L);
+        QCOMPARE(w.runs().runs()[1].steps, 600L);
+    }
+
+    void selectingARunEditsIt() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTest::qWait(50);
+        const int smc = w.runs().runs()[1].id;
+        w.selectRun(smc);
+        QCOMPARE(w.runs().selectedId(), smc);
+        QVERIFY(w.controls().scenario().control.controller.kind == ControllerKind::Smc);
+        Scenario s = w.controls().scenario();
+        s.control.linear.lambda *= 2.0;
+        emit w.controls().scenarioChanged(s);
+        QTRY_COMPARE(w.runs().find(smc)->applied.control.linear.lambda, s.control.linear.lambda);
+        // The other run keeps its own settings.
+        QCOMPARE(w.runs().runs()[0].applied.control.linear.lambda,
+                 quickScenario().control.linear.lambda);
+    }
+};
+
+QTEST_MAIN(TestRuns)
+#include "test_runs.moc"

@@ -1,0 +1,149 @@
+// MainWindow's runs: taking them from the batches, drawing them, and what the Runs
+// panel asks for (compare with, all controllers, select, show, solo, remove).
+#include <QStatusBar>
+#include <algorithm>
+
+#include "ArmView.h"
+#include "ChartPanel.h"
+#include "ControlPanel.h"
+#include "FuzzyView.h"
+#include "MainWindow.h"
+#include "RunsPanel.h"
+#include "run/RunSet.h"
+
+namespace sa::ui {
+
+const RunHistory& MainWindow::history() const {
+    static const RunHistory none;
+    const RunView* r = runs_.selected();
+    return r ? r->history : none;
+}
+
+std::string MainWindow::nameOf(const Scenario& s) const {
+    return std::string(toString(s.control.controller.kind));
+}
+
+void MainWindow::connectRuns() {
+    connect(runsPanel_, &RunsPanel::compareWith, this, &MainWindow::addRun);
+    connect(runsPanel_, &RunsPanel::allControllers, this, &MainWindow::addAllControllers);
+    connect(runsPanel_, &RunsPanel::runSelected, this, &MainWindow::selectRun);
+    connect(runsPanel_, &RunsPanel::visibilityChanged, this, &MainWindow::setRunVisible);
+    connect(runsPanel_, &RunsPanel::soloRequested, this, &MainWindow::soloRun);
+    connect(runsPanel_, &RunsPanel::removeRequested, this, &MainWindow::removeRun);
+}
+
+void MainWindow::takeRuns(const SampleBatch& b) {
+    const bool structure = runs_.take(b);
+    for (const RunView& r : runs_.runs())
+        runs_.rename(r.id, QString::fromStdString(nameOf(r.applied)));
+    if (const RunView* r = runs_.selected(); r && r->id != editing_) {
+        // The run edited is gone (or this is the first batch): the panel shows the one
+        // that is selected now.
+        const bool first = editing_ == 0;
+        editing_ = r->id;
+        if (!first) {
+            controls_->setScenario(r->applied);
+            arm_->clearTrace();
+        }
+        runsPanel_->showSelected(editing_);
+    }
+    if (structure) {
+        runsPanel_->refresh(true);
+        runsPanel_->setRoom(runs_.size() < RunSet::kMaxRuns);
+    }
+    for (int id : runs_.newlyCapped())
+        if (const RunView* r = runs_.find(id))
+            statusBar()->showMessage(
+                tr("The history of %1 reached its cap of %2 samples: the oldest are being "
+                   "dropped, so an export no longer starts at t = 0 (`slidingarm run` records "
+                   "runs of any length).")
+                    .arg(r->name)
+                    .arg(r->history.cap()),
+                15000);
+}
+
+void MainWindow::showRuns() {
+    const double t1 = std::max(simTime_, windowSeconds_);
+    const double t0 = t1 - windowSeconds_;
+    std::vector<RunCurves> curves;
+    std::vector<ArmView::Ghost> ghosts;
+    const int selected = runs_.selectedId();
+    for (const RunView& r : runs_.runs()) {
+        if (!r.visible && runs_.size() > 1) continue;
+        curves.push_back({r.history.since(t0), r.colour, r.name});
+        if (r.id != selected) ghosts.push_back({r.current, r.colour});
+    }
+    charts_->showRuns(curves, t0, t1);
+    // The selected run's arm, opaque in its colour once there are several.
+    const RunView* sel = runs_.selected();
+    arm_->setGhosts(std::move(ghosts), runs_.size() > 1 && sel ? sel->colour : QColor());
+    arm_->setSample(current_);
+    runsPanel_->refresh(false);
+}
+
+void MainWindow::addRun(ControllerKind kind) {
+    if (!sim_) return;
+    if (runs_.size() >= RunSet::kMaxRuns) {
+        statusBar()->showMessage(tr("At most %1 runs side by side").arg(RunSet::kMaxRuns), 6000);
+        return;
+    }
+    Scenario s = controls_->scenario();
+    s.control.controller.kind = kind;
+    worker().addRun(s, nameOf(s));
+}
+
+void MainWindow::compare(const std::vector<ControllerKind>& kinds) {
+    if (!sim_ || kinds.empty()) return;
+    std::vector<std::pair<Scenario, std::string>> list;
+    for (ControllerKind k : kinds) {
+        if (list.size() >= RunSet::kMaxRuns) break;
+        Scenario s = controls_->scenario();
+        s.control.controller.kind = k;
+        list.emplace_back(s, nameOf(s));
+    }
+    worker().replaceRuns(list);
+}
+
+void MainWindow::addAllControllers() {
+    const auto all = allControllers();
+    compare(std::vector<ControllerKind>(all.begin(), all.end()));
+}
+
+void MainWindow::removeRun(int id) {
+    if (!sim_) return;
+    if (runs_.size() <= 1) {
+        statusBar()->showMessage(tr("The last run stays: load a scenario to start another"), 6000);
+        return;
+    }
+    worker().removeRun(id);
+}
+
+void MainWindow::selectRun(int id) {
+    const RunView* r = runs_.find(id);
+    if (!r) return;
+    runs_.select(id);
+    editing_ = id;
+    controls_->setScenario(r->applied);
+    arm_->setArm(r->applied.arm);
+    fuzzy_->setModel(r->applied.arm, r->applied.fuzzy);
+    arm_->clearTrace();
+    current_ = r->current;
+    metrics_ = r->metrics;
+    applied_ = r->applied;
+    runsPanel_->showSelected(id);
+    markDirty();
+}
+
+void MainWindow::setRunVisible(int id, bool shown) {
+    runs_.setVisible(id, shown);
+    runsPanel_->refresh(false);
+    markDirty();
+}
+
+void MainWindow::soloRun(int id) {
+    runs_.solo(id);
+    runsPanel_->refresh(false);
+    markDirty();
+}
+
+}  // namespace sa::ui
