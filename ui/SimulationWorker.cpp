@@ -194,7 +194,7 @@ void SimulationWorker::stepOnce() {
 
 void SimulationWorker::catchUp(Clock::duration budget) {
     const auto start = Clock::now();
-    while (runs_.anyLagging() && Clock::now() - start < budget)
+    while (runs_.catchingUp() && Clock::now() - start < budget)
         runs_.catchUp(kStepsPerClockRead * 4, [this](int id, const Sample& s) { collect(id, s); });
     checkDivergence();
 }
@@ -231,7 +231,7 @@ void SimulationWorker::publish(bool force) {
         anyDiverged = anyDiverged || rb.status == RunStatus::Diverged;
         b.runs.push_back(std::move(rb));
     }
-    b.status = runs_.running() || runs_.anyLagging()
+    b.status = runs_.running() || runs_.catchingUp()
                    ? RunStatus::Running
                    : (anyDiverged ? RunStatus::Diverged : RunStatus::Finished);
     if (runs_.size() == 0) b.status = RunStatus::Finished;
@@ -272,21 +272,22 @@ void SimulationWorker::tick() {
         wasRunning_ = false;
         for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
         // A run added while paused comes up to the others' time all the same.
-        if (runs_.anyLagging()) catchUp(kFastSlice);
-        if (runs_.anyLagging()) {
+        if (runs_.catchingUp()) catchUp(kFastSlice);
+        if (runs_.catchingUp()) {
             if (!timer_->isActive()) timer_->start();
         } else {
             timer_->stop();
         }
         if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
         // Paused, a batch goes out for what changed only; catching up, at ≤ 60 Hz.
-        if (runs_.anyLagging())
+        if (runs_.catchingUp())
             publish(false);
         else if (changed || hasNews() || generation_ != publishedGen_)
             publish(true);
         return;
     }
     if (!timer_->isActive()) timer_->start();
+    runs_.releaseHolds();  // a branch waited for its settings while paused: it goes on now
     stepsRequested_.store(0);
     if (!wasRunning_) pacer_.restart();
     wasRunning_ = true;
@@ -302,7 +303,7 @@ void SimulationWorker::tick() {
         if (Clock::now() - start >= budget) break;
     }
     // What is left of the tick's budget goes to the runs that lag.
-    if (runs_.anyLagging())
+    if (runs_.catchingUp())
         catchUp(std::max(Clock::duration(kFastSlice) - (Clock::now() - start),
                          Clock::duration(std::chrono::milliseconds(2))));
     publish(changed || !running_.load());

@@ -30,8 +30,30 @@ int RunSet::adopt(std::unique_ptr<Simulation> sim, std::string name) {
     r.id = nextId_++;
     r.name = std::move(name);
     r.sim = std::move(sim);
+    r.log.offer(*r.sim);  // the state it starts from
     runs_.push_back(std::move(r));
     return runs_.back().id;
+}
+
+int RunSet::branch(int id, long step, const Scenario& changed, std::string name) {
+    const Run* from = find(id);
+    if (!from) throw std::invalid_argument("no run " + std::to_string(id) + " to branch from");
+    if (full()) throw std::length_error("a comparison holds at most 8 runs");
+    if (step > from->sim->stepCount())
+        throw std::out_of_range("step " + std::to_string(step) + ": the run is only at step " +
+                                std::to_string(from->sim->stepCount()));
+    validate(changed);
+    const Snapshot at = seek(from->log, step);
+    auto sim = std::make_unique<Simulation>(at.scenario, recordCap_);
+    sim->restore(at);
+    sim->setScenario(changed);
+    const int nid = adopt(std::move(sim), std::move(name));
+    find(nid)->branchedAt = step;
+    return nid;
+}
+
+void RunSet::hold(int id, bool on) {
+    if (Run* r = find(id)) r->held = on;
 }
 
 bool RunSet::remove(int id) {
@@ -66,6 +88,15 @@ bool RunSet::anyLagging() const {
     return std::any_of(runs_.begin(), runs_.end(), [this](const Run& r) { return lagging(r); });
 }
 
+bool RunSet::catchingUp() const {
+    return std::any_of(runs_.begin(), runs_.end(),
+                       [this](const Run& r) { return !r.held && lagging(r); });
+}
+
+void RunSet::releaseHolds() {
+    for (Run& r : runs_) r.held = false;
+}
+
 bool RunSet::running() const {
     return std::any_of(runs_.begin(), runs_.end(), [this](const Run& r) {
         return r.sim->status() == RunStatus::Running && !lagging(r);
@@ -77,6 +108,7 @@ long RunSet::stepTo(Run& r, double t, long max, const SampleSink& sink) {
     Simulation& sim = *r.sim;
     while (n < max && sim.status() == RunStatus::Running && behind(sim, t)) {
         const Sample& s = sim.step();
+        r.log.offer(sim);
         ++n;
         if (sink) sink(r.id, s);
     }
@@ -99,7 +131,8 @@ long RunSet::catchUp(long maxSteps, const SampleSink& sink) {
     while (done < maxSteps) {
         Run* furthest = nullptr;
         for (Run& r : runs_)
-            if (lagging(r) && (!furthest || r.sim->time() < furthest->sim->time())) furthest = &r;
+            if (lagging(r) && !r.held && (!furthest || r.sim->time() < furthest->sim->time()))
+                furthest = &r;
         if (!furthest) break;
         // In slices, so that several lagging runs come up together.
         const long slice = std::min<long>(maxSteps - done, 256);
@@ -109,7 +142,13 @@ long RunSet::catchUp(long maxSteps, const SampleSink& sink) {
 }
 
 void RunSet::reset() {
-    for (Run& r : runs_) r.sim->reset();
+    for (Run& r : runs_) {
+        r.sim->reset();
+        r.log.clear();
+        r.log.offer(*r.sim);
+        r.held = false;
+        r.branchedAt = -1;  // from t = 0 now, with the settings it took
+    }
     steps_ = 0;
     if (!runs_.empty()) dt_ = runs_.front().sim->dt();
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/Simulation.h"
+#include "sim/SnapshotLog.h"
 
 namespace sa {
 
@@ -18,6 +19,12 @@ struct Run {
     std::string name;
     bool visible = true;
     std::unique_ptr<Simulation> sim;
+    /// Snapshots every 0.1 s of the run's sim time, for branch(); bounded (SnapshotLog).
+    SnapshotLog log;
+    /// A held run does not catch up (a branch waiting for its settings); it still lags.
+    bool held = false;
+    /// The step of its parent this run branched from; -1 for a run from t = 0.
+    long branchedAt = -1;
 };
 
 /// Up to kMaxRuns runs that share one clock. step() advances the clock by one control
@@ -42,6 +49,15 @@ class RunSet {
     /// Adds a run that continues from sim (a branch: already at its start time) and
     /// returns its id; it lags, like an added run, when behind the clock.
     int adopt(std::unique_ptr<Simulation> sim, std::string name);
+    /// A new run that starts from run `id`'s exact state after `step` steps (plant,
+    /// controller and metrics, re-simulated from its nearest snapshot) and then takes
+    /// `changed`; the original goes on as it was. Returns the new run's id; it lags, and
+    /// catches up, from its start. Throws std::invalid_argument for no such run,
+    /// std::out_of_range when the run's log cannot reach `step`, ValidationError for an
+    /// invalid `changed` and std::length_error when the set is full.
+    int branch(int id, long step, const Scenario& changed, std::string name);
+    /// Holds a run (it does not catch up) or lets it go.
+    void hold(int id, bool on);
     /// Removes the run and everything it holds; false when there is no such run.
     bool remove(int id);
     void clear();
@@ -61,6 +77,10 @@ class RunSet {
     /// True when the run still runs and is behind the clock.
     [[nodiscard]] bool lagging(const Run& r) const;
     [[nodiscard]] bool anyLagging() const;
+    /// True when catchUp() has work: a lagging run that is not held.
+    [[nodiscard]] bool catchingUp() const;
+    /// Lets every held run go.
+    void releaseHolds();
     /// True while some run in the lockstep can step (neither finished nor diverged).
     [[nodiscard]] bool running() const;
 

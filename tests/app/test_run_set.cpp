@@ -3,6 +3,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "control/ControllerRegistry.h"
@@ -116,6 +117,67 @@ class TestRunSet : public QObject {
         QCOMPARE(set.find(a)->sim->stepCount(), 50L);
         // Ids are not reused: a new run is told from the removed one.
         QVERIFY(set.add(scenarios[1], "b again") > b);
+    }
+
+    // A branch with unchanged settings continues exactly as the original did, bit for bit,
+    // on both plants and for laws with and without a state of their own.
+    void aBranchWithTheSameSettingsRepeatsTheOriginal_data() {
+        QTest::addColumn<int>("law");
+        QTest::addColumn<bool>("bullet");
+        for (int law : {0, 2, 7})  // nftsmc-t2, fsmc (adaptive), sta (integral)
+            for (bool bullet : {false, true})
+                QTest::addRow("%s on %s",
+                              sa::toString(sa::allControllers()[std::size_t(law)]).data(),
+                              bullet ? "bullet" : "analytic")
+                    << law << bullet;
+    }
+    void aBranchWithTheSameSettingsRepeatsTheOriginal() {
+        QFETCH(int, law);
+        QFETCH(bool, bullet);
+        sa::Scenario s = table1(1.0)[std::size_t(law)];
+        if (!bullet) s.plant.kind = sa::PlantKind::Analytic;
+        sa::RunSet set(2000);
+        const int a = set.add(s, "original");
+        for (int i = 0; i < 600; ++i) set.step();
+        const long at = 437;  // between two snapshots: re-simulated from the one at 400
+        const int b = set.branch(a, at, s, "branch");
+        const sa::Run& branch = *set.find(b);
+        QCOMPARE(branch.branchedAt, at);
+        QCOMPARE(branch.sim->stepCount(), at);
+        QVERIFY(set.lagging(branch));
+        while (set.catchUp(1000) > 0) {
+        }
+        while (set.step()) {
+        }
+        const auto& original = set.find(a)->sim->recorder().samples();
+        const auto& continued = branch.sim->recorder().samples();
+        QCOMPARE(continued.size(), std::size_t(1000 - at));
+        QVERIFY(std::memcmp(continued.data(), original.data() + at,
+                            continued.size() * sizeof(sa::Sample)) == 0);
+        QVERIFY(differs(branch.sim->metrics().joints(), set.find(a)->sim->metrics().joints(), 0)
+                    .isEmpty());
+    }
+
+    void aBranchWithOtherGainsGoesItsOwnWay() {
+        sa::Scenario s = table1(1.0)[0];
+        sa::RunSet set(0);
+        const int a = set.add(s, "original");
+        for (int i = 0; i < 500; ++i) set.step();
+        sa::Scenario changed = s;
+        changed.control.reaching.k01 *= 2.0;
+        const int b = set.branch(a, 300, changed, "k01 doubled");
+        QCOMPARE(set.find(b)->sim->scenario().control.reaching.k01, changed.control.reaching.k01);
+        QCOMPARE(set.find(a)->sim->scenario().control.reaching.k01, s.control.reaching.k01);
+        // Held, it waits where it branched; let go, it catches up.
+        set.hold(b, true);
+        QVERIFY(!set.catchingUp());
+        QCOMPARE(set.catchUp(1000), 0L);
+        set.hold(b, false);
+        QCOMPARE(set.catchUp(1000), 200L);
+        QVERIFY(set.find(b)->sim->metrics().joints()[0].torqueEnergy !=
+                set.find(a)->sim->metrics().joints()[0].torqueEnergy);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, set.branch(99, 10, s, "none"));
+        QVERIFY_THROWS_EXCEPTION(std::out_of_range, set.branch(a, 900, s, "future"));
     }
 
     void aNinthRunIsRefused() {
