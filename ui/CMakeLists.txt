@@ -20,7 +20,7 @@ target_sources(slidingarm_ui PRIVATE
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
-  MainRuns.cpp
+  MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
@@ -40,6 +40,7 @@ target_sources(slidingarm_ui PRIVATE
   ScreenFit.cpp ScreenFit.h
   SectionBox.cpp SectionBox.h
   SliderScale.cpp SliderScale.h
+  Timeline.cpp Timeline.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

@@ -2,6 +2,7 @@
 // panel asks for (compare with, all controllers, select, show, solo, remove).
 #include <QStatusBar>
 #include <algorithm>
+#include <cmath>
 
 #include "ArmView.h"
 #include "ChartPanel.h"
@@ -9,7 +10,9 @@
 #include "FuzzyView.h"
 #include "MainWindow.h"
 #include "RunsPanel.h"
+#include "Timeline.h"
 #include "run/RunSet.h"
+#include "sim/ScenarioDifference.h"
 
 namespace sa::ui {
 
@@ -20,7 +23,7 @@ const RunHistory& MainWindow::history() const {
 }
 
 std::string MainWindow::nameOf(const Scenario& s) const {
-    return std::string(toString(s.control.controller.kind));
+    return describeDifference(base_, s);
 }
 
 void MainWindow::connectRuns() {
@@ -34,8 +37,11 @@ void MainWindow::connectRuns() {
 
 void MainWindow::takeRuns(const SampleBatch& b) {
     const bool structure = runs_.take(b);
-    for (const RunView& r : runs_.runs())
-        runs_.rename(r.id, QString::fromStdString(nameOf(r.applied)));
+    for (const RunView& r : runs_.runs()) {
+        QString name = QString::fromStdString(nameOf(r.applied));
+        if (r.branchedAt >= 0.0) name += QStringLiteral(" @ %1 s").arg(r.branchedAt, 0, 'g', 4);
+        runs_.rename(r.id, name);
+    }
     if (const RunView* r = runs_.selected(); r && r->id != editing_) {
         // The run edited is gone (or this is the first batch): the panel shows the one
         // that is selected now.
@@ -63,21 +69,43 @@ void MainWindow::takeRuns(const SampleBatch& b) {
 }
 
 void MainWindow::showRuns() {
-    const double t1 = std::max(simTime_, windowSeconds_);
+    const bool scrubbing = std::isfinite(cursor_);
+    // Live, the window ends at the latest time; at a cursor, it holds the cursor.
+    double t1 = std::max(simTime_, windowSeconds_);
+    if (scrubbing)
+        t1 = std::clamp(cursor_ + 0.5 * windowSeconds_, windowSeconds_,
+                        std::max(simTime_, windowSeconds_));
     const double t0 = t1 - windowSeconds_;
     std::vector<RunCurves> curves;
     std::vector<ArmView::Ghost> ghosts;
-    const int selected = runs_.selectedId();
+    const RunView* sel = runs_.selected();
+    Sample pose = current_;
+    atCursor_.clear();
     for (const RunView& r : runs_.runs()) {
-        if (!r.visible && runs_.size() > 1) continue;
-        curves.push_back({r.history.since(t0), r.colour, r.name});
-        if (r.id != selected) ghosts.push_back({r.current, r.colour});
+        if (!r.visible && runs_.size() > 1 && &r != sel) continue;
+        if (r.visible || runs_.size() == 1)
+            curves.push_back({r.history.since(t0), r.colour, r.name});
+        Sample s = r.current;
+        if (scrubbing) {
+            // A run that started (branched) after the cursor has no pose there.
+            const Sample* at = sampleAt(r.history, cursor_);
+            if (!at || at->t > cursor_) continue;
+            s = *at;
+            atCursor_.emplace_back(r.id, s);
+        }
+        if (&r == sel)
+            pose = s;
+        else
+            ghosts.push_back({s, r.colour});
     }
     charts_->showRuns(curves, t0, t1);
     // The selected run's arm, opaque in its colour once there are several.
-    const RunView* sel = runs_.selected();
     arm_->setGhosts(std::move(ghosts), runs_.size() > 1 && sel ? sel->colour : QColor());
-    arm_->setSample(current_);
+    if (scrubbing) arm_->clearTrace();
+    arm_->setSample(pose);
+    if (const RunHistory& h = history(); !h.empty())
+        timeline_->setSpan(h.samples().front().t, h.samples().back().t, sel->dt);
+    if (scrubbing) showCursorValues();
     runsPanel_->refresh(false);
 }
 

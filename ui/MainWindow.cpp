@@ -92,7 +92,7 @@ void MainWindow::buildPanels() {
     arm_ = new ArmView;
     auto* split = new QSplitter(Qt::Horizontal);
     split->addWidget(arm_);
-    split->addWidget(charts_);
+    split->addWidget(chartColumn());  // the charts over the timeline (MainRuns.cpp)
     split->setStretchFactor(0, 2);
     split->setStretchFactor(1, 5);
     setCentralWidget(split);
@@ -160,6 +160,7 @@ bool MainWindow::loadScenario(const QString& spec, QString* error) {
 
 void MainWindow::setRunning(bool on) {
     if (!sim_) return;
+    if (on) clearCursor();
     worker().setRunning(on);
     actions_->showRunning(on);
     emit runningChanged(on);

@@ -7,6 +7,7 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -27,6 +28,7 @@ class FuzzyView;
 class MainActions;
 class Presentation;
 class RunsPanel;
+class Timeline;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -88,6 +90,20 @@ class MainWindow : public QMainWindow {
     void selectRun(int id);
     void setRunVisible(int id, bool shown);
     void soloRun(int id);
+    /// Puts the timeline's cursor at t and pauses: every chart shows it, every shown arm
+    /// takes its pose then, and the timeline lists the values there.
+    void setCursorTime(double t);
+    /// Back to the latest time (Run does it too).
+    void clearCursor();
+    /// The cursor's time, s; NaN while live.
+    [[nodiscard]] double cursorTime() const { return cursor_; }
+    /// Each shown run's sample at the cursor, as the last frame drew it (run id, sample).
+    [[nodiscard]] const std::vector<std::pair<int, Sample>>& atCursor() const { return atCursor_; }
+    /// A new run from the selected run's exact state at the cursor, with `changed` (or the
+    /// selected run's settings); it waits there until Run. False with a message when there
+    /// is no cursor or no room.
+    bool branchHere(const Scenario* changed = nullptr);
+    [[nodiscard]] Timeline& timeline() const { return *timeline_; }
     [[nodiscard]] ChartPanel& charts() const { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
     [[nodiscard]] ArmView& arm() const { return *arm_; }
@@ -115,6 +131,8 @@ class MainWindow : public QMainWindow {
     void take(const SampleBatch& b);
     void takeRuns(const SampleBatch& b);
     void connectRuns();
+    QWidget* chartColumn();
+    void showCursorValues();
     void showRuns();
     [[nodiscard]] std::string nameOf(const Scenario& s) const;
     void post(const Scenario& s);
@@ -127,6 +145,8 @@ class MainWindow : public QMainWindow {
     RunList runs_;
     Scenario base_;
     int editing_ = 0;  // the run whose settings the panel shows
+    double cursor_ = std::numeric_limits<double>::quiet_NaN();
+    std::vector<std::pair<int, Sample>> atCursor_;
     Scenario applied_;
     double simTime_ = 0.0;
     Sample current_;
@@ -148,6 +168,7 @@ class MainWindow : public QMainWindow {
     ChartPanel* charts_ = nullptr;
     FuzzyView* fuzzy_ = nullptr;
     RunsPanel* runsPanel_ = nullptr;
+    Timeline* timeline_ = nullptr;
     MainActions* actions_ = nullptr;
     QTimer frameTimer_;
     QLabel* timeLabel_ = nullptr;

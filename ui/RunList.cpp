@@ -48,8 +48,11 @@ bool RunList::take(const SampleBatch& b) {
         v.metrics = rb.metrics;
         v.status = rb.status;
         v.lagging = rb.lagging;
+        v.held = rb.held;
+        v.branchedAt = rb.branchedAt;
         v.steps = rb.steps;
         v.time = rb.time;
+        v.dt = rb.dt;
         v.applied = rb.applied;
     }
     runs_ = std::move(next);

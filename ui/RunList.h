@@ -25,8 +25,11 @@ struct RunView {
     std::array<JointMetrics, 2> metrics{};
     RunStatus status = RunStatus::Running;
     bool lagging = false;
+    bool held = false;         ///< a branch waiting for the set to run
+    double branchedAt = -1.0;  ///< s; < 0 for a run from t = 0
     long steps = 0;
     double time = 0.0;
+    double dt = 1e-3;  ///< the control period the run steps at, s
     Scenario applied;
 };
 

@@ -35,6 +35,7 @@ constexpr ColumnText kColumns[RunsTable::ColumnCount] = {
 QString statusWord(const RunView& r) {
     if (r.status == RunStatus::Diverged) return QStringLiteral("diverged");
     if (r.status == RunStatus::Finished) return QStringLiteral("finished");
+    if (r.held) return QStringLiteral("waiting to run");
     return r.lagging ? QStringLiteral("catching up") : QStringLiteral("running");
 }
 

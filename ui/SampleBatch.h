@@ -34,6 +34,10 @@ struct RunBatch {
     RunStatus status = RunStatus::Running;
     /// Behind the others (added or branched late), catching up.
     bool lagging = false;
+    /// A branch waiting, where it branched, for the set to run (its settings may change).
+    bool held = false;
+    /// The time the run branched from its parent at, s; < 0 for a run from t = 0.
+    double branchedAt = -1.0;
     /// The latest settings the run took: those it runs now, and those that wait for
     /// the next reset (the plant, the initial state and every field its table marks
     /// needsReset, loop.rate among them), as Simulation::scenario() reports them.

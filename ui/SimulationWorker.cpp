@@ -67,6 +67,14 @@ void SimulationWorker::removeRun(int id) {
     change([id](RunSet& set) { set.remove(id); });
 }
 
+void SimulationWorker::branchRun(int id, long step, const Scenario& changed,
+                                 const std::string& name) {
+    change([this, id, step, changed, name](RunSet& set) {
+        const int b = set.branch(id, step, changed, name);
+        set.hold(b, !running_.load());
+    });
+}
+
 void SimulationWorker::replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs) {
     change([runs](RunSet& set) {
         for (const auto& [s, name] : runs) validate(s);  // all or nothing
@@ -227,6 +235,8 @@ void SimulationWorker::publish(bool force) {
         rb.current = r.sim->lastSample();
         rb.status = r.sim->status();
         rb.lagging = runs_.lagging(r);
+        rb.held = r.held;
+        rb.branchedAt = r.branchedAt >= 0 ? double(r.branchedAt) * r.sim->dt() : -1.0;
         rb.applied = r.sim->scenario();
         anyDiverged = anyDiverged || rb.status == RunStatus::Diverged;
         b.runs.push_back(std::move(rb));

@@ -55,6 +55,9 @@ class SimulationWorker : public QObject {
     /// set is full or s is invalid.
     void addRun(const Scenario& s, const std::string& name);
     void removeRun(int id);
+    /// A new run from run `id`'s exact state after `step` steps, with the settings
+    /// `changed` (RunSet::branch); paused, it waits there until the set runs.
+    void branchRun(int id, long step, const Scenario& changed, const std::string& name);
     /// Replaces every run by runs of these scenarios, at t = 0.
     void replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs);
     /// Runs or pauses; a finished or diverged set pauses again at once (its batch says why).

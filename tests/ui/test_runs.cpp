@@ -5,6 +5,8 @@
 #include <QStandardPaths>
 #include <QTest>
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 
 #include "ArmView.h"
 #include "ChartPanel.h"
@@ -13,6 +15,7 @@
 #include "MainWindow.h"
 #include "RunsPanel.h"
 #include "RunsTable.h"
+#include "Timeline.h"
 #include "sim/Simulation.h"
 
 using namespace sa;
@@ -164,6 +167,72 @@ class TestRuns : public QObject {
         runTo(w, 0.6);
         QCOMPARE(w.runs().runs()[0].steps, 600L);
         QCOMPARE(w.runs().runs()[1].steps, 600L);
+    }
+
+    void scrubbingShowsTheRecordedSampleAtT() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        runTo(w, 0.5);
+        const double t = 0.2345;
+        w.setCursorTime(t);
+        QVERIFY(!w.worker().running());
+        w.refreshFrame();
+        QCOMPARE(w.cursorTime(), t);
+        QCOMPARE(w.atCursor().size(), std::size_t(2));
+        for (const auto& [id, shown] : w.atCursor()) {
+            const ui::RunView* r = w.runs().find(id);
+            // The recorded sample of step 234, the last at or before t.
+            const Sample& recorded = r->history.samples()[234];
+            QCOMPARE(recorded.t, 0.234);
+            QVERIFY(std::memcmp(&shown, &recorded, sizeof(Sample)) == 0);
+        }
+        // The selected arm takes that pose; the other is a ghost in it.
+        const ui::RunView& first = w.runs().runs()[0];
+        QCOMPARE(w.arm().sample().q[0], first.history.samples()[234].q[0]);
+        QCOMPARE(w.arm().ghosts().size(), std::size_t(1));
+        QCOMPARE(w.arm().ghosts()[0].sample.q[1], w.runs().runs()[1].history.samples()[234].q[1]);
+        // Every time chart draws the cursor at t, and the timeline lists the values there.
+        const ui::Plot& torques = w.charts().plot(ui::ChartPanel::Torques);
+        bool cursorDrawn = false;
+        for (int i = 0; i < torques.seriesCount(); ++i) {
+            const QList<QPointF> p = torques.points(i);
+            if (p.size() == 2 && p[0].x() == t && p[1].x() == t) cursorDrawn = true;
+        }
+        QVERIFY(cursorDrawn);
+        QVERIFY(w.timeline().values().contains("smc"));
+        // Run goes back to live.
+        w.setRunning(true);
+        QVERIFY(std::isnan(w.cursorTime()));
+        w.setRunning(false);
+    }
+
+    void aBranchStartsFromTheCursorAndKeepsTheOriginal() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        QTRY_COMPARE(w.runs().size(), std::size_t(1));
+        runTo(w, 0.5);
+        QVERIFY(!w.branchHere());  // no cursor yet
+        w.setCursorTime(0.3);
+        QVERIFY(w.branchHere());
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTest::qWait(100);
+        const ui::RunView& branch = w.runs().runs()[1];
+        QCOMPARE(branch.branchedAt, 0.3);
+        QVERIFY(branch.held);  // waits for its settings while paused
+        QCOMPARE(branch.steps, 300L);
+        QCOMPARE(branch.name, QString("nftsmc @ 0.3 s"));
+        // Unchanged, it goes on as the original did, and charts from its start.
+        runTo(w, 0.7);
+        const ui::RunView& original = w.runs().runs()[0];
+        const ui::RunView& b = w.runs().runs()[1];
+        QCOMPARE(b.steps, 700L);
+        QCOMPARE(b.history.samples().size(), std::size_t(400));
+        QCOMPARE(b.history.samples().front().t, 0.3);
+        QVERIFY(std::memcmp(b.history.samples().data(), original.history.samples().data() + 300,
+                            400 * sizeof(Sample)) == 0);
+        QCOMPARE(b.metrics[0].rmsError, original.metrics[0].rmsError);
     }
 
     void selectingARunEditsIt() {

@@ -1,0 +1,92 @@
+// MainWindow's timeline: the cursor over the recorded history, the values there, and
+// Branch here.
+#include <QStatusBar>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "ChartPanel.h"
+#include "MainWindow.h"
+#include "Timeline.h"
+#include "run/RunSet.h"
+
+namespace sa::ui {
+
+namespace {
+
+QString pair(const std::array<double, 2>& v) {
+    return QStringLiteral("(%1, %2)").arg(v[0], 0, 'f', 4).arg(v[1], 0, 'f', 4);
+}
+
+}  // namespace
+
+QWidget* MainWindow::chartColumn() {
+    timeline_ = new Timeline;
+    auto* column = new QWidget;
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(charts_, 1);
+    layout->addWidget(timeline_);
+    connect(timeline_, &Timeline::scrubbed, this, &MainWindow::setCursorTime);
+    connect(timeline_, &Timeline::liveRequested, this, &MainWindow::clearCursor);
+    connect(timeline_, &Timeline::branchRequested, this, [this] { branchHere(); });
+    return column;
+}
+
+void MainWindow::setCursorTime(double t) {
+    if (!std::isfinite(t)) return clearCursor();
+    setRunning(false);
+    const RunHistory& h = history();
+    if (!h.empty()) t = std::clamp(t, h.samples().front().t, h.samples().back().t);
+    cursor_ = t;
+    charts_->setCursor(t);
+    timeline_->showCursor(t);
+    markDirty();
+}
+
+void MainWindow::clearCursor() {
+    if (!std::isfinite(cursor_)) return;
+    cursor_ = std::numeric_limits<double>::quiet_NaN();
+    charts_->setCursor(cursor_);
+    timeline_->showCursor(cursor_);
+    atCursor_.clear();
+    markDirty();
+}
+
+// q, e, Γ and S of every shown run at the cursor, a line each in the run's colour.
+void MainWindow::showCursorValues() {
+    QString html;
+    for (const auto& [id, s] : atCursor_) {
+        const RunView* r = runs_.find(id);
+        if (!r) continue;
+        html += QStringLiteral(
+                    "<span style='color:%1'>■ <b>%2</b></span> q = %3 rad, e = %4 "
+                    "rad, Γ = %5 N·m, S = %6<br>")
+                    .arg(r->colour.name(), r->name.toHtmlEscaped(), pair(s.q), pair(s.e),
+                         pair(s.tau), pair(s.s));
+    }
+    timeline_->setValues(html);
+}
+
+bool MainWindow::branchHere(const Scenario* changed) {
+    const RunView* r = runs_.selected();
+    if (!sim_ || !r || !std::isfinite(cursor_) || r->history.empty()) {
+        statusBar()->showMessage(tr("Drag the timeline to the time to branch from"), 6000);
+        return false;
+    }
+    if (runs_.size() >= RunSet::kMaxRuns) {
+        statusBar()->showMessage(tr("At most %1 runs side by side").arg(RunSet::kMaxRuns), 6000);
+        return false;
+    }
+    // The state at the cursor is the one after the steps before it: the sample at t was
+    // recorded by the step from t.
+    const Sample* at = sampleAt(r->history, cursor_);
+    const long step = std::lround(at->t / r->dt);
+    const Scenario s = changed ? *changed : r->applied;
+    worker().branchRun(r->id, step, s, nameOf(s));
+    statusBar()->showMessage(
+        tr("Branched %1 at t = %2 s: change its settings, then Run").arg(r->name).arg(at->t), 8000);
+    return true;
+}
+
+}  // namespace sa::ui
