@@ -14,6 +14,8 @@
 #include "MainWindow.h"
 #include "Presentation.h"
 #include "Profiling.h"
+#include "params/Param.h"
+#include "sim/FieldPath.h"
 
 #ifndef SLIDINGARM_VERSION
 #define SLIDINGARM_VERSION "unknown"
@@ -71,6 +73,17 @@ int guiMain(int argc, char** argv) {
         fail(error);
         return 2;
     }
+    if (!o.compare.empty()) window.compare(o.compare);
+    // The branch's settings: the first run's, with the --set changes, checked as a whole.
+    Scenario branched = window.base();
+    if (!o.compare.empty()) branched.control.controller.kind = o.compare.front();
+    for (const auto& [path, v] : o.sets) findScenarioField(path)->set(branched, v);
+    try {
+        validate(branched);
+    } catch (const ValidationError& e) {
+        fail(QStringLiteral("--set: %1").arg(QString::fromUtf8(e.what())));
+        return 2;
+    }
     if (o.size.isValid()) window.resize(o.size.expandedTo(window.minimumSizeHint()));
     window.show();
     if (o.presentation) window.presentation().setPresenting(true);
@@ -112,15 +125,25 @@ int guiMain(int argc, char** argv) {
         });
     } else if (o.runFor > 0.0) {
         const double runFor = o.runFor;
-        window.setStopTime(runFor);
-        QObject::connect(&window, &MainWindow::batchTaken, &window, [&](double t, quint64) {
-            // Paused at --run-for, or earlier at loop.duration or a divergence.
-            const bool over = window.runStatus() != RunStatus::Running;
-            if ((t >= runFor - 1e-9 || over) && !window.worker().running()) {
+        // With --branch-at, a first stop there: the branch, then on to --run-for.
+        double stop = o.branchAt > 0.0 ? o.branchAt : runFor;
+        window.setStopTime(stop);
+        QObject::connect(
+            &window, &MainWindow::batchTaken, &window, [&, stop](double t, quint64) mutable {
+                // Paused at the stop, or earlier at loop.duration or a divergence.
+                const bool over = window.runStatus() != RunStatus::Running;
+                if ((t < stop - 1e-9 && !over) || window.worker().running()) return;
+                if (!over && stop < runFor) {
+                    window.setCursorTime(stop);
+                    window.branchHere(&branched);
+                    stop = runFor;
+                    window.setStopTime(runFor);
+                    window.setRunning(true);
+                    return;
+                }
                 QObject::disconnect(&window, &MainWindow::batchTaken, nullptr, nullptr);
                 QTimer::singleShot(50, &window, finish);  // let a frame show the last samples
-            }
-        });
+            });
         window.setRunning(true);
     } else if (o.scripted()) {
         QTimer::singleShot(200, &window, finish);

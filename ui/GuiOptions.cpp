@@ -2,10 +2,12 @@
 
 #include <QRegularExpression>
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/OptionText.h"
 #include "params/Param.h"
+#include "sim/FieldPath.h"
 #include "sim/Scenario.h"
 
 namespace sa::ui {
@@ -37,6 +39,67 @@ bool readNumber(const QCommandLineParser& p, const QString& name, const Range& r
     return true;
 }
 
+// --compare a,b,c: every name a law, at most 8 of them, none twice.
+bool readCompare(const QCommandLineParser& p, std::vector<ControllerKind>& out, QString* error) {
+    if (!p.isSet("compare")) return true;
+    const QString v = p.value("compare");
+    for (const QString& name : v.split(',')) {
+        ControllerKind k{};
+        if (!parseController(name.trimmed().toStdString(), k)) {
+            QString names;
+            for (std::string_view n : controllerNames())
+                names += (names.isEmpty() ? "" : ", ") + QString::fromUtf8(n.data(), n.size());
+            *error = io::optionError(
+                "--compare", v,
+                "must list laws among " + names + "; \"" + name + "\" is none of them");
+            return false;
+        }
+        if (std::find(out.begin(), out.end(), k) != out.end()) {
+            *error = io::optionError("--compare", v, "names " + name.trimmed() + " twice");
+            return false;
+        }
+        out.push_back(k);
+    }
+    if (out.size() > 8) {
+        *error = io::optionError("--compare", v, "must list at most 8 laws");
+        return false;
+    }
+    return true;
+}
+
+// --set FIELD=VALUE (repeatable): a numeric field of the scenario and a number in its range.
+bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, double>>& out,
+              QString* error) {
+    for (const QString& v : p.values("set")) {
+        const qsizetype eq = v.indexOf('=');
+        const std::string path = v.left(eq).trimmed().toStdString();
+        FieldLookup kind{};
+        const std::optional<ScenarioField> f =
+            eq > 0 ? findScenarioField(path, &kind) : std::nullopt;
+        if (!f) {
+            *error = io::optionError(
+                "--set", v,
+                eq <= 0 ? QStringLiteral("must be FIELD=VALUE, e.g. reaching.k01=10")
+                : kind == FieldLookup::Choice
+                    ? QStringLiteral("%1 is a choice, not a number")
+                          .arg(QString::fromStdString(path))
+                    : QStringLiteral("%1 names no numeric field of a scenario")
+                          .arg(QString::fromStdString(path)));
+            return false;
+        }
+        bool ok = false;
+        const double x = v.mid(eq + 1).trimmed().toDouble(&ok);
+        if (!ok || !f->info.range.contains(x)) {
+            *error = io::optionError("--set", v,
+                                     QString::fromStdString(path) + " must be a number in " +
+                                         QString::fromStdString(f->info.range.describe()));
+            return false;
+        }
+        out.emplace_back(path, x);
+    }
+    return true;
+}
+
 }  // namespace
 
 bool GuiOptions::scripted() const {
@@ -61,6 +124,15 @@ void describeGuiOptions(QCommandLineParser& p) {
         {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
         {"fresh", "Ignore the settings and layout saved last time, and keep them as they are."},
         {"presentation", "Open in presentation mode (F11): full screen, larger text."},
+        {"compare",
+         "Runs these laws side by side on the scenario (at most 8), e.g. nftsmc-t2,smc,fsmc.",
+         "a,b,..."},
+        {"branch-at",
+         "With --run-for: at this sim time, branches the first run (its exact state) with "
+         "the --set changes; both go on to --run-for.",
+         "SECONDS"},
+        {"set", "A changed setting of the branch, e.g. reaching.k01=10 (repeatable).",
+         "FIELD=VALUE"},
         {"size",
          "The window's size, e.g. 1600x960 (offscreen, the screen is 800x600); "
          "never below its minimum.",
@@ -75,7 +147,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         *error = p.errorText() + " (see slidingarm gui --help)";
         return std::nullopt;
     }
-    if (*error = io::repeatedOrEmptyOption(p); !error->isEmpty()) return std::nullopt;
+    if (*error = io::repeatedOrEmptyOption(p, {QStringLiteral("set")}); !error->isEmpty())
+        return std::nullopt;
     if (!p.positionalArguments().isEmpty()) {
         *error = io::optionError(QStringLiteral("argument"), p.positionalArguments().front(),
                                  QStringLiteral("gui takes no arguments; a scenario is given "
@@ -114,6 +187,19 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         return std::nullopt;
     }
     o.latencyCount = static_cast<int>(latency);
+    if (!readCompare(p, o.compare, error) || !readSets(p, o.sets, error)) return std::nullopt;
+    if (p.isSet("branch-at")) {
+        if (!readNumber(p, "branch-at", runForRange(), o.branchAt, error)) return std::nullopt;
+        if (!(o.branchAt < o.runFor)) {
+            *error = io::optionError("--branch-at", p.value("branch-at"),
+                                     "must come before --run-for, which it needs");
+            return std::nullopt;
+        }
+    } else if (!o.sets.empty()) {
+        *error = io::optionError("--set", p.values("set").front(),
+                                 "changes a branch: give --branch-at too");
+        return std::nullopt;
+    }
     bool ok = false;
     o.speed = p.value("speed").toDouble(&ok);
     if (!ok || !(o.speed == 0.0 || (o.speed >= 0.1 && o.speed <= 10.0))) {

@@ -9,6 +9,11 @@
 #include <QStringList>
 
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "control/ControllerRegistry.h"
 
 namespace sa::ui {
 
@@ -25,6 +30,12 @@ struct GuiOptions {
     bool fresh = false;
     bool presentation = false;  ///< open in presentation mode (F11)
     QSize size;                 ///< --size: the window's size; invalid to fit the screen
+    /// --compare: the laws to run side by side on the scenario (at most 8); empty for one run.
+    std::vector<ControllerKind> compare;
+    /// --branch-at: sim time to branch the first run at (before --run-for); < 0 for none.
+    double branchAt = -1.0;
+    /// --set FIELD=VALUE, in order: the branch's changed settings, each in its field's range.
+    std::vector<std::pair<std::string, double>> sets;
 
     /// A scripted run (run-for, screenshot, quit, a profile) neither reads nor
     /// writes the saved settings, and neither does --fresh.

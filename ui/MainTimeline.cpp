@@ -2,6 +2,7 @@
 // Branch here.
 #include <QStatusBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "ChartPanel.h"
@@ -37,7 +38,9 @@ void MainWindow::setCursorTime(double t) {
     if (!std::isfinite(t)) return clearCursor();
     setRunning(false);
     const RunHistory& h = history();
-    if (!h.empty()) t = std::clamp(t, h.samples().front().t, h.samples().back().t);
+    // Up to the run's time: the latest state, one period after the latest sample.
+    if (const RunView* r = runs_.selected(); r && !h.empty())
+        t = std::clamp(t, h.samples().front().t, r->time);
     cursor_ = t;
     charts_->setCursor(t);
     timeline_->showCursor(t);
@@ -78,14 +81,15 @@ bool MainWindow::branchHere(const Scenario* changed) {
         statusBar()->showMessage(tr("At most %1 runs side by side").arg(RunSet::kMaxRuns), 6000);
         return false;
     }
-    // The state at the cursor is the one after the steps before it: the sample at t was
-    // recorded by the step from t.
-    const Sample* at = sampleAt(r->history, cursor_);
-    const long step = std::lround(at->t / r->dt);
+    // The state at time t is the one after t / dt steps (the sample at t is what the step
+    // from there records); at the live end, the latest state.
+    const long first = std::lround(r->history.samples().front().t / r->dt);
+    const long step = std::clamp(std::lround(cursor_ / r->dt), first, r->steps);
     const Scenario s = changed ? *changed : r->applied;
     worker().branchRun(r->id, step, s, nameOf(s));
     statusBar()->showMessage(
-        tr("Branched %1 at t = %2 s: change its settings, then Run").arg(r->name).arg(at->t), 8000);
+        tr("Branched %1 at t = %2 s: change its settings, then Run").arg(r->name).arg(step * r->dt),
+        8000);
     return true;
 }
 

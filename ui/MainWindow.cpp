@@ -85,6 +85,8 @@ void MainWindow::fitScreen() {
     setGeometry(openingGeometry(available, {1600, 960}, minimumSizeHint()));
     if (available.width() >= kCompactWidth)
         resizeDocks({settings, fuzzy}, {400, 330}, Qt::Horizontal);
+    // The Runs table: a header and a few rows (it scrolls for eight).
+    resizeDocks({findChild<QDockWidget*>("runsDock")}, {150}, Qt::Vertical);
 }
 
 void MainWindow::buildPanels() {

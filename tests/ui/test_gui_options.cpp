@@ -50,6 +50,34 @@ class TestGuiOptions : public QObject {
         QTest::newRow("size too small") << QStringList{"--size", "100x100"}
                                         << "--size = 100x100: must be WIDTHxHEIGHT with 320 <= "
                                            "WIDTH <= 7680 and 240 <= HEIGHT <= 4320";
+        QTest::newRow("compare unknown law")
+            << QStringList{"--compare", "smc,pid"}
+            << "--compare = smc,pid: must list laws among nftsmc-t2, nftsmc, fsmc, tsmc, ntsmc, "
+               "smc, ctc, sta; \"pid\" is none of them";
+        QTest::newRow("compare twice") << QStringList{"--compare", "smc,fsmc,smc"}
+                                       << "--compare = smc,fsmc,smc: names smc twice";
+        QTest::newRow("branch without run-for")
+            << QStringList{"--branch-at", "3"}
+            << "--branch-at = 3: must come before --run-for, which it needs";
+        QTest::newRow("branch after run-for")
+            << QStringList{"--run-for", "2", "--branch-at", "3"}
+            << "--branch-at = 3: must come before --run-for, which it needs";
+        QTest::newRow("branch at nan") << QStringList{"--run-for", "2", "--branch-at", "nan"}
+                                       << "--branch-at = nan: must be a number in (0, 86400]";
+        QTest::newRow("set without branch")
+            << QStringList{"--set", "reaching.k01=10"}
+            << "--set = reaching.k01=10: changes a branch: give --branch-at too";
+        QTest::newRow("set no field") << QStringList{"--set", "10"}
+                                      << "--set = 10: must be FIELD=VALUE, e.g. reaching.k01=10";
+        QTest::newRow("set unknown field")
+            << QStringList{"--set", "reaching.k99=1"}
+            << "--set = reaching.k99=1: reaching.k99 names no numeric field of a scenario";
+        QTest::newRow("set a choice")
+            << QStringList{"--set", "plant.kind=1"}
+            << "--set = plant.kind=1: plant.kind is a choice, not a number";
+        QTest::newRow("set out of range")
+            << QStringList{"--set", "nftsmc.beta=2.3"}
+            << "--set = nftsmc.beta=2.3: nftsmc.beta must be a number in (1, 2)";
         QTest::newRow("unknown option")
             << QStringList{"--bogus"} << "Unknown option 'bogus'. (see slidingarm gui --help)";
         QTest::newRow("stray argument")
@@ -82,6 +110,22 @@ class TestGuiOptions : public QObject {
         QCOMPARE(o->size, QSize(1600, 960));
         QVERIFY(o->scripted());
         QVERIFY(!o->usesSavedSettings());
+    }
+
+    void compareAndBranchReadBack() {
+        QString error;
+        const std::optional<GuiOptions> o = parseGuiOptions(
+            {"slidingarm", "--compare", "nftsmc-t2,smc,fsmc", "--run-for", "8", "--branch-at", "3",
+             "--set", "reaching.k01=10", "--set", "disturbance.amplitude=2"},
+            &error);
+        QVERIFY2(o, qPrintable(error));
+        QCOMPARE(o->compare.size(), std::size_t(3));
+        QVERIFY(o->compare[0] == sa::ControllerKind::NftsmcT2);
+        QVERIFY(o->compare[2] == sa::ControllerKind::Fsmc);
+        QCOMPARE(o->branchAt, 3.0);
+        QCOMPARE(o->sets.size(), std::size_t(2));
+        QCOMPARE(o->sets[0].first, std::string("reaching.k01"));
+        QCOMPARE(o->sets[1].second, 2.0);
     }
 
     // Only a plain interactive start reads and writes the saved settings.
