@@ -8,7 +8,10 @@
 #include <QSvgGenerator>
 #include <QWidget>
 
+#include "RunList.h"
 #include "io/AtomicFile.h"
+#include "io/CsvCell.h"
+#include "io/StreamedFile.h"
 #include "io/TrajectoryCsv.h"
 
 namespace sa::ui {
@@ -17,6 +20,23 @@ bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* 
     io::TrajectoryCsvWriter out(path);
     if (!out.open(error)) return false;
     for (const Sample& s : samples) out.add(s);
+    return out.commit(error);
+}
+
+bool writeRunsCsv(const RunList& runs, const QString& path, QString* error) {
+    io::StreamedFile out(path);
+    if (!out.open(error)) return false;
+    out.append(std::string("run,") + io::trajectoryCsvHeader() + "\n");
+    std::string row;
+    for (const RunView& r : runs.runs()) {
+        std::string name;
+        io::appendCsvCell(name, r.name.toStdString());
+        for (const Sample& s : r.history.samples()) {
+            row = name + ',';
+            io::appendCsvRow(row, s);
+            out.append(row);
+        }
+    }
     return out.commit(error);
 }
 

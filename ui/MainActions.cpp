@@ -61,8 +61,9 @@ void MainActions::buildMenus() {
         });
     }
     file->addSeparator();
-    file->addAction(tr("Export run as &CSV…"), QKeySequence(tr("Ctrl+E")), this,
+    file->addAction(tr("Export the selected run as &CSV…"), QKeySequence(tr("Ctrl+E")), this,
                     &MainActions::exportCsv);
+    file->addAction(tr("Export &all runs as CSV…"), this, &MainActions::exportAllCsv);
     file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"), QKeySequence(tr("Ctrl+Shift+E")), this,
                     &MainActions::exportCharts);
     file->addSeparator();
@@ -199,6 +200,21 @@ void MainActions::exportCsv() {
                 .arg(path,
                      history.truncated() ? tr(" (the oldest were dropped at the cap)") : QString()),
             6000);
+}
+
+void MainActions::exportAllCsv() {
+    const QString path =
+        QFileDialog::getSaveFileName(&w_, tr("Export all runs"), "runs.csv", tr("CSV (*.csv)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!writeRunsCsv(w_.runs(), path, &error))
+        QMessageBox::warning(&w_, tr("Export all runs"), error);
+    else
+        w_.statusBar()->showMessage(tr("%1 runs, %2 samples written to %3")
+                                        .arg(w_.runs().size())
+                                        .arg(w_.runs().samplesHeld())
+                                        .arg(path),
+                                    6000);
 }
 
 void MainActions::exportCharts() {

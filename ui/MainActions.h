@@ -51,6 +51,7 @@ class MainActions : public QObject {
     void openScenario();
     void saveScenarioAs();
     void exportCsv();
+    void exportAllCsv();
     void exportCharts();
     void about();
 

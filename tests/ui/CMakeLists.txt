@@ -30,4 +30,4 @@ slidingarm_add_test(test_ui_recent_rms SOURCES test_recent_rms.cpp
 slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
   LIBS slidingarm_ui LABELS ui)
 # Several runs side by side: the Runs table, the overlay, removing and adding runs.
-slidingarm_add_test(test_ui_runs SOURCES test_runs.cpp LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_runs SOURCES test_runs.cpp LIBS slidingarm_ui slidingarm_io LABELS ui)

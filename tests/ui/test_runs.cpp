@@ -2,7 +2,9 @@
 // metrics, the charts overlay each run's own history, removing a run releases its history,
 // and a run added late catches up from t = 0.
 #include <QDir>
+#include <QFile>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -12,10 +14,12 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "Decimate.h"
+#include "Export.h"
 #include "MainWindow.h"
 #include "RunsPanel.h"
 #include "RunsTable.h"
 #include "Timeline.h"
+#include "io/TrajectoryCsv.h"
 #include "sim/Simulation.h"
 
 using namespace sa;
@@ -118,6 +122,23 @@ class TestRuns : public QObject {
         QCOMPARE(errors.pointCount(charts.overlaySeries(ui::ChartPanel::Errors, 3, 0)), 0);
         // The arm view draws the other two as ghosts.
         QCOMPARE(w.arm().ghosts().size(), std::size_t(2));
+
+        // One long CSV of every run: a `run` column, then the trajectory's columns.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("runs.csv");
+        QString error;
+        QVERIFY2(ui::writeRunsCsv(w.runs(), csv, &error), qPrintable(error));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> rows = f.readAll().trimmed().split('\n');
+        QCOMPARE(rows.size(), 1 + 3 * 500);
+        QCOMPARE(rows[0], QByteArray("run,") + io::trajectoryCsvHeader());
+        std::string expected = "smc,";
+        io::appendCsvRow(expected, runs[1].history.samples()[7]);
+        QCOMPARE(rows[1 + 500 + 7] + '\n', QByteArray::fromStdString(expected));
+        // The charts' export draws the overlay as the window shows it.
+        QVERIFY2(ui::writeWidgetImage(w.charts(), dir.filePath("charts.png"), &error),
+                 qPrintable(error));
 
         // Hidden, a run leaves the charts; solo, only it stays.
         w.setRunVisible(runs[1].id, false);
