@@ -84,7 +84,10 @@ int guiMain(int argc, char** argv) {
         fail(QStringLiteral("--set: %1").arg(QString::fromUtf8(e.what())));
         return 2;
     }
-    if (o.size.isValid()) window.resize(o.size.expandedTo(window.minimumSizeHint()));
+    if (o.size.isValid()) {
+        window.placeRunsDock(o.size.height());
+        window.resize(o.size.expandedTo(window.minimumSizeHint()));
+    }
     window.show();
     if (o.presentation) window.presentation().setPresenting(true);
 

@@ -82,11 +82,24 @@ void MainWindow::fitScreen() {
         tabifyDockWidget(settings, fuzzy);
         settings->raise();
     }
+    placeRunsDock(available.height());
     setGeometry(openingGeometry(available, {1600, 960}, minimumSizeHint()));
     if (available.width() >= kCompactWidth)
         resizeDocks({settings, fuzzy}, {400, 330}, Qt::Horizontal);
-    // The Runs table: a header and a few rows (it scrolls for eight).
-    resizeDocks({findChild<QDockWidget*>("runsDock")}, {150}, Qt::Vertical);
+    if (available.height() >= kCompactHeight) placeRunsDock(available.height());  // its height
+}
+
+void MainWindow::placeRunsDock(int height) {
+    auto* runs = findChild<QDockWidget*>("runsDock");
+    if (height < kCompactHeight) {
+        addDockWidget(Qt::LeftDockWidgetArea, runs);
+        tabifyDockWidget(findChild<QDockWidget*>("settingsDock"), runs);
+        findChild<QDockWidget*>("settingsDock")->raise();
+    } else {
+        addDockWidget(Qt::BottomDockWidgetArea, runs);
+        // A header and a few rows (it scrolls for eight).
+        resizeDocks({runs}, {150}, Qt::Vertical);
+    }
 }
 
 void MainWindow::buildPanels() {
@@ -144,7 +157,12 @@ void MainWindow::post(const Scenario& s) {
 void MainWindow::useScenario(const Scenario& s) {
     base_ = s;
     controls_->setScenario(s);
-    if (sim_) worker().replaceRuns({{s, nameOf(s)}});
+    if (sim_) {
+        worker().replaceRuns({{s, nameOf(s)}});
+        // Also posted to the new run (the first), so that a batch of this generation or a
+        // later one is known to run s.
+        posted_ = worker().submit(0, s);
+    }
     arm_->setArm(s.arm);
     fuzzy_->setModel(s.arm, s.fuzzy);
     reset();

@@ -64,6 +64,9 @@ class MainWindow : public QMainWindow {
     /// Brings the charts and views up to date now (also done by the frame timer);
     /// false when nothing had changed since the last frame.
     bool refreshFrame();
+    /// The Runs dock under everything for a window at least kCompactHeight high, else a
+    /// tab beside the settings (done for the screen on opening; --size asks again).
+    void placeRunsDock(int height);
     /// Off: the window stops refreshing by itself and whoever turned it off calls
     /// refreshFrame() (a profile that times each frame).
     void setAutoRefresh(bool on);

@@ -34,6 +34,8 @@ RunsPanel::RunsPanel(const RunList& runs, QWidget* parent) : QWidget(parent), ru
     view_->verticalHeader()->hide();
     view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view_->setContextMenuPolicy(Qt::CustomContextMenu);
+    // A header and a row at least: the window still fits a 1280×720 screen; it scrolls.
+    view_->setMinimumHeight(2 * view_->verticalHeader()->defaultSectionSize() + 6);
 
     compare_ = new QToolButton;
     compare_->setObjectName("compareWith");
@@ -76,7 +78,8 @@ RunsPanel::RunsPanel(const RunList& runs, QWidget* parent) : QWidget(parent), ru
         buttons->addWidget(w);
     buttons->addStretch(1);
     auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(4, 4, 4, 4);
+    layout->setContentsMargins(2, 0, 2, 0);
+    layout->setSpacing(2);
     layout->addLayout(buttons);
     layout->addWidget(view_, 1);
 

@@ -20,5 +20,8 @@ inline constexpr double kScreenShare = 0.92;
 /// Below this available width (logical px) the fuzzy model's dock joins the
 /// settings as a tab, so the charts keep their width.
 inline constexpr int kCompactWidth = 1500;
+/// Below this available height (logical px) the Runs dock joins the settings as a tab
+/// too, so the charts keep their height.
+inline constexpr int kCompactHeight = 800;
 
 }  // namespace sa::ui

@@ -102,10 +102,14 @@ class TestWindowFit : public QObject {
                                 .arg(w.frameGeometry().y())
                                 .arg(w.frameGeometry().width())
                                 .arg(w.frameGeometry().height())));
-        // Little room: the fuzzy model sits in a tab beside the settings.
+        // Little room: the fuzzy model and the Runs table sit in tabs beside the settings.
         auto* fuzzy = w.findChild<QDockWidget*>("fuzzyDock");
-        QVERIFY(fuzzy);
-        QCOMPARE(w.tabifiedDockWidgets(fuzzy).size(), 1);
+        auto* settings = w.findChild<QDockWidget*>("settingsDock");
+        auto* runs = w.findChild<QDockWidget*>("runsDock");
+        QVERIFY(fuzzy && settings && runs);
+        const QList<QDockWidget*> tabs = w.tabifiedDockWidgets(fuzzy);
+        QCOMPARE(tabs.size(), 2);
+        QVERIFY(tabs.contains(settings) && tabs.contains(runs));
     }
 
     void nothingClippedAtTheWholeScreen() {
