@@ -106,7 +106,10 @@ void MainWindow::showRuns() {
     if (const RunHistory& h = history(); !h.empty())
         timeline_->setSpan(h.samples().front().t, h.samples().back().t, sel->dt);
     if (scrubbing) showCursorValues();
-    runsPanel_->refresh(false);
+    if (!tableClock_.isValid() || tableClock_.elapsed() >= 200 || !worker().running()) {
+        tableClock_.start();
+        runsPanel_->refresh(false);
+    }
 }
 
 void MainWindow::addRun(ControllerKind kind) {

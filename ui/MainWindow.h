@@ -150,6 +150,7 @@ class MainWindow : public QMainWindow {
     int editing_ = 0;  // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::pair<int, Sample>> atCursor_;
+    QElapsedTimer tableClock_;  // the Runs table's figures change at ≤ 5 Hz: readable
     Scenario applied_;
     double simTime_ = 0.0;
     Sample current_;
