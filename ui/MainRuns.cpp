@@ -57,6 +57,13 @@ void MainWindow::takeRuns(const SampleBatch& b) {
         runsPanel_->refresh(true);
         runsPanel_->setRoom(runs_.size() < RunSet::kMaxRuns);
     }
+    for (int id : runs_.newlySnapshotCapped())
+        if (const RunView* r = runs_.find(id))
+            statusBar()->showMessage(
+                tr("The snapshots of %1 reached their cap: a branch after its last change of "
+                   "settings is no longer exact")
+                    .arg(r->name),
+                15000);
     for (int id : runs_.newlyCapped())
         if (const RunView* r = runs_.find(id))
             statusBar()->showMessage(

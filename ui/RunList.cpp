@@ -15,6 +15,7 @@ const std::array<QColor, 8>& RunList::palette() {
 
 bool RunList::take(const SampleBatch& b) {
     capped_.clear();
+    snapCapped_.clear();
     const std::size_t before = runs_.size();
     // Runs the batch no longer lists are gone, with their history.
     const auto gone = std::remove_if(runs_.begin(), runs_.end(),
@@ -49,6 +50,8 @@ bool RunList::take(const SampleBatch& b) {
         v.status = rb.status;
         v.lagging = rb.lagging;
         v.held = rb.held;
+        if (rb.snapshotsFull && !v.snapshotsFull) snapCapped_.push_back(v.id);
+        v.snapshotsFull = rb.snapshotsFull;
         v.branchedAt = rb.branchedAt;
         v.steps = rb.steps;
         v.time = rb.time;

@@ -25,8 +25,9 @@ struct RunView {
     std::array<JointMetrics, 2> metrics{};
     RunStatus status = RunStatus::Running;
     bool lagging = false;
-    bool held = false;         ///< a branch waiting for the set to run
-    double branchedAt = -1.0;  ///< s; < 0 for a run from t = 0
+    bool held = false;           ///< a branch waiting for the set to run
+    bool snapshotsFull = false;  ///< its snapshot log reached its cap
+    double branchedAt = -1.0;    ///< s; < 0 for a run from t = 0
     long steps = 0;
     double time = 0.0;
     double dt = 1e-3;  ///< the control period the run steps at, s
@@ -61,6 +62,8 @@ class RunList {
     void solo(int id);
     /// The runs whose history reached its cap in the last take().
     [[nodiscard]] const std::vector<int>& newlyCapped() const { return capped_; }
+    /// The runs whose snapshot log reached its cap in the last take().
+    [[nodiscard]] const std::vector<int>& newlySnapshotCapped() const { return snapCapped_; }
     /// Samples held over every run's history.
     [[nodiscard]] std::size_t samplesHeld() const;
 
@@ -68,7 +71,7 @@ class RunList {
     std::size_t cap_;
     std::vector<RunView> runs_;
     int selected_ = 0;
-    std::vector<int> capped_;
+    std::vector<int> capped_, snapCapped_;
 };
 
 /// The sample of h at time t: the last one at or before t (the first when t precedes it);

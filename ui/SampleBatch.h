@@ -36,6 +36,9 @@ struct RunBatch {
     bool lagging = false;
     /// A branch waiting, where it branched, for the set to run (its settings may change).
     bool held = false;
+    /// Its snapshot log reached its cap: a branch from after the last change of its
+    /// settings is no longer exact (SnapshotLog::full()).
+    bool snapshotsFull = false;
     /// The time the run branched from its parent at, s; < 0 for a run from t = 0.
     double branchedAt = -1.0;
     /// The latest settings the run took: those it runs now, and those that wait for

@@ -236,6 +236,7 @@ void SimulationWorker::publish(bool force) {
         rb.status = r.sim->status();
         rb.lagging = runs_.lagging(r);
         rb.held = r.held;
+        rb.snapshotsFull = r.log.full();
         rb.branchedAt = r.branchedAt >= 0 ? double(r.branchedAt) * r.sim->dt() : -1.0;
         rb.applied = r.sim->scenario();
         anyDiverged = anyDiverged || rb.status == RunStatus::Diverged;

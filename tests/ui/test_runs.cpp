@@ -16,6 +16,7 @@
 #include "Decimate.h"
 #include "Export.h"
 #include "MainWindow.h"
+#include "RunList.h"
 #include "RunsPanel.h"
 #include "RunsTable.h"
 #include "Timeline.h"
@@ -254,6 +255,36 @@ class TestRuns : public QObject {
         QVERIFY(std::memcmp(b.history.samples().data(), original.history.samples().data() + 300,
                             400 * sizeof(Sample)) == 0);
         QCOMPARE(b.metrics[0].rmsError, original.metrics[0].rmsError);
+    }
+
+    // The window's copy of the runs: a run's history at its cap says so once; a run the
+    // batch no longer lists is gone with its history; colours are reused once free.
+    void runListFollowsTheBatches() {
+        ui::RunList list(10);
+        ui::SampleBatch b;
+        b.runs.resize(2);
+        b.runs[0].id = 1, b.runs[1].id = 2;
+        for (int i = 0; i < 8; ++i) {
+            Sample s;
+            s.t = i * 1e-3;
+            b.runs[0].samples.push_back(s);
+        }
+        QVERIFY(list.take(b));
+        QVERIFY(list.newlyCapped().empty());
+        QVERIFY(!list.take(b));  // 16 samples: over the cap of 10
+        QCOMPARE(list.newlyCapped(), std::vector<int>{1});
+        QVERIFY(list.find(1)->history.truncated());
+        QVERIFY(!list.take(b));
+        QVERIFY(list.newlyCapped().empty());  // once
+        const QColor second = list.find(2)->colour;
+        b.runs.erase(b.runs.begin());  // run 1 removed
+        b.runs.push_back({});
+        b.runs.back().id = 3;
+        QVERIFY(list.take(b));
+        QVERIFY(list.find(1) == nullptr);
+        QCOMPARE(list.samplesHeld(), std::size_t(0));
+        QCOMPARE(list.find(3)->colour, ui::RunList::palette()[0]);  // run 1's, free again
+        QCOMPARE(list.find(2)->colour, second);
     }
 
     void selectingARunEditsIt() {
