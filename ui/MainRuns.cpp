@@ -1,5 +1,6 @@
 // MainWindow's runs: taking them from the batches, drawing them, and what the Runs
 // panel asks for (compare with, all controllers, select, show, solo, remove).
+#include <QDockWidget>
 #include <QStatusBar>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "FuzzyView.h"
 #include "MainWindow.h"
 #include "RunsPanel.h"
+#include "ScreenFit.h"
 #include "Timeline.h"
 #include "run/RunSet.h"
 #include "sim/ScenarioDifference.h"
@@ -24,6 +26,19 @@ const RunHistory& MainWindow::history() const {
 
 std::string MainWindow::nameOf(const Scenario& s) const {
     return describeDifference(base_, s);
+}
+
+void MainWindow::placeRunsDock(int height) {
+    auto* runs = findChild<QDockWidget*>("runsDock");
+    if (height < kCompactHeight) {
+        addDockWidget(Qt::LeftDockWidgetArea, runs);
+        tabifyDockWidget(findChild<QDockWidget*>("settingsDock"), runs);
+        findChild<QDockWidget*>("settingsDock")->raise();
+    } else {
+        addDockWidget(Qt::BottomDockWidgetArea, runs);
+        // A header and a few rows (it scrolls for eight).
+        resizeDocks({runs}, {150}, Qt::Vertical);
+    }
 }
 
 void MainWindow::connectRuns() {

@@ -89,19 +89,6 @@ void MainWindow::fitScreen() {
     if (available.height() >= kCompactHeight) placeRunsDock(available.height());  // its height
 }
 
-void MainWindow::placeRunsDock(int height) {
-    auto* runs = findChild<QDockWidget*>("runsDock");
-    if (height < kCompactHeight) {
-        addDockWidget(Qt::LeftDockWidgetArea, runs);
-        tabifyDockWidget(findChild<QDockWidget*>("settingsDock"), runs);
-        findChild<QDockWidget*>("settingsDock")->raise();
-    } else {
-        addDockWidget(Qt::BottomDockWidgetArea, runs);
-        // A header and a few rows (it scrolls for eight).
-        resizeDocks({runs}, {150}, Qt::Vertical);
-    }
-}
-
 void MainWindow::buildPanels() {
     charts_ = new ChartPanel;
     arm_ = new ArmView;
