@@ -3,6 +3,7 @@
 // and a run added late catches up from t = 0.
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -61,6 +62,7 @@ class TestRuns : public QObject {
         QStandardPaths::setTestModeEnabled(true);
         qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
     }
+    void init() { QTest::failOnWarning(QRegularExpression(".*")); }
 
     void threeLawsSideBySide() {
         MainWindow w(false);
@@ -285,6 +287,23 @@ class TestRuns : public QObject {
         QCOMPARE(list.samplesHeld(), std::size_t(0));
         QCOMPARE(list.find(3)->colour, ui::RunList::palette()[0]);  // run 1's, free again
         QCOMPARE(list.find(2)->colour, second);
+    }
+
+    // One run diverging stops that run alone; the others go on in lockstep.
+    void aDivergedRunStopsAlone() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        QTRY_COMPARE(w.runs().size(), std::size_t(1));
+        Scenario bad = quickScenario();
+        bad.initial.q1 = 0.3;
+        bad.loop.divergeLimit = 0.1;  // |q₁| = 0.3 after the first step: "diverged"
+        w.worker().addRun(bad, "bad");
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        runTo(w, 0.3);
+        QVERIFY(w.runs().runs()[1].status == RunStatus::Diverged);
+        QCOMPARE(w.runs().runs()[1].steps, 1L);
+        QCOMPARE(w.runs().runs()[0].steps, 300L);
+        QVERIFY(w.runs().runs()[0].status == RunStatus::Running);
     }
 
     void selectingARunEditsIt() {
