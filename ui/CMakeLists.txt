@@ -9,7 +9,7 @@ target_link_libraries(slidingarm_ui
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
-  ChartPanel.cpp ChartPanel.h
+  ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
   ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
@@ -20,6 +20,7 @@ target_sources(slidingarm_ui PRIVATE
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   MainActions.cpp MainActions.h
+  MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
@@ -31,11 +32,15 @@ target_sources(slidingarm_ui PRIVATE
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h
   RunHistory.cpp RunHistory.h
+  RunList.cpp RunList.h
+  RunsPanel.cpp RunsPanel.h
+  RunsTable.cpp RunsTable.h
   SavedSettings.cpp SavedSettings.h
   SampleBatch.h
   ScreenFit.cpp ScreenFit.h
   SectionBox.cpp SectionBox.h
   SliderScale.cpp SliderScale.h
+  Timeline.cpp Timeline.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

@@ -7,9 +7,13 @@
 #include <QMainWindow>
 #include <QTimer>
 #include <deque>
+#include <limits>
 #include <memory>
+#include <vector>
 
-#include "RunHistory.h"
+#include "control/ControllerRegistry.h"
+
+#include "RunList.h"
 #include "SampleBatch.h"
 #include "SimulationWorker.h"
 
@@ -23,6 +27,8 @@ class ControlPanel;
 class FuzzyView;
 class MainActions;
 class Presentation;
+class RunsPanel;
+class Timeline;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -58,12 +64,49 @@ class MainWindow : public QMainWindow {
     /// Brings the charts and views up to date now (also done by the frame timer);
     /// false when nothing had changed since the last frame.
     bool refreshFrame();
+    /// The Runs dock under everything for a window at least kCompactHeight high, else a
+    /// tab beside the settings (done for the screen on opening; --size asks again).
+    void placeRunsDock(int height);
     /// Off: the window stops refreshing by itself and whoever turned it off calls
     /// refreshFrame() (a profile that times each frame).
     void setAutoRefresh(bool on);
 
     [[nodiscard]] SimulationWorker& worker() const { return *sim_->worker(); }
-    [[nodiscard]] const RunHistory& history() const { return history_; }
+    /// The selected run's history (an empty one when there is no run).
+    [[nodiscard]] const RunHistory& history() const;
+    /// Every run as the window knows it, and which one the settings panel edits.
+    [[nodiscard]] const RunList& runs() const { return runs_; }
+    [[nodiscard]] RunsPanel& runsPanel() const { return *runsPanel_; }
+    /// The scenario last loaded: run names say what differs from it.
+    [[nodiscard]] const Scenario& base() const { return base_; }
+
+    // The runs (MainRuns.cpp). A change reaches the worker at once and the window with
+    // its next batch.
+    /// Adds a run of the law on the selected run's settings; it catches up from t = 0.
+    void addRun(ControllerKind kind);
+    /// Replaces the runs by one per law, on the selected run's settings (Table I live).
+    void addAllControllers();
+    /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
+    void compare(const std::vector<ControllerKind>& kinds);
+    void removeRun(int id);
+    /// The settings panel edits this run from now on.
+    void selectRun(int id);
+    void setRunVisible(int id, bool shown);
+    void soloRun(int id);
+    /// Puts the timeline's cursor at t and pauses: every chart shows it, every shown arm
+    /// takes its pose then, and the timeline lists the values there.
+    void setCursorTime(double t);
+    /// Back to the latest time (Run does it too).
+    void clearCursor();
+    /// The cursor's time, s; NaN while live.
+    [[nodiscard]] double cursorTime() const { return cursor_; }
+    /// Each shown run's sample at the cursor, as the last frame drew it (run id, sample).
+    [[nodiscard]] const std::vector<std::pair<int, Sample>>& atCursor() const { return atCursor_; }
+    /// A new run from the selected run's exact state at the cursor, with `changed` (or the
+    /// selected run's settings); it waits there until Run. False with a message when there
+    /// is no cursor or no room.
+    bool branchHere(const Scenario* changed = nullptr);
+    [[nodiscard]] Timeline& timeline() const { return *timeline_; }
     [[nodiscard]] ChartPanel& charts() const { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
     [[nodiscard]] ArmView& arm() const { return *arm_; }
@@ -89,6 +132,12 @@ class MainWindow : public QMainWindow {
     void buildPanels();
     void fitScreen();
     void take(const SampleBatch& b);
+    void takeRuns(const SampleBatch& b);
+    void connectRuns();
+    QWidget* chartColumn();
+    void showCursorValues();
+    void showRuns();
+    [[nodiscard]] std::string nameOf(const Scenario& s) const;
     void post(const Scenario& s);
     void updateStatus();
     void markDirty();
@@ -96,7 +145,12 @@ class MainWindow : public QMainWindow {
     void persist();
 
     std::unique_ptr<SimulationThread> sim_;
-    RunHistory history_;
+    RunList runs_;
+    Scenario base_;
+    int editing_ = 0;  // the run whose settings the panel shows
+    double cursor_ = std::numeric_limits<double>::quiet_NaN();
+    std::vector<std::pair<int, Sample>> atCursor_;
+    QElapsedTimer tableClock_;  // the Runs table's figures change at ≤ 5 Hz: readable
     Scenario applied_;
     double simTime_ = 0.0;
     Sample current_;
@@ -117,6 +171,8 @@ class MainWindow : public QMainWindow {
     ArmView* arm_ = nullptr;
     ChartPanel* charts_ = nullptr;
     FuzzyView* fuzzy_ = nullptr;
+    RunsPanel* runsPanel_ = nullptr;
+    Timeline* timeline_ = nullptr;
     MainActions* actions_ = nullptr;
     QTimer frameTimer_;
     QLabel* timeLabel_ = nullptr;
