@@ -16,6 +16,8 @@ endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
+# Boost.Math, header-only: the beta quantiles of core/math/ClopperPearson.cpp
+find_package(Boost 1.74 REQUIRED CONFIG)
 # Double-precision Bullet: the pkg-config module carries both the
 # BT_USE_DOUBLE_PRECISION define and the *-float64 libraries, so they cannot
 # be mixed up (docs/model.md §2).

@@ -8,10 +8,11 @@ target_compile_options(slidingarm_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-f
 target_include_directories(slidingarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_core
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET)
+  PRIVATE PkgConfig::BULLET Boost::headers)
 
 # Each room lists its own sources.
 add_subdirectory(params)
+add_subdirectory(math)
 add_subdirectory(dynamics)
 add_subdirectory(fuzzy)
 add_subdirectory(control)

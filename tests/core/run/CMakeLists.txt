@@ -1,2 +1,3 @@
 # tests of core/run
 slidingarm_add_test(test_pacer SOURCES test_pacer.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_spec SOURCES test_spec.cpp LIBS slidingarm::core LABELS core)

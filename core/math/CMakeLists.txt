@@ -1,0 +1,1 @@
+target_sources(slidingarm_core PRIVATE ClopperPearson.cpp)
