@@ -11,6 +11,7 @@ add_library(slidingarm_cli STATIC
   cli/SweepCommand.cpp
   cli/SweepMerge.cpp
   cli/SweepPlanOptions.cpp
+  cli/SweepReport.cpp
   # `slidingarm bench` (app/bench/, docs/performance.md)
   cli/BenchCommand.cpp
   bench/Benchmarks.cpp

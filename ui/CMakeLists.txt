@@ -19,6 +19,7 @@ target_sources(slidingarm_ui PRIVATE
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
+  HeatMapView.cpp HeatMapView.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
@@ -36,6 +37,8 @@ target_sources(slidingarm_ui PRIVATE
   ScreenFit.cpp ScreenFit.h
   SectionBox.cpp SectionBox.h
   SliderScale.cpp SliderScale.h
+  SpecFractionView.cpp SpecFractionView.h
+  SweepFigures.cpp SweepFigures.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

@@ -11,7 +11,8 @@ namespace sa::cli {
 
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
     bool plots = false;
-    if (argc > 1 && std::strcmp(argv[1], "run") == 0)
+    // `run --plots` and `sweep --plots` draw with Qt Charts and QPainter.
+    if (argc > 1 && (std::strcmp(argv[1], "run") == 0 || std::strcmp(argv[1], "sweep") == 0))
         for (int i = 2; i < argc; ++i)
             plots = plots || std::strcmp(argv[i], "--plots") == 0 ||
                     std::strncmp(argv[i], "--plots=", 8) == 0;

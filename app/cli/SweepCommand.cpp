@@ -19,6 +19,7 @@
 #include "cli/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "cli/SweepPlanOptions.h"
+#include "cli/SweepReport.h"
 #include "io/JsonWriter.h"
 #include "io/ScenarioJson.h"
 #include "io/StagedFiles.h"
@@ -177,17 +178,56 @@ int sweepCommand(const QStringList& args) {
     p.addOption({QStringLiteral("merge"),
                  QStringLiteral("Joins the sweep.csv of shard folders (the positional "
                                 "arguments) into DIR/sweep.csv, in run order.")});
+    p.addOption({QStringLiteral("spec"),
+                 QStringLiteral("Counts, per controller, the runs that meet every bound on both "
+                                "joints (rms, maxErrorAfter, settlingTime, torqueEnergy, "
+                                "chattering, maxTorque; <= or >=) and writes the fraction with "
+                                "its 95 % Clopper-Pearson interval to DIR/spec.csv and spec.md."),
+                 QStringLiteral("'rms<=0.02,chattering<=50'")});
+    p.addOption({QStringLiteral("plots"),
+                 QStringLiteral("Also draws the figures as PNG and SVG into PLOTS: per metric a "
+                                "heat map of every controller (2-D grid) or curves (1-D grid), "
+                                "and with --spec the fraction meeting it."),
+                 QStringLiteral("PLOTS")});
+    p.addOption({QStringLiteral("report"),
+                 QStringLiteral("Runs nothing: applies --spec and --plots to the finished sweep "
+                                "in DIR."),
+                 QStringLiteral("DIR")});
     addSweepPlanOptions(p);
     addScenarioOptions(p, false);
     if (const auto code =
             parseOrExit(p, args, "sweep", {QStringLiteral("vary"), QStringLiteral("spread")}))
         return *code;
-    if (p.isSet(QStringLiteral("merge"))) return sweepMerge(p);
+    std::optional<Spec> spec;
+    if (p.isSet(QStringLiteral("spec"))) {
+        spec.emplace();
+        const QString text = p.value(QStringLiteral("spec"));
+        if (const auto why = parseSpec(text.toStdString(), *spec)) {
+            printError(QStringLiteral("command line: ") +
+                       optionError("--spec", text, QString::fromStdString(*why)));
+            return kExitBadInput;
+        }
+    }
+    const QString plots = p.value(QStringLiteral("plots"));
+    const bool report = spec || !plots.isEmpty();
+    if (p.isSet(QStringLiteral("report"))) {
+        if (!p.positionalArguments().isEmpty() || p.isSet(QStringLiteral("merge")) || !report) {
+            printError(QStringLiteral("sweep --report DIR: takes --spec and/or --plots, and no "
+                                      "SCENARIO or --merge"));
+            return kExitBadInput;
+        }
+        return sweepReport(p.value(QStringLiteral("report")), spec, plots);
+    }
+    if (p.isSet(QStringLiteral("merge"))) {
+        const int code = sweepMerge(p);
+        return code != kExitOk || !report ? code
+                                          : sweepReport(p.value(QStringLiteral("out")), spec, plots);
+    }
     if (p.positionalArguments().size() != 1) {
         printError(QStringLiteral("sweep: expects one SCENARIO (see slidingarm sweep --help)"));
         return kExitBadInput;
     }
-    const QString spec = p.positionalArguments().front();
+    const QString source = p.positionalArguments().front();
 
     SweepPlan plan;
     if (!readControllers(p, plan.controllers)) return kExitBadInput;
@@ -204,7 +244,7 @@ int sweepCommand(const QStringList& args) {
         jobs = j;
     }
     try {
-        plan.base = loadWithOverrides(spec, p).scenario;
+        plan.base = loadWithOverrides(source, p).scenario;
     } catch (const io::ScenarioError& e) {
         printError(QString::fromStdString(e.what()));
         return kExitBadInput;
@@ -224,10 +264,10 @@ int sweepCommand(const QStringList& args) {
         printError(QStringLiteral("command line: --resume DIR writes to DIR; drop --out"));
         return kExitBadInput;
     }
-    const QString dir = resume ? p.value(QStringLiteral("resume")) : outputDirectory(p, spec);
+    const QString dir = resume ? p.value(QStringLiteral("resume")) : outputDirectory(p, source);
 
     installInterruptHandlers();
-    std::printf("slidingarm sweep %s: %zu points x %zu controllers = %zu runs", qPrintable(spec),
+    std::printf("slidingarm sweep %s: %zu points x %zu controllers = %zu runs", qPrintable(source),
                 plan.pointCount(), plan.controllers.size(), plan.runCount());
     if (p.isSet(QStringLiteral("shard")))
         std::printf(" (shard %s: runs %zu to %zu)", qPrintable(p.value(QStringLiteral("shard"))),
@@ -256,7 +296,7 @@ int sweepCommand(const QStringList& args) {
         }
         const QJsonObject kept = QJsonDocument::fromJson(metaKept).object();
         const QJsonObject now =
-            QJsonDocument::fromJson(sweepJson(plan, spec, *range, 0, 0, tally)).object();
+            QJsonDocument::fromJson(sweepJson(plan, source, *range, 0, 0, tally)).object();
         if (!rowsKept.startsWith(QByteArray::fromStdString(header)) || !samePlan(kept, now) ||
             kept.value("firstRun") != now.value("firstRun") ||
             kept.value("endRun") != now.value("endRun")) {
@@ -309,7 +349,7 @@ int sweepCommand(const QStringList& args) {
         csv.discard();
         printError(QStringLiteral("%1: interrupted by %2 after %3 of %4 runs; nothing written "
                                   "(--keep-partial keeps what was done)")
-                       .arg(spec, QString::fromUtf8(signalName(signal)))
+                       .arg(source, QString::fromUtf8(signalName(signal)))
                        .arg(done)
                        .arg(range->end - range->begin));
         return interruptedExitCode(signal);
@@ -318,7 +358,7 @@ int sweepCommand(const QStringList& args) {
     io::StagedFiles files;  // the .csv and the .json replace the old pair together
     if (!csv.stageAs(files, QDir(dir).filePath(stem + ".csv"), &error) ||
         !files.stage(QDir(dir).filePath(stem + ".json"),
-                     sweepJson(plan, spec, *range, done, wall, tally), &error) ||
+                     sweepJson(plan, source, *range, done, wall, tally), &error) ||
         !files.commit(&error)) {
         printError(error);
         return kExitFailure;
@@ -335,10 +375,10 @@ int sweepCommand(const QStringList& args) {
                 qPrintable(QDir(dir).filePath(stem)), qPrintable(QDir(dir).filePath(stem)));
     if (signal != 0) {
         printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.json")
-                       .arg(spec, QString::fromUtf8(signalName(signal)), stem));
+                       .arg(source, QString::fromUtf8(signalName(signal)), stem));
         return interruptedExitCode(signal);
     }
-    return kExitOk;
+    return report ? sweepReport(dir, spec, plots) : kExitOk;
 }
 
 }  // namespace sa::cli

@@ -5,6 +5,7 @@
 #include <QJsonArray>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 
@@ -221,6 +222,73 @@ class TestSweep : public QObject {
         QVERIFY2(other.err.contains("had another plan"), qPrintable(other.err));
     }
 
+    // The fraction meeting a spec, counted again here from sweep.csv, and its interval
+    // at the two ends where Clopper-Pearson has a closed form: (α/2)^(1/n).
+    void specCountsRunsMeetingIt() {
+        QTemporaryDir dir;
+        const QStringList plan{"sweep", ":paper-sine", "--controllers", "smc,ctc", "--duration",
+                               "0.3", "--plant", "analytic", "--quiet", "--monte-carlo", "40",
+                               "--seed", "3", "--spread", "uncertainty.percent=±20"};
+        QCOMPARE(slidingarm(plan + QStringList{"--out", dir.filePath("all"), "--spec",
+                                                "rms<=1e9,maxTorque>=0"})
+                     .code,
+                 0);
+        const Table all = readTable(dir.filePath("all/spec.csv"));
+        QCOMPARE(all.rows.size(), std::size_t(2));
+        const double lower = std::pow(0.025, 1.0 / 40);  // 0.91189...
+        for (std::size_t i = 0; i < 2; ++i) {
+            QCOMPARE(all.cell(i, "runs"), QString("40"));
+            QCOMPARE(all.cell(i, "met"), QString("40"));
+            QVERIFY(std::abs(all.cell(i, "lower95").toDouble() - lower) < 1e-12);
+            QCOMPARE(all.cell(i, "upper95").toDouble(), 1.0);
+        }
+        // A bound between the runs' own figures: the count equals a count made here.
+        const Table runs = readTable(dir.filePath("all/sweep.csv"));
+        std::vector<double> rms;
+        for (std::size_t i = 0; i < runs.rows.size(); ++i)
+            if (runs.cell(i, "controller") == "smc") rms.push_back(runs.cell(i, "rmsError").toDouble());
+        std::vector<double> sorted = rms;
+        std::sort(sorted.begin(), sorted.end());
+        const double bound = sorted[sorted.size() / 2];
+        int met = 0;
+        for (std::size_t r = 0; r + 1 < rms.size(); r += 2) met += rms[r] <= bound && rms[r + 1] <= bound;
+        QVERIFY(met > 0 && met < 40);
+        const Result r = slidingarm({"sweep", "--report", dir.filePath("all"), "--spec",
+                                     "rms<=" + QString::number(bound, 'g', 17)});
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.out.contains("| smc | 40 | " + QString::number(met) + " |"), qPrintable(r.out));
+        const Table some = readTable(dir.filePath("all/spec.csv"));
+        QCOMPARE(some.cell(0, "controller"), QString("smc"));
+        QCOMPARE(some.cell(0, "met"), QString::number(met));
+        // None met: the upper end is 1 - (α/2)^(1/n).
+        QCOMPARE(slidingarm({"sweep", "--report", dir.filePath("all"), "--spec", "rms<=0"}).code, 0);
+        const Table none = readTable(dir.filePath("all/spec.csv"));
+        QCOMPARE(none.cell(0, "met"), QString("0"));
+        QCOMPARE(none.cell(0, "lower95").toDouble(), 0.0);
+        QVERIFY(std::abs(none.cell(0, "upper95").toDouble() - (1 - lower)) < 1e-12);
+    }
+    // --plots draws what the grid allows, as PNG and SVG.
+    void plotsFollowTheGrid() {
+        QTemporaryDir dir;
+        const QStringList base{"sweep", ":paper-sine", "--controllers", "smc,nftsmc", "--duration",
+                               "0.2", "--plant", "analytic", "--quiet"};
+        QCOMPARE(slidingarm(base + kGrid + QStringList{"--out", dir.filePath("map"), "--plots",
+                                                        dir.filePath("map/fig")})
+                     .code,
+                 0);
+        for (const char* m : {"rmsError", "chattering", "maxTorque"})
+            for (const char* ext : {".png", ".svg"})
+                QVERIFY2(QFile::exists(dir.filePath(QString("map/fig/heatmap-") + m + ext)), m);
+        QVERIFY(!QFile::exists(dir.filePath("map/fig/curve-rmsError.png")));
+        QCOMPARE(slidingarm(base + QStringList{"--vary", "uncertainty.percent=-10:10:5", "--out",
+                                                dir.filePath("line"), "--plots",
+                                                dir.filePath("line/fig")})
+                     .code,
+                 0);
+        QVERIFY(QFile::exists(dir.filePath("line/fig/curve-rmsError.png")));
+        QVERIFY(!QFile::exists(dir.filePath("line/fig/heatmap-rmsError.png")));
+    }
+
     void badPlansExitWith2_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("named");
@@ -244,6 +312,11 @@ class TestSweep : public QObject {
             << "reaches -60, outside the field's range";
         QTest::newRow("bad shard") << QStringList{"--vary", "arm.m1=1:2:2", "--shard", "3/2"}
                                    << "--shard = 3/2: must be K/N";
+        QTest::newRow("unknown spec metric")
+            << QStringList{"--vary", "arm.m1=1:2:2", "--spec", "rsm<=0.1"}
+            << "--spec = rsm<=0.1: bound 'rsm<=0.1': unknown metric 'rsm'";
+        QTest::newRow("spec without operator")
+            << QStringList{"--vary", "arm.m1=1:2:2", "--spec", "rms=0.1"} << "has no <= or >=";
         QTest::newRow("unknown controller")
             << QStringList{"--vary", "arm.m1=1:2:2", "--controllers", "pid"}
             << "unknown controller pid";
