@@ -31,6 +31,7 @@ target_sources(slidingarm_ui PRIVATE
   Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h
+  RobustnessMap.cpp RobustnessMap.h
   RunHistory.cpp RunHistory.h
   SavedSettings.cpp SavedSettings.h
   SampleBatch.h

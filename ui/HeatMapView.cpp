@@ -1,6 +1,7 @@
 #include "HeatMapView.h"
 
 #include <QHelpEvent>
+#include <QMouseEvent>
 #include <QPainter>
 #include <QToolTip>
 
@@ -130,6 +131,11 @@ bool HeatMapView::event(QEvent* e) {
         return true;
     }
     return QWidget::event(e);
+}
+
+void HeatMapView::mousePressEvent(QMouseEvent* e) {
+    if (const auto cell = cellAt(e->position().toPoint()); cell && onClick) onClick(*cell);
+    QWidget::mousePressEvent(e);
 }
 
 void HeatMapView::paintEvent(QPaintEvent*) {

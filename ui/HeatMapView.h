@@ -8,6 +8,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -49,10 +50,13 @@ class HeatMapView : public QWidget {
     [[nodiscard]] std::optional<std::size_t> cellAt(QPoint p) const;
     /// The text a hover shows for a cell: both varied values and the value or status.
     [[nodiscard]] QString cellText(std::size_t cell) const;
+    /// Called with the cell a click lands on.
+    std::function<void(std::size_t cell)> onClick;
 
   protected:
     void paintEvent(QPaintEvent*) override;
     bool event(QEvent* e) override;  // tooltips
+    void mousePressEvent(QMouseEvent* e) override;
 
   private:
     [[nodiscard]] QRectF gridRect() const;

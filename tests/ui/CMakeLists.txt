@@ -31,3 +31,5 @@ slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_sweep_figures SOURCES test_sweep_figures.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
+slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
