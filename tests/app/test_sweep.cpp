@@ -267,6 +267,29 @@ class TestSweep : public QObject {
         QCOMPARE(none.cell(0, "lower95").toDouble(), 0.0);
         QVERIFY(std::abs(none.cell(0, "upper95").toDouble() - (1 - lower)) < 1e-12);
     }
+    // --report reads sweep.csv back and names the line it cannot read.
+    void reportRefusesAMalformedSweep() {
+        QTemporaryDir dir;
+        QCOMPARE(slidingarm({"sweep", ":paper-sine", "--controllers", "smc", "--duration", "0.1",
+                             "--plant", "analytic", "--quiet", "--vary",
+                             "uncertainty.percent=0:10:2", "--out", dir.path()})
+                     .code,
+                 0);
+        QByteArray csv = readAll(dir.filePath("sweep.csv"));
+        QVERIFY(csv.contains(",smc,2,finished,"));
+        csv.replace(",smc,2,finished,", ",smc,3,finished,");  // the second row: line 3
+        QFile f(dir.filePath("sweep.csv"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(csv);
+        f.close();
+        const Result r = slidingarm({"sweep", "--report", dir.path(), "--spec", "rms<=1"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("sweep.csv: line 3: a joint that is not 1 or 2"), qPrintable(r.err));
+        QVERIFY(!QFile::exists(dir.filePath("spec.csv")));
+        const Result none = slidingarm({"sweep", "--report", dir.path()});
+        QCOMPARE(none.code, 2);
+        QVERIFY2(none.err.contains("takes --spec and/or --plots"), qPrintable(none.err));
+    }
     // --plots draws what the grid allows, as PNG and SVG.
     void plotsFollowTheGrid() {
         QTemporaryDir dir;
