@@ -20,6 +20,7 @@ target_sources(slidingarm_ui PRIVATE
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
   HeatMapView.cpp HeatMapView.h
+  HelpPages.cpp HelpPages.h
   MainActions.cpp MainActions.h
   MainWindow.cpp MainWindow.h
   NiceTicks.cpp NiceTicks.h
@@ -47,3 +48,9 @@ qt_add_resources(slidingarm_ui "ui_icons"
   PREFIX "/icons"
   BASE "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps"
   FILES "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps/io.github.slidingarm.slidingarm.svg")
+
+# The user guide of Help > User guide: docs/window.md itself, so the two cannot differ.
+qt_add_resources(slidingarm_ui "ui_help"
+  PREFIX "/help"
+  BASE "${PROJECT_SOURCE_DIR}/docs"
+  FILES "${PROJECT_SOURCE_DIR}/docs/window.md")

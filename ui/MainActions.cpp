@@ -18,6 +18,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "Export.h"
+#include "HelpPages.h"
 #include "MainWindow.h"
 #include "Presentation.h"
 #include "io/ScenarioIo.h"
@@ -84,6 +85,11 @@ void MainActions::buildMenus() {
     reset_->setObjectName("reset");
 
     help_ = w_.menuBar()->addMenu(tr("&Help"));
+    help_->addAction(tr("&User guide"), QKeySequence::HelpContents, this,
+                     [this] { showUserGuide(w_); });
+    help_->addAction(tr("&Keyboard shortcuts"), QKeySequence(tr("Ctrl+/")), this,
+                     [this] { showShortcuts(w_); });
+    help_->addSeparator();
     help_->addAction(tr("&About slidingarm"), this, &MainActions::about);
     help_->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
 }

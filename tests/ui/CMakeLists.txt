@@ -33,3 +33,6 @@ slidingarm_add_test(test_ui_sweep_figures SOURCES test_sweep_figures.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
+slidingarm_add_test(test_ui_help_pages SOURCES test_help_pages.cpp
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
+target_compile_definitions(test_ui_help_pages PRIVATE SLIDINGARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
