@@ -19,6 +19,8 @@ target_sources(slidingarm_ui PRIVATE
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
+  HeatMapView.cpp HeatMapView.h
+  HelpPages.cpp HelpPages.h
   MainActions.cpp MainActions.h
   MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
@@ -31,6 +33,7 @@ target_sources(slidingarm_ui PRIVATE
   Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h
+  RobustnessMap.cpp RobustnessMap.h
   RunHistory.cpp RunHistory.h
   RunList.cpp RunList.h
   RunsPanel.cpp RunsPanel.h
@@ -40,6 +43,8 @@ target_sources(slidingarm_ui PRIVATE
   ScreenFit.cpp ScreenFit.h
   SectionBox.cpp SectionBox.h
   SliderScale.cpp SliderScale.h
+  SpecFractionView.cpp SpecFractionView.h
+  SweepFigures.cpp SweepFigures.h
   Timeline.cpp Timeline.h
   SimulationWorker.cpp SimulationWorker.h)
 
@@ -48,3 +53,9 @@ qt_add_resources(slidingarm_ui "ui_icons"
   PREFIX "/icons"
   BASE "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps"
   FILES "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps/io.github.slidingarm.slidingarm.svg")
+
+# The user guide of Help > User guide: docs/window.md itself, so the two cannot differ.
+qt_add_resources(slidingarm_ui "ui_help"
+  PREFIX "/help"
+  BASE "${PROJECT_SOURCE_DIR}/docs"
+  FILES "${PROJECT_SOURCE_DIR}/docs/window.md")
