@@ -24,6 +24,7 @@ target_sources(slidingarm_ui PRIVATE
   MainActions.cpp MainActions.h
   MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
+  MainRobustness.cpp
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
   ParamRow.cpp ParamRow.h

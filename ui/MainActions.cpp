@@ -84,6 +84,9 @@ void MainActions::buildMenus() {
     step_->setToolTip(tr("One control period (. or Ctrl+.)"));
     reset_ = sim->addAction(tr("&Reset"), QKeySequence(tr("Ctrl+R")), &w_, &MainWindow::reset);
     reset_->setObjectName("reset");
+    sim->addSeparator();
+    sim->addAction(tr("Ro&bustness map…"), QKeySequence(tr("Ctrl+M")), &w_,
+                   &MainWindow::showRobustnessMap);
 
     help_ = w_.menuBar()->addMenu(tr("&Help"));
     help_->addAction(tr("&User guide"), QKeySequence::HelpContents, this,

@@ -27,6 +27,7 @@ class ControlPanel;
 class FuzzyView;
 class MainActions;
 class Presentation;
+class RobustnessMap;
 class RunsPanel;
 class Timeline;
 
@@ -84,6 +85,12 @@ class MainWindow : public QMainWindow {
     // its next batch.
     /// Adds a run of the law on the selected run's settings; it catches up from t = 0.
     void addRun(ControllerKind kind);
+    /// Adds s as a run beside the others (a point of the Robustness map), named name.
+    void addScenarioRun(const Scenario& s, const QString& name);
+    /// Opens the Robustness map (a floating dock): a sweep of the selected run's
+    /// scenario, or a sweep folder, as heat maps; a clicked cell becomes a run.
+    void showRobustnessMap();
+    [[nodiscard]] RobustnessMap* robustnessMap() const { return robustness_; }
     /// Replaces the runs by one per law, on the selected run's settings (Table I live).
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
@@ -146,6 +153,7 @@ class MainWindow : public QMainWindow {
 
     std::unique_ptr<SimulationThread> sim_;
     RunList runs_;
+    RobustnessMap* robustness_ = nullptr;  ///< made on first use, in its own dock
     Scenario base_;
     int editing_ = 0;  // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();

@@ -3,7 +3,10 @@
 #include <QBuffer>
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileDialog>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -11,6 +14,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QVBoxLayout>
 
 #include <thread>
@@ -22,6 +26,7 @@
 namespace sa::ui {
 
 namespace {
+QString r0Name(const std::vector<SweepAxis>& g) { return QString::fromStdString(g[0].field.path); }
 // A sweep in the window is a small one; larger ones belong to `slidingarm sweep`.
 constexpr std::size_t kMaxWindowRuns = 20'000;
 constexpr std::size_t kJobChunk = 64;  // runs between two looks at the cancel flag
@@ -58,6 +63,7 @@ RobustnessMap::RobustnessMap(QWidget* parent)
     run->addWidget(progress_, 1);
     run->addWidget(cancel_);
     auto* layout = new QVBoxLayout(this);
+    layout->addWidget(buildSetup());
     layout->addLayout(pick);
     layout->addWidget(view_, 1);
     layout->addLayout(run);
@@ -76,6 +82,75 @@ RobustnessMap::RobustnessMap(QWidget* parent)
 }
 
 RobustnessMap::~RobustnessMap() = default;
+
+QWidget* RobustnessMap::buildSetup() {
+    auto* box = new QWidget;
+    auto* grid = new QGridLayout(box);
+    grid->setContentsMargins(0, 0, 0, 0);
+    const char* defaults[2] = {"uncertainty.percent", "disturbance.amplitude"};
+    const double from[2] = {-40, 0}, to[2] = {80, 4};
+    const int count[2] = {7, 5};
+    for (int i = 0; i < 2; ++i) {
+        AxisRow& r = axes_[std::size_t(i)];
+        r.field = new QComboBox;
+        for (const std::string& p : scenarioFieldPaths())
+            if (const auto f = findScenarioField(p); f && !f->flag)
+                r.field->addItem(QString::fromStdString(p));
+        r.field->setCurrentText(QString::fromUtf8(defaults[i]));
+        r.field->setObjectName(QStringLiteral("sweepField%1").arg(i + 1));
+        r.from = new QDoubleSpinBox;
+        r.to = new QDoubleSpinBox;
+        for (QDoubleSpinBox* b : {r.from, r.to}) {
+            b->setDecimals(4);
+            b->setRange(-1e6, 1e6);  // the field's own range is checked on Sweep
+        }
+        r.from->setValue(from[i]);
+        r.to->setValue(to[i]);
+        r.count = new QSpinBox;
+        r.count->setRange(2, 101);
+        r.count->setValue(count[i]);
+        grid->addWidget(new QLabel(i == 0 ? tr("x") : tr("y")), i, 0);
+        grid->addWidget(r.field, i, 1);
+        grid->addWidget(r.from, i, 2);
+        grid->addWidget(r.to, i, 3);
+        grid->addWidget(r.count, i, 4);
+    }
+    auto* sweep = new QPushButton(tr("Sweep this scenario"));
+    sweep->setObjectName(QStringLiteral("sweep"));
+    auto* open = new QPushButton(tr("Open sweep folder…"));
+    grid->addWidget(sweep, 0, 5);
+    grid->addWidget(open, 1, 5);
+    grid->setColumnStretch(1, 1);
+    connect(sweep, &QPushButton::clicked, this, [this] {
+        QString error;
+        const std::vector<SweepAxis> g = requestedGrid(&error);
+        if (g.empty() || !currentScenario || !startSweep(currentScenario(), g, &error))
+            status_->setText(error.isEmpty() ? tr("No scenario to sweep") : error);
+    });
+    connect(open, &QPushButton::clicked, this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(this, tr("Open a sweep folder"));
+        QString error;
+        if (!dir.isEmpty() && !openDirectory(dir, &error)) status_->setText(error);
+    });
+    return box;
+}
+
+std::vector<SweepAxis> RobustnessMap::requestedGrid(QString* error) const {
+    std::vector<SweepAxis> grid;
+    for (const AxisRow& r : axes_) {
+        const std::optional<ScenarioField> f = findScenarioField(r.field->currentText().toStdString());
+        if (!f) {
+            *error = tr("unknown field %1").arg(r.field->currentText());
+            return {};
+        }
+        grid.push_back({*f, r.from->value(), r.to->value(), std::size_t(r.count->value())});
+    }
+    if (grid[0].field.path == grid[1].field.path) {
+        *error = tr("x and y vary the same field %1").arg(r0Name(grid));
+        return {};
+    }
+    return grid;
+}
 
 bool RobustnessMap::openDirectory(const QString& dir, QString* error) {
     QFile json(QDir(dir).filePath(QStringLiteral("sweep.json")));

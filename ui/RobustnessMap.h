@@ -9,7 +9,9 @@
 #include <QTimer>
 #include <QWidget>
 
+#include <array>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -18,7 +20,9 @@
 #include "run/Sweep.h"
 
 class QComboBox;
+class QDoubleSpinBox;
 class QLabel;
+class QSpinBox;
 class QProgressBar;
 class QPushButton;
 
@@ -52,6 +56,10 @@ class RobustnessMap : public QWidget {
     /// A run's name for a cell: "smc @ uncertainty.percent = 20, disturbance.amplitude = 2".
     [[nodiscard]] QString nameOfCell(std::size_t cell) const;
     void setSelection(ControllerKind k, std::size_t metric);
+    /// The scenario the Sweep button sweeps (the window's selected run).
+    std::function<Scenario()> currentScenario;
+    /// The grid the Sweep button asks for, as set in its two axis rows.
+    [[nodiscard]] std::vector<SweepAxis> requestedGrid(QString* error) const;
 
   signals:
     /// A clicked cell of the map shown: scenarioOfCell and nameOfCell say what it holds.
@@ -63,6 +71,14 @@ class RobustnessMap : public QWidget {
     void redraw();
     void pollSweep();
 
+    struct AxisRow {
+        QComboBox* field;
+        QDoubleSpinBox* from;
+        QDoubleSpinBox* to;
+        QSpinBox* count;
+    };
+    QWidget* buildSetup();
+    std::array<AxisRow, 2> axes_{};
     QComboBox* controller_;
     QComboBox* metric_;
     HeatMapView* view_;
