@@ -20,6 +20,8 @@ find_package(PkgConfig REQUIRED)
 # BT_USE_DOUBLE_PRECISION define and the *-float64 libraries, so they cannot
 # be mixed up (docs/model.md §2).
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# The tuner's optimiser (core/tune): NLopt's CMake package, NLopt::nlopt.
+find_package(NLopt 2.7 REQUIRED CONFIG)
 
 add_subdirectory(core)
 

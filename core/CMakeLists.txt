@@ -1,4 +1,4 @@
-# The physics and control core: Eigen and Bullet only, no Qt.
+# The physics and control core: Eigen, Bullet and NLopt (the tuner) only, no Qt.
 add_library(slidingarm_core STATIC)
 add_library(slidingarm::core ALIAS slidingarm_core)
 slidingarm_target_settings(slidingarm_core)
@@ -8,7 +8,7 @@ target_compile_options(slidingarm_core PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-f
 target_include_directories(slidingarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_core
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::BULLET)
+  PRIVATE PkgConfig::BULLET NLopt::nlopt)
 
 # Each room lists its own sources.
 add_subdirectory(params)
@@ -17,3 +17,4 @@ add_subdirectory(fuzzy)
 add_subdirectory(control)
 add_subdirectory(sim)
 add_subdirectory(run)
+add_subdirectory(tune)

@@ -52,6 +52,13 @@ struct ControllerEntry {
     /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
     /// the slots after the last one stay empty.
     std::array<std::string_view, 4> sections{};
+    /// The gains `slidingarm tune` searches, as "section.name" scenario paths: the law's
+    /// own surface and law gains, and of the shared reaching law (eq. 18) k₀₁, k₀₂ and the
+    /// boundary layer φ where the law reads them. The bound a₀ + a₁‖q‖ + a₂‖q̇‖² of eq. (8)
+    /// is a statement about the plant, not a gain, and caps and projection bounds
+    /// (tsmc.maxSingular, fsmc's fMax, gMin, gMax, g0, kMax) are safeguards: neither is
+    /// tuned. The slots after the last one stay empty.
+    std::array<std::string_view, 8> tunable{};
     Factory make = nullptr;
 
     /// The names in `sections`, without the empty slots.
@@ -59,6 +66,12 @@ struct ControllerEntry {
         std::size_t n = 0;
         while (n < sections.size() && !sections[n].empty()) ++n;
         return {sections.data(), n};
+    }
+    /// The paths in `tunable`, without the empty slots.
+    [[nodiscard]] constexpr std::span<const std::string_view> tunableGains() const {
+        std::size_t n = 0;
+        while (n < tunable.size() && !tunable[n].empty()) ++n;
+        return {tunable.data(), n};
     }
     /// True when the law reads the gain section `section`.
     [[nodiscard]] constexpr bool reads(std::string_view section) const {

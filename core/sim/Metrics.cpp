@@ -18,6 +18,8 @@ void Metrics::add(const Sample& s, double dt) {
         const double e = std::abs(s.e[j]);
         const double tau = s.tau[j];
         sumE2_[j] += e * e;
+        sumAbsE_[j] += e * dt;
+        sumTAbsE_[j] += s.t * e * dt;
         if (s.t >= window_) {
             maxAfter_[j] = std::max(maxAfter_[j], e);
             windowReached_ = true;
@@ -42,6 +44,8 @@ std::array<JointMetrics, 2> Metrics::joints() const {
         out[j].torqueEnergy = energy_[j];
         out[j].chattering = duration_ > 0.0 ? tv_[j] / duration_ : 0.0;
         out[j].maxTorque = maxTau_[j];
+        out[j].iae = sumAbsE_[j];
+        out[j].itae = sumTAbsE_[j];
     }
     return out;
 }

@@ -21,6 +21,8 @@ struct JointMetrics {
     double torqueEnergy = 0.0;  ///< N²m²s, ∫ τ² dt
     double chattering = 0.0;    ///< N·m/s, total variation of τ per second
     double maxTorque = 0.0;     ///< N·m, max |τ|
+    double iae = 0.0;           ///< rad·s, ∫ |e| dt (rectangle rule over the control steps)
+    double itae = 0.0;          ///< rad·s², ∫ t |e| dt (the same rule, t of each sample)
 };
 
 /// Accumulates JointMetrics over a run.
@@ -41,8 +43,8 @@ class Metrics {
     long n_ = 0;
     bool windowReached_ = false;  ///< a sample had t ≥ window_
     double duration_ = 0.0;
-    std::array<double, 2> sumE2_{}, maxAfter_{}, lastOut_{}, energy_{}, tv_{}, maxTau_{},
-        prevTau_{};
+    std::array<double, 2> sumE2_{}, sumAbsE_{}, sumTAbsE_{}, maxAfter_{}, lastOut_{}, energy_{},
+        tv_{}, maxTau_{}, prevTau_{};
     bool havePrev_ = false;
 };
 

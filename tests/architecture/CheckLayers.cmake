@@ -3,7 +3,8 @@
 #   cmake -DSOURCE_DIR=<repo> -P CheckLayers.cmake
 # Each folder's rank, from the ground up; folders of one rank may not include each other.
 foreach(entry "core/params=0" "core/math=0" "core/dynamics=1" "core/fuzzy=2" "core/control=3"
-              "core/sim=4" "core/run=5" "io=6" "ui=7" "app/bench=8" "app/cli=9" "app=10")
+              "core/sim=4" "core/run=5" "core/tune=6" "io=7" "ui=8" "app/bench=9"
+              "app/cli=10" "app=11")
   string(REPLACE "=" ";" pair "${entry}")
   list(GET pair 0 folder)
   list(GET pair 1 r)
@@ -12,7 +13,7 @@ endforeach()
 
 function(folder_of path out)  # the layer folder of a repository-relative path
   foreach(f core/params core/math core/dynamics core/fuzzy core/control core/sim core/run
-            app/bench app/cli io ui app)
+            core/tune app/bench app/cli io ui app)
     string(LENGTH "${f}/" n)
     string(SUBSTRING "${path}" 0 ${n} head)
     if(head STREQUAL "${f}/")

@@ -103,6 +103,32 @@ class TestMetrics : public QObject {
         SA_COMPARE_NEAR(m.joints()[0].maxErrorAfter.value(), std::exp(-5.0), 1e-15);
     }
 
+    void iaeAndItaeHandComputed() {
+        // The same four samples as handComputed, dt = 0.5 s: |e1| = 1, 2, 2, 0.25 at
+        // t = 0, 0.5, 1, 1.5. IAE = Σ|e| dt, ITAE = Σ t|e| dt.
+        sa::Metrics m(1.0, 0.5);
+        m.add(sample(0.0, 1.0, 0.0, 0.5), 0.5);
+        m.add(sample(0.5, -2.0, 0.0, -0.5), 0.5);
+        m.add(sample(1.0, 2.0, 0.0, 0.5), 0.5);
+        m.add(sample(1.5, 0.25, 0.0, -0.5), 0.5);
+        const auto j = m.joints();
+        SA_COMPARE_NEAR(j[0].iae, (1.0 + 2.0 + 2.0 + 0.25) * 0.5, 1e-15);
+        SA_COMPARE_NEAR(j[0].itae, (0.0 * 1.0 + 0.5 * 2.0 + 1.0 * 2.0 + 1.5 * 0.25) * 0.5, 1e-15);
+        SA_COMPARE_NEAR(j[1].iae, 4 * 0.5 * 0.5, 1e-15);
+        SA_COMPARE_NEAR(j[1].itae, (0.0 + 0.5 + 1.0 + 1.5) * 0.5 * 0.5, 1e-15);
+    }
+
+    void iaeAndItaeOfADecay() {
+        // e = exp(−t) over 10 s at 1 kHz: ∫|e| = 1 − e^−10, ∫t|e| = 1 − 11 e^−10; the
+        // left rectangle rule overshoots a decreasing integrand by about dt/2 × e(0).
+        sa::Metrics m;
+        const double dt = 1e-3;
+        for (int k = 0; k < 10000; ++k) m.add(sample(k * dt, -std::exp(-k * dt), 0.0), dt);
+        const auto j = m.joints();
+        SA_COMPARE_NEAR(j[0].iae, 1.0 - std::exp(-10.0) + dt / 2, 1e-6);
+        SA_COMPARE_NEAR(j[0].itae, 1.0 - 11.0 * std::exp(-10.0), 1e-6);
+    }
+
     void emptyAndReset() {
         sa::Metrics m(2.0, 0.1);
         QCOMPARE(m.joints()[0].rmsError, 0.0);

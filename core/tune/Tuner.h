@@ -1,0 +1,49 @@
+#pragma once
+/// @file Tuner.h
+/// The tuning of one law's gains: a global search, then a local one, both by NLopt,
+/// under the budgets as inequality constraints (docs/cli.md, `slidingarm tune`).
+
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "tune/PointEvaluation.h"
+
+namespace sa {
+
+/// What a tuning found.
+struct TuneResult {
+    ControllerKind controller{};
+    std::vector<TunedGain> box;
+    /// Every point evaluated, in order; the first is the scenario's own gains.
+    std::vector<PointEvaluation> evaluations;
+    /// The best of them (better()): feasible when any point met the budgets, else
+    /// the closest point that ran; nullopt when no point ran at all.
+    std::optional<PointEvaluation> best;
+    int interruptedBy = 0;  ///< the signal that stopped the search early, or 0
+    /// True when the best point meets every budget.
+    [[nodiscard]] bool budgetMet(std::span<const Budget> budgets) const {
+        return best && best->feasible(budgets);
+    }
+};
+
+/// Called after every evaluation with it and the best point so far.
+using TuneProgress = std::function<void(const PointEvaluation& last, const PointEvaluation& best)>;
+
+/// Tunes law k on the training scenarios (validated, each carrying the law's hand-tuned
+/// gains, which are the first point evaluated).
+///
+/// The search runs in the unit cube of searchBox(k): NLopt's GN_ISRES (a constrained
+/// evolution strategy seeded with settings.seed) for 70 % of settings.evaluations, then
+/// LN_COBYLA from the best point for the rest (it may stop earlier once its trust
+/// region shrinks below 10⁻⁶). Each budget b is the constraint value/limit − 1 ≤ 0, and
+/// one more constraint is violated by a point that was refused or diverged; the
+/// searches see log(objective). NLopt asks for one point at a time; the point's
+/// training scenarios run on settings.jobs threads, so the result depends on the seed
+/// alone, not on the number of threads. A signal (run/Interrupt.h) stops the search
+/// and keeps what was evaluated.
+[[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
+                              const TuneSettings& settings, const TuneProgress& progress = {});
+
+}  // namespace sa
