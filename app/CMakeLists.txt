@@ -11,6 +11,9 @@ add_library(slidingarm_cli STATIC
   cli/SweepCommand.cpp
   cli/SweepMerge.cpp
   cli/SweepPlanOptions.cpp
+  cli/TuneCommand.cpp
+  cli/TuneFiles.cpp
+  cli/TuneReport.cpp
   # `slidingarm bench` (app/bench/, docs/performance.md)
   cli/BenchCommand.cpp
   bench/Benchmarks.cpp

@@ -55,7 +55,9 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
                                {"settlingTime", "s"},
                                {"torqueEnergy", "N^2 m^2 s"},
                                {"chattering", "N m/s"},
-                               {"maxTorque", "N m"}}) {
+                               {"maxTorque", "N m"},
+                               {"iae", "rad s"},
+                               {"itae", "rad s^2"}}) {
         w.key(k);
         w.value(u);
     }
@@ -88,6 +90,10 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
         w.value(m.chattering);
         w.key("maxTorque");
         w.value(m.maxTorque);
+        w.key("iae");
+        w.value(m.iae);
+        w.key("itae");
+        w.value(m.itae);
         w.endObject();
     }
     w.endArray();

@@ -32,15 +32,18 @@ class Search {
 
     TuneResult run() {
         const std::size_t n = result_.box.size();
-        std::vector<double> start(n);
-        for (std::size_t i = 0; i < n; ++i)
-            start[i] = result_.box[i].unitOf(result_.box[i].field.get(training_.front()));
+        std::vector<double> start(n), hand(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const TunedGain& g = result_.box[i];
+            hand[i] = std::clamp(g.field.get(training_.front()), g.lo, g.hi);
+            start[i] = g.unitOf(hand[i]);
+        }
         const auto global = static_cast<std::size_t>(
             std::ceil(kGlobalShare * static_cast<double>(settings_.evaluations)));
         nlopt::srand(settings_.seed);
         limit_ = std::min(global, settings_.evaluations);
         try {
-            (void)at(start);  // the hand-tuned point first, whatever ISRES draws
+            (void)at(start, &hand);  // the hand-tuned point first, whatever ISRES draws
         } catch (const nlopt::forced_stop&) {
             return std::move(result_);  // interrupted before the first point
         }
@@ -85,8 +88,10 @@ class Search {
         }
     }
 
-    /// The figures of the point x (unit cube), evaluating it when NLopt moved on.
-    const PointEvaluation& at(const std::vector<double>& x) {
+    /// The figures of the point x (unit cube), evaluating it when NLopt moved on; at
+    /// `exact` gains when given (x is then their image in the cube).
+    const PointEvaluation& at(const std::vector<double>& x,
+                              const std::vector<double>* exact = nullptr) {
         if (current_ && x == currentX_) return *current_;
         if (used() >= limit_) throw nlopt::forced_stop();
         if (const int sig = interruptSignal()) {
@@ -95,6 +100,7 @@ class Search {
         }
         std::vector<double> gains(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) gains[i] = result_.box[i].at(x[i]);
+        if (exact) gains = *exact;
         std::optional<PointEvaluation> e = evaluatePoint(training_, result_.box, gains, settings_);
         if (!e) {
             result_.interruptedBy = interruptSignal();

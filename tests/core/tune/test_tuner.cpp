@@ -215,8 +215,7 @@ class TestTuner : public QObject {
         // The first point is the scenario's own gains.
         const auto box = sa::searchBox(sa::ControllerKind::Nftsmc);
         for (std::size_t i = 0; i < box.size(); ++i)
-            SA_COMPARE_NEAR(a.evaluations[0].gains[i], box[i].field.get(training[0]),
-                            1e-12 * box[i].field.get(training[0]));
+            QCOMPARE(a.evaluations[0].gains[i], box[i].field.get(training[0]));
     }
 
     void anUnmetBudgetGivesTheClosestPoint() {
