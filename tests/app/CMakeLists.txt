@@ -18,3 +18,8 @@ target_compile_definitions(test_bench_cli PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:
 slidingarm_add_test(test_sweep SOURCES test_sweep.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
 add_dependencies(test_sweep slidingarm)
 target_compile_definitions(test_sweep PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+
+# `slidingarm tune`: the tuned file against `run`, seeds, exit codes, interruption.
+slidingarm_add_test(test_tune SOURCES test_tune.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_tune slidingarm)
+target_compile_definitions(test_tune PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
