@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -125,14 +126,18 @@ Scenario withGains(const Scenario& base, const TuneResult& r, const std::vector<
     return s;
 }
 
-SetFigures figuresOf(const std::vector<Scenario>& set, const Scenario& gains, ControllerKind k,
-                     const TuneSettings& st) {
+// The figures of law k with the gains of `gains` over a set; none when a signal cut the
+// runs short.
+std::optional<SetFigures> figuresOf(const std::vector<Scenario>& set, const Scenario& gains,
+                                    ControllerKind k, const TuneSettings& st) {
     std::vector<Scenario> runs = set;
     for (Scenario& s : runs) {
         s.control = gains.control;
         s.control.controller.kind = k;
     }
     const std::vector<RunResult> results = runAll(runs, st.jobs);
+    for (const RunResult& r : results)
+        if (r.interruptedBy != 0) return std::nullopt;
     return summarize(results, st.objective, st.aggregate);
 }
 
@@ -218,19 +223,18 @@ int tuneCommand(const QStringList& args) {
         if (interruptSignal() != 0) break;
         progress.start(k);
         TunedLaw law;
+        Scenario hand = run.base;
+        hand.control.controller.kind = k;
+        law.handTraining = figuresOf(training, hand, k, st);
+        law.handValidation = figuresOf(validation, hand, k, st);
         law.result =
             tune(k, training, st, [&](const PointEvaluation& last, const PointEvaluation& best) {
                 progress.update(last, best, st);
             });
         progress.end();
-        Scenario hand = run.base;
-        hand.control.controller.kind = k;
-        law.handTraining = figuresOf(training, hand, k, st);
-        law.handValidation = figuresOf(validation, hand, k, st);
         law.tuned =
             law.result.best ? withGains(run.base, law.result, law.result.best->gains) : hand;
-        if (law.result.best && interruptSignal() == 0)
-            law.tunedValidation = figuresOf(validation, law.tuned, k, st);
+        if (law.result.best) law.tunedValidation = figuresOf(validation, law.tuned, k, st);
         const TuneResult& r = law.result;
         std::printf("  %-10s %zu evaluations, ", std::string(toString(k)).c_str(),
                     r.evaluations.size());

@@ -142,8 +142,9 @@ QByteArray fairTableCsv(const std::vector<TunedLaw>& laws, const TuneRun& run) {
             out += '\n';
         };
         const auto meets = [&](const SetFigures& f) { return meetsBudgets(f, run.settings); };
-        row("hand", "training", &l.handTraining, run.base, meets(l.handTraining));
-        row("hand", "validation", &l.handValidation, run.base, meets(l.handValidation));
+        for (const auto& [set, f] :
+             {std::pair{"training", &l.handTraining}, std::pair{"validation", &l.handValidation}})
+            row("hand", set, *f ? &**f : nullptr, run.base, *f && meets(**f));
         if (!l.result.best) continue;
         row("tuned", "training", &l.result.best->figures, l.tuned,
             l.result.budgetMet(run.settings.budgets));

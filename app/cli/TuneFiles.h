@@ -18,7 +18,8 @@ namespace sa::cli {
 /// One law's tuning and the figures beside it.
 struct TunedLaw {
     TuneResult result;
-    SetFigures handTraining, handValidation;    ///< the scenario's own gains
+    /// The scenario's own gains; none when a signal cut their runs short.
+    std::optional<SetFigures> handTraining, handValidation;
     std::optional<SetFigures> tunedValidation;  ///< none when interrupted first
     Scenario tuned;                             ///< the base scenario with the best gains
 };

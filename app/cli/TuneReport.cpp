@@ -76,8 +76,9 @@ QByteArray fairTableMarkdown(const std::vector<TunedLaw>& laws, const TuneRun& r
         out += kHeader;
         for (const TunedLaw& l : laws) {
             const std::string name(toString(l.result.controller));
-            out +=
-                figuresRow(name + ", hand-tuned", training ? l.handTraining : l.handValidation, st);
+            const std::optional<SetFigures>& hand = training ? l.handTraining : l.handValidation;
+            out += hand ? figuresRow(name + ", hand-tuned", *hand, st)
+                        : "| " + name + ", hand-tuned | not run (interrupted) | | | | | | | |\n";
             if (!l.result.best) {
                 out += "| " + name + ", tuned | no point ran to its end | | | | | | | |\n";
             } else if (training) {
