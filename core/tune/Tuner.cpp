@@ -49,11 +49,15 @@ class Search {
         }
         optimize(nlopt::GN_ISRES, start);
         limit_ = settings_.evaluations;
-        if (result_.best && result_.interruptedBy == 0 && used() < limit_) {
+        // The local search again from the best point while it improves on it and
+        // evaluations remain: a fresh trust region after one has shrunk.
+        while (result_.best && result_.interruptedBy == 0 && used() < limit_) {
+            const std::size_t bestBefore = result_.best->index;
             std::vector<double> from(n);
             for (std::size_t i = 0; i < n; ++i)
                 from[i] = result_.box[i].unitOf(result_.best->gains[i]);
             optimize(nlopt::LN_COBYLA, from);
+            if (result_.best->index == bestBefore) break;
         }
         return std::move(result_);
     }

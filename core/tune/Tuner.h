@@ -36,13 +36,13 @@ using TuneProgress = std::function<void(const PointEvaluation& last, const Point
 ///
 /// The search runs in the unit cube of searchBox(k): NLopt's GN_ISRES (a constrained
 /// evolution strategy seeded with settings.seed) for 70 % of settings.evaluations, then
-/// LN_COBYLA from the best point for the rest (it may stop earlier once its trust
-/// region shrinks below 10⁻⁶). Each budget b is the constraint value/limit − 1 ≤ 0, and
-/// one more constraint is violated by a point that was refused or diverged; the
-/// searches see log(objective). NLopt asks for one point at a time; the point's
-/// training scenarios run on settings.jobs threads, so the result depends on the seed
-/// alone, not on the number of threads. A signal (run/Interrupt.h) stops the search
-/// and keeps what was evaluated.
+/// LN_COBYLA from the best point for the rest, restarted from the best point each time
+/// its trust region shrinks below 10⁻⁶ as long as the last pass improved on it (so a
+/// search may end before settings.evaluations). Each budget b is the constraint value/limit − 1 ≤
+/// 0, and one more constraint is violated by a point that was refused or diverged; the searches see
+/// log(objective). NLopt asks for one point at a time; the point's training scenarios run on
+/// settings.jobs threads, so the result depends on the seed alone, not on the number of threads. A
+/// signal (run/Interrupt.h) stops the search and keeps what was evaluated.
 [[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
                               const TuneSettings& settings, const TuneProgress& progress = {});
 
