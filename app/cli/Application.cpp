@@ -38,6 +38,7 @@ void printUsage(bool toStderr) {
         "  slidingarm run SCENARIO [options]   one run: trajectory.csv, metrics.json\n"
         "  slidingarm compare SCENARIO [opts]  every controller: a Table I-style table\n"
         "  slidingarm sweep SCENARIO --vary F=A:B:N  robustness maps over a grid or draws\n"
+        "  slidingarm tune SCENARIO --budget B every controller tuned alike: a fair table\n"
         "  slidingarm bench [options]          speed figures on this machine (bench.json)\n"
         "  slidingarm presets                  the shipped scenarios (:name)\n"
         "  slidingarm schema                   the JSON Schema of scenario files\n"
@@ -45,7 +46,8 @@ void printUsage(bool toStderr) {
         "\n"
         "SCENARIO is a JSON file or :preset, e.g. slidingarm run :paper-sine.\n"
         "slidingarm COMMAND --help describes each command.\n"
-        "Exit codes: 0 ok, 1 output not written, 2 bad input, 3 diverged.\n",
+        "Exit codes: 0 ok, 1 output not written, 2 bad input, 3 diverged,\n"
+        "4 (tune) a budget no evaluated point met.\n",
         SLIDINGARM_VERSION);
 }
 

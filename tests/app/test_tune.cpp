@@ -40,6 +40,15 @@ QStringList shortTune(const QString& out, const QString& evals = "40") {
 class TestTune : public QObject {
     Q_OBJECT
   private slots:
+    void helpNamesTheCommandAndItsExitCode() {
+        const Result h = slidingarm({"tune", "--help"});
+        QCOMPARE(h.code, 0);
+        QVERIFY2(h.out.startsWith("Usage: slidingarm tune"), qPrintable(h.out));
+        QVERIFY(h.out.contains("4 some law met the budget at no evaluated point"));
+        QVERIFY(slidingarm({"--help"}).out.contains("slidingarm tune SCENARIO --budget"));
+        QCOMPARE(slidingarm({"tune"}).code, 2);  // no SCENARIO
+    }
+
     void theTunedFileRunsToTheReportedFigures() {
         QTemporaryDir dir;
         // One training scenario, the preset itself (its uncertainty is 10 %).
