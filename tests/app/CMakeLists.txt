@@ -21,3 +21,7 @@ target_compile_definitions(test_sweep PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slid
 
 # The window's lockstep of runs (core/run/RunSet) against `compare` on :paper-table1.
 slidingarm_add_test(test_run_set SOURCES test_run_set.cpp LIBS slidingarm_io LABELS app)
+# `slidingarm tune`: the tuned file against `run`, seeds, exit codes, interruption.
+slidingarm_add_test(test_tune SOURCES test_tune.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_tune slidingarm)
+target_compile_definitions(test_tune PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
