@@ -103,8 +103,10 @@ void ChartPanel::styleFor(std::span<const RunCurves> runs) {
                                    "Sliding variables", "Phase plane",     nullptr};
     for (int c = 0; c < ChartCount; ++c) {
         Plot& p = *plots_[std::size_t(c)];
-        if (titles[c]) p.setTitle(tr(titles[c]) + (overlay ? solidDashed : QString()));
-        // Legend by run on the positions chart; the joints by line style, in the titles.
+        // The joints by line style, said once in the widest chart's title (the narrow
+        // charts would elide it at 1280 × 720), beside the legend by run.
+        if (titles[c])
+            p.setTitle(tr(titles[c]) + (overlay && c == Positions ? solidDashed : QString()));
         p.setLegendVisible(!overlay || c == Positions);
         const int base = c == Positions ? 4 : 2;
         for (int i = 0; i < base; ++i) {

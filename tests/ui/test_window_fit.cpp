@@ -9,6 +9,8 @@
 #include <QScreen>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QGraphicsTextItem>
+#include <QGraphicsView>
 #include <QTest>
 #include <cstring>
 #include <vector>
@@ -110,6 +112,33 @@ class TestWindowFit : public QObject {
         const QList<QDockWidget*> tabs = w.tabifiedDockWidgets(fuzzy);
         QCOMPARE(tabs.size(), 2);
         QVERIFY(tabs.contains(settings) && tabs.contains(runs));
+    }
+
+    // With several runs each chart's title is drawn whole (Qt Charts elides a title that
+    // does not fit: the text drawn then differs from the title set).
+    void chartTitlesWholeWithSeveralRuns() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.resize(1280, 720);
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTest::qWait(300);  // a few frames: the overlay's titles are set
+        for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+            ui::Plot& plot = w.charts().plot(ui::ChartPanel::Chart(c));
+            if (plot.widget()->isHidden()) continue;
+            auto* view = qobject_cast<QGraphicsView*>(plot.widget());
+            QVERIFY(view && view->scene());
+            QString drawn;  // the text item that starts as the title does
+            for (QGraphicsItem* item : view->scene()->items())
+                if (auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+                    text && text->isVisible() && text->toPlainText().startsWith(plot.title().left(6)))
+                    drawn = text->toPlainText();
+            QVERIFY2(drawn == plot.title(), qPrintable(QString("%1: title '%2' drawn as '%3'")
+                                                           .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)),
+                                                                plot.title(), drawn)));
+        }
     }
 
     void nothingClippedAtTheWholeScreen() {
