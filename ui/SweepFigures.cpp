@@ -101,34 +101,22 @@ HeatMapData SweepFigures::heatMap(ControllerKind k, std::size_t m) const {
     d.xLabel = QString::fromStdString(varied_[ax]);
     d.yLabel = QString::fromStdString(varied_[ay]);
     d.valueLabel = QString::fromUtf8(figureMetrics()[m].name);
-    d.x = values_[ax];
-    d.y = values_[ay];
+    // Values increase along each axis as drawn (a FROM above TO runs backwards): the
+    // grid index of drawn position i along an axis of n values.
+    const auto gridIndex = [](const std::vector<double>& v) {
+        const bool backwards = v.size() > 1 && v.front() > v.back();
+        return [backwards, n = v.size()](std::size_t i) { return backwards ? n - 1 - i : i; };
+    };
+    const auto gx = gridIndex(values_[ax]), gy = gridIndex(values_[ay]);
+    for (std::size_t i = 0; i < values_[ax].size(); ++i) d.x.push_back(values_[ax][gx(i)]);
+    for (std::size_t i = 0; i < values_[ay].size(); ++i) d.y.push_back(values_[ay][gy(i)]);
     for (std::size_t iy = 0; iy < d.y.size(); ++iy)
         for (std::size_t ix = 0; ix < d.x.size(); ++ix) {
-            const Cell& c = it->second[ix * stride[ax] + iy * stride[ay]];
+            const Cell& c = it->second[gx(ix) * stride[ax] + gy(iy) * stride[ay]];
             const bool value = c.kind == CellKind::Value && c.has[m];
             d.kind.push_back(value || c.kind != CellKind::Value ? c.kind : CellKind::Missing);
             d.value.push_back(value ? c.worst[m] : 0.0);
         }
-    // Values increase along each axis as drawn (a FROM above TO runs backwards).
-    if (d.x.size() > 1 && d.x.front() > d.x.back()) {
-        std::reverse(d.x.begin(), d.x.end());
-        for (std::size_t iy = 0; iy < d.y.size(); ++iy) {
-            const auto row = static_cast<long>(iy * d.x.size());
-            std::reverse(d.kind.begin() + row, d.kind.begin() + row + long(d.x.size()));
-            std::reverse(d.value.begin() + row, d.value.begin() + row + long(d.x.size()));
-        }
-    }
-    if (d.y.size() > 1 && d.y.front() > d.y.back()) {
-        std::reverse(d.y.begin(), d.y.end());
-        HeatMapData flipped = d;
-        for (std::size_t iy = 0; iy < d.y.size(); ++iy)
-            for (std::size_t ix = 0; ix < d.x.size(); ++ix) {
-                flipped.kind[d.index(ix, iy)] = d.kind[d.index(ix, d.y.size() - 1 - iy)];
-                flipped.value[d.index(ix, iy)] = d.value[d.index(ix, d.y.size() - 1 - iy)];
-            }
-        d = std::move(flipped);
-    }
     return d;
 }
 

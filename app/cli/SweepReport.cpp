@@ -41,23 +41,18 @@ void specTables(const Spec& spec, const std::map<ControllerKind, SpecCount>& tal
     for (const auto& [k, t] : tally) {
         const std::string name(toString(k));
         std::string f, lo, hi;
+        char fraction[32] = "–", interval[64] = "–";
         if (t.runs > 0) {
             const ProportionInterval p = clopperPearson(t.met, t.runs);
             f = number(p.estimate);
             lo = number(p.lower);
             hi = number(p.upper);
+            std::snprintf(fraction, sizeof fraction, "%.3f", p.estimate);
+            std::snprintf(interval, sizeof interval, "[%.3f, %.3f]", p.lower, p.upper);
         }
         csv += name + ',' + std::to_string(t.runs) + ',' + std::to_string(t.met) + ',' + f + ',' +
                lo + ',' + hi + ',' + std::to_string(t.refused) + ',' +
                std::to_string(t.diverged) + '\n';
-        char interval[64] = "–";
-        if (t.runs > 0) {
-            const ProportionInterval p = clopperPearson(t.met, t.runs);
-            std::snprintf(interval, sizeof interval, "[%.3f, %.3f]", p.lower, p.upper);
-        }
-        char fraction[32] = "–";
-        if (t.runs > 0)
-            std::snprintf(fraction, sizeof fraction, "%.3f", double(t.met) / double(t.runs));
         md += "| " + name + " | " + std::to_string(t.runs) + " | " + std::to_string(t.met) +
               " | " + fraction + " | " + interval + " | " + std::to_string(t.refused) + " | " +
               std::to_string(t.diverged) + " |\n";
