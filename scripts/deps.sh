@@ -25,6 +25,7 @@ packages=(
   rapidjson-dev  # the strict JSON reader of scenario files (io/StrictJson.cpp)
   libnlopt-cxx-dev  # the optimizer behind `slidingarm tune`
   libboost-dev  # Boost.Math: the beta quantiles of Clopper-Pearson intervals in sweeps
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # FFmpeg: recording clips of the window
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
 )
 if ((test)); then
