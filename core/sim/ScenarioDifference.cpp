@@ -70,4 +70,12 @@ std::string describeDifference(const Scenario& base, const Scenario& run) {
     return out;
 }
 
+std::string describeChange(const Scenario& before, const Scenario& after) {
+    const std::string all = describeDifference(before, after);
+    const std::string_view law = controllerEntry(after.control.controller.kind).name;
+    std::string rest = all.size() > law.size() ? all.substr(law.size() + 2) : std::string();
+    if (before.control.controller.kind == after.control.controller.kind) return rest;
+    return "controller = " + std::string(law) + (rest.empty() ? "" : ", " + rest);
+}
+
 }  // namespace sa

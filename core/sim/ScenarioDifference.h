@@ -18,4 +18,9 @@ namespace sa {
 /// are left out.
 std::string describeDifference(const Scenario& base, const Scenario& run);
 
+/// What changed from before to after, in the same words without the controller's name
+/// unless the law itself changed: "k01 = 10", "switching = sign, disturbance.amplitude = 2",
+/// "controller = fsmc". Empty when nothing that acts on after's law changed.
+std::string describeChange(const Scenario& before, const Scenario& after);
+
 }  // namespace sa

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <type_traits>
 
 #include "fuzzy/FuzzyNominalModel.h"
+#include "sim/LiveSettings.h"
 
 namespace sa {
 
@@ -17,27 +17,6 @@ Vec2 startPose(const Scenario& s) {
 
 ArmState initialState(const Scenario& s) {
     return {{s.initial.q1, s.initial.q2}, {s.initial.dq1, s.initial.dq2}};
-}
-
-// Copies the fields of `from` whose table marks them needsReset into `to`.
-template <class T>
-void keepResetOnly(const T& from, T& to) {
-    for (const auto& f : T::fields())
-        if (f.info.needsReset) f.set(to, f.get(from));
-    for (const auto& c : T::choices())
-        if (c.needsReset) c.set(to, c.get(from));
-}
-
-// keepResetOnly over every section, matched by name (the tables decide what waits).
-void keepResetOnly(const Scenario& from, Scenario& to) {
-    forEachSection(to, [&](std::string_view name, auto& toSection) {
-        using T = std::remove_cvref_t<decltype(toSection)>;
-        forEachSection(from, [&](std::string_view fromName, const auto& fromSection) {
-            if constexpr (std::is_same_v<T, std::remove_cvref_t<decltype(fromSection)>>) {
-                if (fromName == name) keepResetOnly(fromSection, toSection);
-            }
-        });
-    });
 }
 
 // The nominal model the scenario's law runs on.
@@ -125,11 +104,8 @@ void Simulation::reset() {
 void Simulation::setScenario(const Scenario& s) {
     validate(s);  // throws before anything changes
 
-    Scenario next = s;
-    keepResetOnly(active_, next);
-    // The plant is built only in reset(), whatever its table says.
-    next.plant = active_.plant;
-    next.initial = active_.initial;
+    // What waits for reset() stays as it runs (the plant is built only there).
+    const Scenario next = liveSettings(active_, s);
 
     const bool armChanged = next.arm != active_.arm;
     const bool plantArmChanged = armChanged || next.uncertainty != active_.uncertainty;
@@ -144,7 +120,7 @@ void Simulation::setScenario(const Scenario& s) {
         controller_ = makeController(active_.control, model_);  // a new law starts afresh
     } else {
         // The same law keeps its internal state (integral, adaptive parameters): only a
-        // field whose table says needsReset waits for reset(), and keepResetOnly held it.
+        // field whose table says needsReset waits for reset(), and liveSettings held it.
         if (modelChanged) controller_->setModel(model_);
         controller_->setParams(active_.control);
     }

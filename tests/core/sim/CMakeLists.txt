@@ -9,3 +9,4 @@ slidingarm_add_test(test_range_ends SOURCES test_range_ends.cpp LIBS slidingarm:
 slidingarm_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_snapshot_log SOURCES test_snapshot_log.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_scenario_difference SOURCES test_scenario_difference.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_live_settings SOURCES test_live_settings.cpp LIBS slidingarm::core LABELS core)

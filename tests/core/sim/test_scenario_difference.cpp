@@ -87,6 +87,27 @@ class TestScenarioDifference : public QObject {
         QCOMPARE(sa::describeDifference(base, run), std::string("nftsmc"));
     }
 
+    void aChangeIsNamedWithoutTheLawUnlessTheLawChanged() {
+        const sa::Scenario before;
+        sa::Scenario after = before;
+        QCOMPARE(sa::describeChange(before, after), std::string());
+        after.control.reaching.k01 = 10.0;
+        after.control.controller.switching = sa::SwitchingKind::Sign;
+        QCOMPARE(sa::describeChange(before, after), std::string("switching = sign, k01 = 10"));
+        after = before;
+        after.control.controller.kind = sa::ControllerKind::Fsmc;
+        QCOMPARE(sa::describeChange(before, after), std::string("controller = fsmc"));
+        after.disturbance.amplitude = 3.0;
+        QCOMPARE(sa::describeChange(before, after),
+                 std::string("controller = fsmc, disturbance.amplitude = 3"));
+        // A gain of a law that does not run is no change of the run.
+        after = before;
+        after.control.controller.kind = sa::ControllerKind::Smc;
+        sa::Scenario smcAgain = after;
+        smcAgain.control.nftsmc.k1 = 3.0;
+        QCOMPARE(sa::describeChange(after, smcAgain), std::string());
+    }
+
     void aGainNameIsUniqueAmongTheSectionsALawReads() {
         // Why gains may go without their section: no law reads two fields of one name.
         for (const sa::ControllerEntry& law : sa::controllers()) {

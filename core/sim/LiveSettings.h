@@ -1,0 +1,15 @@
+#pragma once
+/// @file LiveSettings.h
+/// Which of a run's new settings act at once and which wait for its next reset.
+
+#include "sim/Scenario.h"
+
+namespace sa {
+
+/// The settings a run steps with after `posted` reaches it while it runs with `running`:
+/// posted, less every field whose table marks it needsReset (kept from running), less the
+/// plant and the initial state (built only at a reset). Simulation::setScenario takes
+/// exactly these.
+[[nodiscard]] Scenario liveSettings(const Scenario& running, const Scenario& posted);
+
+}  // namespace sa
