@@ -9,6 +9,7 @@ target_link_libraries(slidingarm_ui
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
+  ChangeMarks.cpp ChangeMarks.h
   ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
   ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
@@ -24,6 +25,7 @@ target_sources(slidingarm_ui PRIVATE
   MainActions.cpp MainActions.h
   MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
+  MarkItems.cpp MarkItems.h
   MainRobustness.cpp
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h

@@ -180,6 +180,11 @@ void ChartPanel::setStateName(const QString& name) {
         for (int i = 0; i < plots_[State]->seriesCount(); ++i) plots_[State]->setPoints(i, {});
 }
 
+void ChartPanel::setMarks(std::span<const PlotMark> marks) {
+    for (int c = 0; c < ChartCount; ++c)
+        if (c != Phase) plots_[std::size_t(c)]->setMarks(marks);
+}
+
 void ChartPanel::setStyle(double textPixels, double lineWidth) {
     for (auto& p : plots_) p->setStyle(textPixels, lineWidth);
 }

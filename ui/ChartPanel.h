@@ -45,6 +45,9 @@ class ChartPanel : public QWidget {
     /// a legend by run on the positions chart and the first run's reference dotted. With
     /// one run (or none) it is showSamples() of that run, in the joints' colours.
     void showRuns(std::span<const RunCurves> runs, double t0, double t1);
+    /// Marks moments on every time chart (the changes of settings), each a dotted line
+    /// whose text shows on hover; the phase plane has no time axis and none.
+    void setMarks(std::span<const PlotMark> marks);
     /// A vertical cursor at time t in every time chart (the timeline's); NaN for none.
     void setCursor(double t);
     [[nodiscard]] double cursor() const { return cursor_; }

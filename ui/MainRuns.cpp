@@ -121,6 +121,7 @@ void MainWindow::showRuns() {
             ghosts.push_back({s, r.colour});
     }
     charts_->showRuns(curves, t0, t1);
+    showChangeMarks(t0, t1);
     // The selected run's arm, opaque in its colour once there are several.
     arm_->setGhosts(std::move(ghosts), runs_.size() > 1 && sel ? sel->colour : QColor());
     if (scrubbing) arm_->clearTrace();
@@ -132,6 +133,23 @@ void MainWindow::showRuns() {
         tableClock_.start();
         runsPanel_->refresh(false);
     }
+}
+
+// The moments the drawn runs' settings changed within [t0, t1]: in the run's colour with
+// its name once there are several, in a quiet grey beside one run's joint colours.
+void MainWindow::showChangeMarks(double t0, double t1) {
+    std::vector<PlotMark> marks;
+    const bool several = runs_.size() > 1;
+    for (const RunView& r : runs_.runs()) {
+        if (several && !r.visible) continue;
+        for (const ChangeMark& m : r.changes.marks()) {
+            if (m.t < t0 || m.t > t1) continue;
+            QString text = tr("t = %1 s: %2").arg(m.t, 0, 'f', 3).arg(m.what);
+            if (several) text = r.name + QStringLiteral(" — ") + text;
+            marks.push_back({m.t, several ? r.colour : QColor(0x55, 0x55, 0x55), text});
+        }
+    }
+    charts_->setMarks(marks);
 }
 
 void MainWindow::addRun(ControllerKind kind) {

@@ -144,6 +144,7 @@ class MainWindow : public QMainWindow {
     QWidget* chartColumn();
     void showCursorValues();
     void showRuns();
+    void showChangeMarks(double t0, double t1);
     [[nodiscard]] std::string nameOf(const Scenario& s) const;
     void post(const Scenario& s);
     void updateStatus();

@@ -5,6 +5,7 @@
 
 #include <QColor>
 #include <QList>
+#include <QPoint>
 #include <QPointF>
 #include <QString>
 #include <QStringList>
@@ -18,6 +19,14 @@ namespace sa::ui {
 /// The ranges of a chart's axes.
 struct AxisRanges {
     double x0 = 0.0, x1 = 1.0, y0 = 0.0, y1 = 1.0;
+};
+
+/// A vertical line at x (a moment on a time axis) with its text on hover.
+struct PlotMark {
+    double x = 0.0;
+    QColor colour;
+    QString text;
+    bool operator==(const PlotMark&) const = default;
 };
 
 /// A chart of a few named curves with linear axes. Drawn by raster painting,
@@ -43,6 +52,11 @@ class Plot {
     /// curve's geometry is computed once per frame rather than once per change.
     virtual void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
                           bool niceX = false) = 0;
+    /// Replaces the chart's marks: a dotted line each, across the plot area, wherever x is
+    /// within the x range; hovering one shows its text.
+    virtual void setMarks(std::span<const PlotMark> marks) = 0;
+    /// The text a tooltip shows at this point of widget() (a mark's), or empty.
+    [[nodiscard]] virtual QString toolTipAt(QPoint pos) const = 0;
     /// Text of titles, legend and tick labels, px, and the curves' pen width, px
     /// (wider than 1 px costs frame time: presentation mode).
     virtual void setStyle(double textPixels, double lineWidth) = 0;

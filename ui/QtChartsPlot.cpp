@@ -16,6 +16,7 @@
 #include <QChartView>
 #include <QCoreApplication>
 #include <QFontMetricsF>
+#include <QGraphicsItem>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QLegend>
@@ -26,6 +27,7 @@
 #include <cmath>
 #include <vector>
 
+#include "MarkItems.h"
 #include "NiceTicks.h"
 #include "Plot.h"
 
@@ -51,7 +53,7 @@ class QtChartsPlot final : public Plot {
   public:
     QtChartsPlot(const QString& title, const QString& xLabel, const QString& yLabel,
                  QWidget* parent)
-        : chart_(new QChart), view_(new QChartView(chart_, parent)) {
+        : chart_(new QChart), view_(new QChartView(chart_, parent)), marks_(chart_) {
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
         chart_->legend()->setAlignment(Qt::AlignTop);
@@ -74,6 +76,7 @@ class QtChartsPlot final : public Plot {
         QObject::connect(chart_, &QChart::plotAreaChanged, chart_, [this] {
             fit(x_);
             fit(y_);
+            placeMarks();
         });
         fit(x_);
         fit(y_);
@@ -118,6 +121,15 @@ class QtChartsPlot final : public Plot {
     void setXRange(double min, double max, bool nice) override { setAxis(x_, min, max, nice); }
     void setYRange(double min, double max) override { setAxis(y_, min, max, true); }
 
+    void setMarks(std::span<const PlotMark> marks) override {
+        if (marks_.set(marks)) placeMarks();
+    }
+    [[nodiscard]] QString toolTipAt(QPoint pos) const override {
+        for (const QGraphicsItem* item : view_->items(pos))
+            if (!item->toolTip().isEmpty()) return item->toolTip();
+        return {};
+    }
+
     void setStyle(double textPixels, double lineWidth) override {
         QFont label = chart_->titleFont();
         label.setBold(false);
@@ -132,6 +144,7 @@ class QtChartsPlot final : public Plot {
             a->setTitleFont(label);
         }
         lineWidth_ = lineWidth;
+        marks_.setLineWidth(lineWidth);
         for (std::size_t i = 0; i < series_.size(); ++i) {
             QPen pen = pens_[i];
             pen.setWidthF(lineWidth);
@@ -218,7 +231,10 @@ class QtChartsPlot final : public Plot {
             return length / double(t.values.size() + 1) >= need + 2 * kLabelPadding + kLabelSlack;
         });
         Axis& axis = *a.axis;
-        if (axis.min() != t.lo || axis.max() != t.hi) axis.setRange(t.lo, t.hi);
+        if (axis.min() != t.lo || axis.max() != t.hi) {
+            axis.setRange(t.lo, t.hi);
+            if (a.horizontal) placeMarks();
+        }
         QStringList labels;
         for (double v : t.ticks.values) labels << tickLabel(v, t.ticks.step);
         if (labels == axis.categoriesLabels()) return;
@@ -231,8 +247,11 @@ class QtChartsPlot final : public Plot {
             axis.append(labels[i], t.ticks.values[std::size_t(i)]);
     }
 
+    void placeMarks() { marks_.place(chart_->plotArea(), x_.axis->min(), x_.axis->max()); }
+
     QChart* chart_;  // owned by view_
     QChartView* view_;
+    MarkItems marks_;  // over the plot area, children of chart_
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
     std::vector<QPen> pens_;  // as added: colour and dash

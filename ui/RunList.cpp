@@ -41,6 +41,10 @@ bool RunList::take(const SampleBatch& b) {
         }
         RunView& v = next.back();
         if (rb.reset) v.history.clear();
+        if (rb.reset || !existing)
+            v.changes.restart(rb.applied);
+        else
+            v.changes.take(v.time, rb.applied);  // taken after v.time, the batch's start
         const bool wasTruncated = v.history.truncated();
         v.history.append(rb.samples);
         if (v.history.truncated() && !wasTruncated) capped_.push_back(v.id);

@@ -8,6 +8,7 @@
 #include <array>
 #include <vector>
 
+#include "ChangeMarks.h"
 #include "RunHistory.h"
 #include "SampleBatch.h"
 
@@ -32,6 +33,8 @@ struct RunView {
     double time = 0.0;
     double dt = 1e-3;  ///< the control period the run steps at, s
     Scenario applied;
+    /// The moments its settings changed since its last reset.
+    ChangeMarks changes;
 };
 
 /// The runs, in the worker's order, and which one the settings panel edits.

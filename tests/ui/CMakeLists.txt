@@ -38,3 +38,5 @@ slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp
 slidingarm_add_test(test_ui_help_pages SOURCES test_help_pages.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 target_compile_definitions(test_ui_help_pages PRIVATE SLIDINGARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+slidingarm_add_test(test_ui_change_marks SOURCES test_change_marks.cpp
+  LIBS slidingarm_ui LABELS ui)
