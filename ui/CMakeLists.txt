@@ -22,11 +22,13 @@ target_sources(slidingarm_ui PRIVATE
   GuiOptions.cpp GuiOptions.h
   HeatMapView.cpp HeatMapView.h
   HelpPages.cpp HelpPages.h
+  LessonPanel.cpp LessonPanel.h
+  Lessons.cpp Lessons.h
   MainActions.cpp MainActions.h
   MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
   MarkItems.cpp MarkItems.h
-  MainRobustness.cpp
+  MainLessons.cpp MainRobustness.cpp
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
   ParamRow.cpp ParamRow.h

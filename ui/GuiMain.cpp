@@ -74,6 +74,11 @@ int guiMain(int argc, char** argv) {
         return 2;
     }
     if (!o.compare.empty()) window.compare(o.compare);
+    if (o.lesson >= 0) {
+        window.openLesson(o.lesson);
+        window.setSpeed(o.speed);
+        if (o.timeWindow > 0.0) window.setTimeWindow(o.timeWindow);
+    }
     // The branch's settings: the first run's, with the --set changes, checked as a whole.
     Scenario branched = window.base();
     if (!o.compare.empty()) branched.control.controller.kind = o.compare.front();

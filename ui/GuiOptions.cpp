@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Lessons.h"
 #include "io/OptionText.h"
 #include "params/Param.h"
 #include "sim/FieldPath.h"
@@ -133,6 +134,10 @@ void describeGuiOptions(QCommandLineParser& p) {
          "SECONDS"},
         {"set", "A changed setting of the branch, e.g. reaching.k01=10 (repeatable).",
          "FIELD=VALUE"},
+        {"lesson",
+         "Opens a lesson of Help > Lessons: chattering, boundary-layer, fuzzy-model, "
+         "robustness or finite-time.",
+         "KEY"},
         {"size",
          "The window's size, e.g. 1600x960 (offscreen, the screen is 800x600); "
          "never below its minimum.",
@@ -199,6 +204,23 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         *error = io::optionError("--set", p.values("set").front(),
                                  "changes a branch: give --branch-at too");
         return std::nullopt;
+    }
+    if (p.isSet("lesson")) {
+        const QString key = p.value("lesson");
+        const Lesson* l = findLesson(key);
+        QStringList keys;
+        for (const Lesson& each : lessons()) keys << each.key;
+        if (!l) {
+            *error = io::optionError("--lesson", key, "must be one of " + keys.join(", "));
+            return std::nullopt;
+        }
+        if (p.isSet("scenario") || p.isSet("compare") || p.isSet("branch-at")) {
+            *error = io::optionError("--lesson", key,
+                                     "sets up its own runs: give it without --scenario, "
+                                     "--compare and --branch-at");
+            return std::nullopt;
+        }
+        o.lesson = int(l - lessons().data());
     }
     bool ok = false;
     o.speed = p.value("speed").toDouble(&ok);

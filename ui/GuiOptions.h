@@ -32,6 +32,8 @@ struct GuiOptions {
     QSize size;                 ///< --size: the window's size; invalid to fit the screen
     /// --compare: the laws to run side by side on the scenario (at most 8); empty for one run.
     std::vector<ControllerKind> compare;
+    /// --lesson KEY: the index of the lesson to open (Help > Lessons); < 0 for none.
+    int lesson = -1;
     /// --branch-at: sim time to branch the first run at (before --run-for); < 0 for none.
     double branchAt = -1.0;
     /// --set FIELD=VALUE, in order: the branch's changed settings, each in its field's range.

@@ -19,6 +19,7 @@
 #include "ControlPanel.h"
 #include "Export.h"
 #include "HelpPages.h"
+#include "Lessons.h"
 #include "MainWindow.h"
 #include "Presentation.h"
 #include "io/ScenarioIo.h"
@@ -93,6 +94,11 @@ void MainActions::buildMenus() {
                      [this] { showUserGuide(w_); });
     help_->addAction(tr("&Keyboard shortcuts"), QKeySequence(tr("Ctrl+/")), this,
                      [this] { showShortcuts(w_); });
+    QMenu* lessonMenu = help_->addMenu(tr("&Lessons"));
+    lessonMenu->setObjectName("lessonsMenu");
+    for (std::size_t i = 0; i < lessons().size(); ++i)
+        lessonMenu->addAction(QStringLiteral("&%1  %2").arg(i + 1).arg(lessons()[i].title), &w_,
+                              [this, i] { w_.openLesson(int(i)); });
     help_->addSeparator();
     help_->addAction(tr("&About slidingarm"), this, &MainActions::about);
     help_->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);

@@ -17,6 +17,7 @@
 #include "SampleBatch.h"
 #include "SimulationWorker.h"
 
+class QDockWidget;
 class QLabel;
 
 namespace sa::ui {
@@ -25,6 +26,7 @@ class ArmView;
 class ChartPanel;
 class ControlPanel;
 class FuzzyView;
+class LessonPanel;
 class MainActions;
 class Presentation;
 class RobustnessMap;
@@ -113,6 +115,11 @@ class MainWindow : public QMainWindow {
     /// selected run's settings); it waits there until Run. False with a message when there
     /// is no cursor or no room.
     bool branchHere(const Scenario* changed = nullptr);
+    /// Sets the window up for lessons()[index] (MainLessons.cpp): its runs from t = 0,
+    /// its time window, 1× speed, running, and the Lesson dock beside the charts.
+    void openLesson(int index);
+    /// The open lesson's panel; nullptr before the first.
+    [[nodiscard]] LessonPanel* lessonPanel() const { return lessonPanel_; }
     [[nodiscard]] Timeline& timeline() const { return *timeline_; }
     [[nodiscard]] ChartPanel& charts() const { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
@@ -155,6 +162,8 @@ class MainWindow : public QMainWindow {
     std::unique_ptr<SimulationThread> sim_;
     RunList runs_;
     RobustnessMap* robustness_ = nullptr;  ///< made on first use, in its own dock
+    LessonPanel* lessonPanel_ = nullptr;   ///< made with the first lesson, in lessonDock_
+    QDockWidget* lessonDock_ = nullptr;
     Scenario base_;
     int editing_ = 0;  // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();

@@ -40,3 +40,5 @@ slidingarm_add_test(test_ui_help_pages SOURCES test_help_pages.cpp
 target_compile_definitions(test_ui_help_pages PRIVATE SLIDINGARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 slidingarm_add_test(test_ui_change_marks SOURCES test_change_marks.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_lessons SOURCES test_lessons.cpp
+  LIBS slidingarm_ui LABELS ui)

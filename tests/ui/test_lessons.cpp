@@ -1,0 +1,139 @@
+// Help > Lessons: what each lesson's text promises holds in the simulation, and opening one
+// sets the window up with its runs and its paragraph.
+#include <QAction>
+#include <QDir>
+#include <QMenu>
+#include <QPushButton>
+#include <QStandardPaths>
+#include <QTest>
+
+#include "LessonPanel.h"
+#include "Lessons.h"
+#include "MainWindow.h"
+#include "sim/Simulation.h"
+
+using namespace sa;
+using sa::ui::Lesson;
+using sa::ui::MainWindow;
+
+namespace {
+
+// Each run of the lesson, run to its end on the lesson's own scenario (its plant, 20 s).
+std::vector<std::array<JointMetrics, 2>> runLesson(const QString& key,
+                                                   const std::function<void(Scenario&)>& also = {}) {
+    const Lesson* l = ui::findLesson(key);
+    if (!l) qFatal("no lesson %s", qPrintable(key));
+    std::vector<std::array<JointMetrics, 2>> out;
+    for (Scenario s : ui::lessonScenarios(*l)) {
+        if (also) also(s);
+        Simulation sim(s, 0);
+        if (sim.runToEnd() != RunStatus::Finished) qFatal("a run of %s diverged", qPrintable(key));
+        out.push_back(sim.metrics().joints());
+    }
+    return out;
+}
+
+double late(const std::array<JointMetrics, 2>& m, int j) {
+    return m[std::size_t(j)].maxErrorAfter.value();
+}
+
+}  // namespace
+
+class TestLessons : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
+    }
+
+    void fiveLessonsEachWithRunsAndText() {
+        QCOMPARE(ui::lessons().size(), std::size_t(5));
+        for (const Lesson& l : ui::lessons()) {
+            QVERIFY2(!l.runs.empty() && l.runs.size() <= 8, qPrintable(l.key));
+            QVERIFY2(l.text.contains("Look at") && l.text.contains("Then change"),
+                     qPrintable(l.key));
+            for (const Scenario& s : ui::lessonScenarios(l)) validate(s);  // throws if not
+        }
+    }
+
+    // sat, then sign: sign chatters hundreds of times more and holds a smaller late error;
+    // at 200 Hz sign's late error grows several times.
+    void chatteringAsTheLessonSays() {
+        const auto m = runLesson("chattering");
+        for (int j = 0; j < 2; ++j) {
+            QVERIFY(m[1][std::size_t(j)].chattering > 100.0 * m[0][std::size_t(j)].chattering);
+            QVERIFY(late(m[1], j) < late(m[0], j));
+        }
+        const auto slow = runLesson("chattering", [](Scenario& s) { s.loop.rate = 200.0; });
+        for (int j = 0; j < 2; ++j) QVERIFY(late(slow[1], j) > 3.0 * late(m[1], j));
+    }
+
+    // φ = 0.001, 0.01, 0.1: the late error grows with φ, the chattering falls, and at
+    // φ = 0.1 the late error is about half of φ.
+    void theBoundaryLayerAsTheLessonSays() {
+        const auto m = runLesson("boundary-layer");
+        for (int j = 0; j < 2; ++j) {
+            const auto J = std::size_t(j);
+            QVERIFY(late(m[0], j) < late(m[1], j) && late(m[1], j) < late(m[2], j));
+            QVERIFY(m[0][J].chattering > m[1][J].chattering);
+            QVERIFY(m[1][J].chattering > m[2][J].chattering);
+            QVERIFY(late(m[2], j) > 0.3 * 0.1 && late(m[2], j) < 0.7 * 0.1);
+        }
+    }
+
+    // The exact-model run tracks joint 2 better than the fuzzy-model run.
+    void theFuzzyModelAsTheLessonSays() {
+        const auto m = runLesson("fuzzy-model");
+        QVERIFY(m[0][1].rmsError < m[1][1].rmsError);
+    }
+
+    // At −30 % the NFTSMC's late error is more than ten times the others'; a₀ = 6 brings it
+    // back to within twice the exact arm's.
+    void robustnessAsTheLessonSays() {
+        const auto m = runLesson("robustness");
+        for (int j = 0; j < 2; ++j)
+            for (std::size_t other : {1u, 2u, 3u}) QVERIFY(late(m[0], j) > 10.0 * late(m[other], j));
+        const auto wider = runLesson("robustness", [](Scenario& s) { s.control.reaching.a0 = 6.0; });
+        for (int j = 0; j < 2; ++j) QVERIFY(late(wider[0], j) < 2.0 * late(m[1], j));
+    }
+
+    // With sign, the NFTSMC's late error is a few (> 2) times smaller than the SMC's, and the
+    // SMC settles sooner with a larger peak torque.
+    void finiteTimeAsTheLessonSays() {
+        const auto m = runLesson("finite-time");
+        for (int j = 0; j < 2; ++j) {
+            const auto J = std::size_t(j);
+            QVERIFY(2.0 * late(m[0], j) < late(m[1], j));
+            QVERIFY(m[1][J].settlingTime.value() < m[0][J].settlingTime.value());
+            QVERIFY(m[1][J].maxTorque > m[0][J].maxTorque);
+        }
+    }
+
+    void openingALessonSetsTheWindowUp() {
+        QTest::failOnWarning(QRegularExpression(".*"));
+        MainWindow w(false);
+        auto* menu = w.findChild<QMenu*>("lessonsMenu");
+        QVERIFY(menu);
+        QCOMPARE(menu->actions().size(), 5);
+        menu->actions().at(3)->trigger();  // robustness: four runs
+        const std::vector<Scenario> expected = ui::lessonScenarios(ui::lessons()[3]);
+        QTRY_COMPARE(w.runs().size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i)
+            QTRY_VERIFY(w.runs().runs()[i].applied == expected[i]);
+        QVERIFY(w.worker().running());
+        QVERIFY(w.lessonPanel());
+        QVERIFY(w.lessonPanel()->text().contains("Robustness to uncertainty"));
+        // Next opens the fifth, whose two runs replace the four.
+        auto* next = w.lessonPanel()->findChild<QPushButton*>("lessonNext");
+        QVERIFY(next);
+        next->click();
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QCOMPARE(w.lessonPanel()->index(), 4);
+        QVERIFY(!next->isEnabled());
+        QTRY_VERIFY(w.runs().runs()[0].applied.initial.q1 == 1.2);
+    }
+};
+
+QTEST_MAIN(TestLessons)
+#include "test_lessons.moc"
