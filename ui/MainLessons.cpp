@@ -1,5 +1,6 @@
 // MainWindow's lessons: setting the window up for one, and the dock that explains it.
 #include <QDockWidget>
+#include <QScreen>
 
 #include "ArmView.h"
 #include "ControlPanel.h"
@@ -7,6 +8,8 @@
 #include "LessonPanel.h"
 #include "Lessons.h"
 #include "MainWindow.h"
+#include "ScreenFit.h"
+#include "io/ScenarioIo.h"
 
 namespace sa::ui {
 
@@ -21,18 +24,25 @@ void MainWindow::openLesson(int index) {
         lessonDock_ = new QDockWidget(tr("Lesson"), this);
         lessonDock_->setObjectName("lessonDock");
         lessonDock_->setWidget(lessonPanel_);
-        addDockWidget(Qt::RightDockWidgetArea, lessonDock_);
+        // Beside the charts where the screen has room; on a narrow one a tab over the
+        // settings, so the window still fits.
+        if (screen()->availableGeometry().width() >= kCompactWidth) {
+            addDockWidget(Qt::RightDockWidgetArea, lessonDock_);
+        } else {
+            addDockWidget(Qt::LeftDockWidgetArea, lessonDock_);
+            tabifyDockWidget(findChild<QDockWidget*>("settingsDock"), lessonDock_);
+        }
     }
     setRunning(false);
     clearCursor();
-    // The first run is the scenario the others' names are told against.
-    base_ = runs.front();
-    controls_->setScenario(base_);
+    // The runs' names say how each differs from the lesson's preset.
+    base_ = io::loadScenario(lesson.preset).scenario;
+    controls_->setScenario(runs.front());
     std::vector<std::pair<Scenario, std::string>> list;
     for (const Scenario& s : runs) list.emplace_back(s, nameOf(s));
     worker().replaceRuns(list);
-    arm_->setArm(base_.arm);
-    fuzzy_->setModel(base_.arm, base_.fuzzy);
+    arm_->setArm(runs.front().arm);
+    fuzzy_->setModel(runs.front().arm, runs.front().fuzzy);
     reset();
     setTimeWindow(lesson.timeWindow);
     setSpeed(1.0);

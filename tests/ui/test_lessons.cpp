@@ -122,6 +122,9 @@ class TestLessons : public QObject {
         for (std::size_t i = 0; i < expected.size(); ++i)
             QTRY_VERIFY(w.runs().runs()[i].applied == expected[i]);
         QVERIFY(w.worker().running());
+        // Each run is named by what differs from the lesson's preset.
+        QCOMPARE(w.runs().runs()[0].name, QString("nftsmc-t2, uncertainty.percent = -30"));
+        QCOMPARE(w.runs().runs()[3].name, QString("smc, uncertainty.percent = -30"));
         QVERIFY(w.lessonPanel());
         QVERIFY(w.lessonPanel()->text().contains("Robustness to uncertainty"));
         // Next opens the fifth, whose two runs replace the four.

@@ -114,6 +114,27 @@ class TestWindowFit : public QObject {
         QVERIFY(tabs.contains(settings) && tabs.contains(runs));
     }
 
+    // A lesson's paragraph does not push the window past a small screen: there it is a tab
+    // over the settings (beside the charts it made the window wider than 1280 px).
+    void aLessonStillFits() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.openLesson(0);
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QCoreApplication::processEvents();
+        const QRect avail = w.screen()->availableGeometry();
+        const QSize min = w.minimumSizeHint().expandedTo(w.minimumSize());
+        QVERIFY2(min.width() <= avail.width() && min.height() <= avail.height(),
+                 qPrintable(QString("minimum %1×%2").arg(min.width()).arg(min.height())));
+        QVERIFY(avail.contains(w.frameGeometry()));
+        auto* lesson = w.findChild<QDockWidget*>("lessonDock");
+        QVERIFY(lesson && lesson->isVisible());
+        QVERIFY(w.tabifiedDockWidgets(lesson).contains(w.findChild<QDockWidget*>("settingsDock")));
+        w.setRunning(false);
+    }
+
     // With several runs each chart's title is drawn whole (Qt Charts elides a title that
     // does not fit: the text drawn then differs from the title set).
     void chartTitlesWholeWithSeveralRuns() {
