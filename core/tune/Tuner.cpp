@@ -23,8 +23,8 @@ constexpr double kNoObjective = 13.8;
 class Search {
   public:
     Search(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
-           const TuneProgress& progress)
-        : training_(training), settings_(settings), progress_(progress) {
+           const TuneProgress& progress, const TuneStop& stop)
+        : training_(training), settings_(settings), progress_(progress), stop_(stop) {
         result_.controller = k;
         result_.box = searchBox(k);
         result_.evaluations.reserve(settings.evaluations);  // keeps current_ in place
@@ -51,7 +51,8 @@ class Search {
         limit_ = settings_.evaluations;
         // The local search again from the best point while it improves on it and
         // evaluations remain: a fresh trust region after one has shrunk.
-        while (result_.best && result_.interruptedBy == 0 && used() < limit_) {
+        while (result_.best && result_.interruptedBy == 0 && !result_.stopped &&
+               used() < limit_) {
             const std::size_t bestBefore = result_.best->index;
             std::vector<double> from(n);
             for (std::size_t i = 0; i < n; ++i)
@@ -102,6 +103,10 @@ class Search {
             result_.interruptedBy = sig;
             throw nlopt::forced_stop();
         }
+        if (stop_ && stop_()) {
+            result_.stopped = true;
+            throw nlopt::forced_stop();
+        }
         std::vector<double> gains(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) gains[i] = result_.box[i].at(x[i]);
         if (exact) gains = *exact;
@@ -144,6 +149,7 @@ class Search {
     std::span<const Scenario> training_;
     const TuneSettings& settings_;
     const TuneProgress& progress_;
+    const TuneStop& stop_;
     TuneResult result_;
     std::size_t limit_ = 0;
     bool local_ = false;
@@ -155,12 +161,12 @@ class Search {
 }  // namespace
 
 TuneResult tune(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
-                const TuneProgress& progress) {
+                const TuneProgress& progress, const TuneStop& stop) {
     if (training.empty()) throw std::invalid_argument("tune: no training scenario");
     if (settings.evaluations < 1) throw std::invalid_argument("tune: evaluations must be >= 1");
     std::vector<Scenario> runs(training.begin(), training.end());
     for (Scenario& s : runs) s.control.controller.kind = k;
-    Search search(k, runs, settings, progress);
+    Search search(k, runs, settings, progress, stop);
     return search.run();
 }
 

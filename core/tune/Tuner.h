@@ -22,6 +22,7 @@ struct TuneResult {
     /// the closest point that ran; nullopt when no point ran at all.
     std::optional<PointEvaluation> best;
     int interruptedBy = 0;  ///< the signal that stopped the search early, or 0
+    bool stopped = false;   ///< the caller's stop() ended the search early
     /// True when the best point meets every budget.
     [[nodiscard]] bool budgetMet(std::span<const Budget> budgets) const {
         return best && best->feasible(budgets);
@@ -30,6 +31,8 @@ struct TuneResult {
 
 /// Called after every evaluation with it and the best point so far.
 using TuneProgress = std::function<void(const PointEvaluation& last, const PointEvaluation& best)>;
+/// Asked before every evaluation; true ends the search as a signal does (the window's Cancel).
+using TuneStop = std::function<bool()>;
 
 /// Tunes law k on the training scenarios (validated, each carrying the law's hand-tuned
 /// gains, which are the first point evaluated).
@@ -42,8 +45,9 @@ using TuneProgress = std::function<void(const PointEvaluation& last, const Point
 /// 0, and one more constraint is violated by a point that was refused or diverged; the searches see
 /// log(objective). NLopt asks for one point at a time; the point's training scenarios run on
 /// settings.jobs threads, so the result depends on the seed alone, not on the number of threads. A
-/// signal (run/Interrupt.h) stops the search and keeps what was evaluated.
+/// signal (run/Interrupt.h) or stop() stops the search and keeps what was evaluated.
 [[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
-                              const TuneSettings& settings, const TuneProgress& progress = {});
+                              const TuneSettings& settings, const TuneProgress& progress = {},
+                              const TuneStop& stop = {});
 
 }  // namespace sa

@@ -218,6 +218,28 @@ class TestTuner : public QObject {
             QCOMPARE(a.evaluations[0].gains[i], box[i].field.get(training[0]));
     }
 
+    // The caller's stop ends the search before the next point, with what was evaluated
+    // kept: the same first points as an unstopped search of the same seed.
+    void aStopKeepsWhatWasEvaluated() {
+        const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Smc);
+        sa::TuneSettings settings;
+        settings.evaluations = 30;
+        settings.seed = 3;
+        settings.jobs = 1;
+        const sa::TuneResult whole = sa::tune(sa::ControllerKind::Smc, training, settings);
+        std::size_t seen = 0;
+        const sa::TuneResult cut = sa::tune(
+            sa::ControllerKind::Smc, training, settings,
+            [&](const sa::PointEvaluation&, const sa::PointEvaluation&) { ++seen; },
+            [&] { return seen >= 5; });
+        QVERIFY(cut.stopped && !whole.stopped);
+        QCOMPARE(cut.interruptedBy, 0);
+        QCOMPARE(cut.evaluations.size(), std::size_t(5));
+        QVERIFY(cut.best.has_value());
+        for (std::size_t i = 0; i < 5; ++i)
+            QVERIFY(cut.evaluations[i].gains == whole.evaluations[i].gains);
+    }
+
     void anUnmetBudgetGivesTheClosestPoint() {
         const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Smc);
         sa::TuneSettings settings;
