@@ -28,7 +28,7 @@ target_sources(slidingarm_ui PRIVATE
   MainRuns.cpp MainTimeline.cpp
   MainWindow.cpp MainWindow.h
   MarkItems.cpp MarkItems.h
-  MainLessons.cpp MainRobustness.cpp
+  MainLessons.cpp MainRobustness.cpp MainTune.cpp
   NiceTicks.cpp NiceTicks.h
   NumberFormat.cpp NumberFormat.h
   ParamRow.cpp ParamRow.h
@@ -51,6 +51,7 @@ target_sources(slidingarm_ui PRIVATE
   SpecFractionView.cpp SpecFractionView.h
   SweepFigures.cpp SweepFigures.h
   Timeline.cpp Timeline.h
+  TunePanel.cpp TunePanel.h
   SimulationWorker.cpp SimulationWorker.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

@@ -88,6 +88,9 @@ void MainActions::buildMenus() {
     sim->addSeparator();
     sim->addAction(tr("Ro&bustness map…"), QKeySequence(tr("Ctrl+M")), &w_,
                    &MainWindow::showRobustnessMap);
+    sim->addAction(tr("T&une the selected run…"), QKeySequence(tr("Ctrl+T")), &w_,
+                   &MainWindow::showTuner)
+        ->setObjectName("tune");
 
     help_ = w_.menuBar()->addMenu(tr("&Help"));
     help_->addAction(tr("&User guide"), QKeySequence::HelpContents, this,

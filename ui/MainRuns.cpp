@@ -13,6 +13,7 @@
 #include "RunsPanel.h"
 #include "ScreenFit.h"
 #include "Timeline.h"
+#include "TunePanel.h"
 #include "run/RunSet.h"
 #include "sim/ScenarioDifference.h"
 
@@ -202,6 +203,7 @@ void MainWindow::selectRun(int id) {
     metrics_ = r->metrics;
     applied_ = r->applied;
     runsPanel_->showSelected(id);
+    if (tuner_) tuner_->setRun(r->applied, r->name);
     markDirty();
 }
 

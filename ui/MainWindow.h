@@ -32,6 +32,7 @@ class Presentation;
 class RobustnessMap;
 class RunsPanel;
 class Timeline;
+class TunePanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -93,6 +94,10 @@ class MainWindow : public QMainWindow {
     /// scenario, or a sweep folder, as heat maps; a clicked cell becomes a run.
     void showRobustnessMap();
     [[nodiscard]] RobustnessMap* robustnessMap() const { return robustness_; }
+    /// Opens the tuner (a floating dock, MainTune.cpp) on the selected run: its gains tuned
+    /// in the background, Apply adds them as a new run beside it.
+    void showTuner();
+    [[nodiscard]] TunePanel* tuner() const { return tuner_; }
     /// Replaces the runs by one per law, on the selected run's settings (Table I live).
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
@@ -162,6 +167,7 @@ class MainWindow : public QMainWindow {
     std::unique_ptr<SimulationThread> sim_;
     RunList runs_;
     RobustnessMap* robustness_ = nullptr;  ///< made on first use, in its own dock
+    TunePanel* tuner_ = nullptr;           ///< made on first use, in its own dock
     LessonPanel* lessonPanel_ = nullptr;   ///< made with the first lesson, in lessonDock_
     QDockWidget* lessonDock_ = nullptr;
     Scenario base_;

@@ -42,3 +42,5 @@ slidingarm_add_test(test_ui_change_marks SOURCES test_change_marks.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_lessons SOURCES test_lessons.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_tune_panel SOURCES test_tune_panel.cpp
+  LIBS slidingarm_ui LABELS ui)

@@ -1,0 +1,129 @@
+// The window's tuner: the same search as `slidingarm tune`, in the background, cancel, and
+// Apply as a new run.
+#include <QAction>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTest>
+
+#include "MainWindow.h"
+#include "Plot.h"
+#include "TunePanel.h"
+#include "sim/ScenarioDifference.h"
+#include "tune/ScenarioSet.h"
+#include "tune/Tuner.h"
+
+using namespace sa;
+using sa::ui::TunePanel;
+
+namespace {
+
+Scenario smcRun() {
+    Scenario s;
+    s.plant.kind = PlantKind::Analytic;
+    s.control.controller.kind = ControllerKind::Smc;
+    return s;
+}
+
+// A small search: n evaluations of 0.5 s runs.
+void small(TunePanel& p, int n) {
+    p.findChild<QSpinBox*>("tuneEvaluations")->setValue(n);
+    p.findChild<QDoubleSpinBox*>("tuneDuration")->setValue(0.5);
+}
+
+}  // namespace
+
+class TestTunePanel : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
+    }
+
+    void aBadFieldIsNamedAndNothingStarts() {
+        TunePanel p;
+        p.setRun(smcRun(), "smc");
+        p.findChild<QLineEdit*>("tuneBudget")->setText("speed<=3");
+        QString error;
+        QVERIFY(!p.start(&error));
+        QVERIFY2(error.startsWith("Budget: ") && error.contains("speed"), qPrintable(error));
+        QVERIFY(!p.running());
+        p.findChild<QLineEdit*>("tuneBudget")->setText("maxTorque<=60");
+        p.findChild<QLineEdit*>("tuneTraining")->setText("uncertainty.percent=-10,500");
+        QVERIFY(!p.start(&error));
+        QVERIFY2(error.startsWith("Training set") && error.contains("percent"), qPrintable(error));
+        QVERIFY(!p.running());
+    }
+
+    // The panel's result is the tuner's own, called here directly with the same settings.
+    void theSearchIsTheTunersOwn() {
+        TunePanel p;
+        p.setRun(smcRun(), "smc");
+        small(p, 12);
+        p.findChild<QLineEdit*>("tuneBudget")->setText("maxTorque<=60");
+        QSignalSpy done(&p, &TunePanel::finished);
+        QVERIFY(p.start());
+        QVERIFY(done.wait(60000));
+        QCOMPARE(p.evaluationsDone(), std::size_t(12));
+        QVERIFY(p.tuned());
+        QCOMPARE(p.convergence().pointCount(0), qsizetype(12));
+
+        Scenario base = smcRun();
+        base.loop.duration = 0.5;
+        std::string error;
+        std::vector<Scenario> training;
+        const auto points = parseScenarioSet(kDefaultTrainingSet, &error);
+        QVERIFY(points);
+        for (const SetPoint& pt : *points) training.push_back(pt.applied(base));
+        TuneSettings st;
+        st.budgets = {{BudgetMetric::MaxTorque, 60.0}};
+        st.evaluations = 12;
+        const TuneResult r = tune(ControllerKind::Smc, training, st);
+        Scenario expected = smcRun();
+        applyGains(expected, r.box, r.best->gains);
+        QVERIFY(*p.tuned() == expected);
+        QCOMPARE(p.tuned()->loop.duration, smcRun().loop.duration);  // the run's own, not 0.5
+    }
+
+    void cancelKeepsTheBestSoFar() {
+        TunePanel p;
+        p.setRun(smcRun(), "smc");
+        small(p, 5000);
+        QSignalSpy done(&p, &TunePanel::finished);
+        QVERIFY(p.start());
+        QTRY_VERIFY_WITH_TIMEOUT(p.evaluationsDone() >= 3, 60000);
+        p.findChild<QPushButton*>("tuneCancel")->click();
+        QVERIFY(done.wait(60000));
+        QVERIFY(!p.running());
+        QVERIFY(p.evaluationsDone() < 5000);
+        QVERIFY(p.tuned());
+        QVERIFY2(p.status().startsWith("Cancelled"), qPrintable(p.status()));
+    }
+
+    void applyAddsTheTunedRunBesideTheOld() {
+        ui::MainWindow w(false);
+        w.useScenario(smcRun());
+        QTRY_COMPARE(w.runs().size(), std::size_t(1));
+        w.findChild<QAction*>("tune")->trigger();
+        TunePanel* p = w.tuner();
+        QVERIFY(p);
+        small(*p, 6);
+        QSignalSpy done(p, &TunePanel::finished);
+        p->findChild<QPushButton*>("tuneStart")->click();
+        QVERIFY(done.wait(60000));
+        p->findChild<QPushButton*>("tuneApply")->click();
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTRY_VERIFY(w.runs().runs()[1].applied == *p->tuned());
+        // Named, as every run is, by what differs: the tuned gains.
+        QCOMPARE(w.runs().runs()[1].name,
+                 QString::fromStdString(describeDifference(w.base(), *p->tuned())));
+    }
+};
+
+QTEST_MAIN(TestTunePanel)
+#include "test_tune_panel.moc"
