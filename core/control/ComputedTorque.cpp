@@ -12,8 +12,8 @@ ControlOutput ComputedTorque::compute(const ArmState& x, const ReferenceSample& 
     const Vec2 de = x.dq - r.dq;
     ControlOutput out;
     out.sliding = de + (g.kp / g.kd) * e;
-    out.equivalent = m.inertia(x.q) * (r.ddq - g.kd * de - g.kp * e) +
-                     m.coriolisTimesVelocity(x.q, x.dq) + m.gravity(x.q);
+    const NominalTerms t = m.evaluate(x.q, x.dq);
+    out.equivalent = t.inertia * (r.ddq - g.kd * de - g.kp * e) + t.coriolis + t.gravity;
     out.switching.setZero();
     out.torque = out.equivalent;
     return out;

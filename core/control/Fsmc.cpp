@@ -55,11 +55,20 @@ Fsmc::Basis Fsmc::basis(const Vec2& q) {
     return xi;
 }
 
+const Fsmc::Basis& Fsmc::basisAt(const Vec2& q) const {
+    // An equal q gives the same ξ (±0 give the same; a NaN never matches and is recomputed).
+    if (!(q(0) == memoQ_(0) && q(1) == memoQ_(1))) {
+        memoXi_ = basis(q);
+        memoQ_ = q;
+    }
+    return memoXi_;
+}
+
 ControlOutput Fsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
     const ControlParams& p = params_;
     const double lambda = p.linear.lambda;
     const double layer = LinearSurfaceSmc::layerWidth(p);  // λφ, the same layer as smc's
-    const Basis xi = basis(x.q);
+    const Basis& xi = basisAt(x.q);
     ControlOutput out;
     for (int i = 0; i < 2; ++i) {
         const double de = x.dq(i) - r.dq(i);
@@ -80,7 +89,7 @@ void Fsmc::advance(const ArmState& x, const ReferenceSample& r, const Vec2& appl
     const ControlParams& p = params_;
     const FsmcParams& a = p.fsmc;
     const double layer = LinearSurfaceSmc::layerWidth(p);
-    const Basis xi = basis(x.q);
+    const Basis& xi = basisAt(x.q);
     for (int i = 0; i < 2; ++i) {
         const double s = (x.dq(i) - r.dq(i)) + p.linear.lambda * (x.q(i) - r.q(i));
         const double u = applied(i);

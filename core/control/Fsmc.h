@@ -6,6 +6,7 @@
 /// (Wang's fuzzy basis functions); docs/model.md §7 gives the equations and the choices.
 
 #include <array>
+#include <limits>
 
 #include "control/Controller.h"
 
@@ -53,8 +54,14 @@ class Fsmc final : public Controller {
     static Basis basis(const Vec2& q);
 
   private:
+    /// basis(q), remembered for the last q: compute() and advance() of one control step
+    /// read the same state. A cache of a pure function, not state of the law.
+    [[nodiscard]] const Basis& basisAt(const Vec2& q) const;
+
     ControlParams params_;
     std::array<Joint, 2> joints_{};
+    mutable Vec2 memoQ_ = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    mutable Basis memoXi_{};
 };
 
 }  // namespace sa

@@ -1,41 +1,21 @@
 #include "control/SwitchingFunction.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 namespace sa {
-
-namespace {
-
-/// The aggregated output set at y for input 0 ≤ x ≤ 1: only Z (firing 1 − x) and
-/// P (firing x) fire, each output triangle clipped at its rule's firing.
-double aggregated(double x, double y) {
-    const double z = std::min(std::max(0.0, 1.0 - std::abs(y)), 1.0 - x);
-    const double p = std::min(std::max(0.0, 1.0 - std::abs(y - 1.0)), x);
-    return std::max(z, p);
-}
-
-}  // namespace
 
 double fuzzySwitching(double x) {
     if (std::isnan(x)) return 0.0;
     // The rule base is symmetric: compute for |x| and restore the sign.
     const double a = std::min(std::abs(x), 1.0);  // P is shouldered: nothing changes beyond 1
-    // Every kink of the aggregated set: feet, peaks, clip corners and crossings of the
-    // sides. Between consecutive kinks the set is linear, so the integrals below are exact.
-    std::array<double, 10> kink{-1.0, -a, 0.0, a, 0.5, 1.0 - a, 1.0, 1.0 + a, 2.0 - a, 2.0};
-    std::sort(kink.begin(), kink.end());
-    double area = 0.0, moment = 0.0;
-    for (std::size_t i = 0; i + 1 < kink.size(); ++i) {
-        const double y0 = kink[i], y1 = kink[i + 1], h = y1 - y0;
-        if (h <= 0.0) continue;
-        const double m0 = aggregated(a, y0), m1 = aggregated(a, y1);
-        area += 0.5 * h * (m0 + m1);
-        // ∫ y μ(y) dy of a linear μ on [y0, y1]
-        moment += h / 6.0 * (2.0 * y0 * m0 + y0 * m1 + y1 * m0 + 2.0 * y1 * m1);
-    }
-    const double y = moment / area;  // area ≥ 1/2 for every a in [0, 1]: never 0
+    // Only Z (firing 1 − a) and P (firing a) fire; the aggregated set is the larger of the
+    // output triangles Z on [−1, 1] and P on [0, 2], each clipped at its rule's firing.
+    // It is linear between its kinks (feet, peaks, clip corners, crossings of the sides),
+    // and integrating it piece by piece gives, for every a in [0, 1] (either order of the
+    // kinks, a ≶ ½), the area 1 + a − a² (≥ 1, never 0) and the first moment a(3 − a)/2:
+    // the centroid is their quotient.
+    const double y = a * (3.0 - a) / (2.0 * (1.0 + a - a * a));
     return x < 0.0 ? -y : y;
 }
 

@@ -23,11 +23,18 @@ class ArmModel {
     [[nodiscard]] CoriolisForm coriolisForm() const { return form_; }
 
     /// Inertia matrix M(q), symmetric positive definite.
-    [[nodiscard]] Mat2 inertia(const Vec2& q) const;
+    [[nodiscard]] Mat2 inertia(const Vec2& q) const { return inertia(JointTrig::of(q)); }
     /// Coriolis and centrifugal matrix C(q, q̇).
-    [[nodiscard]] Mat2 coriolis(const Vec2& q, const Vec2& dq) const;
+    [[nodiscard]] Mat2 coriolis(const Vec2& q, const Vec2& dq) const {
+        return coriolis(JointTrig::of(q), dq);
+    }
     /// Gravity vector G(q).
-    [[nodiscard]] Vec2 gravity(const Vec2& q) const;
+    [[nodiscard]] Vec2 gravity(const Vec2& q) const { return gravity(JointTrig::of(q)); }
+    /// M, C and G with sin and cos of q given (trig must be those of q): a caller that needs
+    /// more than one of them takes the joints' sines once.
+    [[nodiscard]] Mat2 inertia(const JointTrig& trig) const;
+    [[nodiscard]] Mat2 coriolis(const JointTrig& trig, const Vec2& dq) const;
+    [[nodiscard]] Vec2 gravity(const JointTrig& trig) const;
     /// Joint accelerations q̈ = M⁻¹ (Γ − C q̇ − G) under generalized force Γ.
     [[nodiscard]] Vec2 acceleration(const ArmState& x, const Vec2& torque) const;
     /// The same with sin and cos of x.q given (trig must be those of x.q).

@@ -40,6 +40,11 @@ class NominalModel {
 class ExactNominalModel final : public NominalModel {
   public:
     explicit ExactNominalModel(const ArmParams& nominal) : model_(nominal) {}
+    /// The three terms on one evaluation of the joints' sines.
+    [[nodiscard]] NominalTerms evaluate(const Vec2& q, const Vec2& dq) const override {
+        const JointTrig trig = JointTrig::of(q);
+        return {model_.inertia(trig), model_.coriolis(trig, dq) * dq, model_.gravity(trig)};
+    }
     [[nodiscard]] Mat2 inertia(const Vec2& q) const override { return model_.inertia(q); }
     [[nodiscard]] Vec2 coriolisTimesVelocity(const Vec2& q, const Vec2& dq) const override {
         return model_.coriolis(q, dq) * dq;

@@ -12,30 +12,13 @@
 #include <signal.h>
 #include <map>
 
+#include "CsvTable.h"
 #include "RunProgram.h"
 
 namespace {
 
-// sweep.csv's rows as cells by column name.
-struct Table {
-    QStringList header;
-    std::vector<QStringList> rows;
-    [[nodiscard]] QString cell(std::size_t row, const QString& column) const {
-        return rows.at(row).at(header.indexOf(column));
-    }
-};
-
-Table readTable(const QString& path) {
-    Table t;
-    const QList<QByteArray> lines = readAll(path).trimmed().split('\n');
-    t.header = QString::fromUtf8(lines.front()).split(',');
-    for (qsizetype i = 1; i < lines.size(); ++i)
-        t.rows.push_back(QString::fromUtf8(lines[i]).split(','));
-    return t;
-}
-
 // The base scenario with row i's varied values, as a file for `run`.
-QString pointScenario(const QTemporaryDir& dir, QJsonObject s, const Table& t, std::size_t i) {
+QString pointScenario(const QTemporaryDir& dir, QJsonObject s, const CsvTable& t, std::size_t i) {
     for (const QString& path : {QString("uncertainty.percent"), QString("disturbance.amplitude")}) {
         const QStringList parts = path.split('.');
         QJsonObject section = s[parts[0]].toObject();
@@ -61,7 +44,7 @@ class TestSweep : public QObject {
             kGrid);
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("9 points x 2 controllers = 18 runs"), qPrintable(r.out));
-        const Table t = readTable(dir.filePath("sweep/sweep.csv"));
+        const CsvTable t = readCsvTable(dir.filePath("sweep/sweep.csv"));
         // The scenario as swept (the preset with --duration and --plant applied).
         const QJsonObject base = readJson(dir.filePath("sweep/sweep.json"))["scenario"].toObject();
         QCOMPARE(base["loop"].toObject()["duration"].toDouble(), 1.0);
@@ -129,7 +112,7 @@ class TestSweep : public QObject {
         const QByteArray a = readAll(dir.filePath("a/sweep.csv"));
         QCOMPARE(readAll(dir.filePath("b/sweep.csv")), a);
         QVERIFY(readAll(dir.filePath("c/sweep.csv")) != a);
-        const Table t = readTable(dir.filePath("a/sweep.csv"));
+        const CsvTable t = readCsvTable(dir.filePath("a/sweep.csv"));
         QCOMPARE(t.rows.size(), std::size_t(80));
         // Uniform within the spreads around :paper-sine's 10 % and 1 N·m: all inside,
         // spread over both halves.
@@ -157,7 +140,7 @@ class TestSweep : public QObject {
             slidingarm({"sweep", file, "--controllers", "ctc", "--plant", "analytic", "--quiet",
                         "--vary", "loop.rate=1000:5:2", "--out", dir.filePath("d")});
         QVERIFY2(r.code == 0, qPrintable(r.err));
-        const Table t = readTable(dir.filePath("d/sweep.csv"));
+        const CsvTable t = readCsvTable(dir.filePath("d/sweep.csv"));
         QCOMPARE(t.cell(0, "status"), "finished");
         QCOMPARE(t.cell(2, "status"), "diverged");
         QVERIFY(t.cell(2, "time").toDouble() < 20);
@@ -168,7 +151,7 @@ class TestSweep : public QObject {
             slidingarm({"sweep", ":paper-sine", "--controllers", "nftsmc", "--duration", "0.1",
                         "--quiet", "--vary", "nftsmc.alpha=1.2:2:2", "--out", dir.filePath("a")});
         QVERIFY2(a.code == 0, qPrintable(a.err));
-        const Table ta = readTable(dir.filePath("a/sweep.csv"));
+        const CsvTable ta = readCsvTable(dir.filePath("a/sweep.csv"));
         QCOMPARE(ta.cell(0, "status"), "refused");
         QVERIFY2(ta.cell(0, "message").contains("nftsmc.alpha"), qPrintable(ta.cell(0, "message")));
         QCOMPARE(ta.cell(2, "status"), "finished");
@@ -233,7 +216,7 @@ class TestSweep : public QObject {
                                                 "rms<=1e9,maxTorque>=0"})
                      .code,
                  0);
-        const Table all = readTable(dir.filePath("all/spec.csv"));
+        const CsvTable all = readCsvTable(dir.filePath("all/spec.csv"));
         QCOMPARE(all.rows.size(), std::size_t(2));
         const double lower = std::pow(0.025, 1.0 / 40);  // 0.91189...
         for (std::size_t i = 0; i < 2; ++i) {
@@ -243,7 +226,7 @@ class TestSweep : public QObject {
             QCOMPARE(all.cell(i, "upper95").toDouble(), 1.0);
         }
         // A bound between the runs' own figures: the count equals a count made here.
-        const Table runs = readTable(dir.filePath("all/sweep.csv"));
+        const CsvTable runs = readCsvTable(dir.filePath("all/sweep.csv"));
         std::vector<double> rms;
         for (std::size_t i = 0; i < runs.rows.size(); ++i)
             if (runs.cell(i, "controller") == "smc") rms.push_back(runs.cell(i, "rmsError").toDouble());
@@ -257,12 +240,12 @@ class TestSweep : public QObject {
                                      "rms<=" + QString::number(bound, 'g', 17)});
         QCOMPARE(r.code, 0);
         QVERIFY2(r.out.contains("| smc | 40 | " + QString::number(met) + " |"), qPrintable(r.out));
-        const Table some = readTable(dir.filePath("all/spec.csv"));
+        const CsvTable some = readCsvTable(dir.filePath("all/spec.csv"));
         QCOMPARE(some.cell(0, "controller"), QString("smc"));
         QCOMPARE(some.cell(0, "met"), QString::number(met));
         // None met: the upper end is 1 - (α/2)^(1/n).
         QCOMPARE(slidingarm({"sweep", "--report", dir.filePath("all"), "--spec", "rms<=0"}).code, 0);
-        const Table none = readTable(dir.filePath("all/spec.csv"));
+        const CsvTable none = readCsvTable(dir.filePath("all/spec.csv"));
         QCOMPARE(none.cell(0, "met"), QString("0"));
         QCOMPARE(none.cell(0, "lower95").toDouble(), 0.0);
         QVERIFY(std::abs(none.cell(0, "upper95").toDouble() - (1 - lower)) < 1e-12);

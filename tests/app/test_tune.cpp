@@ -7,27 +7,10 @@
 
 #include <signal.h>
 
+#include "CsvTable.h"
 #include "RunProgram.h"
 
 namespace {
-
-// Rows of a CSV file (no quoted commas in the cells read here) by column name.
-struct Table {
-    QStringList header;
-    std::vector<QStringList> rows;
-    [[nodiscard]] QString cell(std::size_t row, const QString& column) const {
-        return rows.at(row).value(header.indexOf(column));
-    }
-};
-
-Table readTable(const QString& path) {
-    Table t;
-    const QList<QByteArray> lines = readAll(path).trimmed().split('\n');
-    t.header = QString::fromUtf8(lines.front()).split(',');
-    for (qsizetype i = 1; i < lines.size(); ++i)
-        t.rows.push_back(QString::fromUtf8(lines[i]).split(','));
-    return t;
-}
 
 // A short tuning on the analytic plant: 2 s runs, 40 evaluations unless given.
 QStringList shortTune(const QString& out, const QString& evals = "40") {
@@ -63,7 +46,7 @@ class TestTune : public QObject {
             QVERIFY2(run.code == 0, qPrintable(run.err));
             const QJsonArray joints =
                 readJson(dir.filePath("run-" + name + "/metrics.json"))["joints"].toArray();
-            const Table fair = readTable(dir.filePath("t/fair-table.csv"));
+            const CsvTable fair = readCsvTable(dir.filePath("t/fair-table.csv"));
             std::size_t row = 0;
             while (row < fair.rows.size() &&
                    !(fair.cell(row, "controller") == name && fair.cell(row, "gains") == "tuned" &&
@@ -85,7 +68,7 @@ class TestTune : public QObject {
             QCOMPARE(s["controller"].toObject()["kind"].toString(), name);
         }
         // Every evaluation is a row; the hand-tuned point comes first.
-        const Table rows = readTable(dir.filePath("t/tuning.csv"));
+        const CsvTable rows = readCsvTable(dir.filePath("t/tuning.csv"));
         QVERIFY(rows.rows.size() <= 80);
         QCOMPARE(rows.cell(0, "evaluation"), QString("0"));
         QCOMPARE(rows.cell(0, "ctc.kp").toDouble(), 52.0);
@@ -136,7 +119,7 @@ class TestTune : public QObject {
         QVERIFY(QFile::exists(dir.filePath("i/tuned/ctc.json")));
         QVERIFY(!QFile::exists(dir.filePath("i/tuned/smc.json")));  // never started
         QVERIFY(readAll(dir.filePath("i/fair-table.md")).contains("**Interrupted**"));
-        QVERIFY(readTable(dir.filePath("i/tuning.csv")).rows.size() >= 1);
+        QVERIFY(readCsvTable(dir.filePath("i/tuning.csv")).rows.size() >= 1);
         QVERIFY(slidingarm({"run", dir.filePath("i/tuned/ctc.json"), "--duration", "0.1", "--out",
                             dir.filePath("i/run")})
                     .code == 0);
