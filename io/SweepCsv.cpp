@@ -17,9 +17,12 @@ void appendOptional(std::string& out, const std::optional<double>& v) {
     if (v) appendNumber(out, *v, kForm);
 }
 
-constexpr const char* kMetricColumns[] = {"time",         "rmsError",   "maxErrorAfter",
-                                          "settlingTime", "torqueEnergy", "chattering",
-                                          "maxTorque",    "message"};
+// The columns between status and message: the run's end time, then the metric table.
+constexpr std::size_t kResultColumns = 1;  // time
+
+std::size_t metricColumns() {
+    return kResultColumns + metricTable().size() + 1;  // + message
+}
 
 // The cells of one CSV line (RFC 4180 quoting), without its line break.
 std::vector<std::string> cellsOf(std::string_view line) {
@@ -62,8 +65,9 @@ bool countOf(const std::string& cell, std::size_t& out) {
 std::string sweepCsvHeader(const std::vector<std::string>& variedPaths) {
     std::string h = "run,point";
     for (const std::string& p : variedPaths) h += ',' + p;
-    h += ",controller,joint,status,time,rmsError,maxErrorAfter,settlingTime,torqueEnergy,"
-         "chattering,maxTorque,message\n";
+    h += ",controller,joint,status,time";
+    for (const MetricInfo& m : metricTable()) (h += ',') += m.name;
+    h += ",message\n";
     return h;
 }
 
@@ -92,21 +96,13 @@ void appendSweepRows(std::string& out, const SweepRun& r) {
             const JointMetrics& m = r.result.joints[j];
             appendNumber(out, r.result.time, kForm);
             out += ',';
-            appendNumber(out, m.rmsError, kForm);
-            out += ',';
-            appendOptional(out, m.maxErrorAfter);
-            out += ',';
-            appendOptional(out, m.settlingTime);
-            out += ',';
-            appendNumber(out, m.torqueEnergy, kForm);
-            out += ',';
-            appendNumber(out, m.chattering, kForm);
-            out += ',';
-            appendNumber(out, m.maxTorque, kForm);
-            out += ',';
+            for (const MetricInfo& metric : metricTable()) {
+                appendOptional(out, metric.get(m));
+                out += ',';
+            }
             appendCsvCell(out, r.result.message);
         } else {
-            out += ",,,,,,,";
+            out.append(metricColumns() - 1, ',');
             appendCsvCell(out, r.refusal);
         }
         out += '\n';
@@ -119,12 +115,13 @@ bool SweepCsvReader::start(QIODevice& dev, QString* error) {
     varied_.clear();
     const std::vector<std::string> head = cellsOf(dev.readLine().toStdString());
     // run, point, the varied paths, controller, joint, status, then the metric columns
-    const std::size_t fixed = 5 + std::size(kMetricColumns);
+    const std::size_t fixed = 5 + metricColumns();
     bool ok = head.size() >= fixed && head[0] == "run" && head[1] == "point";
     const std::size_t k = ok ? head.size() - fixed : 0;
     ok = ok && head[2 + k] == "controller" && head[3 + k] == "joint" && head[4 + k] == "status";
-    for (std::size_t i = 0; ok && i < std::size(kMetricColumns); ++i)
-        ok = head[5 + k + i] == kMetricColumns[i];
+    ok = ok && head[5 + k] == "time" && head.back() == "message";
+    for (std::size_t i = 0; ok && i < metricTable().size(); ++i)
+        ok = head[5 + k + kResultColumns + i] == metricTable()[i].name;
     if (!ok) {
         *error = QStringLiteral("line 1: not the header of a sweep.csv");
         return false;
@@ -142,7 +139,7 @@ bool SweepCsvReader::next(SweepRow& row, QString* error) {
         *error = QStringLiteral("line %1: %2").arg(line_).arg(QString::fromUtf8(why));
         return false;
     };
-    if (c.size() != 5 + k + std::size(kMetricColumns)) return bad("not as many cells as the header");
+    if (c.size() != 5 + k + metricColumns()) return bad("not as many cells as the header");
     if (!countOf(c[0], row.run) || !countOf(c[1], row.point)) return bad("a run or point that is not a whole number");
     row.values.resize(k);
     for (std::size_t i = 0; i < k; ++i)
@@ -164,19 +161,20 @@ bool SweepCsvReader::next(SweepRow& row, QString* error) {
                                                : std::optional<RunStatus>{};
     if (!row.runStatus) return bad("an unknown status");
     const std::size_t m = 5 + k;
-    double late = 0, settle = 0;
-    JointMetrics& j = row.metrics;
-    if (!numberOf(c[m], row.time) || !numberOf(c[m + 1], j.rmsError) ||
-        !numberOf(c[m + 4], j.torqueEnergy) || !numberOf(c[m + 5], j.chattering) ||
-        !numberOf(c[m + 6], j.maxTorque))
-        return bad("a metric that is not a number");
-    if (!c[m + 2].empty()) {
-        if (!numberOf(c[m + 2], late)) return bad("a maxErrorAfter that is not a number");
-        j.maxErrorAfter = late;
-    }
-    if (!c[m + 3].empty()) {
-        if (!numberOf(c[m + 3], settle)) return bad("a settlingTime that is not a number");
-        j.settlingTime = settle;
+    if (!numberOf(c[m], row.time)) return bad("a time that is not a number");
+    for (std::size_t i = 0; i < metricTable().size(); ++i) {
+        const MetricInfo& metric = metricTable()[i];
+        const std::string& cell = c[m + kResultColumns + i];
+        if (metric.optional && cell.empty()) continue;
+        double v = 0.0;
+        if (!numberOf(cell, v)) {
+            *error = QStringLiteral("line %1: a %2 that is not a number")
+                         .arg(line_)
+                         .arg(QString::fromUtf8(metric.name.data(),
+                                                static_cast<qsizetype>(metric.name.size())));
+            return false;
+        }
+        metric.set(row.metrics, v);
     }
     return true;
 }

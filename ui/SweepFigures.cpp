@@ -37,16 +37,22 @@ bool render(QWidget& w, const QString& stem, QString* error) {
 
 }  // namespace
 
-const std::array<FigureMetric, 6>& figureMetrics() {
-    static const std::array<FigureMetric, 6> m{{
-        {"rmsError", "RMS error (rad)"},
-        {"maxErrorAfter", "max |e| after the transient (rad)"},
-        {"settlingTime", "settling time (s)"},
-        {"torqueEnergy", "torque energy (N²m²s)"},
-        {"chattering", "chattering (N·m/s)"},
-        {"maxTorque", "max |τ| (N·m)"},
-    }};
-    return m;
+const std::array<FigureMetric, kMetricCount>& figureMetrics() {
+    static const std::array<std::string, kMetricCount> titles = [] {
+        std::array<std::string, kMetricCount> t;
+        for (std::size_t i = 0; i < kMetricCount; ++i) {
+            const MetricInfo& m = metricTable()[i];
+            t[i] = std::string(m.label) + " (" + std::string(m.unit) + ")";
+        }
+        return t;
+    }();
+    static const std::array<FigureMetric, kMetricCount> metrics = [] {
+        std::array<FigureMetric, kMetricCount> f{};
+        for (std::size_t i = 0; i < kMetricCount; ++i)
+            f[i] = {metricTable()[i].name.data(), titles[i].c_str()};
+        return f;
+    }();
+    return metrics;
 }
 
 SweepFigures::SweepFigures(std::vector<std::string> varied, std::vector<std::size_t> axisCounts)
@@ -74,7 +80,7 @@ void SweepFigures::add(const io::SweepRow& row) {
              : *row.runStatus == RunStatus::Finished     ? CellKind::Value
                                                          : CellKind::Missing;
     for (std::size_t m = 0; m < figureMetrics().size(); ++m) {
-        const std::optional<double> v = specMetric(row.metrics, figureMetrics()[m].name);
+        const std::optional<double> v = metricTable()[m].get(row.metrics);
         c.has[m] = v.has_value() && (first || c.has[m]);
         if (v) c.worst[m] = first ? *v : std::max(c.worst[m], *v);
     }

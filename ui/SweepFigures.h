@@ -19,12 +19,12 @@
 
 namespace sa::ui {
 
-/// The metrics drawn, with their titles and units.
+/// The metrics drawn, with their titles and units: the core's metric table, in its order.
 struct FigureMetric {
-    const char* name;  ///< the sweep.csv column
-    const char* title;
+    const char* name;   ///< the sweep.csv column
+    const char* title;  ///< "label (unit)"
 };
-[[nodiscard]] const std::array<FigureMetric, 6>& figureMetrics();
+[[nodiscard]] const std::array<FigureMetric, kMetricCount>& figureMetrics();
 
 /// Grids of more points than this are not drawn (a map has fewer pixels than cells).
 inline constexpr std::size_t kMaxFigurePoints = 250'000;
@@ -48,8 +48,8 @@ class SweepFigures {
   private:
     struct Cell {
         CellKind kind = CellKind::Missing;
-        std::array<double, 6> worst{};  ///< per figure metric, the worse joint
-        std::array<bool, 6> has{};      ///< the figure exists on every joint so far
+        std::array<double, kMetricCount> worst{};  ///< per figure metric, the worse joint
+        std::array<bool, kMetricCount> has{};      ///< the figure exists on every joint so far
     };
     [[nodiscard]] std::vector<std::size_t> drawnAxes() const;
     [[nodiscard]] std::vector<double> axisValues(std::size_t axis) const;

@@ -25,6 +25,28 @@ QString controllerList() {
     return QString::fromStdString(joinOptions(controllerNames()));
 }
 
+bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo,
+                     qulonglong hi, qulonglong& out) {
+    if (!p.isSet(name)) return true;
+    bool ok = false;
+    const qulonglong v = p.value(name).toULongLong(&ok);
+    if (!ok || v < lo || v > hi) {
+        printError(QStringLiteral("command line: ") +
+                   optionError("--" + name, p.value(name),
+                               QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi)));
+        return false;
+    }
+    out = v;
+    return true;
+}
+
+bool readJobs(const QCommandLineParser& p, std::size_t& jobs) {
+    qulonglong j = jobs;
+    if (!readWholeNumber(p, QStringLiteral("jobs"), 0, 1024, j)) return false;
+    jobs = static_cast<std::size_t>(j);
+    return true;
+}
+
 bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& kinds) {
     const QString option = QStringLiteral("controllers");
     kinds.assign(allControllers().begin(), allControllers().end());

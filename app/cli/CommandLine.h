@@ -47,6 +47,15 @@ QString controllerList();
 /// default); false after printing the refusal.
 bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& kinds);
 
+/// Option `name` (without the dashes) as a whole number in [lo, hi] into out, left alone
+/// when the option is not given; false after printing the refusal.
+bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo,
+                     qulonglong hi, qulonglong& out);
+
+/// --jobs: threads, a whole number in [0, 1024] (0: one per core), left alone when not
+/// given; false after printing the refusal.
+bool readJobs(const QCommandLineParser& p, std::size_t& jobs);
+
 /// Prints a message to stderr, one line.
 void printError(const QString& message);
 

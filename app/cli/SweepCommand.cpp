@@ -232,17 +232,7 @@ int sweepCommand(const QStringList& args) {
     SweepPlan plan;
     if (!readControllers(p, plan.controllers)) return kExitBadInput;
     std::size_t jobs = 0;
-    if (p.isSet(QStringLiteral("jobs"))) {
-        bool ok = false;
-        const uint j = p.value(QStringLiteral("jobs")).toUInt(&ok);
-        if (!ok || j > 1024) {
-            printError(QStringLiteral("command line: ") +
-                       optionError("--jobs", p.value(QStringLiteral("jobs")),
-                                   "must be a whole number in [0, 1024]"));
-            return kExitBadInput;
-        }
-        jobs = j;
-    }
+    if (!readJobs(p, jobs)) return kExitBadInput;
     try {
         plan.base = loadWithOverrides(source, p).scenario;
     } catch (const io::ScenarioError& e) {

@@ -35,18 +35,6 @@ bool refuse(const QString& name, const QString& value, const QString& why) {
     return false;
 }
 
-bool readWhole(const QCommandLineParser& p, const QString& name, qulonglong lo, qulonglong hi,
-               qulonglong& out) {
-    if (!p.isSet(name)) return true;
-    bool ok = false;
-    const qulonglong v = p.value(name).toULongLong(&ok);
-    if (!ok || v < lo || v > hi)
-        return refuse(name, p.value(name),
-                      QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi));
-    out = v;
-    return true;
-}
-
 bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& budgetText) {
     if (p.isSet(kObjective) && !parseObjective(p.value(kObjective).toStdString(), s.objective))
         return refuse(kObjective, p.value(kObjective), QStringLiteral("must be rms, iae or itae"));
@@ -60,14 +48,12 @@ bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& bud
     const auto budgets = parseBudgets(budgetText, &error);
     if (!budgets) return refuse(kBudget, p.value(kBudget), QString::fromStdString(error));
     s.budgets = *budgets;
-    qulonglong evals = s.evaluations, seed = s.seed, jobs = s.jobs;
-    if (!readWhole(p, kEvals, 1, 1000000, evals) ||
-        !readWhole(p, kSeed, 0, 18446744073709551615ULL, seed) ||
-        !readWhole(p, kJobs, 0, 1024, jobs))
+    qulonglong evals = s.evaluations, seed = s.seed;
+    if (!readWholeNumber(p, kEvals, 1, 1000000, evals) ||
+        !readWholeNumber(p, kSeed, 0, 18446744073709551615ULL, seed) || !readJobs(p, s.jobs))
         return false;
     s.evaluations = evals;
     s.seed = seed;
-    s.jobs = jobs;
     return true;
 }
 

@@ -3,6 +3,7 @@
 /// Nonsingular terminal sliding mode control (Feng, Yu, Man 2002).
 
 #include "control/ModelBasedController.h"
+#include "control/ReachingLaw.h"
 
 namespace sa {
 
@@ -15,6 +16,8 @@ class Ntsmc final : public ModelBasedController {
     [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                         double t) const override;
 
+    /// s and ë_eq below together, on one power |ė|^(2−p/q) (|ė|^(p/q) = ė² / |ė|^(2−p/q)).
+    static JointSurface jointSurface(const NtsmcParams& p, double e, double de);
     /// s = e + (1/b)|ė|^(p/q) sign(ė) for one joint.
     static double slidingSurface(const NtsmcParams& p, double e, double de);
     /// The error acceleration that keeps ṡ = 0: −b (q/p)|ė|^(2−p/q) sign(ė).

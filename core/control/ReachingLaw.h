@@ -42,9 +42,17 @@ ControlOutput slidingModeControl(const NominalTerms& m, const ReachingParams& r,
                                  const ReferenceSample& ref, const Vec2& S, const Vec2& ddeEq,
                                  const Vec2& w);
 
+/// S and ë_eq of one joint, for a law that computes both at once: they share a power of
+/// |e| or |ė|, and one std::pow is most of a step's cost of such a law.
+struct JointSurface {
+    double S = 0.0;
+    double ddeEq = 0.0;
+};
+
 /// compute() of a law whose S and ë_eq are per-joint functions of (e, ė): Law provides
 /// static slidingSurface(surface, e, ė), equivalentErrorAcceleration(surface, e, ė) and
-/// layerWidth(p). The nftsmc, tsmc and ntsmc laws differ only in those three.
+/// layerWidth(p), and may provide jointSurface(surface, e, ė) giving both at once. The
+/// nftsmc, tsmc and ntsmc laws differ only in those.
 template <class Law, class Surface>
 ControlOutput perJointSlidingMode(const Surface& surface, const ControlParams& p,
                                   const NominalModel& model, const ArmState& x,
@@ -52,8 +60,14 @@ ControlOutput perJointSlidingMode(const Surface& surface, const ControlParams& p
     Vec2 S, ddeEq;
     for (int i = 0; i < 2; ++i) {
         const double e = x.q(i) - r.q(i), de = x.dq(i) - r.dq(i);
-        S(i) = Law::slidingSurface(surface, e, de);
-        ddeEq(i) = Law::equivalentErrorAcceleration(surface, e, de);
+        if constexpr (requires { Law::jointSurface(surface, e, de); }) {
+            const JointSurface j = Law::jointSurface(surface, e, de);
+            S(i) = j.S;
+            ddeEq(i) = j.ddeEq;
+        } else {
+            S(i) = Law::slidingSurface(surface, e, de);
+            ddeEq(i) = Law::equivalentErrorAcceleration(surface, e, de);
+        }
     }
     const Vec2 w = switchingVector(p.controller.switching, S, Law::layerWidth(p));
     return slidingModeControl(model.evaluate(x.q, x.dq), p.reaching, x, r, S, ddeEq, w);

@@ -3,6 +3,7 @@
 /// Terminal sliding mode control, s = ė + b|e|^γ sign(e), 0 < γ < 1 (docs/model.md §4).
 
 #include "control/ModelBasedController.h"
+#include "control/ReachingLaw.h"
 
 namespace sa {
 
@@ -17,6 +18,8 @@ class Tsmc final : public ModelBasedController {
     [[nodiscard]] ControlOutput compute(const ArmState& x, const ReferenceSample& r,
                                         double t) const override;
 
+    /// s and ë_eq below together, on one power |e|^(γ−1) (|e|^γ = |e| |e|^(γ−1)).
+    static JointSurface jointSurface(const TsmcParams& p, double e, double de);
     /// s = ė + b|e|^γ sign(e) for one joint.
     static double slidingSurface(const TsmcParams& p, double e, double de);
     /// The error acceleration that keeps ṡ = 0: −b γ min(|e|^(γ−1), maxSingular) ė.

@@ -1,19 +1,11 @@
 #include "run/Spec.h"
 
-#include <charconv>
-#include <cmath>
-
 #include "params/Number.h"
+#include "sim/MetricBound.h"
 
 namespace sa {
 
 namespace {
-
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
-    return s;
-}
 
 std::string quoted(std::string_view s) {
     constexpr std::size_t kShown = 40;  // a refusal stays one readable line
@@ -25,28 +17,12 @@ std::string quoted(std::string_view s) {
 
 }  // namespace
 
-const std::vector<std::string_view>& specMetricNames() {
-    static const std::vector<std::string_view> names{
-        "rms",          "rmsError",  "maxErrorAfter", "settlingTime",
-        "torqueEnergy", "chattering", "maxTorque"};
-    return names;
-}
-
-std::optional<double> specMetric(const JointMetrics& m, std::string_view name) {
-    if (name == "rms" || name == "rmsError") return m.rmsError;
-    if (name == "maxErrorAfter") return m.maxErrorAfter;
-    if (name == "settlingTime") return m.settlingTime;
-    if (name == "torqueEnergy") return m.torqueEnergy;
-    if (name == "chattering") return m.chattering;
-    if (name == "maxTorque") return m.maxTorque;
-    return std::nullopt;
-}
-
 bool Spec::metBy(RunStatus status, const std::array<JointMetrics, 2>& joints) const {
     if (status != RunStatus::Finished) return false;
     for (const SpecBound& b : bounds)
         for (const JointMetrics& m : joints) {
-            const std::optional<double> v = specMetric(m, b.metric);
+            const MetricInfo* metric = findMetric(b.metric);
+            const std::optional<double> v = metric ? metric->get(m) : std::nullopt;
             if (!v || !(b.atMost ? *v <= b.limit : *v >= b.limit)) return false;
         }
     return true;
@@ -76,35 +52,17 @@ std::string Spec::text() const {
 
 std::optional<std::string> parseSpec(std::string_view text, Spec& out) {
     Spec spec;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t comma = text.find(',', start);
-        const std::string_view item =
-            trimmed(text.substr(start, comma == std::string_view::npos ? comma : comma - start));
-        if (item.empty()) return "an empty bound; give METRIC<=X or METRIC>=X, comma-separated";
-        const std::size_t op = item.find_first_of("<>");
-        if (op == std::string_view::npos || op + 1 >= item.size() || item[op + 1] != '=')
-            return "bound " + quoted(item) + " has no <= or >=";
-        SpecBound b;
-        b.metric = std::string(trimmed(item.substr(0, op)));
-        b.atMost = item[op] == '<';
-        bool known = false;
-        for (const std::string_view n : specMetricNames()) known = known || n == b.metric;
-        if (!known) {
-            std::string why = "bound " + quoted(item);
-            why.append(": unknown metric ").append(quoted(b.metric)).append("; one of ");
-            for (const std::string_view n : specMetricNames())
-                why.append(n).append(n == specMetricNames().back() ? "" : ", ");
+    for (const MetricBoundText& part : splitMetricBounds(text)) {
+        if (part.text.empty()) return "an empty bound; give METRIC<=X or METRIC>=X, comma-separated";
+        if (!part.atMost) return "bound " + quoted(part.text) + " has no <= or >=";
+        if (!part.metric) {
+            std::string why = "bound " + quoted(part.text);
+            why.append(": unknown metric ").append(quoted(part.name)).append("; one of rms");
+            for (const MetricInfo& m : metricTable()) why.append(", ").append(m.name);
             return why;
         }
-        const std::string_view number = trimmed(item.substr(op + 2));
-        const auto [end, ec] =
-            std::from_chars(number.data(), number.data() + number.size(), b.limit);
-        if (ec != std::errc{} || end != number.data() + number.size() || !std::isfinite(b.limit))
-            return "bound " + quoted(item) + ": the limit is not a finite number";
-        spec.bounds.push_back(std::move(b));
-        if (comma == std::string_view::npos) break;
-        start = comma + 1;
+        if (!part.limit) return "bound " + quoted(part.text) + ": the limit is not a finite number";
+        spec.bounds.push_back({std::string(part.name), *part.atMost, *part.limit});
     }
     out = std::move(spec);
     return std::nullopt;

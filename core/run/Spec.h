@@ -17,7 +17,7 @@ namespace sa {
 
 /// `METRIC<=LIMIT` or `METRIC>=LIMIT`.
 struct SpecBound {
-    std::string metric;  ///< a name of specMetricNames()
+    std::string metric;  ///< a name of metricTable(), or rms
     bool atMost = true;  ///< <= (true) or >=
     double limit = 0.0;
 };
@@ -42,11 +42,6 @@ struct SpecCount {
     void add(const Spec& spec, std::optional<RunStatus> status,
              const std::array<JointMetrics, 2>& joints);
 };
-
-/// The metrics a spec may bound: the metric columns of sweep.csv, and `rms` for rmsError.
-[[nodiscard]] const std::vector<std::string_view>& specMetricNames();
-/// The metric `name` of one joint; none when the name is unknown or the figure missing.
-[[nodiscard]] std::optional<double> specMetric(const JointMetrics& m, std::string_view name);
 
 /// Parses comma-separated bounds into out. Returns why a bound is refused (the bound
 /// quoted: an unknown metric, a missing operator, a limit that is not a finite

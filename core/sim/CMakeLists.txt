@@ -1,5 +1,6 @@
 target_sources(slidingarm_core PRIVATE
   Disturbance.cpp
+  MetricBound.cpp
   Metrics.cpp
   Reference.cpp
   Scenario.cpp

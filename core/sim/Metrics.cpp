@@ -5,6 +5,34 @@
 
 namespace sa {
 
+std::span<const MetricInfo> metricTable() {
+    using J = JointMetrics;
+    using O = std::optional<double>;
+    static const std::array<MetricInfo, kMetricCount> table{{
+        {"rmsError", "RMS error", "rad", false, false, [](const J& m) -> O { return m.rmsError; },
+         [](J& m, double v) { m.rmsError = v; }},
+        {"maxErrorAfter", "max |e| after the transient", "rad", true, false,
+         [](const J& m) { return m.maxErrorAfter; }, [](J& m, double v) { m.maxErrorAfter = v; }},
+        {"settlingTime", "settling time", "s", true, false,
+         [](const J& m) { return m.settlingTime; }, [](J& m, double v) { m.settlingTime = v; }},
+        {"torqueEnergy", "torque energy", "N²m²s", false, true,
+         [](const J& m) -> O { return m.torqueEnergy; },
+         [](J& m, double v) { m.torqueEnergy = v; }},
+        {"chattering", "chattering", "N·m/s", false, true,
+         [](const J& m) -> O { return m.chattering; }, [](J& m, double v) { m.chattering = v; }},
+        {"maxTorque", "max |τ|", "N·m", false, true, [](const J& m) -> O { return m.maxTorque; },
+         [](J& m, double v) { m.maxTorque = v; }},
+    }};
+    return table;
+}
+
+const MetricInfo* findMetric(std::string_view name) {
+    if (name == "rms") name = "rmsError";
+    for (const MetricInfo& m : metricTable())
+        if (m.name == name) return &m;
+    return nullptr;
+}
+
 Metrics::Metrics(double settleWindow, double tolerance) : window_(settleWindow), tol_(tolerance) {}
 
 void Metrics::reset() {

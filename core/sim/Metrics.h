@@ -3,7 +3,10 @@
 /// Per-joint performance figures, accumulated online in O(1) per step.
 
 #include <array>
+#include <cstddef>
 #include <optional>
+#include <span>
+#include <string_view>
 
 #include "sim/Sample.h"
 
@@ -24,6 +27,27 @@ struct JointMetrics {
     double iae = 0.0;           ///< rad·s, ∫ |e| dt (rectangle rule over the control steps)
     double itae = 0.0;          ///< rad·s², ∫ t |e| dt (the same rule, t of each sample)
 };
+
+/// One figure of JointMetrics as every table names it: a column of sweep.csv, a metric of
+/// a sweep's --spec or a tuning's --budget, a figure's title.
+struct MetricInfo {
+    std::string_view name;   ///< the column and the word in a spec or a budget (a literal)
+    std::string_view label;  ///< what a title calls it, without the unit
+    std::string_view unit;
+    bool optional = false;   ///< may be missing (then empty in sweep.csv)
+    bool effort = false;     ///< a figure of effort, which a tuning's budget may limit
+    std::optional<double> (*get)(const JointMetrics&) = nullptr;
+    void (*set)(JointMetrics&, double) = nullptr;
+};
+
+/// How many figures metricTable() holds.
+inline constexpr std::size_t kMetricCount = 6;
+
+/// The figures sweep.csv reports, in its column order (iae and itae, figures only a
+/// tuning's objective reads, are not among them).
+[[nodiscard]] std::span<const MetricInfo> metricTable();
+/// The entry named `name`, or "rms" (Table I's word for rmsError); null when unknown.
+[[nodiscard]] const MetricInfo* findMetric(std::string_view name);
 
 /// Accumulates JointMetrics over a run.
 class Metrics {

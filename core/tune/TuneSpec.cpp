@@ -1,8 +1,8 @@
 #include "tune/TuneSpec.h"
 
 #include <array>
-#include <charconv>
-#include <cmath>
+
+#include "sim/MetricBound.h"
 
 namespace sa {
 
@@ -25,12 +25,6 @@ bool parseName(const std::array<std::string_view, N>& names, std::string_view s,
 template <std::size_t N>
 std::string_view nameOf(const std::array<std::string_view, N>& names, std::size_t i) {
     return i < N ? names[i] : std::string_view("?");
-}
-
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && s.front() == ' ') s.remove_prefix(1);
-    while (!s.empty() && s.back() == ' ') s.remove_suffix(1);
-    return s;
 }
 
 std::string joined(std::span<const std::string_view> names) {
@@ -83,32 +77,25 @@ std::optional<std::vector<Budget>> parseBudgets(std::string_view text, std::stri
         }
         return std::nullopt;
     };
-    if (trimmed(text).empty()) return fail(text, "no budget; give metric<=limit");
-    while (true) {
-        const std::size_t comma = text.find(',');
-        const std::string_view part = trimmed(text.substr(0, comma));
-        const std::size_t le = part.find("<=");
-        if (le == std::string_view::npos) return fail(part, "must read metric<=limit");
-        const std::string_view name = trimmed(part.substr(0, le));
-        const std::string_view number = trimmed(part.substr(le + 2));
+    const std::vector<MetricBoundText> parts = splitMetricBounds(text);
+    if (parts.size() == 1 && parts.front().text.empty())
+        return fail(text, "no budget; give metric<=limit");
+    for (const MetricBoundText& part : parts) {
+        if (part.atMost != true) return fail(part.text, "must read metric<=limit");
         Budget b;
-        if (!parseBudgetMetric(name, b.metric)) {
+        if (!parseBudgetMetric(part.name, b.metric)) {
             std::string why = "unknown metric '";
-            why += name;
+            why += part.name;
             why += "'; one of ";
             why += joined(kBudgetMetrics);
-            return fail(part, why);
+            return fail(part.text, why);
         }
         for (const Budget& seen : out)
-            if (seen.metric == b.metric) return fail(part, "the metric is limited twice");
-        const auto [end, ec] =
-            std::from_chars(number.data(), number.data() + number.size(), b.limit);
-        if (ec != std::errc{} || end != number.data() + number.size() || !std::isfinite(b.limit) ||
-            !(b.limit > 0.0))
-            return fail(part, "the limit must be a finite number greater than 0");
+            if (seen.metric == b.metric) return fail(part.text, "the metric is limited twice");
+        if (!part.limit || !(*part.limit > 0.0))
+            return fail(part.text, "the limit must be a finite number greater than 0");
+        b.limit = *part.limit;
         out.push_back(b);
-        if (comma == std::string_view::npos) break;
-        text.remove_prefix(comma + 1);
     }
     return out;
 }
@@ -126,15 +113,9 @@ double objectiveOf(TuneObjective o, const JointMetrics& m) {
 }
 
 double budgetValueOf(BudgetMetric b, const JointMetrics& m) {
-    switch (b) {
-        case BudgetMetric::Chattering:
-            return m.chattering;
-        case BudgetMetric::MaxTorque:
-            return m.maxTorque;
-        case BudgetMetric::TorqueEnergy:
-            return m.torqueEnergy;
-    }
-    return m.maxTorque;
+    // The budget's metrics are figures of effort of the metric table, by the same names,
+    // and none of them is ever missing.
+    return findMetric(toString(b))->get(m).value_or(0.0);
 }
 
 }  // namespace sa

@@ -144,6 +144,40 @@ class TestMetrics : public QObject {
         m.add(sample(0.0, 0.0, 5.0), 0.1);
         QCOMPARE(m.joints()[0].chattering, 0.0);
     }
+
+    // The metric table reads and writes the field it names, each its own: distinct
+    // values in every field come back through get(), and set() changes that field only.
+    void tableNamesItsOwnFields() {
+        sa::JointMetrics m;
+        m.rmsError = 1;
+        m.maxErrorAfter = 2;
+        m.settlingTime = 3;
+        m.torqueEnergy = 4;
+        m.chattering = 5;
+        m.maxTorque = 6;
+        const char* names[] = {"rmsError",     "maxErrorAfter", "settlingTime",
+                               "torqueEnergy", "chattering",    "maxTorque"};
+        QCOMPARE(sa::metricTable().size(), std::size(names));
+        for (std::size_t i = 0; i < std::size(names); ++i) {
+            const sa::MetricInfo& info = sa::metricTable()[i];
+            QCOMPARE(info.name, std::string_view(names[i]));
+            QVERIFY(info.get(m) == std::optional<double>(static_cast<double>(i + 1)));
+            QVERIFY(sa::findMetric(names[i]) == &info);
+            sa::JointMetrics changed = m;
+            info.set(changed, 10.0 * static_cast<double>(i + 1));
+            for (std::size_t k = 0; k < std::size(names); ++k)
+                QVERIFY(sa::metricTable()[k].get(changed) ==
+                        std::optional<double>((k == i ? 10.0 : 1.0) * static_cast<double>(k + 1)));
+        }
+        // Only the figures that can be missing say so; only effort figures may be budgeted.
+        QVERIFY(sa::findMetric("maxErrorAfter")->optional && sa::findMetric("settlingTime")->optional);
+        QVERIFY(!sa::findMetric("rmsError")->optional && !sa::findMetric("maxTorque")->optional);
+        QVERIFY(sa::findMetric("chattering")->effort && !sa::findMetric("rmsError")->effort);
+        QVERIFY(!sa::findMetric("maxErrorAfter")->get(sa::JointMetrics{}).has_value());
+        QVERIFY(sa::findMetric("rms") == sa::findMetric("rmsError"));
+        QVERIFY(sa::findMetric("rsm") == nullptr);
+        QVERIFY(sa::findMetric("") == nullptr);
+    }
 };
 
 QTEST_APPLESS_MAIN(TestMetrics)

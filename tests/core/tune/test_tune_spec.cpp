@@ -23,6 +23,22 @@ class TestTuneSpec : public QObject {
         QCOMPARE((*b)[1].limit, 15.0);
     }
 
+    // A budget limits the metric table's figures of effort, read by the table's accessor.
+    void budgetMetricsAreTheTablesEffortFigures() {
+        sa::JointMetrics m;
+        m.chattering = 7;
+        m.maxTorque = 8;
+        m.torqueEnergy = 9;
+        for (const std::string_view name : sa::budgetMetricNames()) {
+            const sa::MetricInfo* info = sa::findMetric(name);
+            QVERIFY2(info && info->effort, std::string(name).c_str());
+            sa::BudgetMetric b{};
+            QVERIFY(sa::parseBudgetMetric(name, b));
+            QVERIFY(std::optional(sa::budgetValueOf(b, m)) == info->get(m));
+        }
+        QCOMPARE(sa::budgetValueOf(sa::BudgetMetric::MaxTorque, m), 8.0);
+    }
+
     void badBudgetsNameThePart_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("part");
@@ -42,6 +58,11 @@ class TestTuneSpec : public QObject {
                                << "no budget";
         QTest::newRow("empty part") << "maxTorque<=3,"
                                     << "must read";
+        QTest::newRow("at least") << "maxTorque>=3"
+                                  << "must read metric<=limit";
+        QTest::newRow("not an effort") << "rms<=3"
+                                       << "unknown metric 'rms'; one of chattering, maxTorque, "
+                                          "torqueEnergy";
     }
     void badBudgetsNameThePart() {
         QFETCH(QString, text);
