@@ -1,6 +1,7 @@
 target_sources(slidingarm_core PRIVATE
   Disturbance.cpp
   LiveSettings.cpp
+  MetricBound.cpp
   Metrics.cpp
   Reference.cpp
   Scenario.cpp
