@@ -9,6 +9,7 @@ find_package(RapidJSON 1.1 CONFIG REQUIRED)
 target_include_directories(slidingarm_io SYSTEM PRIVATE ${RAPIDJSON_INCLUDE_DIRS})
 target_sources(slidingarm_io PRIVATE
   AtomicFile.cpp
+  ExportRecord.cpp
   JsonWriter.cpp
   OptionText.cpp
   ScenarioIo.cpp

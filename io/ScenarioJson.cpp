@@ -1,9 +1,15 @@
 #include "io/ScenarioJson.h"
 
+#include <algorithm>
+
 namespace sa::io {
 
-void writeSections(JsonWriter& w, const Scenario& s) {
-    forEachSection(s, [&w](std::string_view name, const auto& section) {
+namespace {
+
+template <class Keep>
+void writeSectionsIf(JsonWriter& w, const Scenario& s, Keep keep) {
+    forEachSection(s, [&w, &keep](std::string_view name, const auto& section) {
+        if (!keep(name)) return;
         using T = std::remove_cvref_t<decltype(section)>;
         w.key(name);
         w.beginObject();
@@ -19,6 +25,18 @@ void writeSections(JsonWriter& w, const Scenario& s) {
                 w.value(f.get(section));
         }
         w.endObject();
+    });
+}
+
+}  // namespace
+
+void writeSections(JsonWriter& w, const Scenario& s) {
+    writeSectionsIf(w, s, [](std::string_view) { return true; });
+}
+
+void writeSections(JsonWriter& w, const Scenario& s, std::span<const std::string_view> only) {
+    writeSectionsIf(w, s, [only](std::string_view name) {
+        return std::find(only.begin(), only.end(), name) != only.end();
     });
 }
 

@@ -6,16 +6,26 @@ target_include_directories(slidingarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_ui
   PUBLIC slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
   PRIVATE slidingarm_io)
+# FFmpeg's libraries record clips of the window (ClipEncoder); ui/ alone uses them.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
+  ChartExport.cpp ChartExport.h
+  ChartExportDialog.cpp ChartExportDialog.h
   ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
   ChoiceRow.cpp ChoiceRow.h
+  ClipEncoder.cpp ClipEncoder.h
+  ClipRecorder.cpp ClipRecorder.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
   Export.cpp Export.h
   FieldRow.cpp FieldRow.h
   FieldText.cpp FieldText.h
+  FigureActions.cpp FigureActions.h
+  FigureOptions.cpp FigureOptions.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h
@@ -37,6 +47,7 @@ target_sources(slidingarm_ui PRIVATE
   RobustnessMap.cpp RobustnessMap.h
   RunHistory.cpp RunHistory.h
   RunList.cpp RunList.h
+  RunRecord.cpp RunRecord.h
   RunsPanel.cpp RunsPanel.h
   RunsTable.cpp RunsTable.h
   SavedSettings.cpp SavedSettings.h

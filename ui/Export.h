@@ -2,8 +2,10 @@
 /// @file Export.h
 /// The run and the charts written to files, atomically (QSaveFile).
 
+#include <QByteArray>
 #include <QSize>
 #include <QString>
+#include <optional>
 #include <span>
 
 #include "sim/Sample.h"
@@ -14,14 +16,43 @@ namespace sa::ui {
 
 class ChartPanel;
 
-/// The samples as the CLI's trajectory.csv: a header row, then one row per sample.
-bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* error);
+/// The samples as the CLI's trajectory.csv: a header row, then one row per sample. With a
+/// record (io/ExportRecord.h), its JSON goes beside, as <stem>.json; both files take their
+/// names together (io/StagedFiles.h) or neither does.
+bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* error,
+                 const QByteArray& record = {});
 
 class RunList;
 
 /// Every run's history in one long table: the trajectory.csv columns after a `run`
 /// column with the run's name, the runs one after another in the list's order.
-bool writeRunsCsv(const RunList& runs, const QString& path, QString* error);
+bool writeRunsCsv(const RunList& runs, const QString& path, QString* error,
+                  const QByteArray& record = {});
+
+/// Where a CSV's record goes: the same name with .json.
+QString recordPathFor(const QString& csvPath);
+
+/// A figure's size: `pixels` at `dpi`. The widget is laid out at the size a 96-dpi screen
+/// gives that physical size (layout()), then drawn at dpi/96 device pixels per pixel, so
+/// text keeps its size in points on paper.
+struct FigureSize {
+    QSize pixels;
+    double dpi = 96.0;
+    [[nodiscard]] QSize layout() const;
+};
+
+/// What an image says about itself: PNG text chunks ("Title", "Description", "Software",
+/// and "slidingarm" holding the record's JSON) or the SVG's <title> and <desc>.
+struct FigureText {
+    QString title, caption;
+    QByteArray record;
+};
+
+/// widget, drawn at its current size into pixels, as a PNG (with its resolution in pHYs),
+/// SVG (width and height in mm) or PDF file's bytes, by suffix; nullopt and *error else.
+std::optional<QByteArray> widgetImage(QWidget& widget, const QString& suffix,
+                                      const FigureSize& size, const FigureText& text,
+                                      QString* error);
 
 /// Draws widget (e.g. a ChartPanel or one chart) into a PNG, SVG or PDF file,
 /// chosen by the suffix of path, at the widget's size.

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string_view>
 
+#include "ChartExport.h"
+#include "ClipRecorder.h"
 #include "Export.h"
 #include "GuiOptions.h"
 #include "MainWindow.h"
@@ -36,6 +38,34 @@ bool wantsHelp(int argc, char** argv) {
         if (a == "-h" || a == "--help" || a == "--help-all") return true;
     }
     return false;
+}
+
+// The clip and the chart figures a scripted run asked for; false (said on stderr) on failure.
+bool writeFigures(const MainWindow& window, const GuiOptions& o, ClipRecorder* clip) {
+    QString error;
+    if (clip) {
+        if (!clip->stop(&error)) {
+            fail(error);
+            return false;
+        }
+        std::printf("clip %s: %ld frames at %d per second, %.3f s\n", qPrintable(o.record),
+                    clip->frames(), clip->fps(), double(clip->frames()) / clip->fps());
+    }
+    if (o.exportCharts.isEmpty()) return true;
+    ChartExportOptions e;
+    e.dir = o.exportCharts;
+    e.size = {o.exportPixels, o.exportDpi};
+    if (const auto c = chartByStem(o.exportChart)) e.charts = {*c};
+    e.png = o.exportPng;
+    e.svg = o.exportSvg;
+    e.wholeRun = o.exportWholeRun;
+    const std::optional<QStringList> files = exportCharts(window, e, &error);
+    if (!files) {
+        fail(error);
+        return false;
+    }
+    for (const QString& f : *files) std::printf("wrote %s\n", qPrintable(f));
+    return true;
 }
 
 }  // namespace
@@ -90,6 +120,16 @@ int guiMain(int argc, char** argv) {
     }
     window.show();
     if (o.presentation) window.presentation().setPresenting(true);
+    ClipRecorder* clip = nullptr;
+    if (!o.record.isEmpty()) {
+        QCoreApplication::processEvents();  // laid out at its size before the first frame
+        clip = new ClipRecorder(window);
+        const auto area = o.recordView ? ClipRecorder::Area::View : ClipRecorder::Area::Window;
+        if (!clip->start(o.record, area, &error)) {
+            fail(error);
+            return 1;
+        }
+    }
 
     const QString& shot = o.screenshot;
     const bool quit = o.quit;
@@ -108,6 +148,10 @@ int guiMain(int argc, char** argv) {
                 return;
             }
             std::printf("screenshot %s at t = %.3f s\n", qPrintable(shot), window.simTime());
+        }
+        if (!writeFigures(window, o, clip)) {
+            QCoreApplication::exit(1);
+            return;
         }
         if (!divergence.isEmpty()) fail(divergence);
         const int code = divergence.isEmpty() ? 0 : 3;

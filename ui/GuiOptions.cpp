@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "FigureOptions.h"
 #include "io/OptionText.h"
 #include "params/Param.h"
 #include "sim/FieldPath.h"
@@ -104,7 +105,7 @@ bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, do
 
 bool GuiOptions::scripted() const {
     return runFor > 0.0 || !screenshot.isEmpty() || quit || profileSeconds > 0.0 ||
-           latencyCount > 0;
+           latencyCount > 0 || !record.isEmpty() || !exportCharts.isEmpty();
 }
 
 void describeGuiOptions(QCommandLineParser& p) {
@@ -138,6 +139,7 @@ void describeGuiOptions(QCommandLineParser& p) {
          "never below its minimum.",
          "WxH"},
     });
+    p.addOptions(figureOptions());
 }
 
 std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* error) {
@@ -200,6 +202,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
                                  "changes a branch: give --branch-at too");
         return std::nullopt;
     }
+    if (!readRecordOptions(p, o, error) || !readExportOptions(p, o, error)) return std::nullopt;
     bool ok = false;
     o.speed = p.value("speed").toDouble(&ok);
     if (!ok || !(o.speed == 0.0 || (o.speed >= 0.1 && o.speed <= 10.0))) {

@@ -34,6 +34,16 @@ struct GuiOptions {
     std::vector<ControllerKind> compare;
     /// --branch-at: sim time to branch the first run at (before --run-for); < 0 for none.
     double branchAt = -1.0;
+    /// --record FILE: a clip (.webm, .mp4, .gif) from the start to --run-for, of
+    /// --record-area (the whole window, or the arm and charts: recordView).
+    QString record;
+    bool recordView = false;
+    /// --export-charts DIR and its --export-* options: the charts as figures at the end.
+    QString exportCharts;
+    QSize exportPixels{1800, 1200};
+    double exportDpi = 300.0;
+    QString exportChart;  ///< one chart by its file stem; empty for every chart shown
+    bool exportPng = true, exportSvg = false, exportWholeRun = false;
     /// --set FIELD=VALUE, in order: the branch's changed settings, each in its field's range.
     std::vector<std::pair<std::string, double>> sets;
 

@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
@@ -18,9 +19,12 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "Export.h"
+#include "FigureActions.h"
 #include "HelpPages.h"
 #include "MainWindow.h"
 #include "Presentation.h"
+#include "RunRecord.h"
+#include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
 
 #ifndef SLIDINGARM_VERSION
@@ -65,8 +69,7 @@ void MainActions::buildMenus() {
     file->addAction(tr("Export the selected run as &CSV…"), QKeySequence(tr("Ctrl+E")), this,
                     &MainActions::exportCsv);
     file->addAction(tr("Export &all runs as CSV…"), this, &MainActions::exportAllCsv);
-    file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"), QKeySequence(tr("Ctrl+Shift+E")), this,
-                    &MainActions::exportCharts);
+    figures_ = new FigureActions(w_, file);  // export charts, record a clip
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, &w_, &QWidget::close);
 
@@ -200,13 +203,19 @@ void MainActions::exportCsv() {
     if (path.isEmpty()) return;
     const RunHistory& history = w_.history();
     QString error;
-    if (!writeRunCsv(history.samples(), path, &error))
+    QByteArray record;
+    if (const RunView* r = w_.runs().selected()) {
+        io::ExportRecord what = recordRun(*r, "trajectory");
+        what.files = {QFileInfo(path).fileName().toStdString()};
+        record = io::exportRecordJson(what);
+    }
+    if (!writeRunCsv(history.samples(), path, &error, record))
         QMessageBox::warning(&w_, tr("Export run"), error);
     else
         w_.statusBar()->showMessage(
-            tr("%1 samples written to %2%3")
+            tr("%1 samples written to %2 (what made them: %3)%4")
                 .arg(history.samples().size())
-                .arg(path,
+                .arg(path, QFileInfo(recordPathFor(path)).fileName(),
                      history.truncated() ? tr(" (the oldest were dropped at the cap)") : QString()),
             6000);
 }
@@ -216,24 +225,17 @@ void MainActions::exportAllCsv() {
         QFileDialog::getSaveFileName(&w_, tr("Export all runs"), "runs.csv", tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
     QString error;
-    if (!writeRunsCsv(w_.runs(), path, &error))
+    // Every run is in the table, shown or not.
+    io::ExportRecord what = recordRuns(w_.runs(), "runs", 0.0, w_.simTime(), true);
+    what.files = {QFileInfo(path).fileName().toStdString()};
+    if (!writeRunsCsv(w_.runs(), path, &error, io::exportRecordJson(what)))
         QMessageBox::warning(&w_, tr("Export all runs"), error);
     else
-        w_.statusBar()->showMessage(tr("%1 runs, %2 samples written to %3")
+        w_.statusBar()->showMessage(tr("%1 runs, %2 samples written to %3 (what made them: %4)")
                                         .arg(w_.runs().size())
                                         .arg(w_.runs().samplesHeld())
-                                        .arg(path),
+                                        .arg(path, QFileInfo(recordPathFor(path)).fileName()),
                                     6000);
-}
-
-void MainActions::exportCharts() {
-    const QString path = QFileDialog::getSaveFileName(&w_, tr("Export charts"), "charts.png",
-                                                      tr("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
-    if (path.isEmpty()) return;
-    w_.refreshFrame();
-    QString error;
-    if (!writeWidgetImage(w_.charts(), path, &error))
-        QMessageBox::warning(&w_, tr("Export charts"), error);
 }
 
 void MainActions::about() {

@@ -12,6 +12,7 @@ class QMenu;
 
 namespace sa::ui {
 
+class FigureActions;
 class MainWindow;
 class Presentation;
 
@@ -41,6 +42,8 @@ class MainActions : public QObject {
     void showTimeWindow(double seconds);
     /// The View menu.
     [[nodiscard]] Presentation& presentation() const { return *presentation_; }
+    /// Export charts and Record clip (File menu).
+    [[nodiscard]] FigureActions& figures() const { return *figures_; }
 
   protected:
     bool eventFilter(QObject* watched, QEvent* e) override;
@@ -52,11 +55,11 @@ class MainActions : public QObject {
     void saveScenarioAs();
     void exportCsv();
     void exportAllCsv();
-    void exportCharts();
     void about();
 
     MainWindow& w_;
     Presentation* presentation_ = nullptr;
+    FigureActions* figures_ = nullptr;
     QMenu* help_ = nullptr;
     QAction* run_ = nullptr;
     QAction* step_ = nullptr;

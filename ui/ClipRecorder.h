@@ -1,0 +1,66 @@
+#pragma once
+/// @file ClipRecorder.h
+/// A clip of the window, or of its arm and charts, as the window draws them: frame k is the
+/// first frame drawn once the simulation has run k/fps seconds since the start of the clip,
+/// so a second of clip is a second of simulated time whatever the speed, and a pause
+/// (nothing moves) adds nothing. Written by ClipEncoder, with a record beside it
+/// (<stem>.json, io/ExportRecord.h).
+
+#include <QObject>
+#include <QString>
+
+#include "ClipEncoder.h"
+
+class QWidget;
+
+namespace sa::ui {
+
+class MainWindow;
+
+class ClipRecorder : public QObject {
+    Q_OBJECT
+  public:
+    /// What the clip shows.
+    enum class Area { Window, View };  ///< the whole window; the arm and the charts
+    /// Frames per second of WebM and MP4: the window's frame timer (MainWindow::kFrameMs)
+    /// draws at most 62.5 per second.
+    static constexpr int kVideoRate = 60;
+
+    explicit ClipRecorder(MainWindow& w);
+    ~ClipRecorder() override;
+
+    /// "window" or "view" (for --record-area); false for neither.
+    static bool parseArea(const QString& name, Area* area);
+
+    /// Starts recording into path (.webm, .mp4 or .gif); false and *error.
+    bool start(const QString& path, Area area, QString* error);
+    /// Writes the frames still due, then the file and its record; false and *error.
+    bool stop(QString* error);
+    /// Drops the clip (nothing is left behind).
+    void abandon();
+
+    [[nodiscard]] bool recording() const { return encoder_.isOpen(); }
+    [[nodiscard]] long frames() const { return encoder_.frames(); }
+    /// Simulated time recorded so far, s.
+    [[nodiscard]] double seconds() const { return clipTime_; }
+    [[nodiscard]] int fps() const { return encoder_.fps(); }
+    [[nodiscard]] const QString& path() const { return encoder_.path(); }
+
+  signals:
+    /// After frames were added.
+    void progressed(long frames, double seconds);
+    /// Recording stopped on a write error (disk full, …); the clip is dropped.
+    void failed(const QString& message);
+
+  private:
+    void take(double simTime);
+    bool addDue(long due, QString* error);
+    [[nodiscard]] QWidget& area() const;
+
+    MainWindow& w_;
+    ClipEncoder encoder_;
+    Area area_ = Area::Window;
+    double lastTime_ = 0.0, clipTime_ = 0.0, startTime_ = 0.0;
+};
+
+}  // namespace sa::ui
