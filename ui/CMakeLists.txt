@@ -6,9 +6,9 @@ target_include_directories(slidingarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_ui
   PUBLIC slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
   PRIVATE slidingarm_io)
-# FFmpeg's libraries record clips of the window (ClipEncoder); ui/ alone uses them.
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+# FFmpeg's libraries record clips of the window (ClipEncoder); ui/ alone uses them (and
+# tests/ui, which reads the clips back: GLOBAL).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
 target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE

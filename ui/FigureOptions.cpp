@@ -101,14 +101,12 @@ bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
                                   : QSize();
     const QString sizeWhy = m.hasMatch() ? figureSizeProblem({px, o.exportDpi}) : QString();
     const bool fractionalPixels = !mm && m.captured(0).contains('.');
-    if (!m.hasMatch() || !sizeWhy.isEmpty() || fractionalPixels) {
-        *error = io::optionError(
-            "--export-size", p.value("export-size"),
-            m.hasMatch() && sizeWhy.isEmpty()
-                ? QStringLiteral("pixels are whole numbers")
-                : !sizeWhy.isEmpty() ? sizeWhy
-                                     : QStringLiteral("must be WIDTHxHEIGHT in px, or "
-                                                      "WIDTHxHEIGHTmm, e.g. 1800x1200 or 160x100mm"));
+    const QString why = !m.hasMatch() ? QStringLiteral("must be WIDTHxHEIGHT in px, or "
+                                                       "WIDTHxHEIGHTmm, e.g. 1800x1200 or 160x100mm")
+                        : fractionalPixels ? QStringLiteral("pixels are whole numbers")
+                                           : sizeWhy;
+    if (!why.isEmpty()) {
+        *error = io::optionError("--export-size", p.value("export-size"), why);
         return false;
     }
     o.exportPixels = px;

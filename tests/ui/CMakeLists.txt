@@ -38,3 +38,8 @@ slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp
 slidingarm_add_test(test_ui_help_pages SOURCES test_help_pages.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 target_compile_definitions(test_ui_help_pages PRIVATE SLIDINGARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Clips of the window (ClipRecorder, `gui --record`), read back with FFmpeg's libraries.
+slidingarm_add_test(test_ui_clip SOURCES test_clip.cpp
+  LIBS slidingarm_ui slidingarm_io PkgConfig::FFMPEG LABELS ui TIMEOUT 600)
+add_dependencies(test_ui_clip slidingarm)
+target_compile_definitions(test_ui_clip PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")

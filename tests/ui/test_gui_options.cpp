@@ -78,6 +78,53 @@ class TestGuiOptions : public QObject {
         QTest::newRow("set out of range")
             << QStringList{"--set", "nftsmc.beta=2.3"}
             << "--set = nftsmc.beta=2.3: nftsmc.beta must be a number in (1, 2)";
+        // Figures and clips (FigureOptions.cpp).
+        QTest::newRow("record avi") << QStringList{"--run-for", "1", "--record", "clip.avi"}
+                                    << "--record = clip.avi: must end in .webm, .mp4 or .gif";
+        QTest::newRow("record no suffix") << QStringList{"--run-for", "1", "--record", "clip"}
+                                          << "--record = clip: must end in .webm, .mp4 or .gif";
+        QTest::newRow("record missing folder")
+            << QStringList{"--run-for", "1", "--record", "/nonexistent-dir/clip.webm"}
+            << "--record = /nonexistent-dir/clip.webm: the folder /nonexistent-dir does not exist";
+        QTest::newRow("record trailing slash") << QStringList{"--run-for", "1", "--record", "/tmp.webm/"}
+                                         << "--record = /tmp.webm/: must end in .webm, .mp4 or "
+                                            ".gif";
+        QTest::newRow("record without run-for")
+            << QStringList{"--record", "clip.webm"}
+            << "--record = clip.webm: needs --run-for, how long to record";
+        QTest::newRow("record area alone") << QStringList{"--record-area", "view"}
+                                           << "--record-area = view: goes with --record FILE";
+        QTest::newRow("record area word")
+            << QStringList{"--run-for", "1", "--record", "c.gif", "--record-area", "arm"}
+            << "--record-area = arm: must be window or view";
+        QTest::newRow("export size alone") << QStringList{"--export-size", "800x600"}
+                                           << "--export-size = 800x600: goes with --export-charts DIR";
+        QTest::newRow("export size word")
+            << QStringList{"--export-charts", "d", "--export-size", "big"}
+            << "--export-size = big: must be WIDTHxHEIGHT in px, or WIDTHxHEIGHTmm, e.g. "
+               "1800x1200 or 160x100mm";
+        QTest::newRow("export size fractional px")
+            << QStringList{"--export-charts", "d", "--export-size", "800.5x600"}
+            << "--export-size = 800.5x600: pixels are whole numbers";
+        QTest::newRow("export size too large")
+            << QStringList{"--export-charts", "d", "--export-size", "30000x600"}
+            << "--export-size = 30000x600: each side must lie in [100, 20000] px";
+        QTest::newRow("export layout too small")
+            << QStringList{"--export-charts", "d", "--export-size", "600x400"}
+            << "--export-size = 600x400: 600 × 400 px at 300 dpi is 192 × 128 px of a 96-dpi "
+               "screen, too small for a chart's text (at least 320 × 200): more pixels or fewer "
+               "dpi";
+        QTest::newRow("export dpi") << QStringList{"--export-charts", "d", "--export-dpi", "5000"}
+                                    << "--export-dpi = 5000: must be a number in [72, 1200]";
+        QTest::newRow("export chart") << QStringList{"--export-charts", "d", "--export-chart", "pie"}
+                                      << "--export-chart = pie: must be positions, errors, "
+                                         "torques, sliding, phase or state";
+        QTest::newRow("export format")
+            << QStringList{"--export-charts", "d", "--export-format", "jpg"}
+            << "--export-format = jpg: must be png, svg or png,svg";
+        QTest::newRow("export range")
+            << QStringList{"--export-charts", "d", "--export-range", "all"}
+            << "--export-range = all: must be window or run";
         QTest::newRow("unknown option")
             << QStringList{"--bogus"} << "Unknown option 'bogus'. (see slidingarm gui --help)";
         QTest::newRow("stray argument")
@@ -126,6 +173,30 @@ class TestGuiOptions : public QObject {
         QCOMPARE(o->sets.size(), std::size_t(2));
         QCOMPARE(o->sets[0].first, std::string("reaching.k01"));
         QCOMPARE(o->sets[1].second, 2.0);
+    }
+
+    void figuresAndClipsReadBack() {
+        QString error;
+        std::optional<GuiOptions> o = parseGuiOptions(
+            {"slidingarm", "--run-for", "2", "--record", "clip.gif", "--record-area", "view",
+             "--export-charts", "figs", "--export-size", "160x100mm", "--export-dpi", "254",
+             "--export-chart", "phase", "--export-format", "svg,png", "--export-range", "run"},
+            &error);
+        QVERIFY2(o, qPrintable(error));
+        QCOMPARE(o->record, "clip.gif");
+        QVERIFY(o->recordView);
+        QCOMPARE(o->exportCharts, "figs");
+        QCOMPARE(o->exportPixels, QSize(1600, 1000));  // 160 mm at 254 dpi = 10 px per mm
+        QCOMPARE(o->exportDpi, 254.0);
+        QCOMPARE(o->exportChart, "phase");
+        QVERIFY(o->exportPng && o->exportSvg && o->exportWholeRun);
+        QVERIFY(o->scripted());
+        o = parseGuiOptions({"slidingarm", "--export-charts", "figs"}, &error);
+        QVERIFY2(o, qPrintable(error));
+        QCOMPARE(o->exportPixels, QSize(1800, 1200));
+        QCOMPARE(o->exportDpi, 300.0);
+        QVERIFY(o->exportPng && !o->exportSvg && !o->exportWholeRun);
+        QVERIFY(o->record.isEmpty() && !o->recordView);
     }
 
     // Only a plain interactive start reads and writes the saved settings.

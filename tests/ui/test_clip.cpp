@@ -1,0 +1,256 @@
+// Clips of the window, read back with FFmpeg's own demuxers and decoders: the frames
+// decoded and the time they span are what the simulation ran, at the clip's rate; a
+// refused --record leaves nothing behind, and an unfinished clip neither.
+#include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+#include <cmath>
+
+#include "ClipEncoder.h"
+#include "ClipRecorder.h"
+#include "MainWindow.h"
+#include "RunProgram.h"
+#include "control/ControllerRegistry.h"
+
+extern "C" {
+#include <libavcodec/avcodec.h>
+#include <libavformat/avformat.h>
+}
+
+using namespace sa;
+using ui::ClipRecorder;
+using ui::MainWindow;
+
+namespace {
+
+// What a clip file holds, as FFmpeg reads it.
+struct ClipInfo {
+    bool ok = false;
+    QString codec;
+    int width = 0, height = 0;
+    long packets = 0, frames = 0;  ///< demuxed, and decoded
+    double end = 0.0;              ///< the last frame's end, s
+    QString comment;               ///< the container's "comment" tag
+};
+
+ClipInfo readClip(const QString& path) {
+    ClipInfo out;
+    AVFormatContext* f = nullptr;
+    if (avformat_open_input(&f, QFile::encodeName(path).constData(), nullptr, nullptr) < 0)
+        return out;
+    const AVCodec* decoder = nullptr;
+    const int s = avformat_find_stream_info(f, nullptr) < 0
+                      ? -1
+                      : av_find_best_stream(f, AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
+    AVCodecContext* c = s >= 0 ? avcodec_alloc_context3(decoder) : nullptr;
+    if (c && avcodec_parameters_to_context(c, f->streams[s]->codecpar) >= 0 &&
+        avcodec_open2(c, decoder, nullptr) >= 0) {
+        const AVRational tb = f->streams[s]->time_base;
+        out.codec = QString::fromUtf8(decoder->name);
+        out.width = c->width;
+        out.height = c->height;
+        if (const AVDictionaryEntry* e = av_dict_get(f->metadata, "comment", nullptr, 0))
+            out.comment = QString::fromUtf8(e->value);
+        AVPacket* p = av_packet_alloc();
+        AVFrame* frame = av_frame_alloc();
+        auto drain = [&] {
+            while (avcodec_receive_frame(c, frame) >= 0) ++out.frames;
+        };
+        while (av_read_frame(f, p) >= 0) {
+            if (p->stream_index == s) {
+                ++out.packets;
+                // A frame lasts its packet's duration, or one frame of the stream's rate.
+                const AVRational rate = f->streams[s]->avg_frame_rate;
+                const double last = p->duration > 0 ? p->duration * av_q2d(tb)
+                                                    : av_q2d(av_inv_q(rate));
+                out.end = std::max(out.end, p->pts * av_q2d(tb) + last);
+                avcodec_send_packet(c, p);
+                drain();
+            }
+            av_packet_unref(p);
+        }
+        avcodec_send_packet(c, nullptr);
+        drain();
+        out.ok = true;
+        av_frame_free(&frame);
+        av_packet_free(&p);
+    }
+    avcodec_free_context(&c);
+    avformat_close_input(&f);
+    return out;
+}
+
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Nftsmc;
+    s.plant.kind = PlantKind::Analytic;
+    return s;
+}
+
+// Runs the window as fast as it goes until sim time t, where it pauses by itself.
+void runTo(MainWindow& w, double t) {
+    w.setStopTime(t);
+    w.setRunning(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 60000);
+    QTest::qWait(50);  // the last batch taken
+}
+
+// Every entry of dir, hidden temporary files too.
+QStringList entries(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+}
+
+}  // namespace
+
+class TestClip : public QObject {
+    Q_OBJECT
+  private slots:
+    // One second of simulated time at each kind's rate, with a pause in the middle that
+    // adds nothing; the record beside the clip says what made it.
+    void eachKindHoldsTheFramesOfTheTimeRun_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("codec");
+        QTest::addColumn<int>("rate");
+        QTest::newRow("webm") << "clip.webm" << ui::ClipEncoder::encoderName(ui::ClipKind::WebM)
+                              << ClipRecorder::kVideoRate;
+        QTest::newRow("mp4") << "clip.mp4" << "h264" << ClipRecorder::kVideoRate;
+        QTest::newRow("gif") << "clip.gif" << "gif" << ui::ClipEncoder::kGifRate;
+    }
+    void eachKindHoldsTheFramesOfTheTimeRun() {
+        QFETCH(QString, file);
+        QFETCH(QString, codec);
+        QFETCH(int, rate);
+        QTemporaryDir dir;
+        MainWindow w(false);
+        w.setSpeed(0.0);
+        w.resize(1000, 700);
+        w.useScenario(quickScenario());
+        QTest::qWait(100);
+        ClipRecorder clip(w);
+        QString error;
+        const QString path = dir.filePath(file);
+        QVERIFY2(clip.start(path, ClipRecorder::Area::Window, &error), qPrintable(error));
+        QCOMPARE(clip.fps(), rate);
+        runTo(w, 0.5);
+        QTest::qWait(200);  // paused: nothing moves, nothing is added
+        const long atPause = clip.frames();
+        QCOMPARE(atPause, long(std::ceil(0.5 * rate)));  // the frames that start before 0.5 s
+        runTo(w, 1.0);
+        QVERIFY(!QFile::exists(path));  // written under a hidden name until the end
+        QVERIFY2(clip.stop(&error), qPrintable(error));
+        QCOMPARE(clip.frames(), long(rate));
+
+        const ClipInfo info = readClip(path);
+        QVERIFY(info.ok);
+        // libvpx's decoder is "libvpx-vp9" or FFmpeg's own "vp9": either names the codec.
+        QVERIFY2(info.codec.contains(codec.section('-', -1)) ||
+                     codec.contains(info.codec),
+                 qPrintable(info.codec + " for " + codec));
+        QCOMPARE(info.packets, long(rate));
+        QCOMPARE(info.frames, long(rate));
+        QVERIFY2(std::abs(info.end - 1.0) < 0.5 / rate, qPrintable(QString::number(info.end)));
+        const QSize area = w.size();
+        if (file.endsWith(".gif")) {
+            QVERIFY(info.width <= ui::ClipEncoder::kGifMaxWidth);
+        } else {
+            QCOMPARE(info.width, area.width() & ~1);
+            QCOMPARE(info.height, area.height() & ~1);
+        }
+        // What made it, beside the clip: the law and the time span.
+        const QJsonObject record =
+            QJsonDocument::fromJson(readAll(QDir(dir.path()).filePath("clip.json"))).object();
+        QCOMPARE(record["what"].toString(), "clip");
+        QCOMPARE(record["files"].toArray().first().toString(), file);
+        QCOMPARE(record["runs"].toArray().first()["controller"].toString(), "nftsmc");
+        QCOMPARE(record["timeRange"].toArray().at(1).toDouble(), w.simTime());
+        if (!file.endsWith(".gif"))  // a GIF has no tags
+            QCOMPARE(QJsonDocument::fromJson(info.comment.toUtf8())["what"].toString(), "clip");
+        QStringList written{"clip.json", file};
+        written.sort();
+        QCOMPARE(entries(dir.path()), written);
+    }
+
+    // The arm and the charts alone: the central widget's size.
+    void theViewAreaIsTheArmAndCharts() {
+        QTemporaryDir dir;
+        MainWindow w(false);
+        w.setSpeed(0.0);
+        w.resize(1200, 800);
+        w.useScenario(quickScenario());
+        QTest::qWait(100);
+        ClipRecorder clip(w);
+        QString error;
+        QVERIFY2(clip.start(dir.filePath("v.webm"), ClipRecorder::Area::View, &error),
+                 qPrintable(error));
+        runTo(w, 0.1);
+        QVERIFY2(clip.stop(&error), qPrintable(error));
+        const ClipInfo info = readClip(dir.filePath("v.webm"));
+        QCOMPARE(info.width, w.centralWidget()->width() & ~1);
+        QCOMPARE(info.height, w.centralWidget()->height() & ~1);
+        QCOMPARE(info.frames, 6L);
+    }
+
+    // A clip dropped before its end leaves no file, not even the temporary one.
+    void anAbandonedClipLeavesNothing() {
+        QTemporaryDir dir;
+        MainWindow w(false);
+        w.setSpeed(0.0);
+        w.useScenario(quickScenario());
+        QTest::qWait(100);
+        {
+            ClipRecorder clip(w);
+            QString error;
+            QVERIFY2(clip.start(dir.filePath("c.mp4"), ClipRecorder::Area::Window, &error),
+                     qPrintable(error));
+            runTo(w, 0.2);
+            QVERIFY(clip.frames() > 0);
+            QCOMPARE(entries(dir.path()).size(), 1);  // the hidden temporary file
+            clip.abandon();
+        }
+        QCOMPARE(entries(dir.path()), QStringList());
+    }
+
+    // `gui --record` as a user runs it, offscreen.
+    void theCommandLineRecords() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("run.webm");
+        const Result r = slidingarm({"gui", "--fresh", "--scenario", ":paper-sine", "--speed", "0",
+                                     "--run-for", "0.5", "--record", path, "--record-area", "view",
+                                     "--quit"});
+        QVERIFY2(r.code == 0, qPrintable(r.err));
+        QVERIFY2(r.out.contains("30 frames at 60 per second, 0.500 s"), qPrintable(r.out));
+        const ClipInfo info = readClip(path);
+        QCOMPARE(info.frames, 30L);
+        QVERIFY(std::abs(info.end - 0.5) < 0.5 / 60);
+        QCOMPARE(entries(dir.path()), (QStringList{"run.json", "run.webm"}));
+    }
+
+    // A refused --record: exit 2, one line naming the option, nothing written.
+    void aBadRecordPathIsRefused_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("why");
+        QTest::newRow("suffix") << "clip.avi" << "must end in .webm, .mp4 or .gif";
+        QTest::newRow("folder") << "missing/clip.webm" << "does not exist";
+        QTest::newRow("a folder") << "taken.webm" << "is a folder";
+    }
+    void aBadRecordPathIsRefused() {
+        QFETCH(QString, name);
+        QFETCH(QString, why);
+        QTemporaryDir dir;
+        QDir(dir.path()).mkdir("taken.webm");
+        const QString path = dir.filePath(name);
+        const Result r = slidingarm(
+            {"gui", "--fresh", "--run-for", "0.2", "--speed", "0", "--record", path, "--quit"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("--record = " + path + ": ") && r.err.contains(why),
+                 qPrintable(r.err));
+        QCOMPARE(entries(dir.path()), QStringList{"taken.webm"});
+        QCOMPARE(entries(dir.filePath("taken.webm")), QStringList());
+    }
+};
+
+QTEST_MAIN(TestClip)
+#include "test_clip.moc"
