@@ -43,3 +43,6 @@ slidingarm_add_test(test_ui_clip SOURCES test_clip.cpp
   LIBS slidingarm_ui slidingarm_io PkgConfig::FFMPEG LABELS ui TIMEOUT 600)
 add_dependencies(test_ui_clip slidingarm)
 target_compile_definitions(test_ui_clip PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+# Charts as figures at a size and resolution, with the record of what made them.
+slidingarm_add_test(test_ui_chart_export SOURCES test_chart_export.cpp
+  LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)

@@ -1,0 +1,224 @@
+// Charts exported as figures: the size and resolution asked for, in the PNG's pixels and
+// pHYs chunk and the SVG's millimetres; each file and charts.json carry the record of what
+// made them, whose scenario reads back as the one the run ran; CSVs get theirs beside.
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSvgRenderer>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+#include "ChartExport.h"
+#include "ChartExportDialog.h"
+#include "Export.h"
+#include "MainWindow.h"
+#include "RunRecord.h"
+#include "io/ScenarioIo.h"
+
+using namespace sa;
+using ui::ChartPanel;
+using ui::MainWindow;
+
+namespace {
+
+QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QJsonObject json(const QByteArray& bytes) {
+    return QJsonDocument::fromJson(bytes).object();
+}
+
+// A record's run's scenario, read as a scenario file: the io layer's own reader.
+QByteArray recordedScenario(const QJsonObject& record) {
+    const QJsonObject s = record["runs"].toArray().first().toObject()["scenario"].toObject();
+    return io::scenarioToJson(
+        io::parseScenario(QJsonDocument(s).toJson(), "record").scenario);
+}
+
+// The SVG's width and height attributes and its <desc>.
+struct SvgHead {
+    QString width, height, desc;
+};
+SvgHead svgHead(const QString& path) {
+    SvgHead h;
+    QXmlStreamReader xml(readAll(path));
+    while (!xml.atEnd()) {
+        if (xml.readNext() != QXmlStreamReader::StartElement) continue;
+        if (xml.name() == u"svg") {
+            h.width = xml.attributes().value("width").toString();
+            h.height = xml.attributes().value("height").toString();
+        } else if (xml.name() == u"desc") {
+            h.desc = xml.readElementText();
+        }
+    }
+    return h;
+}
+
+Scenario quickScenario() {
+    Scenario s;
+    s.control.controller.kind = ControllerKind::Smc;
+    s.plant.kind = PlantKind::Analytic;
+    s.reference.amplitude1 = 0.7;  // not the default: the record must say so
+    return s;
+}
+
+void runTo(MainWindow& w, double t) {
+    w.setSpeed(0.0);
+    w.setStopTime(t);
+    w.setRunning(true);
+    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 60000);
+    QTest::qWait(50);
+    w.refreshFrame();
+}
+
+}  // namespace
+
+class TestChartExport : public QObject {
+    Q_OBJECT
+  private slots:
+    void everyChartAtTheSizeAndResolutionAsked() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        runTo(w, 1.0);
+        QTemporaryDir dir;
+        ui::ChartExportOptions o;
+        o.dir = dir.filePath("figs");
+        o.size = {QSize(1800, 1200), 300.0};
+        o.svg = true;
+        QString error;
+        const std::optional<QStringList> files = ui::exportCharts(w, o, &error);
+        QVERIFY2(files, qPrintable(error));
+        // smc has no state of its own: the five charts, PNG and SVG each, then charts.json.
+        QCOMPARE(files->size(), 11);
+        QCOMPARE(QFileInfo(files->last()).fileName(), "charts.json");
+        const QJsonObject record = json(readAll(files->last()));
+        QCOMPARE(record["what"].toString(), "charts");
+        QCOMPARE(record["files"].toArray().size(), 10);
+        const ui::AxisRanges shown = w.charts().plot(ChartPanel::Positions).ranges();
+        QCOMPARE(record["timeRange"].toArray().at(0).toDouble(), shown.x0);
+        QCOMPARE(record["timeRange"].toArray().at(1).toDouble(), shown.x1);
+        const QJsonObject run = record["runs"].toArray().first().toObject();
+        QCOMPARE(run["controller"].toString(), "smc");
+        QCOMPARE(run["switching"].toString(), "sat");
+        QVERIFY(run["gains"].toObject().contains("reaching"));
+        QVERIFY(!run["gains"].toObject().contains("nftsmc"));  // only the law's own gains
+        QCOMPARE(recordedScenario(record), io::scenarioToJson(w.runs().selected()->applied));
+        QCOMPARE(run["timeRange"].toArray().at(1).toDouble(), w.history().samples().back().t);
+
+        for (int c = 0; c < ChartPanel::State; ++c) {
+            const QString stem = QDir(o.dir).filePath(ChartPanel::stem(ChartPanel::Chart(c)));
+            QVERIFY(files->contains(stem + ".png") && files->contains(stem + ".svg"));
+            const QImage png(stem + ".png");
+            QCOMPARE(png.size(), QSize(1800, 1200));
+            QCOMPARE(png.dotsPerMeterX(), qRound(300 / 0.0254));
+            QCOMPARE(png.dotsPerMeterY(), qRound(300 / 0.0254));
+            QCOMPARE(png.text("Title"), w.charts().plot(ChartPanel::Chart(c)).title());
+            QVERIFY(png.text("Description").contains("smc (sat)"));
+            QCOMPARE(json(png.text("slidingarm").toUtf8()), record);
+            // Drawn, not blank: the curves and text leave many pixels off white.
+            long ink = 0;
+            for (int y = 0; y < png.height(); y += 4)
+                for (int x = 0; x < png.width(); x += 4) ink += png.pixel(x, y) != qRgb(255, 255, 255);
+            QVERIFY2(ink > 2000, qPrintable(QString::number(ink)));
+
+            QVERIFY(QSvgRenderer(stem + ".svg").isValid());
+            const SvgHead svg = svgHead(stem + ".svg");
+            QCOMPARE(svg.width, "152.4mm");  // 1800 px at 300 dpi = 6 in
+            QCOMPARE(svg.height, "101.6mm");
+            QCOMPARE(json(svg.desc.section('\n', 1).toUtf8()), record);
+        }
+    }
+
+    void oneChartInOneFormat() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        runTo(w, 0.5);
+        QTemporaryDir dir;
+        ui::ChartExportOptions o;
+        o.dir = dir.path();
+        o.size = {QSize(1000, 800), 150.0};
+        o.charts = {ChartPanel::Phase};
+        o.wholeRun = true;
+        QString error;
+        const std::optional<QStringList> files = ui::exportCharts(w, o, &error);
+        QVERIFY2(files, qPrintable(error));
+        QCOMPARE(*files, (QStringList{dir.filePath("phase.png"), dir.filePath("charts.json")}));
+        QCOMPARE(QImage(files->front()).size(), QSize(1000, 800));
+        const QJsonObject record = json(readAll(files->last()));
+        QCOMPARE(record["timeRange"].toArray().at(1).toDouble(),
+                 w.history().samples().back().t);  // the whole run
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);
+    }
+
+    void sizesThatCannotBeExportedAreRefused() {
+        QCOMPARE(ui::figureSizeProblem({QSize(1800, 1200), 300}), QString());
+        QVERIFY(ui::figureSizeProblem({QSize(99, 500), 96}).contains("[100, 20000] px"));
+        QVERIFY(ui::figureSizeProblem({QSize(800, 600), 1300}).contains("[72, 1200] dpi"));
+        QVERIFY(ui::figureSizeProblem({QSize(600, 400), 300}).contains("192 × 128"));
+        MainWindow w(false);
+        QTemporaryDir dir;
+        ui::ChartExportOptions o;
+        o.dir = dir.filePath("none");
+        o.size = {QSize(600, 400), 300};
+        QString error;
+        QVERIFY(!ui::exportCharts(w, o, &error));
+        QVERIFY(error.contains("too small"));
+        o.size = {QSize(1800, 1200), 300};
+        o.png = false;
+        QVERIFY(!ui::exportCharts(w, o, &error));
+        QVERIFY(error.contains("no format"));
+        QVERIFY(!QDir(o.dir).exists());  // nothing written
+    }
+
+    // The dialog keeps the figure's pixels whatever unit shows them.
+    void theDialogShowsPixelsOrMillimetres() {
+        ui::ChartExportDialog d;
+        ui::ChartExportOptions o;
+        o.size = {QSize(1800, 1200), 300};
+        d.setOptions(o);
+        auto* unit = d.findChild<QComboBox*>("exportUnit");
+        auto* width = d.findChild<QDoubleSpinBox*>("exportWidth");
+        QVERIFY(unit && width);
+        unit->setCurrentIndex(1);  // millimetres
+        QCOMPARE(width->value(), 152.4);
+        QCOMPARE(d.options().size.pixels, QSize(1800, 1200));
+        // In mm the paper size holds when the resolution changes: more pixels.
+        d.findChild<QDoubleSpinBox*>("exportDpi")->setValue(600);
+        QCOMPARE(d.options().size.pixels, QSize(3600, 2400));
+        unit->setCurrentIndex(0);
+        QCOMPARE(width->value(), 3600.0);
+    }
+
+    // A CSV and its record take their names together.
+    void aCsvHasItsRecordBeside() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        runTo(w, 0.2);
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("trajectory.csv");
+        io::ExportRecord r = ui::recordRun(*w.runs().selected(), "trajectory");
+        QString error;
+        QVERIFY2(ui::writeRunCsv(w.history().samples(), csv, &error, io::exportRecordJson(r)),
+                 qPrintable(error));
+        const QJsonObject record = json(readAll(dir.filePath("trajectory.json")));
+        QCOMPARE(record["what"].toString(), "trajectory");
+        QCOMPARE(record["runs"].toArray().first()["samples"].toInt(),
+                 int(w.history().samples().size()));
+        QCOMPARE(recordedScenario(record), io::scenarioToJson(w.runs().selected()->applied));
+        const QString runs = dir.filePath("runs.csv");
+        QVERIFY2(ui::writeRunsCsv(w.runs(), runs, &error,
+                                  io::exportRecordJson(ui::recordRuns(w.runs(), "runs", 0, 1, true))),
+                 qPrintable(error));
+        QCOMPARE(json(readAll(dir.filePath("runs.json")))["what"].toString(), "runs");
+    }
+};
+
+QTEST_MAIN(TestChartExport)
+#include "test_chart_export.moc"
