@@ -20,6 +20,7 @@ constexpr double kMmPerInch = 25.4;
 
 ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     setWindowTitle(tr("Export charts"));
+    setMinimumWidth(560);  // the folder's path readable
     auto* form = new QFormLayout(this);
 
     dir_ = new QLineEdit(QDir::current().filePath("charts"));
@@ -67,6 +68,7 @@ ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     sizeRow->addWidget(new QLabel("×"));
     sizeRow->addWidget(height_);
     sizeRow->addWidget(unit_);
+    sizeRow->addStretch();
     form->addRow(tr("Size"), sizeRow);
 
     dpi_ = new QDoubleSpinBox;

@@ -61,6 +61,7 @@ struct ClipEncoder::Av {
     AVFrame* frame = nullptr;
     AVPacket* packet = nullptr;
     SwsContext* scale = nullptr;
+    int64_t pts = 0;  ///< the next frame's, in frames
     ~Av() {
         sws_freeContext(scale);
         av_packet_free(&packet);
@@ -189,11 +190,59 @@ bool ClipEncoder::open(const QString& path, QSize size, int fps, const QString& 
     a.frame->height = size.height();
     a.packet = av_packet_alloc();
     if (av_frame_get_buffer(a.frame, 0) < 0) return fail(QStringLiteral("out of memory"));
+    closing_ = false;
+    threadError_.clear();
+    queue_.clear();
+    thread_ = std::thread([this] { encodeLoop(); });
     return true;
 }
 
 bool ClipEncoder::add(const QImage& image, QString* error) {
     if (!av_) return false;
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return queue_.size() < kQueued || !threadError_.isEmpty(); });
+    if (!threadError_.isEmpty()) {
+        if (error) *error = threadError_;
+        return false;
+    }
+    queue_.push_back(image);  // implicitly shared: the thread reads its own copy
+    ++frames_;
+    changed_.notify_all();
+    return true;
+}
+
+void ClipEncoder::encodeLoop() {
+    for (;;) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [this] { return !queue_.empty() || closing_; });
+        if (queue_.empty()) return;  // closing, and every frame encoded
+        const QImage frame = std::move(queue_.front());
+        queue_.pop_front();
+        changed_.notify_all();  // room for the next
+        lock.unlock();
+        QString error;
+        if (!encode(frame, &error)) {
+            lock.lock();
+            threadError_ = error;
+            queue_.clear();
+            changed_.notify_all();
+            return;
+        }
+    }
+}
+
+void ClipEncoder::stopThread() {
+    if (!thread_.joinable()) return;
+    {
+        const std::lock_guard lock(mutex_);
+        closing_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+}
+
+// On the encoding thread: one frame converted, encoded and written.
+bool ClipEncoder::encode(const QImage& image, QString* error) {
     Av& a = *av_;
     if (av_frame_make_writable(a.frame) < 0) {
         if (error) *error = path_ + ": out of memory";
@@ -222,7 +271,7 @@ bool ClipEncoder::add(const QImage& image, QString* error) {
         const int stride[] = {int(rgb.bytesPerLine())};
         sws_scale(a.scale, src, stride, 0, rgb.height(), a.frame->data, a.frame->linesize);
     }
-    a.frame->pts = frames_++;
+    a.frame->pts = a.pts++;
     return send(false, error);
 }
 
@@ -249,6 +298,11 @@ bool ClipEncoder::finish(QString* error, const QString& besidePath, const QByteA
         abandon();
         return false;
     };
+    stopThread();  // every frame queued is encoded first
+    if (!threadError_.isEmpty()) {
+        if (error) *error = threadError_;
+        return fail({});
+    }
     if (!send(true, error)) return fail({});
     int rc = av_write_trailer(a.format);
     if (rc < 0) return fail(avError(rc));
@@ -272,6 +326,11 @@ bool ClipEncoder::finish(QString* error, const QString& besidePath, const QByteA
 }
 
 void ClipEncoder::abandon() {
+    {
+        const std::lock_guard lock(mutex_);
+        queue_.clear();  // not worth encoding
+    }
+    stopThread();
     av_.reset();
     if (!temporary_.isEmpty()) QFile::remove(temporary_);
     temporary_.clear();

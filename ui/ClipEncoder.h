@@ -3,12 +3,18 @@
 /// A clip file written frame by frame through FFmpeg's libraries: WebM (VP9, or VP8),
 /// MP4 (H.264) or an animated GIF (libavcodec's gif encoder on a 6×6×6 colour cube). The
 /// file is written under a hidden temporary name and takes its own only at finish().
+/// Frames are converted and encoded on a thread of the encoder's own, a few frames behind
+/// add(), which waits rather than drops a frame when that thread falls behind.
 
 #include <QByteArray>
 #include <QImage>
 #include <QSize>
 #include <QString>
+#include <condition_variable>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 namespace sa::ui {
 
@@ -38,7 +44,11 @@ class ClipEncoder {
     /// the file's metadata. False and *error ("path: why").
     bool open(const QString& path, QSize size, int fps, const QString& title,
               const QByteArray& comment, QString* error);
-    /// Appends one frame, scaled to the clip's size if it differs.
+    /// Frames add() queues before it waits for the encoding thread.
+    static constexpr std::size_t kQueued = 6;
+
+    /// Appends one frame, scaled to the clip's size if it differs; false and *error when
+    /// an earlier frame failed to encode or write.
     bool add(const QImage& frame, QString* error);
     /// Flushes the encoder, writes the trailer, syncs, and gives the file its name, with
     /// `beside` (a second file, e.g. the clip's record) when given: both or neither.
@@ -54,8 +64,18 @@ class ClipEncoder {
 
   private:
     struct Av;
+    void encodeLoop();
+    bool encode(const QImage& frame, QString* error);
     bool send(bool flush, QString* error);
+    void stopThread();
     std::unique_ptr<Av> av_;
+    // The queue between add() and the encoding thread, under mutex_.
+    std::thread thread_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<QImage> queue_;
+    bool closing_ = false;
+    QString threadError_;  ///< the first failure of the encoding thread
     QString path_, temporary_;
     QSize size_;
     int fps_ = 0;

@@ -1,7 +1,10 @@
 #include "ClipRecorder.h"
 
 #include <QFileInfo>
+#include <QBackingStore>
+#include <QCoreApplication>
 #include <QDir>
+#include <QEvent>
 #include <algorithm>
 #include <cmath>
 
@@ -45,14 +48,45 @@ QWidget& ClipRecorder::area() const {
 bool ClipRecorder::start(const QString& path, Area area, QString* error) {
     area_ = area;
     w_.refreshFrame();
+    // A shown window painted into a raster backing store is recorded as it paints; else
+    // (hidden, or another kind of surface) each frame is the area rendered anew.
+    QBackingStore* store = w_.backingStore();
+    fromPaint_ = w_.isVisible() && store && store->paintDevice() &&
+                 store->paintDevice()->devType() == QInternal::Image;
+    const QImage first = capture();
     const io::ExportRecord record = recordRuns(w_.runs(), "clip", w_.simTime(), w_.simTime());
-    const QImage first = this->area().grab().toImage();
     if (!encoder_.open(path, first.size(), kVideoRate,
                        QString::fromStdString(io::exportCaption(record)),
                        io::exportRecordJson(record), error))
         return false;
     startTime_ = lastTime_ = w_.simTime();
     clipTime_ = 0.0;
+    if (fromPaint_) w_.installEventFilter(this);
+    return true;
+}
+
+QImage ClipRecorder::capture() {
+    if (fromPaint_) {
+        const auto* image = static_cast<const QImage*>(w_.backingStore()->paintDevice());
+        const qreal dpr = image->devicePixelRatio();
+        const QRect r(area().mapTo(&w_, QPoint(0, 0)) * dpr, area().size() * dpr);
+        return image->copy(r);
+    }
+    w_.refreshFrame();
+    const QImage frame = area().grab().toImage();
+    // Rendering the charts' views into the grab takes the region they had still to paint
+    // on screen: the whole area is painted again at the next update.
+    area().update();
+    return frame;
+}
+
+bool ClipRecorder::eventFilter(QObject* watched, QEvent* e) {
+    if (watched != &w_ || e->type() != QEvent::UpdateRequest || painting_) return false;
+    // The window paints what changed into its backing store; then the frames due take it.
+    painting_ = true;
+    QCoreApplication::sendEvent(watched, e);
+    painting_ = false;
+    addOrFail();
     return true;
 }
 
@@ -61,18 +95,21 @@ void ClipRecorder::take(double simTime) {
     // A reset goes back in time: the clip goes on from there.
     clipTime_ += std::max(0.0, simTime - lastTime_);
     lastTime_ = simTime;
+    if (!fromPaint_) addOrFail();  // else at the window's next paint
+}
+
+void ClipRecorder::addOrFail() {
     QString error;
-    if (!addDue(framesDue(clipTime_, encoder_.fps()), &error)) {
+    if (recording() && !addDue(framesDue(clipTime_, encoder_.fps()), &error)) {
         abandon();
         emit failed(error);
     }
 }
 
-// The frames up to `due`, all of them the window as it is drawn now.
+// The frames up to `due`, all of them the area as it is drawn now.
 bool ClipRecorder::addDue(long due, QString* error) {
     if (due <= encoder_.frames()) return true;
-    w_.refreshFrame();
-    const QImage frame = area().grab().toImage();
+    const QImage frame = capture();
     while (encoder_.frames() < due)
         if (!encoder_.add(frame, error)) return false;
     emit progressed(encoder_.frames(), clipTime_);
@@ -86,6 +123,7 @@ bool ClipRecorder::stop(QString* error) {
         abandon();
         return false;
     }
+    w_.removeEventFilter(this);
     io::ExportRecord record = recordRuns(w_.runs(), "clip", startTime_, lastTime_);
     record.files.push_back(QFileInfo(encoder_.path()).fileName().toStdString());
     const QFileInfo info(encoder_.path());
@@ -94,6 +132,7 @@ bool ClipRecorder::stop(QString* error) {
 }
 
 void ClipRecorder::abandon() {
+    w_.removeEventFilter(this);
     encoder_.abandon();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file ClipRecorder.h
-/// A clip of the window, or of its arm and charts, as the window draws them: frame k is the
-/// first frame drawn once the simulation has run k/fps seconds since the start of the clip,
+/// A clip of the window, or of its arm and charts, as the window paints them: frame k is
+/// the first frame painted once the simulation has run k/fps seconds since the clip began,
 /// so a second of clip is a second of simulated time whatever the speed, and a pause
 /// (nothing moves) adds nothing. Written by ClipEncoder, with a record beside it
 /// (<stem>.json, io/ExportRecord.h).
@@ -52,14 +52,22 @@ class ClipRecorder : public QObject {
     /// Recording stopped on a write error (disk full, …); the clip is dropped.
     void failed(const QString& message);
 
+  protected:
+    bool eventFilter(QObject* watched, QEvent* e) override;
+
   private:
     void take(double simTime);
+    void addOrFail();
     bool addDue(long due, QString* error);
+    /// The area as the window last painted it, or rendered anew (see start()).
+    QImage capture();
     [[nodiscard]] QWidget& area() const;
 
     MainWindow& w_;
     ClipEncoder encoder_;
     Area area_ = Area::Window;
+    bool fromPaint_ = false;  ///< frames from the window's backing store, taken as it paints
+    bool painting_ = false;
     double lastTime_ = 0.0, clipTime_ = 0.0, startTime_ = 0.0;
 };
 

@@ -127,6 +127,7 @@ class TestClip : public QObject {
         MainWindow w(false);
         w.setSpeed(0.0);
         w.resize(1000, 700);
+        w.show();  // recorded as it paints
         w.useScenario(quickScenario());
         QTest::qWait(100);
         ClipRecorder clip(w);
@@ -173,7 +174,8 @@ class TestClip : public QObject {
         QCOMPARE(entries(dir.path()), written);
     }
 
-    // The arm and the charts alone: the central widget's size.
+    // The arm and the charts alone: the central widget's size (a hidden window: each frame
+    // rendered anew).
     void theViewAreaIsTheArmAndCharts() {
         QTemporaryDir dir;
         MainWindow w(false);
