@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ChartPanel.h"
 #include "MainWindow.h"
 #include "RunRecord.h"
 #include "io/ExportRecord.h"
@@ -47,12 +48,12 @@ QWidget& ClipRecorder::area() const {
 
 bool ClipRecorder::start(const QString& path, Area area, QString* error) {
     area_ = area;
-    w_.refreshFrame();
     // A shown window painted into a raster backing store is recorded as it paints; else
     // (hidden, or another kind of surface) each frame is the area rendered anew.
     QBackingStore* store = w_.backingStore();
     fromPaint_ = w_.isVisible() && store && store->paintDevice() &&
                  store->paintDevice()->devType() == QInternal::Image;
+    paintNow();
     const QImage first = capture();
     const io::ExportRecord record = recordRuns(w_.runs(), "clip", w_.simTime(), w_.simTime());
     if (!encoder_.open(path, first.size(), kVideoRate,
@@ -82,10 +83,10 @@ QImage ClipRecorder::capture() {
 
 bool ClipRecorder::eventFilter(QObject* watched, QEvent* e) {
     if (watched != &w_ || e->type() != QEvent::UpdateRequest || painting_) return false;
-    // The window paints what changed into its backing store; then the frames due take it.
-    painting_ = true;
-    QCoreApplication::sendEvent(watched, e);
-    painting_ = false;
+    if (framesDue(clipTime_, encoder_.fps()) <= encoder_.frames()) return false;
+    // Frames are due: this paint draws the latest batch (what the frame timer would do a
+    // moment later), then they take it.
+    paintNow();
     addOrFail();
     return true;
 }
@@ -116,8 +117,21 @@ bool ClipRecorder::addDue(long due, QString* error) {
     return true;
 }
 
+// The window brought up to date and painted now, as a frame of its own would be.
+void ClipRecorder::paintNow() {
+    w_.refreshFrame();
+    if (!fromPaint_) return;  // capture() renders it anew
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+    w_.charts().flushChanges();
+    painting_ = true;
+    QEvent update(QEvent::UpdateRequest);
+    QCoreApplication::sendEvent(&w_, &update);
+    painting_ = false;
+}
+
 bool ClipRecorder::stop(QString* error) {
     if (!recording()) return false;
+    paintNow();  // the last frames show the end
     // The clip lasts what the run did (one frame at least).
     if (!addDue(std::max(1L, framesDue(clipTime_, encoder_.fps())), error)) {
         abandon();

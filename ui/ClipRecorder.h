@@ -61,6 +61,7 @@ class ClipRecorder : public QObject {
     bool addDue(long due, QString* error);
     /// The area as the window last painted it, or rendered anew (see start()).
     QImage capture();
+    void paintNow();
     [[nodiscard]] QWidget& area() const;
 
     MainWindow& w_;

@@ -8,6 +8,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <cmath>
+#include <cstring>
 
 #include "ClipEncoder.h"
 #include "ClipRecorder.h"
@@ -34,6 +35,7 @@ struct ClipInfo {
     long packets = 0, frames = 0;  ///< demuxed, and decoded
     double end = 0.0;              ///< the last frame's end, s
     QString comment;               ///< the container's "comment" tag
+    QImage lastLuma;               ///< the last frame's Y plane (4:2:0 clips)
 };
 
 ClipInfo readClip(const QString& path) {
@@ -57,7 +59,14 @@ ClipInfo readClip(const QString& path) {
         AVPacket* p = av_packet_alloc();
         AVFrame* frame = av_frame_alloc();
         auto drain = [&] {
-            while (avcodec_receive_frame(c, frame) >= 0) ++out.frames;
+            while (avcodec_receive_frame(c, frame) >= 0) {
+                ++out.frames;
+                if (frame->format != AV_PIX_FMT_YUV420P) continue;
+                out.lastLuma = QImage(frame->width, frame->height, QImage::Format_Grayscale8);
+                for (int y = 0; y < frame->height; ++y)
+                    std::memcpy(out.lastLuma.scanLine(y), frame->data[0] + y * frame->linesize[0],
+                                std::size_t(frame->width));
+            }
         };
         while (av_read_frame(f, p) >= 0) {
             if (p->stream_index == s) {
@@ -88,6 +97,30 @@ Scenario quickScenario() {
     s.control.controller.kind = ControllerKind::Nftsmc;
     s.plant.kind = PlantKind::Analytic;
     return s;
+}
+
+// The largest difference between a clip's luma and an image's (BT.601, limited range, as
+// FFmpeg converts it), over blocks of 16 × 16 pixels: a block's mean averages out the
+// codec's loss at edges, while a moved arm or a changed label moves whole blocks.
+double blockLumaDifference(const QImage& luma, const QImage& image) {
+    constexpr int kBlock = 16;
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+    double worst = 0.0;
+    for (int by = 0; by + kBlock <= luma.height(); by += kBlock)
+        for (int bx = 0; bx + kBlock <= luma.width(); bx += kBlock) {
+            double sum = 0.0;
+            for (int y = by; y < by + kBlock; ++y) {
+                const auto* in = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+                for (int x = bx; x < bx + kBlock; ++x) {
+                    const QRgb p = in[x];
+                    const double y601 =
+                        16.0 + (65.481 * qRed(p) + 128.553 * qGreen(p) + 24.966 * qBlue(p)) / 255.0;
+                    sum += luma.constScanLine(y)[x] - y601;
+                }
+            }
+            worst = std::max(worst, std::abs(sum) / (kBlock * kBlock));
+        }
+    return worst;
 }
 
 // Runs the window as fast as it goes until sim time t, where it pauses by itself.
@@ -137,6 +170,7 @@ class TestClip : public QObject {
         QCOMPARE(clip.fps(), rate);
         runTo(w, 0.5);
         QTest::qWait(200);  // paused: nothing moves, nothing is added
+        const QImage atHalf = w.grab().toImage();
         const long atPause = clip.frames();
         QCOMPARE(atPause, long(std::ceil(0.5 * rate)));  // the frames that start before 0.5 s
         runTo(w, 1.0);
@@ -159,6 +193,19 @@ class TestClip : public QObject {
         } else {
             QCOMPARE(info.width, area.width() & ~1);
             QCOMPARE(info.height, area.height() & ~1);
+            // The last frame is the window as it stands (paused at the end), within the
+            // codec's loss; the window at 0.5 s, or a blank one, is far from it.
+            const QImage now = w.grab().toImage();
+            QImage blank(now.size(), QImage::Format_RGB32);
+            blank.fill(w.palette().window().color());
+            const double off = blockLumaDifference(info.lastLuma, now);
+            const double staleOff = blockLumaDifference(info.lastLuma, atHalf);
+            const double blankOff = blockLumaDifference(info.lastLuma, blank);
+            qInfo("largest block luma difference %.2f (the window at 0.5 s %.2f, blank %.2f)",
+                  off, staleOff, blankOff);
+            // Measured: 6.5 (VP9) and 7.2 (H.264) against 58 and 103.
+            QVERIFY2(off < 15.0 && staleOff > 30.0 && blankOff > 30.0,
+                     qPrintable(QString::number(off)));
         }
         // What made it, beside the clip: the law and the time span.
         const QJsonObject record =
