@@ -74,8 +74,8 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
         *error = why;
         return std::nullopt;
     }
-    if (!o.png && !o.svg) {
-        *error = QStringLiteral("no format chosen (PNG, SVG or both)");
+    if (!o.png && !o.svg && !o.pdf) {
+        *error = QStringLiteral("no format chosen (PNG, SVG, PDF)");
         return std::nullopt;
     }
     const auto [t0, t1] = timeRange(w, o.wholeRun);
@@ -116,8 +116,8 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
     const QDir dir(o.dir);
     QStringList paths;
     for (ChartPanel::Chart c : charts)
-        for (const char* suffix : {"png", "svg"})
-            if ((suffix[0] == 'p' && o.png) || (suffix[0] == 's' && o.svg)) {
+        for (const auto& [suffix, on] : {std::pair{"png", o.png}, {"svg", o.svg}, {"pdf", o.pdf}})
+            if (on) {
                 paths << dir.filePath(QString(ChartPanel::stem(c)) + '.' + suffix);
                 record.files.push_back(QFileInfo(paths.back()).fileName().toStdString());
             }

@@ -1,7 +1,7 @@
 #pragma once
 /// @file ChartExport.h
 /// The window's charts as figures: each chart alone at a chosen size and resolution, as
-/// PNG and/or SVG, with charts.json beside them saying what made them (io/ExportRecord.h).
+/// PNG, SVG and/or PDF, with charts.json beside them saying what made them (io/ExportRecord.h).
 
 #include <QString>
 #include <QStringList>
@@ -20,7 +20,7 @@ struct ChartExportOptions {
     QString dir;                                 ///< created if missing
     FigureSize size{QSize(1800, 1200), 300.0};  ///< 6 × 4 in at 300 dpi
     std::vector<ChartPanel::Chart> charts;       ///< empty: every chart the window shows
-    bool png = true, svg = false;
+    bool png = true, svg = false, pdf = false;
     bool wholeRun = false;  ///< the whole history, not the time window shown
 };
 

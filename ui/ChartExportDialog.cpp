@@ -48,9 +48,11 @@ ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     png_ = new QCheckBox(tr("PNG"));
     png_->setChecked(true);
     svg_ = new QCheckBox(tr("SVG"));
+    pdf_ = new QCheckBox(tr("PDF"));
     auto* formats = new QHBoxLayout;
     formats->addWidget(png_);
     formats->addWidget(svg_);
+    formats->addWidget(pdf_);
     formats->addStretch();
     form->addRow(tr("Formats"), formats);
 
@@ -97,7 +99,7 @@ ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     connect(unit_, &QComboBox::currentIndexChanged, this, &ChartExportDialog::unitChanged);
     for (QDoubleSpinBox* b : {width_, height_, dpi_})
         connect(b, &QDoubleSpinBox::valueChanged, this, &ChartExportDialog::updateSummary);
-    for (QCheckBox* b : {png_, svg_})
+    for (QCheckBox* b : {png_, svg_, pdf_})
         connect(b, &QCheckBox::toggled, this, &ChartExportDialog::updateSummary);
     setOptions(ChartExportOptions{});
 }
@@ -141,6 +143,7 @@ ChartExportOptions ChartExportDialog::options() const {
     if (const auto c = chartByStem(which_->currentData().toString())) o.charts = {*c};
     o.png = png_->isChecked();
     o.svg = svg_->isChecked();
+    o.pdf = pdf_->isChecked();
     o.wholeRun = range_->currentIndex() == 1;
     return o;
 }
@@ -160,6 +163,7 @@ void ChartExportDialog::setOptions(const ChartExportOptions& o) {
         o.charts.size() == 1 ? which_->findData(QString(ChartPanel::stem(o.charts.front()))) : 0);
     png_->setChecked(o.png);
     svg_->setChecked(o.svg);
+    pdf_->setChecked(o.pdf);
     range_->setCurrentIndex(o.wholeRun ? 1 : 0);
     updateSummary();
 }
@@ -168,7 +172,7 @@ void ChartExportDialog::setOptions(const ChartExportOptions& o) {
 void ChartExportDialog::updateSummary() {
     const ChartExportOptions o = options();
     QString why = figureSizeProblem(o.size);
-    if (why.isEmpty() && !o.png && !o.svg) why = tr("choose PNG, SVG or both");
+    if (why.isEmpty() && !o.png && !o.svg && !o.pdf) why = tr("choose PNG, SVG or PDF");
     const double mm = kMmPerInch / o.size.dpi;
     const QString text = tr("%1 × %2 px, %3 × %4 mm at %5 dpi")
                              .arg(o.size.pixels.width())

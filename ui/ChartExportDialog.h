@@ -1,6 +1,6 @@
 #pragma once
 /// @file ChartExportDialog.h
-/// File > Export charts…: where, which charts, PNG and/or SVG, the size in px or mm and
+/// File > Export charts…: where, which charts, PNG, SVG and/or PDF, the size in px or mm and
 /// the resolution in dpi, the time window or the whole run.
 
 #include <QDialog>
@@ -34,6 +34,7 @@ class ChartExportDialog : public QDialog {
     QComboBox* which_ = nullptr;
     QCheckBox* png_ = nullptr;
     QCheckBox* svg_ = nullptr;
+    QCheckBox* pdf_ = nullptr;
     QComboBox* unit_ = nullptr;
     QDoubleSpinBox* width_ = nullptr;
     QDoubleSpinBox* height_ = nullptr;

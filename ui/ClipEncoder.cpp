@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -46,10 +47,53 @@ const char* muxerFor(ClipKind kind) {
     return kind == ClipKind::WebM ? "webm" : kind == ClipKind::Mp4 ? "mp4" : "gif";
 }
 
-// The nearest of six levels per channel: the colour cube's index of an RGB pixel.
-inline uint8_t cubeIndex(QRgb p) {
+// A GIF's palette: a 6 × 6 × 6 colour cube (0 to 215), then 35 greys between the cube's
+// six (216 to 250), which the window's light panels and the text's antialiasing need. No
+// colour appears twice: libavcodec's gif encoder merges equal entries and then mapped
+// white to black.
+constexpr int kCube = 216, kGreySteps = 40, kPalette = 256;
+
+const std::array<QRgb, kPalette>& palette() {
+    static const std::array<QRgb, kPalette> colours = [] {
+        std::array<QRgb, kPalette> c{};
+        for (int i = 0; i < kCube; ++i) c[i] = qRgb(i / 36 * 51, i / 6 % 6 * 51, i % 6 * 51);
+        int n = kCube;
+        for (int k = 1; k < kGreySteps; ++k)
+            if (k % 8 != 0) {  // k = 8, 16, … are the cube's own greys
+                const int v = k * 255 / kGreySteps;
+                c[n++] = qRgb(v, v, v);
+            }
+        return c;
+    }();
+    return colours;
+}
+
+// The palette index of each grey level: the nearest of the cube's and the extra greys.
+const std::array<uint8_t, 256>& greyIndex() {
+    static const std::array<uint8_t, 256> lut = [] {
+        std::array<uint8_t, 256> out{};
+        for (int v = 0; v < 256; ++v) {
+            int best = 0, bestOff = 256;
+            for (int i = 0; i < kPalette; ++i) {
+                const QRgb c = palette()[i];
+                if (qRed(c) != qGreen(c) || qGreen(c) != qBlue(c) || (i >= kCube && c == 0))
+                    continue;
+                if (std::abs(qRed(c) - v) < bestOff) best = i, bestOff = std::abs(qRed(c) - v);
+            }
+            out[v] = uint8_t(best);
+        }
+        return out;
+    }();
+    return lut;
+}
+
+// The palette index of an RGB pixel: a grey for a pixel within a few steps of grey, else
+// the nearest of six levels per channel.
+inline uint8_t paletteIndex(QRgb p) {
+    const int r = qRed(p), g = qGreen(p), b = qBlue(p);
+    if (std::max({r, g, b}) - std::min({r, g, b}) < 12) return greyIndex()[(r + g + b + 1) / 3];
     auto level = [](int v) { return (v * 5 + 127) / 255; };
-    return uint8_t(level(qRed(p)) * 36 + level(qGreen(p)) * 6 + level(qBlue(p)));
+    return uint8_t(level(r) * 36 + level(g) * 6 + level(b));
 }
 
 }  // namespace
@@ -256,12 +300,11 @@ bool ClipEncoder::encode(const QImage& image, QString* error) {
         for (int y = 0; y < size_.height(); ++y) {
             const auto* in = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
             uint8_t* out = a.frame->data[0] + y * a.frame->linesize[0];
-            for (int x = 0; x < size_.width(); ++x) out[x] = cubeIndex(in[x]);
+            for (int x = 0; x < size_.width(); ++x) out[x] = paletteIndex(in[x]);
         }
         // PAL8's palette: 256 native-endian 0xAARRGGBB words, as QRgb is.
-        auto* palette = reinterpret_cast<uint32_t*>(a.frame->data[1]);
-        for (int i = 0; i < 256; ++i)
-            palette[i] = i < 216 ? qRgb(i / 36 * 51, i / 6 % 6 * 51, i % 6 * 51) : qRgb(0, 0, 0);
+        auto* colours = reinterpret_cast<uint32_t*>(a.frame->data[1]);
+        std::copy(palette().begin(), palette().end(), colours);
     } else {
         const QImage rgb = image.convertToFormat(QImage::Format_RGBX8888);
         a.scale = sws_getCachedContext(a.scale, rgb.width(), rgb.height(), AV_PIX_FMT_RGB0,

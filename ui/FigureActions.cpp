@@ -24,7 +24,7 @@ namespace sa::ui {
 
 FigureActions::FigureActions(MainWindow& w, QMenu* file) : QObject(&w), w_(w) {
     recorder_ = new ClipRecorder(w);
-    QAction* charts = file->addAction(tr("Export c&harts (PNG, SVG)…"),
+    QAction* charts = file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"),
                                       QKeySequence(tr("Ctrl+Shift+E")), this,
                                       &FigureActions::exportCharts);
     charts->setObjectName("exportCharts");

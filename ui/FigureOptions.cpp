@@ -28,7 +28,7 @@ QList<QCommandLineOption> figureOptions() {
         {"export-dpi", "The figures' resolution, 72 to 1200 dpi.", "N", "300"},
         {"export-chart", "One chart only: positions, errors, torques, sliding, phase or state.",
          "NAME"},
-        {"export-format", "png, svg or png,svg.", "LIST", "png"},
+        {"export-format", "Any of png, svg and pdf, e.g. png,svg.", "LIST", "png"},
         {"export-range", "window (the time window shown) or run (the whole run).",
          "window|run", "window"},
     };
@@ -119,11 +119,15 @@ bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
         o.exportChart = p.value("export-chart");
     }
     const QString formats = p.value("export-format");
-    o.exportPng = formats == "png" || formats == "png,svg" || formats == "svg,png";
-    o.exportSvg = formats == "svg" || formats == "png,svg" || formats == "svg,png";
-    if (!o.exportPng && !o.exportSvg) {
-        *error = io::optionError("--export-format", formats, "must be png, svg or png,svg");
-        return false;
+    o.exportPng = o.exportSvg = o.exportPdf = false;
+    for (const QString& f : formats.split(',')) {
+        bool& on = f == "png" ? o.exportPng : f == "svg" ? o.exportSvg : o.exportPdf;
+        if ((f != "png" && f != "svg" && f != "pdf") || on) {
+            *error = io::optionError("--export-format", formats,
+                                     "must list png, svg and pdf, each once, e.g. png,svg");
+            return false;
+        }
+        on = true;
     }
     const QString range = p.value("export-range");
     if (range != "window" && range != "run") {

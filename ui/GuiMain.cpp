@@ -58,6 +58,7 @@ bool writeFigures(const MainWindow& window, const GuiOptions& o, ClipRecorder* c
     if (const auto c = chartByStem(o.exportChart)) e.charts = {*c};
     e.png = o.exportPng;
     e.svg = o.exportSvg;
+    e.pdf = o.exportPdf;
     e.wholeRun = o.exportWholeRun;
     const std::optional<QStringList> files = exportCharts(window, e, &error);
     if (!files) {

@@ -43,7 +43,7 @@ struct GuiOptions {
     QSize exportPixels{1800, 1200};
     double exportDpi = 300.0;
     QString exportChart;  ///< one chart by its file stem; empty for every chart shown
-    bool exportPng = true, exportSvg = false, exportWholeRun = false;
+    bool exportPng = true, exportSvg = false, exportPdf = false, exportWholeRun = false;
     /// --set FIELD=VALUE, in order: the branch's changed settings, each in its field's range.
     std::vector<std::pair<std::string, double>> sets;
 

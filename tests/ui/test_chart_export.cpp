@@ -146,15 +146,18 @@ class TestChartExport : public QObject {
         o.size = {QSize(1000, 800), 150.0};
         o.charts = {ChartPanel::Phase};
         o.wholeRun = true;
+        o.pdf = true;
         QString error;
         const std::optional<QStringList> files = ui::exportCharts(w, o, &error);
         QVERIFY2(files, qPrintable(error));
-        QCOMPARE(*files, (QStringList{dir.filePath("phase.png"), dir.filePath("charts.json")}));
+        QCOMPARE(*files, (QStringList{dir.filePath("phase.png"), dir.filePath("phase.pdf"),
+                                      dir.filePath("charts.json")}));
+        QCOMPARE(readAll(dir.filePath("phase.pdf")).left(5), "%PDF-");
         QCOMPARE(QImage(files->front()).size(), QSize(1000, 800));
         const QJsonObject record = json(readAll(files->last()));
         QCOMPARE(record["timeRange"].toArray().at(1).toDouble(),
                  w.history().samples().back().t);  // the whole run
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 2);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(), 3);
     }
 
     void sizesThatCannotBeExportedAreRefused() {

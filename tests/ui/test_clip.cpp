@@ -19,6 +19,7 @@
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
+#include <libswscale/swscale.h>
 }
 
 using namespace sa;
@@ -36,6 +37,7 @@ struct ClipInfo {
     double end = 0.0;              ///< the last frame's end, s
     QString comment;               ///< the container's "comment" tag
     QImage lastLuma;               ///< the last frame's Y plane (4:2:0 clips)
+    QImage lastRgb;                ///< the last frame in RGB (a GIF's)
 };
 
 ClipInfo readClip(const QString& path) {
@@ -61,7 +63,18 @@ ClipInfo readClip(const QString& path) {
         auto drain = [&] {
             while (avcodec_receive_frame(c, frame) >= 0) {
                 ++out.frames;
-                if (frame->format != AV_PIX_FMT_YUV420P) continue;
+                if (frame->format != AV_PIX_FMT_YUV420P) {
+                    out.lastRgb = QImage(frame->width, frame->height, QImage::Format_RGB32);
+                    SwsContext* to = sws_getContext(frame->width, frame->height,
+                                                    AVPixelFormat(frame->format), frame->width,
+                                                    frame->height, AV_PIX_FMT_BGRA, SWS_POINT,
+                                                    nullptr, nullptr, nullptr);
+                    uint8_t* dst[] = {out.lastRgb.bits()};
+                    const int stride[] = {int(out.lastRgb.bytesPerLine())};
+                    sws_scale(to, frame->data, frame->linesize, 0, frame->height, dst, stride);
+                    sws_freeContext(to);
+                    continue;
+                }
                 out.lastLuma = QImage(frame->width, frame->height, QImage::Format_Grayscale8);
                 for (int y = 0; y < frame->height; ++y)
                     std::memcpy(out.lastLuma.scanLine(y), frame->data[0] + y * frame->linesize[0],
@@ -190,6 +203,20 @@ class TestClip : public QObject {
         const QSize area = w.size();
         if (file.endsWith(".gif")) {
             QVERIFY(info.width <= ui::ClipEncoder::kGifMaxWidth);
+            // On its palette, the last frame against the window scaled as the clip was.
+            const QImage now = w.grab().toImage().scaled(info.width, info.height,
+                                                         Qt::IgnoreAspectRatio,
+                                                         Qt::SmoothTransformation);
+            QImage luma(info.width, info.height, QImage::Format_Grayscale8);
+            for (int y = 0; y < luma.height(); ++y)
+                for (int x = 0; x < luma.width(); ++x) {
+                    const QRgb p = info.lastRgb.pixel(x, y);
+                    luma.scanLine(y)[x] = uchar(std::lround(
+                        16.0 + (65.481 * qRed(p) + 128.553 * qGreen(p) + 24.966 * qBlue(p)) / 255));
+                }
+            const double off = blockLumaDifference(luma, now);
+            qInfo("largest block luma difference %.2f", off);
+            QVERIFY2(off < 15.0, qPrintable(QString::number(off)));
         } else {
             QCOMPARE(info.width, area.width() & ~1);
             QCOMPARE(info.height, area.height() & ~1);

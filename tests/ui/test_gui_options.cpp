@@ -121,7 +121,10 @@ class TestGuiOptions : public QObject {
                                          "torques, sliding, phase or state";
         QTest::newRow("export format")
             << QStringList{"--export-charts", "d", "--export-format", "jpg"}
-            << "--export-format = jpg: must be png, svg or png,svg";
+            << "--export-format = jpg: must list png, svg and pdf, each once, e.g. png,svg";
+        QTest::newRow("export format twice")
+            << QStringList{"--export-charts", "d", "--export-format", "png,png"}
+            << "--export-format = png,png: must list png, svg and pdf, each once, e.g. png,svg";
         QTest::newRow("export range")
             << QStringList{"--export-charts", "d", "--export-range", "all"}
             << "--export-range = all: must be window or run";
@@ -180,7 +183,7 @@ class TestGuiOptions : public QObject {
         std::optional<GuiOptions> o = parseGuiOptions(
             {"slidingarm", "--run-for", "2", "--record", "clip.gif", "--record-area", "view",
              "--export-charts", "figs", "--export-size", "160x100mm", "--export-dpi", "254",
-             "--export-chart", "phase", "--export-format", "svg,png", "--export-range", "run"},
+             "--export-chart", "phase", "--export-format", "svg,png,pdf", "--export-range", "run"},
             &error);
         QVERIFY2(o, qPrintable(error));
         QCOMPARE(o->record, "clip.gif");
@@ -189,13 +192,13 @@ class TestGuiOptions : public QObject {
         QCOMPARE(o->exportPixels, QSize(1600, 1000));  // 160 mm at 254 dpi = 10 px per mm
         QCOMPARE(o->exportDpi, 254.0);
         QCOMPARE(o->exportChart, "phase");
-        QVERIFY(o->exportPng && o->exportSvg && o->exportWholeRun);
+        QVERIFY(o->exportPng && o->exportSvg && o->exportPdf && o->exportWholeRun);
         QVERIFY(o->scripted());
         o = parseGuiOptions({"slidingarm", "--export-charts", "figs"}, &error);
         QVERIFY2(o, qPrintable(error));
         QCOMPARE(o->exportPixels, QSize(1800, 1200));
         QCOMPARE(o->exportDpi, 300.0);
-        QVERIFY(o->exportPng && !o->exportSvg && !o->exportWholeRun);
+        QVERIFY(o->exportPng && !o->exportSvg && !o->exportPdf && !o->exportWholeRun);
         QVERIFY(o->record.isEmpty() && !o->recordView);
     }
 
