@@ -74,8 +74,7 @@ std::string exportCaption(const ExportRecord& r) {
     std::string laws;
     for (const RecordedRun& x : r.runs) {
         if (!laws.empty()) laws += ", ";
-        laws += x.name.empty() ? std::string(toString(x.scenario.control.controller.kind))
-                               : x.name;
+        laws += x.name.empty() ? std::string(toString(x.scenario.control.controller.kind)) : x.name;
         laws += " (" + std::string(toString(x.scenario.control.controller.switching)) + ")";
     }
     char range[64];

@@ -91,7 +91,8 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
     std::vector<ChartPanel::Chart> charts = o.charts;
     if (charts.empty())
         for (int c = 0; c < ChartPanel::ChartCount; ++c)
-            if (c != ChartPanel::State || panel.showsState()) charts.push_back(ChartPanel::Chart(c));
+            if (c != ChartPanel::State || panel.showsState())
+                charts.push_back(ChartPanel::Chart(c));
     const QSize layout = o.size.layout();
     for (int c = 0; c < ChartPanel::ChartCount; ++c) {
         QWidget* chart = panel.plot(ChartPanel::Chart(c)).widget();
@@ -129,15 +130,15 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
         const QString& path = paths[i];
         const std::optional<ChartPanel::Chart> c = chartByStem(QFileInfo(path).completeBaseName());
         Plot& plot = panel.plot(*c);
-        const std::optional<QByteArray> bytes =
-            widgetImage(*plot.widget(), QFileInfo(path).suffix(), o.size,
-                        {plot.title(), caption, json}, error);
+        const std::optional<QByteArray> bytes = widgetImage(
+            *plot.widget(), QFileInfo(path).suffix(), o.size, {plot.title(), caption, json}, error);
         if (!bytes && error) *error = path + ": " + *error;
         ok = bytes && files.stage(path, *bytes, error);
     }
     paths << dir.filePath("charts.json");
     ok = ok && files.stage(paths.back(), json, error) && files.commit(error);
-    for (int c = 0; c < ChartPanel::ChartCount; ++c) delete panel.plot(ChartPanel::Chart(c)).widget();
+    for (int c = 0; c < ChartPanel::ChartCount; ++c)
+        delete panel.plot(ChartPanel::Chart(c)).widget();
     if (!ok) return std::nullopt;
     return paths;
 }

@@ -17,9 +17,9 @@ class MainWindow;
 
 /// What File > Export charts… and `gui --export-charts` ask for.
 struct ChartExportOptions {
-    QString dir;                                 ///< created if missing
+    QString dir;                                ///< created if missing
     FigureSize size{QSize(1800, 1200), 300.0};  ///< 6 × 4 in at 300 dpi
-    std::vector<ChartPanel::Chart> charts;       ///< empty: every chart the window shows
+    std::vector<ChartPanel::Chart> charts;      ///< empty: every chart the window shows
     bool png = true, svg = false, pdf = false;
     bool wholeRun = false;  ///< the whole history, not the time window shown
 };

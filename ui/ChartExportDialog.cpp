@@ -27,8 +27,8 @@ ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     dir_->setObjectName("exportDir");
     auto* browse = new QPushButton(tr("Browse…"));
     connect(browse, &QPushButton::clicked, this, [this] {
-        const QString d = QFileDialog::getExistingDirectory(this, tr("Export charts to"),
-                                                            dir_->text());
+        const QString d =
+            QFileDialog::getExistingDirectory(this, tr("Export charts to"), dir_->text());
         if (!d.isEmpty()) dir_->setText(d);
     });
     auto* dirRow = new QHBoxLayout;
@@ -39,8 +39,8 @@ ChartExportDialog::ChartExportDialog(QWidget* parent) : QDialog(parent) {
     which_ = new QComboBox;
     which_->setObjectName("exportWhich");
     which_->addItem(tr("Every chart shown"), QString());
-    const char* titles[] = {"Joint positions", "Tracking errors", "Torques",
-                            "Sliding variables S", "Phase plane", "The law's own state"};
+    const char* titles[] = {"Joint positions",     "Tracking errors", "Torques",
+                            "Sliding variables S", "Phase plane",     "The law's own state"};
     for (int c = 0; c < ChartPanel::ChartCount; ++c)
         which_->addItem(tr(titles[c]), QString(ChartPanel::stem(ChartPanel::Chart(c))));
     form->addRow(tr("Charts"), which_);

@@ -1,14 +1,14 @@
 #include "ClipEncoder.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <algorithm>
 #include <array>
 #include <cerrno>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "io/StagedFiles.h"
 
@@ -144,7 +144,7 @@ bool ClipEncoder::kindFor(const QString& path, ClipKind* kind, QString* why) {
         return false;
     }
     if (!encoderFor(*kind)) {
-        *why = *kind == ClipKind::WebM ? QStringLiteral("this FFmpeg has no VP9 or VP8 encoder")
+        *why = *kind == ClipKind::WebM  ? QStringLiteral("this FFmpeg has no VP9 or VP8 encoder")
                : *kind == ClipKind::Mp4 ? QStringLiteral("this FFmpeg has no H.264 encoder")
                                         : QStringLiteral("this FFmpeg has no GIF encoder");
         return false;
@@ -364,8 +364,7 @@ bool ClipEncoder::finish(QString* error, const QString& besidePath, const QByteA
     io::StagedFiles files;
     files.adopt(temporary_, path_);
     temporary_.clear();  // the staged files own it now
-    return (besidePath.isEmpty() || files.stage(besidePath, beside, error)) &&
-           files.commit(error);
+    return (besidePath.isEmpty() || files.stage(besidePath, beside, error)) && files.commit(error);
 }
 
 void ClipEncoder::abandon() {

@@ -1,10 +1,10 @@
 #pragma once
 /// @file ClipEncoder.h
 /// A clip file written frame by frame through FFmpeg's libraries: WebM (VP9, or VP8),
-/// MP4 (H.264) or an animated GIF (libavcodec's gif encoder on a 6×6×6 colour cube and 35 greys). The
-/// file is written under a hidden temporary name and takes its own only at finish().
-/// Frames are converted and encoded on a thread of the encoder's own, a few frames behind
-/// add(), which waits rather than drops a frame when that thread falls behind.
+/// MP4 (H.264) or an animated GIF (libavcodec's gif encoder on a 6×6×6 colour cube and 35 greys).
+/// The file is written under a hidden temporary name and takes its own only at finish(). Frames are
+/// converted and encoded on a thread of the encoder's own, a few frames behind add(), which waits
+/// rather than drops a frame when that thread falls behind.
 
 #include <QByteArray>
 #include <QImage>

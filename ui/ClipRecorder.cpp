@@ -1,10 +1,10 @@
 #include "ClipRecorder.h"
 
-#include <QFileInfo>
 #include <QBackingStore>
 #include <QCoreApplication>
 #include <QDir>
 #include <QEvent>
+#include <QFileInfo>
 #include <algorithm>
 #include <cmath>
 

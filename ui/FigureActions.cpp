@@ -24,9 +24,9 @@ namespace sa::ui {
 
 FigureActions::FigureActions(MainWindow& w, QMenu* file) : QObject(&w), w_(w) {
     recorder_ = new ClipRecorder(w);
-    QAction* charts = file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"),
-                                      QKeySequence(tr("Ctrl+Shift+E")), this,
-                                      &FigureActions::exportCharts);
+    QAction* charts =
+        file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"), QKeySequence(tr("Ctrl+Shift+E")),
+                        this, &FigureActions::exportCharts);
     charts->setObjectName("exportCharts");
     record_ = file->addAction(tr("Record c&lip…"), QKeySequence(tr("Ctrl+Shift+R")), this,
                               &FigureActions::toggleRecording);
@@ -100,8 +100,9 @@ void FigureActions::toggleRecording() {
     area->addItem(tr("The whole window"));
     area->addItem(tr("The arm and the charts"));
     form->addRow(tr("Area"), area);
-    form->addRow(new QLabel(tr("One second of clip is one second of simulated time; "
-                               "nothing is recorded while paused.")));
+    form->addRow(
+        new QLabel(tr("One second of clip is one second of simulated time; "
+                      "nothing is recorded while paused.")));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("Record"));
     connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
@@ -109,8 +110,8 @@ void FigureActions::toggleRecording() {
     form->addRow(buttons);
     if (ask.exec() != QDialog::Accepted) return;
     QString error;
-    const auto which = area->currentIndex() == 1 ? ClipRecorder::Area::View
-                                                 : ClipRecorder::Area::Window;
+    const auto which =
+        area->currentIndex() == 1 ? ClipRecorder::Area::View : ClipRecorder::Area::Window;
     if (!recorder_->start(file->text(), which, &error))
         QMessageBox::warning(&w_, tr("Record clip"), error);
     showRecording();

@@ -29,8 +29,8 @@ QList<QCommandLineOption> figureOptions() {
         {"export-chart", "One chart only: positions, errors, torques, sliding, phase or state.",
          "NAME"},
         {"export-format", "Any of png, svg and pdf, e.g. png,svg.", "LIST", "png"},
-        {"export-range", "window (the time window shown) or run (the whole run).",
-         "window|run", "window"},
+        {"export-range", "window (the time window shown) or run (the whole run).", "window|run",
+         "window"},
     };
 }
 
@@ -38,8 +38,8 @@ QList<QCommandLineOption> figureOptions() {
 // the run of --run-for.
 bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* error) {
     if (p.isSet("record-area") && !p.isSet("record")) {
-        *error = io::optionError("--record-area", p.value("record-area"),
-                                 "goes with --record FILE");
+        *error =
+            io::optionError("--record-area", p.value("record-area"), "goes with --record FILE");
         return false;
     }
     if (!p.isSet("record")) return true;
@@ -85,10 +85,9 @@ bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
     bool ok = false;
     o.exportDpi = p.value("export-dpi").toDouble(&ok);
     if (!ok || !(o.exportDpi >= kMinFigureDpi && o.exportDpi <= kMaxFigureDpi)) {
-        *error = io::optionError("--export-dpi", p.value("export-dpi"),
-                                 QStringLiteral("must be a number in [%1, %2]")
-                                     .arg(kMinFigureDpi)
-                                     .arg(kMaxFigureDpi));
+        *error = io::optionError(
+            "--export-dpi", p.value("export-dpi"),
+            QStringLiteral("must be a number in [%1, %2]").arg(kMinFigureDpi).arg(kMaxFigureDpi));
         return false;
     }
     static const QRegularExpression form(
@@ -101,8 +100,9 @@ bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
                                   : QSize();
     const QString sizeWhy = m.hasMatch() ? figureSizeProblem({px, o.exportDpi}) : QString();
     const bool fractionalPixels = !mm && m.captured(0).contains('.');
-    const QString why = !m.hasMatch() ? QStringLiteral("must be WIDTHxHEIGHT in px, or "
-                                                       "WIDTHxHEIGHTmm, e.g. 1800x1200 or 160x100mm")
+    const QString why = !m.hasMatch() ? QStringLiteral(
+                                            "must be WIDTHxHEIGHT in px, or "
+                                            "WIDTHxHEIGHTmm, e.g. 1800x1200 or 160x100mm")
                         : fractionalPixels ? QStringLiteral("pixels are whole numbers")
                                            : sizeWhy;
     if (!why.isEmpty()) {

@@ -26,8 +26,7 @@ bool exported(const RunList& runs, const RunView& r) {
     return r.visible || runs.size() == 1;
 }
 
-io::ExportRecord recordRuns(const RunList& runs, std::string what, double t0, double t1,
-                            bool all) {
+io::ExportRecord recordRuns(const RunList& runs, std::string what, double t0, double t1, bool all) {
     io::ExportRecord out;
     out.what = std::move(what);
     out.version = SLIDINGARM_VERSION;

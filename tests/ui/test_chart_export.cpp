@@ -38,8 +38,7 @@ QJsonObject json(const QByteArray& bytes) {
 // A record's run's scenario, read as a scenario file: the io layer's own reader.
 QByteArray recordedScenario(const QJsonObject& record) {
     const QJsonObject s = record["runs"].toArray().first().toObject()["scenario"].toObject();
-    return io::scenarioToJson(
-        io::parseScenario(QJsonDocument(s).toJson(), "record").scenario);
+    return io::scenarioToJson(io::parseScenario(QJsonDocument(s).toJson(), "record").scenario);
 }
 
 // The SVG's width and height attributes and its <desc>.
@@ -125,7 +124,8 @@ class TestChartExport : public QObject {
             // Drawn, not blank: the curves and text leave many pixels off white.
             long ink = 0;
             for (int y = 0; y < png.height(); y += 4)
-                for (int x = 0; x < png.width(); x += 4) ink += png.pixel(x, y) != qRgb(255, 255, 255);
+                for (int x = 0; x < png.width(); x += 4)
+                    ink += png.pixel(x, y) != qRgb(255, 255, 255);
             QVERIFY2(ink > 2000, qPrintable(QString::number(ink)));
 
             QVERIFY(QSvgRenderer(stem + ".svg").isValid());
@@ -216,9 +216,10 @@ class TestChartExport : public QObject {
                  int(w.history().samples().size()));
         QCOMPARE(recordedScenario(record), io::scenarioToJson(w.runs().selected()->applied));
         const QString runs = dir.filePath("runs.csv");
-        QVERIFY2(ui::writeRunsCsv(w.runs(), runs, &error,
-                                  io::exportRecordJson(ui::recordRuns(w.runs(), "runs", 0, 1, true))),
-                 qPrintable(error));
+        QVERIFY2(
+            ui::writeRunsCsv(w.runs(), runs, &error,
+                             io::exportRecordJson(ui::recordRuns(w.runs(), "runs", 0, 1, true))),
+            qPrintable(error));
         QCOMPARE(json(readAll(dir.filePath("runs.json")))["what"].toString(), "runs");
     }
 };

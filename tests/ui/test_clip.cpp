@@ -65,10 +65,9 @@ ClipInfo readClip(const QString& path) {
                 ++out.frames;
                 if (frame->format != AV_PIX_FMT_YUV420P) {
                     out.lastRgb = QImage(frame->width, frame->height, QImage::Format_RGB32);
-                    SwsContext* to = sws_getContext(frame->width, frame->height,
-                                                    AVPixelFormat(frame->format), frame->width,
-                                                    frame->height, AV_PIX_FMT_BGRA, SWS_POINT,
-                                                    nullptr, nullptr, nullptr);
+                    SwsContext* to = sws_getContext(
+                        frame->width, frame->height, AVPixelFormat(frame->format), frame->width,
+                        frame->height, AV_PIX_FMT_BGRA, SWS_POINT, nullptr, nullptr, nullptr);
                     uint8_t* dst[] = {out.lastRgb.bits()};
                     const int stride[] = {int(out.lastRgb.bytesPerLine())};
                     sws_scale(to, frame->data, frame->linesize, 0, frame->height, dst, stride);
@@ -86,8 +85,8 @@ ClipInfo readClip(const QString& path) {
                 ++out.packets;
                 // A frame lasts its packet's duration, or one frame of the stream's rate.
                 const AVRational rate = f->streams[s]->avg_frame_rate;
-                const double last = p->duration > 0 ? p->duration * av_q2d(tb)
-                                                    : av_q2d(av_inv_q(rate));
+                const double last =
+                    p->duration > 0 ? p->duration * av_q2d(tb) : av_q2d(av_inv_q(rate));
                 out.end = std::max(out.end, p->pts * av_q2d(tb) + last);
                 avcodec_send_packet(c, p);
                 drain();
@@ -162,8 +161,10 @@ class TestClip : public QObject {
         QTest::addColumn<int>("rate");
         QTest::newRow("webm") << "clip.webm" << ui::ClipEncoder::encoderName(ui::ClipKind::WebM)
                               << ClipRecorder::kVideoRate;
-        QTest::newRow("mp4") << "clip.mp4" << "h264" << ClipRecorder::kVideoRate;
-        QTest::newRow("gif") << "clip.gif" << "gif" << ui::ClipEncoder::kGifRate;
+        QTest::newRow("mp4") << "clip.mp4"
+                             << "h264" << ClipRecorder::kVideoRate;
+        QTest::newRow("gif") << "clip.gif"
+                             << "gif" << ui::ClipEncoder::kGifRate;
     }
     void eachKindHoldsTheFramesOfTheTimeRun() {
         QFETCH(QString, file);
@@ -194,8 +195,7 @@ class TestClip : public QObject {
         const ClipInfo info = readClip(path);
         QVERIFY(info.ok);
         // libvpx's decoder is "libvpx-vp9" or FFmpeg's own "vp9": either names the codec.
-        QVERIFY2(info.codec.contains(codec.section('-', -1)) ||
-                     codec.contains(info.codec),
+        QVERIFY2(info.codec.contains(codec.section('-', -1)) || codec.contains(info.codec),
                  qPrintable(info.codec + " for " + codec));
         QCOMPARE(info.packets, long(rate));
         QCOMPARE(info.frames, long(rate));
@@ -204,9 +204,8 @@ class TestClip : public QObject {
         if (file.endsWith(".gif")) {
             QVERIFY(info.width <= ui::ClipEncoder::kGifMaxWidth);
             // On its palette, the last frame against the window scaled as the clip was.
-            const QImage now = w.grab().toImage().scaled(info.width, info.height,
-                                                         Qt::IgnoreAspectRatio,
-                                                         Qt::SmoothTransformation);
+            const QImage now = w.grab().toImage().scaled(
+                info.width, info.height, Qt::IgnoreAspectRatio, Qt::SmoothTransformation);
             QImage luma(info.width, info.height, QImage::Format_Grayscale8);
             for (int y = 0; y < luma.height(); ++y)
                 for (int x = 0; x < luma.width(); ++x) {
@@ -228,8 +227,8 @@ class TestClip : public QObject {
             const double off = blockLumaDifference(info.lastLuma, now);
             const double staleOff = blockLumaDifference(info.lastLuma, atHalf);
             const double blankOff = blockLumaDifference(info.lastLuma, blank);
-            qInfo("largest block luma difference %.2f (the window at 0.5 s %.2f, blank %.2f)",
-                  off, staleOff, blankOff);
+            qInfo("largest block luma difference %.2f (the window at 0.5 s %.2f, blank %.2f)", off,
+                  staleOff, blankOff);
             // Measured: 6.5 (VP9) and 7.2 (H.264) against 58 and 103.
             QVERIFY2(off < 15.0 && staleOff > 30.0 && blankOff > 30.0,
                      qPrintable(QString::number(off)));
@@ -293,9 +292,9 @@ class TestClip : public QObject {
     void theCommandLineRecords() {
         QTemporaryDir dir;
         const QString path = dir.filePath("run.webm");
-        const Result r = slidingarm({"gui", "--fresh", "--scenario", ":paper-sine", "--speed", "0",
-                                     "--run-for", "0.5", "--record", path, "--record-area", "view",
-                                     "--quit"});
+        const Result r =
+            slidingarm({"gui", "--fresh", "--scenario", ":paper-sine", "--speed", "0", "--run-for",
+                        "0.5", "--record", path, "--record-area", "view", "--quit"});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("30 frames at 60 per second, 0.500 s"), qPrintable(r.out));
         const ClipInfo info = readClip(path);
@@ -308,9 +307,12 @@ class TestClip : public QObject {
     void aBadRecordPathIsRefused_data() {
         QTest::addColumn<QString>("name");
         QTest::addColumn<QString>("why");
-        QTest::newRow("suffix") << "clip.avi" << "must end in .webm, .mp4 or .gif";
-        QTest::newRow("folder") << "missing/clip.webm" << "does not exist";
-        QTest::newRow("a folder") << "taken.webm" << "is a folder";
+        QTest::newRow("suffix") << "clip.avi"
+                                << "must end in .webm, .mp4 or .gif";
+        QTest::newRow("folder") << "missing/clip.webm"
+                                << "does not exist";
+        QTest::newRow("a folder") << "taken.webm"
+                                  << "is a folder";
     }
     void aBadRecordPathIsRefused() {
         QFETCH(QString, name);

@@ -86,9 +86,10 @@ class TestGuiOptions : public QObject {
         QTest::newRow("record missing folder")
             << QStringList{"--run-for", "1", "--record", "/nonexistent-dir/clip.webm"}
             << "--record = /nonexistent-dir/clip.webm: the folder /nonexistent-dir does not exist";
-        QTest::newRow("record trailing slash") << QStringList{"--run-for", "1", "--record", "/tmp.webm/"}
-                                         << "--record = /tmp.webm/: must end in .webm, .mp4 or "
-                                            ".gif";
+        QTest::newRow("record trailing slash")
+            << QStringList{"--run-for", "1", "--record", "/tmp.webm/"}
+            << "--record = /tmp.webm/: must end in .webm, .mp4 or "
+               ".gif";
         QTest::newRow("record without run-for")
             << QStringList{"--record", "clip.webm"}
             << "--record = clip.webm: needs --run-for, how long to record";
@@ -97,8 +98,9 @@ class TestGuiOptions : public QObject {
         QTest::newRow("record area word")
             << QStringList{"--run-for", "1", "--record", "c.gif", "--record-area", "arm"}
             << "--record-area = arm: must be window or view";
-        QTest::newRow("export size alone") << QStringList{"--export-size", "800x600"}
-                                           << "--export-size = 800x600: goes with --export-charts DIR";
+        QTest::newRow("export size alone")
+            << QStringList{"--export-size", "800x600"}
+            << "--export-size = 800x600: goes with --export-charts DIR";
         QTest::newRow("export size word")
             << QStringList{"--export-charts", "d", "--export-size", "big"}
             << "--export-size = big: must be WIDTHxHEIGHT in px, or WIDTHxHEIGHTmm, e.g. "
@@ -116,9 +118,10 @@ class TestGuiOptions : public QObject {
                "dpi";
         QTest::newRow("export dpi") << QStringList{"--export-charts", "d", "--export-dpi", "5000"}
                                     << "--export-dpi = 5000: must be a number in [72, 1200]";
-        QTest::newRow("export chart") << QStringList{"--export-charts", "d", "--export-chart", "pie"}
-                                      << "--export-chart = pie: must be positions, errors, "
-                                         "torques, sliding, phase or state";
+        QTest::newRow("export chart")
+            << QStringList{"--export-charts", "d", "--export-chart", "pie"}
+            << "--export-chart = pie: must be positions, errors, "
+               "torques, sliding, phase or state";
         QTest::newRow("export format")
             << QStringList{"--export-charts", "d", "--export-format", "jpg"}
             << "--export-format = jpg: must list png, svg and pdf, each once, e.g. png,svg";
