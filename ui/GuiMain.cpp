@@ -73,6 +73,17 @@ int guiMain(int argc, char** argv) {
         fail(error);
         return 2;
     }
+    if (o.duration > 0.0) {
+        Scenario s = window.base();
+        s.loop.duration = o.duration;
+        try {
+            validate(s);  // duration × rate within its bound
+        } catch (const ValidationError& e) {
+            fail(QStringLiteral("--duration: %1").arg(QString::fromUtf8(e.what())));
+            return 2;
+        }
+        window.useScenario(s);
+    }
     if (!o.compare.empty()) window.compare(o.compare);
     // The branch's settings: the first run's, with the --set changes, checked as a whole.
     Scenario branched = window.base();
@@ -114,18 +125,36 @@ int guiMain(int argc, char** argv) {
         if (quit) window.close(), QCoreApplication::exit(code);
     };
 
-    if (o.profileSeconds > 0) {
-        QTimer::singleShot(0, &window, [&] {
+    // A profile starts at once, or after --run-for: the window runs there as fast as it
+    // goes, then profiles at --speed (a 60 s window full, a run added at t = 60 s).
+    auto profile = [&] {
+        if (window.runStatus() != RunStatus::Running)
+            fail(QStringLiteral("the runs ended at t = %1 s (loop.duration, or a divergence): "
+                                "the profile times a finished set; see --duration")
+                     .arg(window.simTime()));
+        if (o.profileSeconds > 0)
             printFrameProfile(profileFrames(window, o.profileSeconds));
-            finish();
-            if (!quit) window.close(), QCoreApplication::quit();
-        });
-    } else if (o.latencyCount > 0) {
-        QTimer::singleShot(0, &window, [&] {
+        else if (o.latencyCount > 0)
             printLatencyProfile(profileLatency(window, o.latencyCount));
-            finish();
-            if (!quit) window.close(), QCoreApplication::quit();
+        else
+            printCatchUpProfile(profileCatchUp(window, o.catchUpCount));
+        finish();
+        if (!quit) window.close(), QCoreApplication::quit();
+    };
+    if (o.profiling() && o.runFor > 0.0) {
+        window.setSpeed(SimulationWorker::kAsFastAsPossible);
+        window.setStopTime(o.runFor);
+        QObject::connect(&window, &MainWindow::batchTaken, &window, [&](double t, quint64) {
+            const bool over = window.runStatus() != RunStatus::Running;
+            if ((t < o.runFor - 1e-9 && !over) || window.worker().running()) return;
+            QObject::disconnect(&window, &MainWindow::batchTaken, nullptr, nullptr);
+            window.setStopTime(-1.0);
+            window.setSpeed(o.speed);
+            QTimer::singleShot(50, &window, profile);  // a frame shows the window full
         });
+        window.setRunning(true);
+    } else if (o.profiling()) {
+        QTimer::singleShot(0, &window, profile);
     } else if (o.runFor > 0.0) {
         const double runFor = o.runFor;
         // With --branch-at, a first stop there: the branch, then on to --run-for.

@@ -15,7 +15,7 @@ namespace sa::ui {
 namespace {
 
 // --run-for takes what loop.duration takes: beyond it the run has ended anyway.
-Range runForRange() {
+Range durationRange() {
     for (const auto& f : LoopParams::fields())
         if (f.info.name == "duration") return f.info.range;
     return {.min = 0.0, .max = 86400.0, .minOpen = true};
@@ -103,8 +103,7 @@ bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, do
 }  // namespace
 
 bool GuiOptions::scripted() const {
-    return runFor > 0.0 || !screenshot.isEmpty() || quit || profileSeconds > 0.0 ||
-           latencyCount > 0;
+    return runFor > 0.0 || !screenshot.isEmpty() || quit || profiling();
 }
 
 void describeGuiOptions(QCommandLineParser& p) {
@@ -112,7 +111,10 @@ void describeGuiOptions(QCommandLineParser& p) {
     p.addHelpOption();
     p.addOptions({
         {"scenario", "Scenario file, or :preset (e.g. :paper-sine).", "F|:preset"},
-        {"run-for", "Run until this simulated time, then pause.", "SECONDS"},
+        {"run-for",
+         "Run until this simulated time, then pause; before a profile, run there as fast as "
+         "possible, then profile.",
+         "SECONDS"},
         {"screenshot", "After --run-for (or at once), save the window as PNG.", "FILE.png"},
         {"quit", "Exit after the screenshot or profile."},
         {"speed", "Sim time per wall time, 0.1 to 10; 0 for as fast as possible.", "X", "1"},
@@ -121,7 +123,12 @@ void describeGuiOptions(QCommandLineParser& p) {
          "Change a gain this many times while running and print the latency "
          "to the applied torque.",
          "COUNT"},
+        {"profile-catch-up",
+         "While running, add this many runs one after another (Compare with..., the laws in "
+         "turn) and print the wall time each takes to catch up with the others.",
+         "COUNT"},
         {"time-window", "The charts' time window, 0.5 to 60 s.", "SECONDS"},
+        {"duration", "Overrides loop.duration of the scenario, in seconds.", "S"},
         {"fresh", "Ignore the settings and layout saved last time, and keep them as they are."},
         {"presentation", "Open in presentation mode (F11): full screen, larger text."},
         {"compare",
@@ -174,22 +181,43 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         }
         o.size = QSize(w, h);
     }
-    double latency = 0.0;
-    if (!readNumber(p, "run-for", runForRange(), o.runFor, error) ||
+    double latency = 0.0, catchUps = 0.0;
+    if (!readNumber(p, "run-for", durationRange(), o.runFor, error) ||
+        !readNumber(p, "duration", durationRange(), o.duration, error) ||
         !readNumber(p, "profile-frames", {.min = 0.0, .max = 3600.0, .minOpen = true},
                     o.profileSeconds, error) ||
         !readNumber(p, "time-window", {.min = 0.5, .max = 60.0}, o.timeWindow, error) ||
-        !readNumber(p, "profile-latency", {.min = 1.0, .max = 100000.0}, latency, error))
+        !readNumber(p, "profile-latency", {.min = 1.0, .max = 100000.0}, latency, error) ||
+        !readNumber(p, "profile-catch-up", {.min = 1.0, .max = 1000.0}, catchUps, error))
         return std::nullopt;
-    if (latency != std::floor(latency)) {
-        *error = io::optionError("--profile-latency", p.value("profile-latency"),
-                                 "must be a whole number");
+    for (const auto& [name, v] : {std::pair{"profile-latency", latency}, {"profile-catch-up", catchUps}})
+        if (v != std::floor(v)) {
+            *error = io::optionError(QStringLiteral("--") + name, p.value(name),
+                                     "must be a whole number");
+            return std::nullopt;
+        }
+    o.latencyCount = static_cast<int>(latency);
+    o.catchUpCount = static_cast<int>(catchUps);
+    // Each profile times the window alone: two would time each other.
+    QString first;
+    for (const char* name : {"profile-frames", "profile-latency", "profile-catch-up"}) {
+        if (!p.isSet(name)) continue;
+        if (first.isEmpty()) {
+            first = name;
+            continue;
+        }
+        *error = io::optionError(QStringLiteral("--") + name, p.value(name),
+                                 "one profile at a time (--" + first + " is given)");
         return std::nullopt;
     }
-    o.latencyCount = static_cast<int>(latency);
     if (!readCompare(p, o.compare, error) || !readSets(p, o.sets, error)) return std::nullopt;
     if (p.isSet("branch-at")) {
-        if (!readNumber(p, "branch-at", runForRange(), o.branchAt, error)) return std::nullopt;
+        if (!readNumber(p, "branch-at", durationRange(), o.branchAt, error)) return std::nullopt;
+        if (o.profiling()) {
+            *error = io::optionError("--branch-at", p.value("branch-at"),
+                                     "a profile runs no branch");
+            return std::nullopt;
+        }
         if (!(o.branchAt < o.runFor)) {
             *error = io::optionError("--branch-at", p.value("branch-at"),
                                      "must come before --run-for, which it needs");

@@ -25,7 +25,10 @@ struct GuiOptions {
     double speed = 1.0;   ///< sim time per wall time; 0 for as fast as possible
     double profileSeconds = 0.0;
     int latencyCount = 0;
+    /// --profile-catch-up: runs added one after another (each caught up, then removed).
+    int catchUpCount = 0;
     double timeWindow = 0.0;  ///< the charts' time window; 0 keeps the saved one
+    double duration = 0.0;    ///< --duration: overrides loop.duration; 0 keeps the scenario's
     bool quit = false;
     bool fresh = false;
     bool presentation = false;  ///< open in presentation mode (F11)
@@ -40,6 +43,10 @@ struct GuiOptions {
     /// A scripted run (run-for, screenshot, quit, a profile) neither reads nor
     /// writes the saved settings, and neither does --fresh.
     [[nodiscard]] bool scripted() const;
+    /// One of the profiles was asked for (with --run-for, the window first runs there).
+    [[nodiscard]] bool profiling() const {
+        return profileSeconds > 0.0 || latencyCount > 0 || catchUpCount > 0;
+    }
     [[nodiscard]] bool usesSavedSettings() const { return !scripted() && !fresh; }
 };
 

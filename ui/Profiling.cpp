@@ -13,6 +13,8 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "MainWindow.h"
+#include "control/ControllerRegistry.h"
+#include "run/RunSet.h"
 
 namespace sa::ui {
 
@@ -61,7 +63,7 @@ class FrameProbe : public QObject {
     FrameProbe(const FrameProbe&) = delete;
     FrameProbe& operator=(const FrameProbe&) = delete;
 
-    std::vector<double> frameMs, deferredMs;
+    std::vector<double> frameMs, refreshMs, flushMs, paintMs, deferredMs;
 
   protected:
     bool eventFilter(QObject* watched, QEvent* e) override {
@@ -81,15 +83,21 @@ class FrameProbe : public QObject {
         QElapsedTimer t;
         t.start();
         if (!w_.refreshFrame()) return;
+        const qint64 refreshed = t.nsecsElapsed();
         // Whatever repaints the layouts and the charts' flush send on their own
         // belong to the frame, as does the update request that draws it.
         timing_ = true;
         QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
         w_.charts().flushChanges();
+        const qint64 flushed = t.nsecsElapsed();
         QEvent update(QEvent::UpdateRequest);
         QCoreApplication::sendEvent(&w_, &update);
         timing_ = false;
-        frameMs.push_back(t.nsecsElapsed() * 1e-6);
+        const qint64 painted = t.nsecsElapsed();
+        frameMs.push_back(painted * 1e-6);
+        refreshMs.push_back(refreshed * 1e-6);
+        flushMs.push_back((flushed - refreshed) * 1e-6);
+        paintMs.push_back((painted - flushed) * 1e-6);
     }
 
     MainWindow& w_;
@@ -111,12 +119,18 @@ FrameProfile profileFrames(MainWindow& w, double seconds) {
     w.setRunning(false);
     p.simSeconds = w.simTime() - t0;
     p.frameMs = std::move(probe.frameMs);
+    p.refreshMs = std::move(probe.refreshMs);
+    p.flushMs = std::move(probe.flushMs);
+    p.paintMs = std::move(probe.paintMs);
     p.deferredPaintMs = std::move(probe.deferredMs);
     return p;
 }
 
 void printFrameProfile(const FrameProfile& p) {
     printStats("frame time", p.frameMs);
+    printStats("  refresh (decimation, curves, axes, views)", p.refreshMs);
+    printStats("  charts' changes handed to their views", p.flushMs);
+    printStats("  paint", p.paintMs);
     printStats("deferred repaints between frames", p.deferredPaintMs);
     std::printf("frames per second: %.1f over %.2f s wall (%.2f s simulated)\n",
                 double(p.frameMs.size()) / std::max(p.wallSeconds, 1e-9), p.wallSeconds,
@@ -162,6 +176,55 @@ LatencyProfile profileLatency(MainWindow& w, int changes) {
 void printLatencyProfile(const LatencyProfile& p) {
     printStats("slider -> applied torque", p.toTorqueMs);
     printStats("slider -> window shows it", p.toWindowMs);
+}
+
+CatchUpProfile profileCatchUp(MainWindow& w, int count) {
+    CatchUpProfile p;
+    const auto laws = allControllers();
+    auto isNew = [](const std::vector<int>& before, int id) {
+        return std::find(before.begin(), before.end(), id) == before.end();
+    };
+    w.setRunning(true);
+    serve(300);
+    for (int i = 0; i < count; ++i) {
+        std::vector<int> before;
+        for (const RunView& r : w.runs().runs()) before.push_back(r.id);
+        if (before.size() >= RunSet::kMaxRuns) {
+            std::fprintf(stderr, "slidingarm gui: %zu runs, no room to add one\n", before.size());
+            break;
+        }
+        const double lag = w.simTime();
+        QElapsedTimer wall;
+        wall.start();
+        w.addRun(laws[std::size_t(i) % laws.size()]);
+        int added = 0;
+        bool caughtUp = false;
+        while (!caughtUp && wall.elapsed() < 60'000) {
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+            for (const RunView& r : w.runs().runs())
+                if (isNew(before, r.id)) added = r.id, caughtUp = r.steps > 0 && !r.lagging;
+        }
+        if (caughtUp) {
+            p.wallMs.push_back(wall.nsecsElapsed() * 1e-6);
+            p.lagSeconds.push_back(lag);
+        }
+        if (added) {
+            w.removeRun(added);
+            while (w.runs().find(added) && wall.elapsed() < 70'000)
+                QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+        }
+        serve(200);
+    }
+    w.setRunning(false);
+    return p;
+}
+
+void printCatchUpProfile(const CatchUpProfile& p) {
+    printStats("run added -> caught up", p.wallMs);
+    if (!p.lagSeconds.empty())
+        std::printf("added at t = %.2f ... %.2f s of the set's sim time\n",
+                    *std::min_element(p.lagSeconds.begin(), p.lagSeconds.end()),
+                    *std::max_element(p.lagSeconds.begin(), p.lagSeconds.end()));
 }
 
 }  // namespace sa::ui

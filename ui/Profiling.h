@@ -12,6 +12,10 @@ class MainWindow;
 /// Frame statistics, ms; fps = frames / wall seconds.
 struct FrameProfile {
     std::vector<double> frameMs;
+    /// Each frame's parts, ms: the window's refresh (decimation, every chart's curves and
+    /// axes, the views' state), the charts handing their changes to their views, and the
+    /// synchronous paint of the window's dirty region.
+    std::vector<double> refreshMs, flushMs, paintMs;
     std::vector<double> deferredPaintMs;  ///< Qt's queued repaints outside the frames
     double wallSeconds = 0.0;
     double simSeconds = 0.0;
@@ -29,5 +33,14 @@ struct LatencyProfile {
 };
 LatencyProfile profileLatency(MainWindow& w, int changes);
 void printLatencyProfile(const LatencyProfile& p);
+
+/// Wall ms from Compare with… (a run of the next law added beside the running set,
+/// from t = 0) to the batch that shows it caught up, in the lockstep; each added run is
+/// removed again before the next. lagSeconds: the set's sim time when each was added.
+struct CatchUpProfile {
+    std::vector<double> wallMs, lagSeconds;
+};
+CatchUpProfile profileCatchUp(MainWindow& w, int count);
+void printCatchUpProfile(const CatchUpProfile& p);
 
 }  // namespace sa::ui

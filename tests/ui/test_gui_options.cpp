@@ -34,6 +34,18 @@ class TestGuiOptions : public QObject {
                                     << "--profile-latency = -5: must be a number in [1, 100000]";
         QTest::newRow("latency 2.5") << QStringList{"--profile-latency", "2.5"}
                                      << "--profile-latency = 2.5: must be a whole number";
+        QTest::newRow("duration 0") << QStringList{"--duration", "0"}
+                                    << "--duration = 0: must be a number in (0, 86400]";
+        QTest::newRow("catch-up 0") << QStringList{"--profile-catch-up", "0"}
+                                    << "--profile-catch-up = 0: must be a number in [1, 1000]";
+        QTest::newRow("catch-up 1.5") << QStringList{"--profile-catch-up", "1.5"}
+                                      << "--profile-catch-up = 1.5: must be a whole number";
+        QTest::newRow("two profiles")
+            << QStringList{"--profile-frames", "5", "--profile-latency", "3"}
+            << "--profile-latency = 3: one profile at a time (--profile-frames is given)";
+        QTest::newRow("branch in a profile")
+            << QStringList{"--run-for", "5", "--branch-at", "3", "--profile-frames", "5"}
+            << "--branch-at = 3: a profile runs no branch";
         QTest::newRow("frames inf") << QStringList{"--profile-frames", "inf"}
                                     << "--profile-frames = inf: must be a number in (0, 3600]";
         QTest::newRow("time window 0.1") << QStringList{"--time-window", "0.1"}
@@ -126,6 +138,22 @@ class TestGuiOptions : public QObject {
         QCOMPARE(o->sets.size(), std::size_t(2));
         QCOMPARE(o->sets[0].first, std::string("reaching.k01"));
         QCOMPARE(o->sets[1].second, 2.0);
+    }
+
+    // A profile after --run-for: the window runs there first, then the profile starts.
+    void catchUpProfileAfterRunFor() {
+        QString error;
+        const std::optional<GuiOptions> o = parseGuiOptions(
+            {"slidingarm", "--run-for", "60", "--profile-catch-up", "7", "--compare", "smc,ctc",
+             "--duration", "120"},
+            &error);
+        QVERIFY2(o, qPrintable(error));
+        QCOMPARE(o->duration, 120.0);
+        QCOMPARE(o->catchUpCount, 7);
+        QCOMPARE(o->runFor, 60.0);
+        QVERIFY(o->profiling());
+        QVERIFY(o->scripted());
+        QVERIFY(!parseGuiOptions({"slidingarm", "--run-for", "3"}, &error)->profiling());
     }
 
     // Only a plain interactive start reads and writes the saved settings.
