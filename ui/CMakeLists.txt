@@ -13,6 +13,7 @@ target_sources(slidingarm_ui PRIVATE
   ChoiceRow.cpp ChoiceRow.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
+  DecimationCache.cpp DecimationCache.h
   Export.cpp Export.h
   FieldRow.cpp FieldRow.h
   FieldText.cpp FieldText.h

@@ -139,8 +139,9 @@ void ChartPanel::styleFor(std::span<const RunCurves> runs) {
 void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1) {
     if (runs.size() > std::size_t(kMaxRuns)) runs = runs.first(std::size_t(kMaxRuns));
     styleFor(runs);
+    keepCaches(runs);
     if (runs.size() <= 1) {
-        showSamples(runs.empty() ? std::span<const Sample>() : runs.front().samples, t0, t1);
+        showRun(runs.empty() ? RunCurves{} : runs.front(), t0, t1);
         return;
     }
     for (int c = 0; c < ChartCount; ++c) {
@@ -161,7 +162,7 @@ void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1)
                 data[std::size_t(i) + 1] = decimateStride(s, v.x2, v.y2, points);
             } else {
                 const SampleValue both[] = {v.y1, v.y2};
-                auto two = decimateMinMax(s, both, t0, t1, perRun);
+                auto two = minMax(runs[k], c, both, t0, t1, perRun);
                 data[std::size_t(i)] = std::move(two[0]);
                 data[std::size_t(i) + 1] = std::move(two[1]);
             }
@@ -169,7 +170,7 @@ void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1)
         if (c == Positions) {
             const SampleValue refs[] = {[](const Sample& x) { return x.qd[0]; },
                                         [](const Sample& x) { return x.qd[1]; }};
-            auto two = decimateMinMax(runs.front().samples, refs, t0, t1, perRun);
+            auto two = minMax(runs.front(), kReferenceKey, refs, t0, t1, perRun);
             data[1] = std::move(two[0]);
             data[3] = std::move(two[1]);
         }

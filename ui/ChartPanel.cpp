@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "Decimate.h"
+#include "RunHistory.h"
 #include "control/ControllerRegistry.h"
 #include "control/SurfaceCurve.h"
 
@@ -103,6 +104,29 @@ const char* ChartPanel::stem(Chart c) {
 }
 
 void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double t1) {
+    showRun(RunCurves{samples, QColor(), QString()}, t0, t1);
+}
+
+std::vector<QList<QPointF>> ChartPanel::minMax(const RunCurves& run, int key,
+                                               std::span<const SampleValue> values, double t0,
+                                               double t1, int columns) {
+    if (!run.history) return decimateMinMax(run.samples, values, t0, t1, columns);
+    auto [it, added] = caches_.try_emplace({run.id, key}, values);
+    return it->second.decimate(run.history->samples(), run.history->generation(), t0, t1,
+                               columns);
+}
+
+void ChartPanel::keepCaches(std::span<const RunCurves> runs) {
+    for (auto it = caches_.begin(); it != caches_.end();) {
+        const bool drawn = std::any_of(runs.begin(), runs.end(), [&](const RunCurves& r) {
+            return r.history && r.id == it->first.first;
+        });
+        it = drawn ? std::next(it) : caches_.erase(it);
+    }
+}
+
+void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
+    const std::span<const Sample> samples = run.samples;
     // A min/max pair per 2-px column of each chart's plot area: as many points as
     // the line has pixels, which is what Qt Charts can replace and draw at 30+
     // frames per second, and every column's extremes stay visible.
@@ -117,9 +141,9 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
         [](const Sample& s) { return s.tau[0]; }, [](const Sample& s) { return s.tau[1]; },
         [](const Sample& s) { return s.s[0]; },   [](const Sample& s) { return s.s[1]; }};
     std::vector<QList<QPointF>> data[ChartCount];
-    data[Positions] = decimateMinMax(samples, kPositions, t0, t1, columns(Positions));
+    data[Positions] = minMax(run, kPositionsKey, kPositions, t0, t1, columns(Positions));
     const int small = std::min({columns(Errors), columns(Torques), columns(Sliding)});
-    std::vector<QList<QPointF>> six = decimateMinMax(samples, kSmall, t0, t1, small);
+    std::vector<QList<QPointF>> six = minMax(run, kSmallKey, kSmall, t0, t1, small);
     for (int c = Errors, k = 0; c <= Sliding; ++c, k += 2)
         data[c] = {std::move(six[k]), std::move(six[k + 1])};
     const int phasePoints = std::max(200, plots_[Phase]->widget()->width());
@@ -131,7 +155,7 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
                        [](const Sample& s) { return s.de[1]; }, phasePoints)};
     static constexpr SampleValue kState[] = {[](const Sample& s) { return s.stateNorm[0]; },
                                              [](const Sample& s) { return s.stateNorm[1]; }};
-    if (showsState()) data[State] = decimateMinMax(samples, kState, t0, t1, columns(State));
+    if (showsState()) data[State] = minMax(run, kStateKey, kState, t0, t1, columns(State));
     // The boundary layer as the outline of a band: +φ across the window, then −φ back
     // (the two joining segments lie on the chart's edges).
     const double phi = law_.controller.boundaryLayer;

@@ -6,10 +6,13 @@
 #include <QStringList>
 #include <QWidget>
 #include <limits>
+#include <map>
 #include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
+#include "DecimationCache.h"
 #include "Plot.h"
 #include "control/ControlParams.h"
 #include "sim/Sample.h"
@@ -18,11 +21,18 @@ class QPainter;
 
 namespace sa::ui {
 
+class RunHistory;
+
 /// One run's samples for an overlay frame, in its colour, named in the legend.
 struct RunCurves {
-    std::span<const Sample> samples;
+    std::span<const Sample> samples;  ///< those of the time window and after
     QColor colour;
     QString name;
+    /// The run's whole history and its id, when the window draws it: the charts then keep
+    /// its decimated columns from frame to frame (DecimationCache) instead of reading the
+    /// window's samples again.
+    const RunHistory* history = nullptr;
+    int id = 0;
 };
 
 class ChartPanel : public QWidget {
@@ -41,6 +51,8 @@ class ChartPanel : public QWidget {
     /// Shows the samples with t in [t0, t1] (the scrolling window, or a whole
     /// run), decimated to about two points per pixel column. One replace() per series.
     void showSamples(std::span<const Sample> samples, double t0, double t1);
+    /// The same for one run of the window (its decimation kept between frames).
+    void showRun(const RunCurves& run, double t0, double t1);
     /// Overlays several runs, each in its colour, joint 1 solid and joint 2 dashed, with
     /// a legend by run on the positions chart and the first run's reference dotted. With
     /// one run (or none) it is showSamples() of that run, in the joints' colours.
@@ -76,12 +88,23 @@ class ChartPanel : public QWidget {
     void renderAll(QPainter& p, const QRect& target);
 
   private:
+    // Keys of a run's decimation caches: a chart's index for an overlay's two joints,
+    // these for one run's curves and the overlay's reference.
+    enum CacheKey { kPositionsKey = ChartCount, kSmallKey, kStateKey, kReferenceKey };
+    // The min/max curves of the run's values (Decimate.h), from the run's cache under
+    // `key` when it brings its history.
+    std::vector<QList<QPointF>> minMax(const RunCurves& run, int key,
+                                       std::span<const SampleValue> values, double t0, double t1,
+                                       int columns);
+    // Forgets the caches of runs not drawn in this frame.
+    void keepCaches(std::span<const RunCurves> runs);
     // Restyles the charts for one run or for an overlay of these runs.
     void styleFor(std::span<const RunCurves> runs);
     // The cursor's line on chart c within the y range r.
     void addCursor(std::vector<QList<QPointF>>& curves, int c, const AxisRanges& r) const;
 
     std::vector<std::unique_ptr<Plot>> plots_;
+    std::map<std::pair<int, int>, DecimationCache> caches_;  // by (run id, key)
     std::vector<int> cursorSeries_, overlayFirst_;  // per chart
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     bool overlay_ = false;

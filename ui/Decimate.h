@@ -26,6 +26,17 @@ std::vector<QList<QPointF>> decimateMinMax(std::span<const Sample> samples,
                                            std::span<const SampleValue> values, double t0,
                                            double t1, int columns);
 
+/// One column's extremes for one value: one point, or two in time order.
+struct ColumnPoints {
+    QPointF p[2];
+    int n = 0;
+};
+
+/// The column of decimateMinMax that starts at samples[i] (column ⌊t · perSecond⌋ of
+/// that sample): each value's extremes into out[k]; returns the index after the column.
+std::size_t minMaxColumn(std::span<const Sample> samples, std::size_t i, double perSecond,
+                         std::span<const SampleValue> values, std::span<ColumnPoints> out);
+
 /// The same for one value.
 QList<QPointF> decimateMinMax(std::span<const Sample> samples, SampleValue value, double t0,
                               double t1, int columns);

@@ -1,6 +1,7 @@
 #include "RunHistory.h"
 
 #include <algorithm>
+#include <atomic>
 
 namespace sa::ui {
 
@@ -11,8 +12,14 @@ void RunHistory::append(std::span<const Sample> batch) {
         const std::size_t keep = std::min({samples_.size(), cap_ / 2, cap_ - batch.size()});
         samples_.erase(samples_.begin(), samples_.end() - static_cast<std::ptrdiff_t>(keep));
         truncated_ = true;
+        generation_ = nextGeneration();
     }
     samples_.insert(samples_.end(), batch.begin(), batch.end());
+}
+
+std::uint64_t RunHistory::nextGeneration() {
+    static std::atomic<std::uint64_t> next{1};
+    return next.fetch_add(1);
 }
 
 std::span<const Sample> RunHistory::since(double from) const {

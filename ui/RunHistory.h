@@ -3,6 +3,7 @@
 /// The whole run as the window received it, for the charts and for export.
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -19,11 +20,13 @@ namespace sa::ui {
 class RunHistory {
   public:
     static constexpr std::size_t kDefaultCap = 120'000;
-    explicit RunHistory(std::size_t cap = kDefaultCap) : cap_(cap < 2 ? 2 : cap) {}
+    explicit RunHistory(std::size_t cap = kDefaultCap)
+        : cap_(cap < 2 ? 2 : cap), generation_(nextGeneration()) {}
 
     void clear() {
         samples_.clear();
         truncated_ = false;
+        generation_ = nextGeneration();
     }
     void append(std::span<const Sample> batch);
     [[nodiscard]] const std::vector<Sample>& samples() const { return samples_; }
@@ -32,9 +35,16 @@ class RunHistory {
     [[nodiscard]] std::size_t cap() const { return cap_; }
     /// The samples with t ≥ from (binary search; samples are in time order).
     [[nodiscard]] std::span<const Sample> since(double from) const;
+    /// Changes whenever the samples change other than by appending (a clear, the oldest
+    /// dropped at the cap); unique over every history of the process. Between two
+    /// changes, a sample keeps its index.
+    [[nodiscard]] std::uint64_t generation() const { return generation_; }
 
   private:
+    static std::uint64_t nextGeneration();
+
     std::size_t cap_;
+    std::uint64_t generation_;
     std::vector<Sample> samples_;
     bool truncated_ = false;
 };

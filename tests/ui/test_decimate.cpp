@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Decimate.h"
+#include "DecimationCache.h"
 
 using sa::Sample;
 using sa::ui::SampleValue;
@@ -160,6 +161,77 @@ class TestDecimate : public QObject {
         // No samples, no points; no values, no curves.
         QVERIFY(sa::ui::decimateMinMax({}, e0, 0.0, 1.0, 10).isEmpty());
         QVERIFY(sa::ui::decimateMinMax(s, std::span<const SampleValue>(), 0.0, 1.0, 10).empty());
+    }
+
+    // Frame after frame of a growing run, the cache plots exactly what a fresh decimation
+    // of the window plots: through appends of every size, the window scrolling, a change
+    // of column count, a cursor moving the window back, a reset, and a low rate.
+    void cacheEqualsAFreshDecimation() {
+        const std::vector<Sample> all = chattering(40'000, 23.4567);
+        const SampleValue both[] = {e0, tau1};
+        sa::ui::DecimationCache cache(both);
+        std::vector<Sample> history;
+        std::uint64_t generation = 1;
+        const double window = 10.0;
+        int columns = 173;
+        std::size_t next = 0, frames = 0;
+        const std::size_t batches[] = {1, 17, 250, 3, 16, 1000, 33, 7};
+        auto frame = [&](double t0, double t1) {
+            const auto from = std::lower_bound(history.begin(), history.end(), t0,
+                                               [](const Sample& x, double t) { return x.t < t; });
+            const std::span<const Sample> shown(from, history.end());
+            const auto fresh = sa::ui::decimateMinMax(shown, both, t0, t1, columns);
+            const auto cached = cache.decimate(history, generation, t0, t1, columns);
+            QCOMPARE(cached.size(), fresh.size());
+            for (std::size_t k = 0; k < fresh.size(); ++k) QCOMPARE(cached[k], fresh[k]);
+            ++frames;
+        };
+        for (std::size_t b = 0; next < all.size(); ++b) {
+            const std::size_t n = std::min(batches[b % 8], all.size() - next);
+            history.insert(history.end(), all.begin() + long(next), all.begin() + long(next + n));
+            next += n;
+            const double t1 = std::max(history.back().t, window);
+            frame(t1 - window, t1);
+            if (b == 60) columns = 250;            // the chart was resized
+            if (b == 90) frame(3.21, 3.21 + window);  // a cursor, back in time
+            if (b == 120) {                        // a reset: the run starts again
+                history.clear();
+                ++generation;
+                next = 0;
+            }
+            if (QTest::currentTestFailed()) return;
+        }
+        QVERIFY(frames > 200);
+        // A run at 100 Hz: columns narrower than a control period, most of them empty.
+        std::vector<Sample> slow;
+        for (const Sample& x : all)
+            if (std::lround(x.t * 1e3) % 10 == 0) slow.push_back(x);
+        history.clear();
+        ++generation;
+        columns = 3000;
+        for (const Sample& x : slow) {
+            history.push_back(x);
+            if (history.size() % 37 == 0) {
+                const double t1 = std::max(history.back().t, window);
+                frame(t1 - window, t1);
+                if (QTest::currentTestFailed()) return;
+            }
+        }
+    }
+
+    // What makes the cache worth having: a frame after a small append reads the new
+    // samples and the window's first column, not the whole window.
+    void aFrameReadsOnlyWhatIsNew() {
+        const std::vector<Sample> all = chattering(60'000);
+        const SampleValue one[] = {e0};
+        sa::ui::DecimationCache cache(one);
+        std::vector<Sample> history(all.begin(), all.begin() + 50'000);
+        (void)cache.decimate(history, 1, 40.0, 50.0, 400);  // the first frame reads it all
+        QVERIFY(cache.scanned() >= 10'000);
+        history.insert(history.end(), all.begin() + 50'000, all.begin() + 50'016);
+        (void)cache.decimate(history, 1, 40.016, 50.016, 400);
+        // 16 new samples, the first (cut) column of 25 and the open column before them.
+        QVERIFY2(cache.scanned() <= 16 + 2 * 25, qPrintable(QString::number(cache.scanned())));
     }
 
     void strideKeepsLastAndBound() {
