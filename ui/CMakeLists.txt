@@ -31,7 +31,7 @@ target_sources(slidingarm_ui PRIVATE
   ParamRow.cpp ParamRow.h
   PlotExport.cpp PlotExport.h
   PlotSamples.cpp PlotSamples.h
-  Plot.h QtChartsPlot.cpp
+  Plot.h PlotCurves.cpp PlotCurves.h QtChartsPlot.cpp
   Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h

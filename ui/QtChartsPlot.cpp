@@ -7,6 +7,11 @@
 // - a pen wider than 1 px is stroked as a polygon (joins, atan2) at every paint,
 //   where a 1 px pen takes the raster engine's fast line drawer.
 //
+// - a series recomputes a stroked outline of its curve (for hit testing) at every
+//   change and draws its curve one segment at a time.
+// The curves are therefore drawn by one item of the project's own over the plot
+// area (PlotCurves); each series stays, empty, for its legend marker.
+//
 // The ticks are the project's own (NiceTicks.h), shown through QCategoryAxis with
 // each label on its value: QValueAxis sums its tick interval from the axis' end and
 // prints the noise (-2.77556e-17 for zero), and it puts more labels on a narrow axis
@@ -28,6 +33,7 @@
 
 #include "NiceTicks.h"
 #include "Plot.h"
+#include "PlotCurves.h"
 
 namespace sa::ui {
 
@@ -44,6 +50,8 @@ constexpr double kMinimumLines = 13.0;
 // Pen width of the live curves: 1 px keeps the raster engine's fast line drawer
 // (1.5 px measured ~1.5 ms more per frame, stroked as polygons).
 constexpr double kPenWidth = 1.0;
+// Qt Charts stacks its series at z 4, its legend at 5: the curves go in between.
+constexpr double kCurvesZ = 4.5;
 
 using Axis = QCategoryAxis;
 
@@ -51,7 +59,8 @@ class QtChartsPlot final : public Plot {
   public:
     QtChartsPlot(const QString& title, const QString& xLabel, const QString& yLabel,
                  QWidget* parent)
-        : chart_(new QChart), view_(new QChartView(chart_, parent)) {
+        : chart_(new QChart), view_(new QChartView(chart_, parent)), curves_(new PlotCurves(chart_)) {
+        curves_->setZValue(kCurvesZ);
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
         chart_->legend()->setAlignment(Qt::AlignTop);
@@ -74,6 +83,7 @@ class QtChartsPlot final : public Plot {
         QObject::connect(chart_, &QChart::plotAreaChanged, chart_, [this] {
             fit(x_);
             fit(y_);
+            placeCurves();
         });
         fit(x_);
         fit(y_);
@@ -97,6 +107,7 @@ class QtChartsPlot final : public Plot {
         s->attachAxis(x_.axis);
         s->attachAxis(y_.axis);
         series_.push_back(s);
+        curves_->add(pen);
         return static_cast<int>(series_.size()) - 1;
     }
 
@@ -108,15 +119,22 @@ class QtChartsPlot final : public Plot {
         pen.setStyle(style);
         pens_[std::size_t(i)] = pen;
         s->setPen(pen);
+        curves_->setPen(i, pen);
         s->setName(name);
         for (QLegendMarker* m : chart_->legend()->markers(s)) m->setVisible(inLegend);
     }
     void setLegendVisible(bool on) override { chart_->legend()->setVisible(on); }
 
-    void setPoints(int i, const QList<QPointF>& points) override { series_.at(i)->replace(points); }
+    void setPoints(int i, const QList<QPointF>& points) override { curves_->setPoints(i, points); }
 
-    void setXRange(double min, double max, bool nice) override { setAxis(x_, min, max, nice); }
-    void setYRange(double min, double max) override { setAxis(y_, min, max, true); }
+    void setXRange(double min, double max, bool nice) override {
+        setAxis(x_, min, max, nice);
+        placeCurves();
+    }
+    void setYRange(double min, double max) override {
+        setAxis(y_, min, max, true);
+        placeCurves();
+    }
 
     void setStyle(double textPixels, double lineWidth) override {
         QFont label = chart_->titleFont();
@@ -136,6 +154,7 @@ class QtChartsPlot final : public Plot {
             QPen pen = pens_[i];
             pen.setWidthF(lineWidth);
             series_[i]->setPen(pen);
+            curves_->setPen(int(i), pen);
         }
         // The x axis' last label is centred on the plot's right end: room for its half.
         const int m = qRound(textPixels / 3);
@@ -146,6 +165,7 @@ class QtChartsPlot final : public Plot {
         view_->setMinimumSize(240, int(std::ceil(kMinimumLines * fm.height())));
         fit(x_);
         fit(y_);
+        placeCurves();
     }
     [[nodiscard]] QStringList tickLabels(bool x) const override {
         return (x ? x_ : y_).axis->categoriesLabels();
@@ -153,14 +173,11 @@ class QtChartsPlot final : public Plot {
 
     void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
                   bool niceX) override {
-        // Empty series skip the geometry update a range change triggers, so the
-        // curves are emptied first and each new one is computed once, by replace().
-        for (QLineSeries* s : series_)
-            if (s->count() > 0) s->replace(QList<QPointF>());
-        setXRange(r.x0, r.x1, niceX);
-        setYRange(r.y0, r.y1);
+        setAxis(x_, r.x0, r.x1, niceX);
+        setAxis(y_, r.y0, r.y1, true);
+        placeCurves();
         for (std::size_t i = 0; i < series_.size() && i < curves.size(); ++i)
-            series_[i]->replace(curves[i]);
+            curves_->setPoints(int(i), curves[i]);
     }
 
     void flushChanges() override {
@@ -178,8 +195,8 @@ class QtChartsPlot final : public Plot {
         const int w = qRound(chart_->plotArea().width());
         return w > 0 ? w : view_->width();
     }
-    [[nodiscard]] qsizetype pointCount(int i) const override { return series_.at(i)->count(); }
-    [[nodiscard]] QList<QPointF> points(int i) const override { return series_.at(i)->points(); }
+    [[nodiscard]] qsizetype pointCount(int i) const override { return curves_->points(i).size(); }
+    [[nodiscard]] QList<QPointF> points(int i) const override { return curves_->points(i); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }
     void setTitle(const QString& title) override { chart_->setTitle(title); }
@@ -194,6 +211,9 @@ class QtChartsPlot final : public Plot {
         bool roundEnds = false;  // free ends (a y axis, the phase plane's x)
         double lo = 0.0, hi = 1.0;
     };
+
+    // The curves follow the plot area and the axes' ranges as shown.
+    void placeCurves() { curves_->setFrame(chart_->plotArea(), ranges()); }
 
     void setAxis(AxisState& a, double min, double max, bool roundEnds) {
         if (a.lo == min && a.hi == max && a.roundEnds == roundEnds) return;
@@ -233,6 +253,7 @@ class QtChartsPlot final : public Plot {
 
     QChart* chart_;  // owned by view_
     QChartView* view_;
+    PlotCurves* curves_;  // owned by chart_
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
     std::vector<QPen> pens_;  // as added: colour and dash
