@@ -43,6 +43,15 @@ void PlotCurves::setFrame(const QRectF& area, const AxisRanges& ranges) {
     update();
 }
 
+void PlotCurves::setGrid(const std::vector<double>& xs, const std::vector<double>& ys,
+                         const QPen& pen) {
+    if (xs == gridX_ && ys == gridY_ && pen == gridPen_) return;
+    gridX_ = xs;
+    gridY_ = ys;
+    gridPen_ = pen;
+    update();
+}
+
 void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     const double dx = ranges_.x1 - ranges_.x0, dy = ranges_.y1 - ranges_.y0;
     if (!(dx > 0) || !(dy > 0) || area_.isEmpty()) return;
@@ -50,6 +59,21 @@ void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
     painter->save();
     painter->setClipRect(area_);
     painter->setBrush(Qt::NoBrush);
+    if (!gridX_.empty() || !gridY_.empty()) {
+        QPen grid = gridPen_;
+        grid.setCosmetic(true);
+        painter->setPen(grid);
+        for (double x : gridX_)
+            if (x >= ranges_.x0 && x <= ranges_.x1) {
+                const double px = area_.left() + (x - ranges_.x0) * sx;
+                painter->drawLine(QPointF(px, area_.top()), QPointF(px, area_.bottom()));
+            }
+        for (double y : gridY_)
+            if (y >= ranges_.y0 && y <= ranges_.y1) {
+                const double py = area_.bottom() - (y - ranges_.y0) * sy;
+                painter->drawLine(QPointF(area_.left(), py), QPointF(area_.right(), py));
+            }
+    }
     for (Curve& c : curves_) {
         if (c.points.size() < 2) continue;  // a line needs two points, as a chart series
         if (c.stale) {

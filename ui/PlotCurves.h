@@ -18,7 +18,9 @@ namespace sa::ui {
 /// recomputes a stroked outline of its curve for hit testing at every change and draws
 /// it segment by segment; a live frame needs neither: here a change only marks the
 /// curve, and a paint maps each marked one once and draws it in one call with a
-/// cosmetic pen (the raster engine's fast line drawer, dashes included).
+/// cosmetic pen (the raster engine's fast line drawer, dashes included). Its grid
+/// lines likewise replace the chart's own line items, each of which outlined itself
+/// with a path stroker whenever the axis moved.
 class PlotCurves : public QGraphicsItem {
   public:
     explicit PlotCurves(QGraphicsItem* parent = nullptr);
@@ -32,6 +34,8 @@ class PlotCurves : public QGraphicsItem {
     /// Where the curves are drawn (the parent's coordinates), and the data ranges its
     /// edges stand for.
     void setFrame(const QRectF& area, const AxisRanges& ranges);
+    /// Grid lines at these x and y values (those within the ranges), under the curves.
+    void setGrid(const std::vector<double>& xs, const std::vector<double>& ys, const QPen& pen);
 
     [[nodiscard]] QRectF boundingRect() const override { return area_; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
@@ -46,6 +50,8 @@ class PlotCurves : public QGraphicsItem {
     };
 
     std::vector<Curve> curves_;
+    std::vector<double> gridX_, gridY_;
+    QPen gridPen_;
     QRectF area_;
     AxisRanges ranges_;
 };

@@ -50,8 +50,9 @@ constexpr double kMinimumLines = 13.0;
 // Pen width of the live curves: 1 px keeps the raster engine's fast line drawer
 // (1.5 px measured ~1.5 ms more per frame, stroked as polygons).
 constexpr double kPenWidth = 1.0;
-// Qt Charts stacks its series at z 4, its legend at 5: the curves go in between.
-constexpr double kCurvesZ = 4.5;
+// Qt Charts stacks its grid at z 2, its axis lines at 3, its series at 4 and its
+// legend at 5: the grid and the curves go where its own would.
+constexpr double kGridZ = 2.0, kCurvesZ = 4.5;
 
 using Axis = QCategoryAxis;
 
@@ -59,7 +60,11 @@ class QtChartsPlot final : public Plot {
   public:
     QtChartsPlot(const QString& title, const QString& xLabel, const QString& yLabel,
                  QWidget* parent)
-        : chart_(new QChart), view_(new QChartView(chart_, parent)), curves_(new PlotCurves(chart_)) {
+        : chart_(new QChart),
+          view_(new QChartView(chart_, parent)),
+          grid_(new PlotCurves(chart_)),
+          curves_(new PlotCurves(chart_)) {
+        grid_->setZValue(kGridZ);
         curves_->setZValue(kCurvesZ);
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
@@ -75,6 +80,7 @@ class QtChartsPlot final : public Plot {
         for (Axis* a : {x_.axis, y_.axis}) {
             a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
             a->setRange(0.0, 1.0);
+            a->setGridLineVisible(false);  // drawn by grid_
         }
         chart_->addAxis(x_.axis, Qt::AlignBottom);
         chart_->addAxis(y_.axis, Qt::AlignLeft);
@@ -210,10 +216,15 @@ class QtChartsPlot final : public Plot {
         bool horizontal = false;
         bool roundEnds = false;  // free ends (a y axis, the phase plane's x)
         double lo = 0.0, hi = 1.0;
+        std::vector<double> ticks;  // where the grid lines are
     };
 
     // The curves follow the plot area and the axes' ranges as shown.
-    void placeCurves() { curves_->setFrame(chart_->plotArea(), ranges()); }
+    void placeCurves() {
+        curves_->setFrame(chart_->plotArea(), ranges());
+        grid_->setFrame(chart_->plotArea(), ranges());
+        grid_->setGrid(x_.ticks, y_.ticks, x_.axis->gridLinePen());
+    }
 
     void setAxis(AxisState& a, double min, double max, bool roundEnds) {
         if (a.lo == min && a.hi == max && a.roundEnds == roundEnds) return;
@@ -239,6 +250,7 @@ class QtChartsPlot final : public Plot {
         });
         Axis& axis = *a.axis;
         if (axis.min() != t.lo || axis.max() != t.hi) axis.setRange(t.lo, t.hi);
+        a.ticks = t.ticks.values;
         QStringList labels;
         for (double v : t.ticks.values) labels << tickLabel(v, t.ticks.step);
         if (labels == axis.categoriesLabels()) return;
@@ -253,6 +265,7 @@ class QtChartsPlot final : public Plot {
 
     QChart* chart_;  // owned by view_
     QChartView* view_;
+    PlotCurves* grid_;    // owned by chart_
     PlotCurves* curves_;  // owned by chart_
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
