@@ -16,6 +16,8 @@ const QColor kLink(0x33, 0x33, 0x33);
 const QColor kGhost(0x1f, 0x77, 0xb4, 90);
 const QColor kTrace(0x2c, 0xa0, 0x2c);
 const QColor kTorque(0xff, 0x7f, 0x0e);
+// The end-effector trace fades in this many steps.
+constexpr std::size_t kTraceBands = 16;
 
 QPointF toPoint(const Vec2& v) {
     return {v.x(), v.y()};
@@ -86,12 +88,21 @@ void ArmView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(kGhost, linkWidth, Qt::SolidLine, Qt::RoundCap));
     p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(gElbow)), px(toPoint(gTip))});
 
-    // End-effector trace, fading with age.
-    for (std::size_t i = 1; i < trace_.size(); ++i) {
+    // End-effector trace, fading with age: in kTraceBands polylines of one opacity each
+    // (steps of 0.05 in alpha, which the eye does not tell apart), where a line per
+    // segment cost a stroke and a fill each, ~180 of them.
+    const std::size_t n = trace_.size();
+    for (std::size_t band = 0; n > 1 && band < kTraceBands; ++band) {
+        const std::size_t from = 1 + band * (n - 1) / kTraceBands;
+        const std::size_t to = 1 + (band + 1) * (n - 1) / kTraceBands;  // segments [from, to)
+        if (from >= to) continue;
+        QPolygonF line;
+        line.reserve(qsizetype(to - from + 1));
+        for (std::size_t i = from - 1; i < to; ++i) line << px(trace_[i].second);
         QColor c = kTrace;
-        c.setAlphaF(0.15 + 0.85 * double(i) / trace_.size());
-        p.setPen(QPen(c, 2 * lineScale_));
-        p.drawLine(px(trace_[i - 1].second), px(trace_[i].second));
+        c.setAlphaF(0.15 + 0.85 * 0.5 * double(from + to - 1) / double(n));  // its middle
+        p.setPen(QPen(c, 2 * lineScale_, Qt::SolidLine, Qt::FlatCap, Qt::RoundJoin));
+        p.drawPolyline(line);
     }
 
     // The other runs, translucent in their colours, behind the selected one.

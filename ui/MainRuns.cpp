@@ -128,7 +128,7 @@ void MainWindow::showRuns() {
     if (const RunHistory& h = history(); !h.empty())
         timeline_->setSpan(h.samples().front().t, h.samples().back().t, sel->dt);
     if (scrubbing) showCursorValues();
-    if (!tableClock_.isValid() || tableClock_.elapsed() >= 200 || !worker().running()) {
+    if (!tableClock_.isValid() || tableClock_.elapsed() >= kReadoutMs || !worker().running()) {
         tableClock_.start();
         runsPanel_->refresh(false);
     }

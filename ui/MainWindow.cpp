@@ -235,7 +235,12 @@ bool MainWindow::refreshFrame() {
     // The charts and the arms of every shown run (MainRuns.cpp).
     showRuns();
     fuzzy_->setInputs(current_.q[0], current_.q[1]);
-    updateStatus();
+    // Figures a reader reads, at ≤ 5 Hz while running (as the Runs table): each change of
+    // a label's width lays the status bar out again, and the recent RMS reads the window.
+    if (!statusClock_.isValid() || statusClock_.elapsed() >= kReadoutMs || !worker().running()) {
+        statusClock_.start();
+        updateStatus();
+    }
     return true;
 }
 

@@ -158,7 +158,9 @@ class MainWindow : public QMainWindow {
     int editing_ = 0;  // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::pair<int, Sample>> atCursor_;
-    QElapsedTimer tableClock_;  // the Runs table's figures change at ≤ 5 Hz: readable
+    // The Runs table's figures and the status bar change at ≤ 5 Hz while running: readable.
+    static constexpr int kReadoutMs = 200;
+    QElapsedTimer tableClock_, statusClock_;
     Scenario applied_;
     double simTime_ = 0.0;
     Sample current_;
