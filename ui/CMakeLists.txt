@@ -48,7 +48,11 @@ target_sources(slidingarm_ui PRIVATE
   SpecFractionView.cpp SpecFractionView.h
   SweepFigures.cpp SweepFigures.h
   Timeline.cpp Timeline.h
-  SimulationWorker.cpp SimulationWorker.h)
+  SimulationThread.cpp SimulationThread.h
+  SimulationWorker.cpp SimulationWorker.h
+  SettingsMailbox.cpp SettingsMailbox.h
+  BatchPublisher.cpp BatchPublisher.h
+  CatchUpWatch.cpp CatchUpWatch.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.
 qt_add_resources(slidingarm_ui "ui_icons"

@@ -15,7 +15,7 @@
 
 #include "RunList.h"
 #include "SampleBatch.h"
-#include "SimulationWorker.h"
+#include "SimulationThread.h"
 
 class QLabel;
 

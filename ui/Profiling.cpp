@@ -184,6 +184,12 @@ CatchUpProfile profileCatchUp(MainWindow& w, int count) {
     auto isNew = [](const std::vector<int>& before, int id) {
         return std::find(before.begin(), before.end(), id) == before.end();
     };
+    QObject probe;
+    QObject::connect(&w.worker(), &SimulationWorker::caughtUp, &probe,
+                     [&](int, double wallMs, double cpuMs) {
+                         p.workerWallMs.push_back(wallMs);
+                         p.workerCpuMs.push_back(cpuMs);
+                     });
     w.setRunning(true);
     serve(300);
     for (int i = 0; i < count; ++i) {
@@ -220,7 +226,9 @@ CatchUpProfile profileCatchUp(MainWindow& w, int count) {
 }
 
 void printCatchUpProfile(const CatchUpProfile& p) {
-    printStats("run added -> caught up", p.wallMs);
+    printStats("run added -> caught up, as the window sees it", p.wallMs);
+    printStats("  the worker's wall time", p.workerWallMs);
+    printStats("  the worker's CPU time", p.workerCpuMs);
     if (!p.lagSeconds.empty())
         std::printf("added at t = %.2f ... %.2f s of the set's sim time\n",
                     *std::min_element(p.lagSeconds.begin(), p.lagSeconds.end()),

@@ -36,9 +36,11 @@ void printLatencyProfile(const LatencyProfile& p);
 
 /// Wall ms from Compare with… (a run of the next law added beside the running set,
 /// from t = 0) to the batch that shows it caught up, in the lockstep; each added run is
-/// removed again before the next. lagSeconds: the set's sim time when each was added.
+/// removed again before the next. lagSeconds: the set's sim time when each was added;
+/// workerWallMs and workerCpuMs: the worker's own account (SimulationWorker::caughtUp),
+/// from taking the new run in to its joining the lockstep.
 struct CatchUpProfile {
-    std::vector<double> wallMs, lagSeconds;
+    std::vector<double> wallMs, lagSeconds, workerWallMs, workerCpuMs;
 };
 CatchUpProfile profileCatchUp(MainWindow& w, int count);
 void printCatchUpProfile(const CatchUpProfile& p);

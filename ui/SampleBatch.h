@@ -61,7 +61,9 @@ struct SampleBatch {
     /// diverged when every run that stopped did so by diverging.
     RunStatus status = RunStatus::Running;
     quint64 generation = 0;       ///< the last mailbox generation applied
-    Clock::time_point appliedAt;  ///< wall time at which that generation was applied
+    /// Wall time at which that generation reached the torque: the end of the first control
+    /// step under it (paused, until a step: the time it was applied).
+    Clock::time_point appliedAt;
 
     /// The run with this id, or nullptr.
     [[nodiscard]] const RunBatch* find(int id) const {

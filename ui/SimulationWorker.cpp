@@ -13,11 +13,12 @@ namespace {
 // (settings, Step, Reset, Run) wakes it.
 constexpr int kRunningTickMs = 1;
 // "As fast as possible" steps for this long, then returns to the event loop so
-// quit(), the mailbox and publishing stay responsive. Catching up does the same.
+// quit(), the mailbox and publishing stay responsive. Catching up while paused does
+// the same.
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
 // A paced tick never steps for longer than this; the stall rule does the rest.
 constexpr auto kPacedBudget = std::chrono::milliseconds(20);
-// Steps taken between two looks at the clock.
+// Steps taken between two looks at the clock (and, catching up, at the mailbox).
 constexpr long kStepsPerClockRead = 64;
 
 double seconds(SampleBatch::Clock::time_point t) {
@@ -29,19 +30,14 @@ double seconds(SampleBatch::Clock::time_point t) {
 // own history, so the samples are not held twice.
 SimulationWorker::SimulationWorker(const Scenario& s, const std::string& name) : runs_(0) {
     qRegisterMetaType<sa::ui::SampleBatch>();
-    const int id = runs_.add(s, name);
-    pending_[id].reset = true;
-    pendingReset_ = true;
+    batches_.restartAll(runs_);  // (empty yet) the first batch says the set starts
+    batches_.restart(runs_.add(s, name));
 }
 
 SimulationWorker::~SimulationWorker() = default;
 
 quint64 SimulationWorker::submit(int run, const Scenario& s) {
-    std::lock_guard lock(mailboxMutex_);
-    mailbox_[run] = s;
-    const quint64 gen = posted_.load() + 1;
-    posted_.store(gen);
-    mailboxFull_.store(true, std::memory_order_release);
+    const quint64 gen = mailbox_.post(run, s);
     wake();
     return gen;
 }
@@ -51,11 +47,7 @@ quint64 SimulationWorker::submit(const Scenario& s) {
 }
 
 void SimulationWorker::change(SetChange c) {
-    {
-        std::lock_guard lock(mailboxMutex_);
-        changes_.push_back(std::move(c));
-        mailboxFull_.store(true, std::memory_order_release);
-    }
+    mailbox_.queue(std::move(c));
     wake();
 }
 
@@ -115,23 +107,13 @@ void SimulationWorker::start() {
     timer_->setTimerType(Qt::PreciseTimer);
     timer_->setInterval(kRunningTickMs);
     connect(timer_, &QTimer::timeout, this, &SimulationWorker::tick);
-    lastPublish_ = Clock::now();
     publish(true);  // the window learns t = 0 and the settings at once
     tick();         // and whatever was asked before the thread ran
 }
 
 void SimulationWorker::applyMailbox() {
-    std::map<int, Scenario> settings;
-    std::vector<SetChange> changes;
-    quint64 gen = 0;
-    {
-        std::lock_guard lock(mailboxMutex_);
-        settings.swap(mailbox_);
-        changes.swap(changes_);
-        mailboxFull_.store(false, std::memory_order_relaxed);
-        gen = posted_.load();
-    }
-    for (SetChange& c : changes) {
+    SettingsMailbox::Contents in = mailbox_.take();
+    for (SetChange& c : in.changes) {
         std::vector<int> before;
         for (const Run& r : runs_.runs()) before.push_back(r.id);
         try {
@@ -141,12 +123,12 @@ void SimulationWorker::applyMailbox() {
         }
         for (const Run& r : runs_.runs())
             if (std::find(before.begin(), before.end(), r.id) == before.end())
-                pending_[r.id].reset = true;  // a new run: the window starts its history
+                batches_.restart(r.id);  // a new run: the window starts its history
         setChanged_ = true;
+        batches_.setChanged();
     }
-    for (auto it = pending_.begin(); it != pending_.end();)
-        it = runs_.find(it->first) ? std::next(it) : pending_.erase(it);
-    for (const auto& [id, s] : settings) {
+    batches_.forgetRemoved(runs_);
+    for (const auto& [id, s] : in.settings) {
         Run* r = id == 0 ? (runs_.size() > 0 ? runs_.find(runs_.runs().front().id) : nullptr)
                          : runs_.find(id);
         if (!r) continue;  // removed meanwhile
@@ -156,21 +138,19 @@ void SimulationWorker::applyMailbox() {
             emit settingsRefused(QString::fromUtf8(e.what()));
         }
     }
-    if (!settings.empty()) {
-        generation_ = gen;
-        appliedAt_ = Clock::now();
+    if (!in.settings.empty()) {
+        generation_ = in.generation;
+        appliedAt_ = Clock::now();  // paused, this is when they took effect
+        stampStep_ = true;          // running, the end of the first step under them
     }
+    if (!in.changes.empty()) reportCaughtUp();  // a late run's clock starts here
 }
 
 bool SimulationWorker::canStep() {
     // Settings posted since the last step act from the next one; a longer
     // loop.duration among them lets a finished run go on.
-    if (mailboxFull_.load(std::memory_order_acquire)) applyMailbox();
+    if (mailbox_.full()) applyMailbox();
     return runs_.running();
-}
-
-void SimulationWorker::collect(int id, const Sample& s) {
-    pending_[id].samples.push_back(s);
 }
 
 // Each run that diverged since the last look says so once.
@@ -187,73 +167,52 @@ void SimulationWorker::checkDivergence() {
     }
 }
 
+void SimulationWorker::reportCaughtUp() {
+    for (const CatchUpWatch::CaughtUp& c : catchUps_.look(runs_))
+        emit caughtUp(c.id, c.wallMs, c.cpuMs);
+}
+
 void SimulationWorker::stepOnce() {
     // As the headless run: no step past loop.duration, and none after a divergence.
     if (!canStep()) {
         running_.store(false);
         return;
     }
-    runs_.step([this](int id, const Sample& s) { collect(id, s); });
+    runs_.step([this](int id, const Sample& s) { batches_.collect(id, s); });
+    if (stampStep_) {
+        // The torque of this step is the first the new settings shaped.
+        appliedAt_ = Clock::now();
+        stampStep_ = false;
+    }
     const double stop = stopAt_.load();
     if (!runs_.running() || (stop >= 0.0 && runs_.time() >= stop - 0.5 * runs_.dt()))
         running_.store(false);
     checkDivergence();
 }
 
-void SimulationWorker::catchUp(Clock::duration budget) {
-    const auto start = Clock::now();
-    while (runs_.catchingUp() && Clock::now() - start < budget)
-        runs_.catchUp(kStepsPerClockRead * 4, [this](int id, const Sample& s) { collect(id, s); });
-    checkDivergence();
+// What the window asks (settings, a change to the set, a step, a reset, pause or run)
+// goes before catching up, which would otherwise hold it back by a whole slice.
+bool SimulationWorker::asked() const {
+    return mailbox_.full() || resetRequested_.load() || stepsRequested_.load() > 0 ||
+           wakePosted_.load();
 }
 
-bool SimulationWorker::hasNews() const {
-    bool any = setChanged_ || pendingReset_;
-    for (const auto& [id, p] : pending_) any = any || !p.samples.empty() || p.reset;
-    return any;
+void SimulationWorker::catchUp(Clock::time_point until) {
+    // At least one chunk, so that a stream of requests cannot starve it.
+    do {
+        runs_.catchUp(kStepsPerClockRead * 4,
+                      [this](int id, const Sample& s) { batches_.collect(id, s); });
+    } while (runs_.catchingUp() && Clock::now() < until && !asked());
+    checkDivergence();
+    reportCaughtUp();
 }
 
 void SimulationWorker::publish(bool force) {
     const auto now = Clock::now();
-    if (!force &&
-        (!hasNews() || now - lastPublish_ < std::chrono::duration<double>(kPublishSeconds)))
-        return;
-    SampleBatch b;
-    b.reset = pendingReset_;
-    b.time = runs_.time();
-    b.steps = runs_.steps();
-    b.dt = runs_.dt();
-    bool anyDiverged = false;
-    for (const Run& r : runs_.runs()) {
-        RunBatch rb = std::move(pending_[r.id]);
-        rb.id = r.id;
-        rb.name = r.name;
-        rb.time = r.sim->time();
-        rb.steps = r.sim->stepCount();
-        rb.dt = r.sim->dt();
-        rb.metrics = r.sim->metrics().joints();
-        rb.current = r.sim->lastSample();
-        rb.status = r.sim->status();
-        rb.lagging = runs_.lagging(r);
-        rb.held = r.held;
-        rb.snapshotsFull = r.log.full();
-        rb.branchedAt = r.branchedAt >= 0 ? double(r.branchedAt) * r.sim->dt() : -1.0;
-        rb.applied = r.sim->scenario();
-        anyDiverged = anyDiverged || rb.status == RunStatus::Diverged;
-        b.runs.push_back(std::move(rb));
-    }
-    b.status = runs_.running() || runs_.catchingUp()
-                   ? RunStatus::Running
-                   : (anyDiverged ? RunStatus::Diverged : RunStatus::Finished);
-    if (runs_.size() == 0) b.status = RunStatus::Finished;
-    b.generation = generation_;
-    b.appliedAt = appliedAt_;
-    pending_.clear();
-    pendingReset_ = false;
-    setChanged_ = false;
-    emit batchReady(std::move(b));
+    if (!force && (!batches_.hasNews() || !batches_.due(now))) return;
+    emit batchReady(batches_.make(runs_, generation_, appliedAt_, now));
     publishedGen_ = generation_;
-    lastPublish_ = now;
+    setChanged_ = false;
 }
 
 void SimulationWorker::tick() {
@@ -261,16 +220,14 @@ void SimulationWorker::tick() {
     if (!timer_) return;  // not started: start() ticks once it is
     bool changed = false;
     if (resetRequested_.exchange(false)) {
-        if (mailboxFull_.load()) applyMailbox();  // a reset applies the latest settings
+        if (mailbox_.full()) applyMailbox();  // a reset applies the latest settings
         runs_.reset();
-        pending_.clear();
         reported_.clear();
-        for (const Run& r : runs_.runs()) pending_[r.id].reset = true;
-        pendingReset_ = true;
+        batches_.restartAll(runs_);
         pacer_.restart();
         changed = true;
     }
-    if (mailboxFull_.load()) {
+    if (mailbox_.full()) {
         applyMailbox();
         changed = changed || setChanged_;
     }
@@ -279,24 +236,31 @@ void SimulationWorker::tick() {
         running_.store(false);
         changed = true;
     }
-    if (!running_.load()) {
-        wasRunning_ = false;
-        for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
-        // A run added while paused comes up to the others' time all the same.
-        if (runs_.catchingUp()) catchUp(kFastSlice);
-        if (runs_.catchingUp()) {
-            if (!timer_->isActive()) timer_->start();
-        } else {
-            timer_->stop();
-        }
-        if (mailboxFull_.load()) applyMailbox();  // so a paused window sees its settings applied
-        // Paused, a batch goes out for what changed only; catching up, at ≤ 60 Hz.
-        if (runs_.catchingUp())
-            publish(false);
-        else if (changed || hasNews() || generation_ != publishedGen_)
-            publish(true);
-        return;
+    if (running_.load())
+        tickRunning(changed);
+    else
+        tickPaused(changed);
+}
+
+void SimulationWorker::tickPaused(bool changed) {
+    wasRunning_ = false;
+    for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
+    // A run added while paused comes up to the others' time all the same.
+    if (runs_.catchingUp()) catchUp(Clock::now() + kFastSlice);
+    if (runs_.catchingUp()) {
+        if (!timer_->isActive()) timer_->start();
+    } else {
+        timer_->stop();
     }
+    if (mailbox_.full()) applyMailbox();  // so a paused window sees its settings applied
+    // Paused, a batch goes out for what changed only; catching up, at ≤ 60 Hz.
+    if (runs_.catchingUp())
+        publish(false);
+    else if (changed || batches_.hasNews() || generation_ != publishedGen_)
+        publish(true);
+}
+
+void SimulationWorker::tickRunning(bool changed) {
     if (!timer_->isActive()) timer_->start();
     runs_.releaseHolds();  // a branch waited for its settings while paused: it goes on now
     stepsRequested_.store(0);
@@ -313,34 +277,13 @@ void SimulationWorker::tick() {
         done += chunk;
         if (Clock::now() - start >= budget) break;
     }
-    // What is left of the tick's budget goes to the runs that lag.
+    // The late runs take the rest of the slice (the lockstep itself costs microseconds a
+    // period, and steps what fell due meanwhile at the next tick), unless the window asks
+    // something first; the event loop then comes round within kFastSlice.
     if (runs_.catchingUp())
-        catchUp(std::max(Clock::duration(kFastSlice) - (Clock::now() - start),
-                         Clock::duration(std::chrono::milliseconds(2))));
+        catchUp(std::max(start + Clock::duration(kFastSlice),
+                         Clock::now() + Clock::duration(std::chrono::milliseconds(2))));
     publish(changed || !running_.load());
-}
-
-SimulationThread::SimulationThread(const Scenario& s, const std::string& name)
-    : worker_(new SimulationWorker(s, name)) {
-    thread_.setObjectName("simulation");
-    worker_->moveToThread(&thread_);
-    QObject::connect(&thread_, &QThread::started, worker_, &SimulationWorker::start);
-    QObject::connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
-}
-
-void SimulationThread::start() {
-    started_ = true;
-    thread_.start();
-}
-
-// A thread that never ran never deletes its worker on finishing.
-SimulationThread::~SimulationThread() {
-    if (!started_) {
-        delete worker_;
-        return;
-    }
-    thread_.quit();
-    thread_.wait();
 }
 
 }  // namespace sa::ui

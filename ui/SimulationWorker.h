@@ -4,18 +4,18 @@
 
 #include <QObject>
 #include <QString>
-#include <QThread>
 #include <QTimer>
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <map>
-#include <memory>
-#include <mutex>
-#include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "BatchPublisher.h"
+#include "CatchUpWatch.h"
 #include "SampleBatch.h"
+#include "SettingsMailbox.h"
 #include "run/Pacer.h"
 #include "run/RunSet.h"
 
@@ -29,15 +29,17 @@ namespace sa::ui {
 /// machine allows, running or paused, then joins the lockstep. Paused with nothing to
 /// catch up, the worker sleeps: each request wakes it for one tick, so an idle window
 /// costs no CPU. Lives in the worker's thread after moveToThread(); see SimulationThread.
+/// Its parts: the mailbox (SettingsMailbox), the batches (BatchPublisher), the pace
+/// (sa::Pacer); this class drives the set with them, tick by tick.
 class SimulationWorker : public QObject {
     Q_OBJECT
   public:
     /// Speed value meaning "as fast as possible".
     static constexpr double kAsFastAsPossible = Pacer::kAsFastAsPossible;
     /// Shortest interval between two published batches (60 Hz).
-    static constexpr double kPublishSeconds = 1.0 / 60.0;
+    static constexpr double kPublishSeconds = BatchPublisher::kPublishSeconds;
     /// A change to the set, run in the worker's thread between two steps.
-    using SetChange = std::function<void(RunSet&)>;
+    using SetChange = SettingsMailbox::SetChange;
 
     /// One run of s, named name.
     explicit SimulationWorker(const Scenario& s, const std::string& name = {});
@@ -84,30 +86,32 @@ class SimulationWorker : public QObject {
     void diverged(QString message);
     /// Posted settings or a change to the set were refused and not applied.
     void settingsRefused(QString message);
+    /// A run that lagged (added or branched late) joined the lockstep: the wall time it
+    /// took from the worker's first look at it, and the worker thread's CPU time, ms.
+    void caughtUp(int id, double wallMs, double cpuMs);
 
   private:
+    using Clock = SampleBatch::Clock;
+
     void wake();
     void tick();
+    // The paused worker: requested steps, a late run catching up, what changed.
+    void tickPaused(bool changed);
+    // The running worker: the steps wall time says are due, then the late runs.
+    void tickRunning(bool changed);
     void applyMailbox();
     bool canStep();
     void stepOnce();
-    void catchUp(std::chrono::steady_clock::duration budget);
+    // Steps the late runs until `until` or until the window asks something.
+    void catchUp(Clock::time_point until);
+    [[nodiscard]] bool asked() const;
     void publish(bool force);
-    [[nodiscard]] bool hasNews() const;
-    void collect(int id, const Sample& s);
     void checkDivergence();
-
-    using Clock = SampleBatch::Clock;
+    void reportCaughtUp();
 
     RunSet runs_;
     QTimer* timer_ = nullptr;
-
-    // The mailbox: the mutex guards only these members and is never held while stepping.
-    mutable std::mutex mailboxMutex_;
-    std::map<int, Scenario> mailbox_;  // by run id; 0: the first run
-    std::vector<SetChange> changes_;
-    std::atomic<quint64> posted_{0};
-    std::atomic<bool> mailboxFull_{false};
+    SettingsMailbox mailbox_;
 
     std::atomic<bool> running_{false};
     std::atomic<double> speed_{1.0};
@@ -120,32 +124,13 @@ class SimulationWorker : public QObject {
     quint64 generation_ = 0;    // applied to the loop
     quint64 publishedGen_ = 0;  // reported by the last batch
     Clock::time_point appliedAt_;
+    bool stampStep_ = false;  // the next step is the first under generation_
     Pacer pacer_;
     bool wasRunning_ = false;
     bool setChanged_ = false;  // runs added or removed since the last batch
-    Clock::time_point lastPublish_;
-    std::map<int, RunBatch> pending_;    // by run id: samples and reset flags not yet sent
+    BatchPublisher batches_;
+    CatchUpWatch catchUps_;
     std::map<int, RunStatus> reported_;  // each run's status as last checked
-    bool pendingReset_ = false;
-};
-
-/// Owns a SimulationWorker and the QThread it lives in; quit() + wait() on destruction.
-/// The thread starts with start(), once the worker's signals are connected: its
-/// first batch, the state at t = 0, then reaches them.
-class SimulationThread {
-  public:
-    explicit SimulationThread(const Scenario& s, const std::string& name = {});
-    ~SimulationThread();
-    SimulationThread(const SimulationThread&) = delete;
-    SimulationThread& operator=(const SimulationThread&) = delete;
-
-    void start();
-    [[nodiscard]] SimulationWorker* worker() const { return worker_; }
-
-  private:
-    QThread thread_;
-    SimulationWorker* worker_;
-    bool started_ = false;
 };
 
 }  // namespace sa::ui

@@ -13,7 +13,7 @@
 #include "MainWindow.h"
 #include "Plot.h"
 #include "RunHistory.h"
-#include "SimulationWorker.h"
+#include "SimulationThread.h"
 
 using namespace sa;
 

@@ -2,8 +2,11 @@
 // pacing at low control rates, quiet when paused, the run's duration.
 #include <QElapsedTimer>
 #include <QTest>
+#include <array>
+#include <optional>
+#include <vector>
 
-#include "SimulationWorker.h"
+#include "SimulationThread.h"
 
 using namespace sa;
 
@@ -47,6 +50,58 @@ struct Received {
 class TestWorker : public QObject {
     Q_OBJECT
   private slots:
+    // A run added late says once that it caught up, with the worker's own account of
+    // it: a thread's CPU time cannot exceed the wall time it ran in.
+    void aLateRunSaysItCaughtUp() {
+        ui::SimulationThread thread(quickScenario());
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        std::vector<std::array<double, 3>> caught;  // id, wall ms, CPU ms
+        QObject::connect(w, &ui::SimulationWorker::caughtUp, &got.context,
+                         [&](int id, double wallMs, double cpuMs) {
+                             caught.push_back({double(id), wallMs, cpuMs});
+                         });
+        thread.start();
+        for (int i = 0; i < 300; ++i) w->requestStep();
+        QTRY_COMPARE(got.steps, 300L);
+        Scenario late = quickScenario();
+        late.control.controller.kind = ControllerKind::Smc;
+        w->addRun(late, "smc");
+        QTRY_COMPARE(caught.size(), std::size_t(1));
+        QTest::qWait(50);
+        QCOMPARE(caught.size(), std::size_t(1));
+        QVERIFY(caught[0][0] > 1.0);  // not the first run
+        QVERIFY(caught[0][2] > 0.0);
+        QVERIFY(caught[0][2] <= caught[0][1] + 1.0);  // CPU within wall (clock steps)
+    }
+
+    // The time a batch says its settings reached the torque comes after they were posted:
+    // the end of the first control step under them.
+    void appliedAfterPosted() {
+        ui::SimulationThread thread(quickScenario());
+        ui::SimulationWorker* w = thread.worker();
+        std::optional<ui::SampleBatch::Clock::time_point> applied;
+        quint64 awaited = ~quint64(0);
+        long stepsThen = -1;
+        QObject context;
+        QObject::connect(w, &ui::SimulationWorker::batchReady, &context,
+                         [&](const ui::SampleBatch& b) {
+                             if (b.generation >= awaited && !applied)
+                                 applied = b.appliedAt, stepsThen = b.steps;
+                         });
+        thread.start();
+        w->setRunning(true);
+        QTest::qWait(100);
+        Scenario s = quickScenario();
+        s.control.reaching.k01 = 7.0;
+        const auto posted = ui::SampleBatch::Clock::now();
+        awaited = w->submit(s);
+        QTRY_VERIFY(applied.has_value());
+        QVERIFY(*applied >= posted);
+        QVERIFY(stepsThen > 0);
+        w->setRunning(false);
+    }
+
     void firstBatchIsTheInitialState() {
         Scenario s = quickScenario();
         s.initial.q1 = 0.25;
