@@ -23,9 +23,9 @@ std::vector<CatchUpWatch::CaughtUp> CatchUpWatch::look(const RunSet& runs) {
             continue;
         }
         if (r)
-            done.push_back({r->id,
-                            std::chrono::duration<double, std::milli>(now - it->second.wall).count(),
-                            (cpu - it->second.cpuSeconds) * 1e3});
+            done.push_back(
+                {r->id, std::chrono::duration<double, std::milli>(now - it->second.wall).count(),
+                 (cpu - it->second.cpuSeconds) * 1e3});
         it = started_.erase(it);
     }
     for (const Run& r : runs.runs())

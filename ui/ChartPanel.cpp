@@ -112,8 +112,7 @@ std::vector<QList<QPointF>> ChartPanel::minMax(const RunCurves& run, int key,
                                                double t1, int columns) {
     if (!run.history) return decimateMinMax(run.samples, values, t0, t1, columns);
     auto [it, added] = caches_.try_emplace({run.id, key}, values);
-    return it->second.decimate(run.history->samples(), run.history->generation(), t0, t1,
-                               columns);
+    return it->second.decimate(run.history->samples(), run.history->generation(), t0, t1, columns);
 }
 
 void ChartPanel::keepCaches(std::span<const RunCurves> runs) {

@@ -105,7 +105,7 @@ class ChartPanel : public QWidget {
 
     std::vector<std::unique_ptr<Plot>> plots_;
     std::map<std::pair<int, int>, DecimationCache> caches_;  // by (run id, key)
-    std::vector<int> cursorSeries_, overlayFirst_;  // per chart
+    std::vector<int> cursorSeries_, overlayFirst_;           // per chart
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     bool overlay_ = false;
     QStringList overlayLook_;  // names and colours the overlay series were styled with

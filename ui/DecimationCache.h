@@ -29,9 +29,8 @@ class DecimationCache {
     /// The curves of history (the whole run, in time order) for the window [t0, t1] in
     /// `columns` columns. `generation` changes whenever history changed other than by
     /// appending (a reset, its oldest samples dropped): then everything is read again.
-    std::vector<QList<QPointF>> decimate(std::span<const Sample> history,
-                                         std::uint64_t generation, double t0, double t1,
-                                         int columns);
+    std::vector<QList<QPointF>> decimate(std::span<const Sample> history, std::uint64_t generation,
+                                         double t0, double t1, int columns);
 
     /// Samples the last decimate() read (what the cache saves, for tests).
     [[nodiscard]] std::size_t scanned() const { return scanned_; }

@@ -190,7 +190,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         !readNumber(p, "profile-latency", {.min = 1.0, .max = 100000.0}, latency, error) ||
         !readNumber(p, "profile-catch-up", {.min = 1.0, .max = 1000.0}, catchUps, error))
         return std::nullopt;
-    for (const auto& [name, v] : {std::pair{"profile-latency", latency}, {"profile-catch-up", catchUps}})
+    for (const auto& [name, v] :
+         {std::pair{"profile-latency", latency}, {"profile-catch-up", catchUps}})
         if (v != std::floor(v)) {
             *error = io::optionError(QStringLiteral("--") + name, p.value(name),
                                      "must be a whole number");
@@ -214,8 +215,8 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
     if (p.isSet("branch-at")) {
         if (!readNumber(p, "branch-at", durationRange(), o.branchAt, error)) return std::nullopt;
         if (o.profiling()) {
-            *error = io::optionError("--branch-at", p.value("branch-at"),
-                                     "a profile runs no branch");
+            *error =
+                io::optionError("--branch-at", p.value("branch-at"), "a profile runs no branch");
             return std::nullopt;
         }
         if (!(o.branchAt < o.runFor)) {

@@ -38,15 +38,14 @@ class PlotCurves : public QGraphicsItem {
     void setGrid(const std::vector<double>& xs, const std::vector<double>& ys, const QPen& pen);
 
     [[nodiscard]] QRectF boundingRect() const override { return area_; }
-    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option,
-               QWidget* widget) override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
   private:
     struct Curve {
         QPen pen;
         QList<QPointF> points;
-        QPolygonF mapped;    // in item coordinates, for the frame below
-        bool stale = true;   // points or frame changed since it was mapped
+        QPolygonF mapped;   // in item coordinates, for the frame below
+        bool stale = true;  // points or frame changed since it was mapped
     };
 
     std::vector<Curve> curves_;

@@ -192,9 +192,9 @@ class TestDecimate : public QObject {
             next += n;
             const double t1 = std::max(history.back().t, window);
             frame(t1 - window, t1);
-            if (b == 60) columns = 250;            // the chart was resized
+            if (b == 60) columns = 250;               // the chart was resized
             if (b == 90) frame(3.21, 3.21 + window);  // a cursor, back in time
-            if (b == 120) {                        // a reset: the run starts again
+            if (b == 120) {                           // a reset: the run starts again
                 history.clear();
                 ++generation;
                 next = 0;

@@ -34,8 +34,8 @@ class TestGuiOptions : public QObject {
                                     << "--profile-latency = -5: must be a number in [1, 100000]";
         QTest::newRow("latency 2.5") << QStringList{"--profile-latency", "2.5"}
                                      << "--profile-latency = 2.5: must be a whole number";
-        QTest::newRow("duration 0") << QStringList{"--duration", "0"}
-                                    << "--duration = 0: must be a number in (0, 86400]";
+        QTest::newRow("duration 0")
+            << QStringList{"--duration", "0"} << "--duration = 0: must be a number in (0, 86400]";
         QTest::newRow("catch-up 0") << QStringList{"--profile-catch-up", "0"}
                                     << "--profile-catch-up = 0: must be a number in [1, 1000]";
         QTest::newRow("catch-up 1.5") << QStringList{"--profile-catch-up", "1.5"}
@@ -143,10 +143,10 @@ class TestGuiOptions : public QObject {
     // A profile after --run-for: the window runs there first, then the profile starts.
     void catchUpProfileAfterRunFor() {
         QString error;
-        const std::optional<GuiOptions> o = parseGuiOptions(
-            {"slidingarm", "--run-for", "60", "--profile-catch-up", "7", "--compare", "smc,ctc",
-             "--duration", "120"},
-            &error);
+        const std::optional<GuiOptions> o =
+            parseGuiOptions({"slidingarm", "--run-for", "60", "--profile-catch-up", "7",
+                             "--compare", "smc,ctc", "--duration", "120"},
+                            &error);
         QVERIFY2(o, qPrintable(error));
         QCOMPARE(o->duration, 120.0);
         QCOMPARE(o->catchUpCount, 7);
