@@ -22,6 +22,7 @@ target_sources(slidingarm_ui PRIVATE
   ClipRecorder.cpp ClipRecorder.h
   ControlPanel.cpp ControlPanel.h
   Decimate.cpp Decimate.h
+  DecimationCache.cpp DecimationCache.h
   Export.cpp Export.h
   FieldRow.cpp FieldRow.h
   FieldText.cpp FieldText.h
@@ -44,7 +45,7 @@ target_sources(slidingarm_ui PRIVATE
   ParamRow.cpp ParamRow.h
   PlotExport.cpp PlotExport.h
   PlotSamples.cpp PlotSamples.h
-  Plot.h QtChartsPlot.cpp
+  Plot.h PlotCurves.cpp PlotCurves.h QtChartsPlot.cpp
   Presentation.cpp Presentation.h
   Profiling.cpp Profiling.h
   RecentRms.cpp RecentRms.h
@@ -63,7 +64,11 @@ target_sources(slidingarm_ui PRIVATE
   SweepFigures.cpp SweepFigures.h
   Timeline.cpp Timeline.h
   TunePanel.cpp TunePanel.h
-  SimulationWorker.cpp SimulationWorker.h)
+  SimulationThread.cpp SimulationThread.h
+  SimulationWorker.cpp SimulationWorker.h
+  SettingsMailbox.cpp SettingsMailbox.h
+  BatchPublisher.cpp BatchPublisher.h
+  CatchUpWatch.cpp CatchUpWatch.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.
 qt_add_resources(slidingarm_ui "ui_icons"

@@ -107,7 +107,7 @@ void MainWindow::showRuns() {
     for (const RunView& r : runs_.runs()) {
         if (!r.visible && runs_.size() > 1 && &r != sel) continue;
         if (r.visible || runs_.size() == 1)
-            curves.push_back({r.history.since(t0), r.colour, r.name});
+            curves.push_back({r.history.since(t0), r.colour, r.name, &r.history, r.id});
         Sample s = r.current;
         if (scrubbing) {
             // A run that started (branched) after the cursor has no pose there.
@@ -130,7 +130,7 @@ void MainWindow::showRuns() {
     if (const RunHistory& h = history(); !h.empty())
         timeline_->setSpan(h.samples().front().t, h.samples().back().t, sel->dt);
     if (scrubbing) showCursorValues();
-    if (!tableClock_.isValid() || tableClock_.elapsed() >= 200 || !worker().running()) {
+    if (!tableClock_.isValid() || tableClock_.elapsed() >= kReadoutMs || !worker().running()) {
         tableClock_.start();
         runsPanel_->refresh(false);
     }

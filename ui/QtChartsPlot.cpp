@@ -7,6 +7,11 @@
 // - a pen wider than 1 px is stroked as a polygon (joins, atan2) at every paint,
 //   where a 1 px pen takes the raster engine's fast line drawer.
 //
+// - a series recomputes a stroked outline of its curve (for hit testing) at every
+//   change and draws its curve one segment at a time.
+// The curves are therefore drawn by one item of the project's own over the plot
+// area (PlotCurves); each series stays, empty, for its legend marker.
+//
 // The ticks are the project's own (NiceTicks.h), shown through QCategoryAxis with
 // each label on its value: QValueAxis sums its tick interval from the axis' end and
 // prints the noise (-2.77556e-17 for zero), and it puts more labels on a narrow axis
@@ -30,6 +35,7 @@
 #include "MarkItems.h"
 #include "NiceTicks.h"
 #include "Plot.h"
+#include "PlotCurves.h"
 
 namespace sa::ui {
 
@@ -46,6 +52,9 @@ constexpr double kMinimumLines = 13.0;
 // Pen width of the live curves: 1 px keeps the raster engine's fast line drawer
 // (1.5 px measured ~1.5 ms more per frame, stroked as polygons).
 constexpr double kPenWidth = 1.0;
+// Qt Charts stacks its grid at z 2, its axis lines at 3, its series at 4 and its
+// legend at 5: the grid and the curves go where its own would.
+constexpr double kGridZ = 2.0, kCurvesZ = 4.5;
 
 using Axis = QCategoryAxis;
 
@@ -53,7 +62,13 @@ class QtChartsPlot final : public Plot {
   public:
     QtChartsPlot(const QString& title, const QString& xLabel, const QString& yLabel,
                  QWidget* parent)
-        : chart_(new QChart), view_(new QChartView(chart_, parent)), marks_(chart_) {
+        : chart_(new QChart),
+          view_(new QChartView(chart_, parent)),
+          grid_(new PlotCurves(chart_)),
+          curves_(new PlotCurves(chart_)),
+          marks_(chart_) {
+        grid_->setZValue(kGridZ);
+        curves_->setZValue(kCurvesZ);
         chart_->setTitle(title);
         chart_->setAnimationOptions(QChart::NoAnimation);
         chart_->legend()->setAlignment(Qt::AlignTop);
@@ -68,6 +83,7 @@ class QtChartsPlot final : public Plot {
         for (Axis* a : {x_.axis, y_.axis}) {
             a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
             a->setRange(0.0, 1.0);
+            a->setGridLineVisible(false);  // drawn by grid_
         }
         chart_->addAxis(x_.axis, Qt::AlignBottom);
         chart_->addAxis(y_.axis, Qt::AlignLeft);
@@ -76,6 +92,7 @@ class QtChartsPlot final : public Plot {
         QObject::connect(chart_, &QChart::plotAreaChanged, chart_, [this] {
             fit(x_);
             fit(y_);
+            placeCurves();
             placeMarks();
         });
         fit(x_);
@@ -100,6 +117,7 @@ class QtChartsPlot final : public Plot {
         s->attachAxis(x_.axis);
         s->attachAxis(y_.axis);
         series_.push_back(s);
+        curves_->add(pen);
         return static_cast<int>(series_.size()) - 1;
     }
 
@@ -111,15 +129,22 @@ class QtChartsPlot final : public Plot {
         pen.setStyle(style);
         pens_[std::size_t(i)] = pen;
         s->setPen(pen);
+        curves_->setPen(i, pen);
         s->setName(name);
         for (QLegendMarker* m : chart_->legend()->markers(s)) m->setVisible(inLegend);
     }
     void setLegendVisible(bool on) override { chart_->legend()->setVisible(on); }
 
-    void setPoints(int i, const QList<QPointF>& points) override { series_.at(i)->replace(points); }
+    void setPoints(int i, const QList<QPointF>& points) override { curves_->setPoints(i, points); }
 
-    void setXRange(double min, double max, bool nice) override { setAxis(x_, min, max, nice); }
-    void setYRange(double min, double max) override { setAxis(y_, min, max, true); }
+    void setXRange(double min, double max, bool nice) override {
+        setAxis(x_, min, max, nice);
+        placeCurves();
+    }
+    void setYRange(double min, double max) override {
+        setAxis(y_, min, max, true);
+        placeCurves();
+    }
 
     void setMarks(std::span<const PlotMark> marks) override {
         if (marks_.set(marks)) placeMarks();
@@ -149,6 +174,7 @@ class QtChartsPlot final : public Plot {
             QPen pen = pens_[i];
             pen.setWidthF(lineWidth);
             series_[i]->setPen(pen);
+            curves_->setPen(int(i), pen);
         }
         // The x axis' last label is centred on the plot's right end: room for its half.
         const int m = qRound(textPixels / 3);
@@ -159,6 +185,7 @@ class QtChartsPlot final : public Plot {
         view_->setMinimumSize(240, int(std::ceil(kMinimumLines * fm.height())));
         fit(x_);
         fit(y_);
+        placeCurves();
     }
     [[nodiscard]] QStringList tickLabels(bool x) const override {
         return (x ? x_ : y_).axis->categoriesLabels();
@@ -166,14 +193,11 @@ class QtChartsPlot final : public Plot {
 
     void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,
                   bool niceX) override {
-        // Empty series skip the geometry update a range change triggers, so the
-        // curves are emptied first and each new one is computed once, by replace().
-        for (QLineSeries* s : series_)
-            if (s->count() > 0) s->replace(QList<QPointF>());
-        setXRange(r.x0, r.x1, niceX);
-        setYRange(r.y0, r.y1);
+        setAxis(x_, r.x0, r.x1, niceX);
+        setAxis(y_, r.y0, r.y1, true);
+        placeCurves();
         for (std::size_t i = 0; i < series_.size() && i < curves.size(); ++i)
-            series_[i]->replace(curves[i]);
+            curves_->setPoints(int(i), curves[i]);
     }
 
     void flushChanges() override {
@@ -191,8 +215,8 @@ class QtChartsPlot final : public Plot {
         const int w = qRound(chart_->plotArea().width());
         return w > 0 ? w : view_->width();
     }
-    [[nodiscard]] qsizetype pointCount(int i) const override { return series_.at(i)->count(); }
-    [[nodiscard]] QList<QPointF> points(int i) const override { return series_.at(i)->points(); }
+    [[nodiscard]] qsizetype pointCount(int i) const override { return curves_->points(i).size(); }
+    [[nodiscard]] QList<QPointF> points(int i) const override { return curves_->points(i); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }
     void setTitle(const QString& title) override { chart_->setTitle(title); }
@@ -206,7 +230,15 @@ class QtChartsPlot final : public Plot {
         bool horizontal = false;
         bool roundEnds = false;  // free ends (a y axis, the phase plane's x)
         double lo = 0.0, hi = 1.0;
+        std::vector<double> ticks;  // where the grid lines are
     };
+
+    // The curves follow the plot area and the axes' ranges as shown.
+    void placeCurves() {
+        curves_->setFrame(chart_->plotArea(), ranges());
+        grid_->setFrame(chart_->plotArea(), ranges());
+        grid_->setGrid(x_.ticks, y_.ticks, x_.axis->gridLinePen());
+    }
 
     void setAxis(AxisState& a, double min, double max, bool roundEnds) {
         if (a.lo == min && a.hi == max && a.roundEnds == roundEnds) return;
@@ -235,6 +267,7 @@ class QtChartsPlot final : public Plot {
             axis.setRange(t.lo, t.hi);
             if (a.horizontal) placeMarks();
         }
+        a.ticks = t.ticks.values;
         QStringList labels;
         for (double v : t.ticks.values) labels << tickLabel(v, t.ticks.step);
         if (labels == axis.categoriesLabels()) return;
@@ -251,7 +284,9 @@ class QtChartsPlot final : public Plot {
 
     QChart* chart_;  // owned by view_
     QChartView* view_;
-    MarkItems marks_;  // over the plot area, children of chart_
+    PlotCurves* grid_;    // owned by chart_
+    PlotCurves* curves_;  // owned by chart_
+    MarkItems marks_;     // over the plot area, children of chart_
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
     std::vector<QPen> pens_;  // as added: colour and dash
