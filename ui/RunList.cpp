@@ -41,9 +41,11 @@ bool RunList::take(const SampleBatch& b) {
         }
         RunView& v = next.back();
         if (rb.reset) v.history.clear();
+        // Only a batch whose settings differ from the last one's can change them: the
+        // field tables are not walked for every batch of every run.
         if (rb.reset || !existing)
             v.changes.restart(rb.applied);
-        else
+        else if (rb.applied != v.applied)
             v.changes.take(v.time, rb.applied);  // taken after v.time, the batch's start
         const bool wasTruncated = v.history.truncated();
         v.history.append(rb.samples);
