@@ -218,15 +218,7 @@ void SimulationWorker::publish(bool force) {
 void SimulationWorker::tick() {
     wakePosted_.store(false);
     if (!timer_) return;  // not started: start() ticks once it is
-    bool changed = false;
-    if (resetRequested_.exchange(false)) {
-        if (mailbox_.full()) applyMailbox();  // a reset applies the latest settings
-        runs_.reset();
-        reported_.clear();
-        batches_.restartAll(runs_);
-        pacer_.restart();
-        changed = true;
-    }
+    bool changed = resetIfAsked();
     if (mailbox_.full()) {
         applyMailbox();
         changed = changed || setChanged_;
@@ -236,15 +228,30 @@ void SimulationWorker::tick() {
         running_.store(false);
         changed = true;
     }
+    // A reset asked just before Run may have come after the look above. Looked at
+    // again now that Run has been seen, it cannot be missed: the window asks for the
+    // reset first, so it is there before Run is. (Step likewise, in tickPaused.)
     if (running_.load())
-        tickRunning(changed);
+        tickRunning(resetIfAsked() || changed);
     else
         tickPaused(changed);
 }
 
+bool SimulationWorker::resetIfAsked() {
+    if (!resetRequested_.exchange(false)) return false;
+    if (mailbox_.full()) applyMailbox();  // a reset applies the latest settings
+    runs_.reset();
+    reported_.clear();
+    batches_.restartAll(runs_);
+    pacer_.restart();
+    return true;
+}
+
 void SimulationWorker::tickPaused(bool changed) {
     wasRunning_ = false;
-    for (int n = stepsRequested_.exchange(0); n > 0; --n) stepOnce();
+    const int steps = stepsRequested_.exchange(0);
+    if (steps > 0) changed = resetIfAsked() || changed;  // Reset, then Step: in that order
+    for (int n = steps; n > 0; --n) stepOnce();
     // A run added while paused comes up to the others' time all the same.
     if (runs_.catchingUp()) catchUp(Clock::now() + kFastSlice);
     if (runs_.catchingUp()) {

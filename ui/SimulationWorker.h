@@ -96,6 +96,7 @@ class SimulationWorker : public QObject {
     void wake();
     void tick();
     // The paused worker: requested steps, a late run catching up, what changed.
+    bool resetIfAsked();  // true if it reset
     void tickPaused(bool changed);
     // The running worker: the steps wall time says are due, then the late runs.
     void tickRunning(bool changed);

@@ -3,7 +3,9 @@
 #include <QElapsedTimer>
 #include <QTest>
 #include <array>
+#include <chrono>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "SimulationThread.h"
@@ -44,6 +46,18 @@ struct Received {
     long steps = 0;
     quint64 generation = 0;
 };
+
+// Events processed until pred holds or ms pass, without sleeping between looks.
+template <class Pred>
+bool spinUntil(Pred pred, int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (!pred()) {
+        if (t.elapsed() > ms) return false;
+        QCoreApplication::processEvents();
+    }
+    return true;
+}
 
 }  // namespace
 
@@ -203,6 +217,51 @@ class TestWorker : public QObject {
         QTest::qWait(100);
         QVERIFY(!w->running());
         QCOMPARE(got.steps, 250L);
+    }
+
+    // Reset then Run (or Step), however quickly one follows the other and whatever the
+    // worker is doing meanwhile (here applying a setting): the reset comes first, so the
+    // run goes from t = 0 to its stop time and stays there. It once stepped first, then
+    // reset to t = 0 and stood still there.
+    void aResetAskedFirstComesFirst_data() {
+        QTest::addColumn<bool>("run");
+        QTest::addRow("then Run") << true;
+        QTest::addRow("then Step") << false;
+    }
+    void aResetAskedFirstComesFirst() {
+        QFETCH(bool, run);
+        Scenario s = quickScenario();
+        ui::SimulationThread thread(s);
+        ui::SimulationWorker* w = thread.worker();
+        Received got(w);
+        thread.start();
+        QTRY_COMPARE(got.batches, 1);
+        w->setSpeed(ui::SimulationWorker::kAsFastAsPossible);
+        w->setStopTime(0.05);
+        const long steps = run ? 50 : 1;
+        std::mt19937 random(7);
+        std::uniform_int_distribution<int> pause(0, 400);  // µs between setting and reset
+        for (int i = 0; i < 3000; ++i) {
+            s.control.nftsmc.k1 = i % 2 ? 1.0 : 2.0;  // the worker is busy applying it
+            w->submit(s);
+            const auto until =
+                std::chrono::steady_clock::now() + std::chrono::microseconds(pause(random));
+            while (std::chrono::steady_clock::now() < until) {
+            }
+            const int resets = got.resets;
+            w->requestReset();
+            if (run)
+                w->setRunning(true);
+            else
+                w->requestStep();
+            // The reset's batch in and the steps after it; qWaitFor's 10 ms naps between
+            // looks would make this slow.
+            (void)spinUntil([&] { return got.resets > resets && got.steps == steps; }, 10000);
+            QVERIFY2(
+                got.resets > resets && got.steps == steps && got.time == steps * 0.001,
+                qPrintable(
+                    QString("round %1: %2 steps, t = %3 s").arg(i).arg(got.steps).arg(got.time)));
+        }
     }
 };
 
