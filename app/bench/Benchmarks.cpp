@@ -27,18 +27,28 @@ ArmState initialState(const Scenario& s) {
     return {{s.initial.q1, s.initial.q2}, {s.initial.dq1, s.initial.dq2}};
 }
 
-// (a) One bare stepSimulation of the plant's own world: the same multibody, the same
-// settings (perturbed masses, substeps, integrator), without the torque mapping.
-Figure floorStep(const Scenario& s, const Options& o) {
+// (a) One bare step of the plant's multibody as advance() takes it: the same multibody,
+// the same settings (perturbed masses, substeps, integrator), without the torque mapping.
+// Beside it, the world's whole stepSimulation, which the Euler step leaves out.
+Figure floorStep(const Scenario& s, const Options& o, bool world) {
     BulletPlant plant(perturbed(s.arm, s.uncertainty), s.plant.substeps, s.plant.bulletRK4);
     const double h = 1.0 / s.loop.rate / s.plant.substeps;
+    const bool throughWorld = world || s.plant.bulletRK4;  // RK4 steps only through it
     const Timing v = timeBatches(
         plan(o, 10000), [&] { plant.reset(initialState(s)); },
         [&](long) {
-            plant.stepWorld(h);
+            if (throughWorld)
+                plant.stepWorld(h);
+            else
+                plant.stepMultiBody(h);
             return 0.0;
         });
-    return {"floor.bullet", "btMultiBodyDynamicsWorld::stepSimulation, bare", "ns", v};
+    if (world)
+        return {"floor.bullet.world", "btMultiBodyDynamicsWorld::stepSimulation, bare", "ns", v};
+    return {"floor.bullet",
+            throughWorld ? "btMultiBodyDynamicsWorld::stepSimulation (RK4), bare"
+                         : "btMultiBody Euler step as the plant takes it, bare",
+            "ns", v};
 }
 
 // (b), (c) One Simulation::step: reference, controller, plant, metrics and recording.
@@ -202,7 +212,10 @@ std::vector<Figure> runBenchmarks(const Scenario& s, const Options& o, int* cpuU
             throw std::invalid_argument("--cpu = " + std::to_string(o.cpu) +
                                         ": not a CPU this process may run on");
         if (cpuUsed) *cpuUsed = pin.cpu();
-        if (o.wants("floor")) out.push_back(floorStep(s, o));
+        if (o.wants("floor")) {
+            out.push_back(floorStep(s, o, false));
+            out.push_back(floorStep(s, o, true));
+        }
         for (bool record : {true, false}) {
             if (o.wants("step") || o.wants("step-bullet"))
                 out.push_back(simulationStep(s, PlantKind::Bullet, o, 10000, record));

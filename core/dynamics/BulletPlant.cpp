@@ -53,6 +53,25 @@ struct BulletPlant::World {
         return {Vec2(th1, th1 + th2), Vec2(w1, w1 + w2)};
     }
 
+    // One semi-implicit Euler step of h, as btMultiBodyDynamicsWorld::stepSimulation(h, 0)
+    // takes it for a lone multibody without colliders or constraints, in the same order
+    // and with the same calls: gravity on each link, the articulated-body algorithm (which
+    // adds h·q̈ to the velocities), the forces cleared, no constraint impulse, then the
+    // joint angles stepped with the new velocities. Collision detection, islands and
+    // activation, which have nothing to act on here, are left out (docs/model.md §2).
+    void step(double h) {
+        btMultiBody& b = *body;
+        b.clearConstraintForces();
+        const btVector3 g = world.getGravity();
+        b.addBaseForce(g * b.getBaseMass());
+        for (int j = 0; j < b.getNumLinks(); ++j) b.addLinkForce(j, g * b.getLinkMass(j));
+        b.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratchR, scratchV, scratchM,
+                                                               false, false, false);
+        b.clearForcesAndTorques();
+        b.processDeltaVeeMultiDof2();
+        b.stepPositionsMultiDof(h);
+    }
+
     void applyTorque(const Vec2& torque) {
         // Virtual work Γ·δq with q1 = θ1, q2 = θ1 + θ2: τ1 = Γ1 + Γ2, τ2 = Γ2.
         body->addJointTorque(0, torque(0) + torque(1));
@@ -103,13 +122,30 @@ void BulletPlant::reset(const ArmState& x) {
 }
 
 void BulletPlant::advance(const Vec2& torque, double dt) {
+    // Bullet's RK4 lives in the world's pipeline; its Euler step is taken directly.
+    if (rk4_) {
+        advanceThroughWorld(torque, dt);
+        return;
+    }
     const double h = dt / substeps_;
     for (int i = 0; i < substeps_; ++i) {
         // Joint torques are cleared after every internal step: apply them before each one.
         w_->applyTorque(torque);
+        w_->step(h);
+    }
+}
+
+void BulletPlant::advanceThroughWorld(const Vec2& torque, double dt) {
+    const double h = dt / substeps_;
+    for (int i = 0; i < substeps_; ++i) {
+        w_->applyTorque(torque);
         // maxSubSteps = 0: exactly one internal step of h (the defaults would step 1/60 s).
         w_->world.stepSimulation(h, 0);
     }
+}
+
+void BulletPlant::stepMultiBody(double h) {
+    w_->step(h);
 }
 
 void BulletPlant::stepWorld(double h) {

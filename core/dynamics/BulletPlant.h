@@ -11,12 +11,15 @@
 
 namespace sa {
 
-/// Two revolute links with point masses at their tips in a btMultiBodyDynamicsWorld
-/// (docs/model.md §2). Bullet's joint angles are relative (θ1 = q1, θ2 = q2 − q1); this class
-/// converts to and from the paper's absolute coordinates. Bullet's integrator is
-/// semi-implicit Euler (first order) unless `rk4` selects btMultiBody's own RK4 integration
-/// (useRK4Integration: fourth order, about ten times the cost per step); `substeps` internal
-/// steps are taken per advance().
+/// Two revolute links with point masses at their tips: a btMultiBody in a
+/// btMultiBodyDynamicsWorld (docs/model.md §2). Bullet's joint angles are relative
+/// (θ1 = q1, θ2 = q2 − q1); this class converts to and from the paper's absolute
+/// coordinates. Bullet's integrator is semi-implicit Euler (first order) unless `rk4`
+/// selects btMultiBody's own RK4 integration (useRK4Integration: fourth order, about ten
+/// times the cost per step); `substeps` internal steps are taken per advance(). The Euler
+/// step calls the multibody's own step functions in the order the world's stepSimulation
+/// does, without the world's collision pipeline, which has nothing to act on here; its
+/// result is the world's to the last bit (test_bullet_plant).
 /// Bullet stays an implementation detail: this header includes none of it.
 class BulletPlant final : public Plant {
   public:
@@ -29,6 +32,9 @@ class BulletPlant final : public Plant {
     void reset(const ArmState& x) override;
     /// Applies the joint torques before every internal step (Bullet clears them after each).
     void advance(const Vec2& torque, double dt) override;
+    /// advance() through the world's whole btMultiBodyDynamicsWorld::stepSimulation: what
+    /// RK4 takes, and the reference the direct Euler step is tested against.
+    void advanceThroughWorld(const Vec2& torque, double dt);
     [[nodiscard]] ArmState state() const override;
     /// Numbers of saveState(): Bullet's relative joint angles θ1, θ2, then btMultiBody's whole
     /// velocity vector (the fixed base's ω and v, then θ̇1, θ̇2). Between two steps Bullet keeps
@@ -53,8 +59,11 @@ class BulletPlant final : public Plant {
     /// Joint-space dynamics are blind to a mirrored rotation sense; these positions are not.
     [[nodiscard]] std::pair<Vec2, Vec2> massPositions() const;
 
+    /// One bare Euler step of h as advance() takes it, no torque applied: the physics
+    /// engine's own cost per step, the floor `slidingarm bench` measures.
+    void stepMultiBody(double h);
     /// One bare btMultiBodyDynamicsWorld::stepSimulation(h, 0) of this world, no torque
-    /// applied: the physics engine's own cost per step, the floor `slidingarm bench` measures.
+    /// applied: what the world's pipeline costs on top (`slidingarm bench`).
     void stepWorld(double h);
 
     [[nodiscard]] const ArmParams& arm() const { return arm_; }

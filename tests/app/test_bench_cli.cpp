@@ -57,8 +57,9 @@ class TestBenchCli : public QObject {
         // Pinned to the CPU it started on (always one this process may use).
         const int cpu = machine.value(QStringLiteral("pinnedCpu")).toInt(-2);
         QVERIFY2(cpu >= 0, qPrintable(QString::number(cpu)));
-        for (const char* key : {"floor.bullet", "step.bullet", "step.analytic",
-                                "step.bullet.norecord", "step.analytic.norecord"}) {
+        for (const char* key :
+             {"floor.bullet", "floor.bullet.world", "step.bullet", "step.analytic",
+              "step.bullet.norecord", "step.analytic.norecord"}) {
             const QJsonObject f = figure(doc, QString::fromLatin1(key));
             QVERIFY2(!f.isEmpty(), key);
             for (const char* clock : {"cpu", "wall"}) {
@@ -81,6 +82,8 @@ class TestBenchCli : public QObject {
         };
         QVERIFY(std::abs(derived(doc, QStringLiteral("ratio.step_over_floor")) -
                          median("step.bullet") / median("floor.bullet")) < 1e-9);
+        QVERIFY(std::abs(derived(doc, QStringLiteral("ratio.step_over_world")) -
+                         median("step.bullet") / median("floor.bullet.world")) < 1e-9);
         QVERIFY(std::abs(derived(doc, QStringLiteral("rtf.analytic")) -
                          1e9 / (1000.0 * median("step.analytic"))) < 1e-6);
     }

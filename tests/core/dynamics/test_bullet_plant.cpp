@@ -205,6 +205,36 @@ class TestBulletPlant : public QObject {
         compareAccelerations(plant, ArmModel(other), rng);
     }
 
+    void theDirectStepIsTheWorlds() {
+        // advance() steps the multibody itself; the world's whole stepSimulation, taken by a
+        // twin plant, must give the same numbers to the last bit: under torques that change
+        // every step, from rest and from a fast swing, with one and with three substeps, with
+        // perturbed masses, and after setArm rebuilt the multibody mid-run.
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> torque(-40.0, 40.0);
+        const ArmParams heavy = sa::perturbed(ArmParams{}, sa::UncertaintyParams{25.0, false});
+        for (const int substeps : {1, 3}) {
+            for (const ArmState& x0 : {ArmState{Vec2(0.1, 0.3), Vec2::Zero()},
+                                       ArmState{Vec2(-2.0, 1.5), Vec2(6.0, -9.0)}}) {
+                BulletPlant direct(heavy, substeps), world(heavy, substeps);
+                direct.reset(x0);
+                world.reset(x0);
+                for (int k = 0; k < 4000; ++k) {
+                    if (k == 2500) {
+                        direct.setArm(ArmParams{});
+                        world.setArm(ArmParams{});
+                    }
+                    const Vec2 tau(torque(rng), torque(rng));
+                    direct.advance(tau, kDt);
+                    world.advanceThroughWorld(tau, kDt);
+                    QVERIFY2(direct.saveState() == world.saveState(),
+                             ("step " + std::to_string(k)).c_str());
+                }
+                QVERIFY(direct.massPositions() == world.massPositions());
+            }
+        }
+    }
+
     void aLoadedStateContinuesBitForBit() {
         // Bullet's own numbers go in and out unchanged, and the world goes on from them as
         // it would have: in a fresh plant, and in the same plant after setArm rebuilt it.
