@@ -223,16 +223,19 @@ void SimulationWorker::tick() {
         applyMailbox();
         changed = changed || setChanged_;
     }
-    // A finished or diverged set does not go on; the batch tells the window so.
-    if (running_.load() && !canStep()) {
-        running_.store(false);
-        changed = true;
+    if (running_.load()) {
+        // A reset asked just before Run may have come after the look above. Looked at
+        // again now that Run has been seen, it cannot be missed: the window asks for the
+        // reset first, so it is there before Run is. (Step likewise, in tickPaused.)
+        changed = resetIfAsked() || changed;
+        // A finished or diverged set does not go on; the batch tells the window so.
+        if (!canStep()) {
+            running_.store(false);
+            changed = true;
+        }
     }
-    // A reset asked just before Run may have come after the look above. Looked at
-    // again now that Run has been seen, it cannot be missed: the window asks for the
-    // reset first, so it is there before Run is. (Step likewise, in tickPaused.)
     if (running_.load())
-        tickRunning(resetIfAsked() || changed);
+        tickRunning(changed);
     else
         tickPaused(changed);
 }

@@ -223,21 +223,27 @@ class TestWorker : public QObject {
     // worker is doing meanwhile (here applying a setting): the reset comes first, so the
     // run goes from t = 0 to its stop time and stays there. It once stepped first, then
     // reset to t = 0 and stood still there.
+    // A run that reached its loop.duration goes again after a reset just the same.
     void aResetAskedFirstComesFirst_data() {
         QTest::addColumn<bool>("run");
-        QTest::addRow("then Run") << true;
-        QTest::addRow("then Step") << false;
+        QTest::addColumn<bool>("toTheEnd");
+        QTest::addRow("then Run") << true << false;
+        QTest::addRow("then Step") << false << false;
+        QTest::addRow("then Run, at the run's end") << true << true;
+        QTest::addRow("then Step, at the run's end") << false << true;
     }
     void aResetAskedFirstComesFirst() {
         QFETCH(bool, run);
+        QFETCH(bool, toTheEnd);
         Scenario s = quickScenario();
+        if (toTheEnd) s.loop.duration = 0.05;
         ui::SimulationThread thread(s);
         ui::SimulationWorker* w = thread.worker();
         Received got(w);
         thread.start();
         QTRY_COMPARE(got.batches, 1);
         w->setSpeed(ui::SimulationWorker::kAsFastAsPossible);
-        w->setStopTime(0.05);
+        if (!toTheEnd) w->setStopTime(0.05);
         const long steps = run ? 50 : 1;
         std::mt19937 random(7);
         std::uniform_int_distribution<int> pause(0, 400);  // µs between setting and reset
