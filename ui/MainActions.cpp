@@ -14,6 +14,7 @@
 #include <QSignalBlocker>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QToolButton>
 #include <algorithm>
 
 #include "ChartPanel.h"
@@ -25,6 +26,7 @@
 #include "MainWindow.h"
 #include "Presentation.h"
 #include "RunRecord.h"
+#include "SteadyWidth.h"
 #include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
 
@@ -114,6 +116,8 @@ void MainActions::buildToolbar() {
     QToolBar* bar = w_.addToolBar(tr("Simulation"));
     bar->setObjectName("simulationToolbar");
     bar->addAction(run_);
+    if (auto* b = qobject_cast<QToolButton*>(bar->widgetForAction(run_)))
+        new SteadyWidth(b, {tr("Run"), tr("Pause")});
     bar->addAction(step_);
     bar->addAction(reset_);
     bar->addSeparator();

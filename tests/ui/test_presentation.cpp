@@ -11,6 +11,7 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 
 #include "ArmView.h"
 #include "AxisLabels.h"
@@ -122,6 +123,28 @@ class TestPresentation : public QObject {
         MainWindow again(true);
         QCOMPARE(again.presentation().textScale(), Presentation::kTextStep);
         QCOMPARE(again.font().pointSizeF(), bigger);
+    }
+
+    // Run turns into Pause and back without moving Step and Reset from under the pointer,
+    // at the normal text size and at a larger one.
+    void runAndPauseTakeOneWidth() {
+        MainWindow w(false);
+        showActive(w);
+        auto* bar = w.findChild<QToolBar*>("simulationToolbar");
+        QVERIFY(bar);
+        QWidget* reset = bar->widgetForAction(bar->actions().at(2));
+        QVERIFY(reset);
+        for (int larger = 0; larger < 3; ++larger) {
+            if (larger) QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            QApplication::processEvents();
+            const int paused = reset->x();
+            w.setRunning(true);
+            QApplication::processEvents();
+            QCOMPARE(reset->x(), paused);
+            w.setRunning(false);
+            QApplication::processEvents();
+            QCOMPARE(reset->x(), paused);
+        }
     }
 
     void viewMenuTogglesDocksToolbarAndCharts() {
