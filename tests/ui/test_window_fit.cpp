@@ -6,11 +6,11 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QGraphicsTextItem>
+#include <QGraphicsView>
 #include <QScreen>
 #include <QStandardPaths>
 #include <QTemporaryDir>
-#include <QGraphicsTextItem>
-#include <QGraphicsView>
 #include <QTest>
 #include <cstring>
 #include <vector>
@@ -154,11 +154,13 @@ class TestWindowFit : public QObject {
             QString drawn;  // the text item that starts as the title does
             for (QGraphicsItem* item : view->scene()->items())
                 if (auto* text = dynamic_cast<QGraphicsTextItem*>(item);
-                    text && text->isVisible() && text->toPlainText().startsWith(plot.title().left(6)))
+                    text && text->isVisible() &&
+                    text->toPlainText().startsWith(plot.title().left(6)))
                     drawn = text->toPlainText();
-            QVERIFY2(drawn == plot.title(), qPrintable(QString("%1: title '%2' drawn as '%3'")
-                                                           .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)),
-                                                                plot.title(), drawn)));
+            QVERIFY2(drawn == plot.title(),
+                     qPrintable(QString("%1: title '%2' drawn as '%3'")
+                                    .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)),
+                                         plot.title(), drawn)));
         }
     }
 
@@ -169,27 +171,30 @@ class TestWindowFit : public QObject {
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         sa::Simulation sim(sa::io::loadScenario(":paper-sine").scenario);
-        for (int i = 0; i < 3000; ++i) sim.step();
+        for (int i = 0; i < 16000; ++i) sim.step();
         const std::vector<Sample>& s = sim.recorder().samples();
         for (QSize size : {QSize(1280, 720), w.minimumSizeHint()}) {
             w.resize(size);
             QCoreApplication::processEvents();
-            w.charts().showSamples(s, 0.0, 10.0);
-            QCoreApplication::processEvents();
-            const QString wrong = clipped(w);
-            QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
-            for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
-                if (w.charts().plot(ui::ChartPanel::Chart(c)).widget()->isHidden()) continue;
-                const auto l =
-                    sa::test::axisLabels(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
-                for (const QStringList& axis : {l.x, l.y}) {
-                    const QString bad = sa::test::checkTicks(axis);
-                    QVERIFY2(bad.isEmpty(),
-                             qPrintable(QString("%1 at %2×%3: %4")
-                                            .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)))
-                                            .arg(w.width())
-                                            .arg(w.height())
-                                            .arg(bad)));
+            // The start (errors of tenths) and later (errors of hundredths: longer labels).
+            for (const double from : {0.0, 6.0}) {
+                w.charts().showSamples(s, from, from + 10.0);
+                QCoreApplication::processEvents();
+                const QString wrong = clipped(w);
+                QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+                for (int c = 0; c < ui::ChartPanel::ChartCount; ++c) {
+                    if (w.charts().plot(ui::ChartPanel::Chart(c)).widget()->isHidden()) continue;
+                    const auto l =
+                        sa::test::axisLabels(w.charts().plot(ui::ChartPanel::Chart(c)).widget());
+                    for (const QStringList& axis : {l.x, l.y}) {
+                        const QString bad = sa::test::checkTicks(axis);
+                        QVERIFY2(bad.isEmpty(),
+                                 qPrintable(QString("%1 at %2×%3: %4")
+                                                .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)))
+                                                .arg(w.width())
+                                                .arg(w.height())
+                                                .arg(bad)));
+                    }
                 }
             }
         }
