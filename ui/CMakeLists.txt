@@ -28,6 +28,7 @@ target_sources(slidingarm_ui PRIVATE
   FieldText.cpp FieldText.h
   FigureActions.cpp FigureActions.h
   FigureOptions.cpp FigureOptions.h
+  FlowRow.cpp FlowRow.h
   FuzzyView.cpp FuzzyView.h
   GuiMain.cpp GuiMain.h
   GuiOptions.cpp GuiOptions.h

@@ -1,7 +1,6 @@
 #include "RunsPanel.h"
 
 #include <QFileDialog>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QMenu>
 #include <QMessageBox>
@@ -12,6 +11,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "FlowRow.h"
 #include "RunList.h"
 #include "RunsTable.h"
 #include "io/AtomicFile.h"
@@ -72,11 +72,10 @@ RunsPanel::RunsPanel(const RunList& runs, QWidget* parent) : QWidget(parent), ru
     exportMenu->addAction(tr("Markdown…"), this, [this] { exportTable(true); });
     exportButton->setMenu(exportMenu);
 
-    auto* buttons = new QHBoxLayout;
-    buttons->setContentsMargins(0, 0, 0, 0);
+    // On more rows when the panel is narrow (a tab beside the settings, larger text).
+    auto* buttons = new FlowRow(4);
     for (QWidget* w : std::initializer_list<QWidget*>{compare_, all_, solo, remove, exportButton})
         buttons->addWidget(w);
-    buttons->addStretch(1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 0, 2, 0);
     layout->setSpacing(2);

@@ -1,10 +1,12 @@
 // Several runs in the window, through its model: the Runs table's figures are the core's
 // metrics, the charts overlay each run's own history, removing a run releases its history,
 // and a run added late catches up from t = 0.
+#include <QAbstractButton>
 #include <QDir>
 #include <QFile>
 #include <QRegularExpression>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <algorithm>
@@ -304,6 +306,39 @@ class TestRuns : public QObject {
         QCOMPARE(w.runs().runs()[1].steps, 1L);
         QCOMPARE(w.runs().runs()[0].steps, 300L);
         QVERIFY(w.runs().runs()[0].status == RunStatus::Running);
+    }
+
+    // At presentation size on a small screen the Runs tab is narrow: its buttons wrap onto
+    // more rows instead of holding the whole tab group (settings beside it) 600 px wide,
+    // and every button stays whole, inside the panel, clear of the others and the table.
+    void theButtonsWrapWhenNarrow() {
+        ui::RunList runs;
+        ui::RunsPanel panel(runs);
+        QFont big = panel.font();
+        big.setPointSizeF(big.pointSizeF() * 1.5);
+        panel.setFont(big);
+        const QList<QAbstractButton*> buttons =
+            panel.findChildren<QAbstractButton*>(Qt::FindDirectChildrenOnly);
+        QCOMPARE(buttons.size(), 5);
+        int widest = 0;
+        for (QAbstractButton* b : buttons) widest = std::max(widest, b->sizeHint().width());
+        QVERIFY2(panel.minimumSizeHint().width() <= widest + 10,
+                 qPrintable(QString("minimum %1 px, widest button %2 px")
+                                .arg(panel.minimumSizeHint().width())
+                                .arg(widest)));
+        panel.resize(widest + 10, 400);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        const QRect table = panel.findChild<QTableView*>()->geometry();
+        for (QAbstractButton* b : buttons) {
+            const QRect r = b->geometry();
+            QVERIFY2(panel.rect().contains(r) && r.width() >= b->sizeHint().width(),
+                     qPrintable(b->text()));
+            QVERIFY2(!r.intersects(table), qPrintable(b->text()));
+            for (QAbstractButton* other : buttons)
+                QVERIFY2(other == b || !r.intersects(other->geometry()), qPrintable(b->text()));
+        }
     }
 
     void selectingARunEditsIt() {
