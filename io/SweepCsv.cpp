@@ -140,7 +140,8 @@ bool SweepCsvReader::next(SweepRow& row, QString* error) {
         return false;
     };
     if (c.size() != 5 + k + metricColumns()) return bad("not as many cells as the header");
-    if (!countOf(c[0], row.run) || !countOf(c[1], row.point)) return bad("a run or point that is not a whole number");
+    if (!countOf(c[0], row.run) || !countOf(c[1], row.point))
+        return bad("a run or point that is not a whole number");
     row.values.resize(k);
     for (std::size_t i = 0; i < k; ++i)
         if (!numberOf(c[2 + i], row.values[i])) return bad("a varied value that is not a number");

@@ -1,6 +1,5 @@
 #include "FlowRow.h"
 
-#include <QWidget>
 #include <algorithm>
 
 namespace sa::ui {

@@ -75,10 +75,10 @@ void SweepFigures::add(const io::SweepRow& row) {
     }
     Cell& c = cells[row.point];
     const bool first = row.joint == 1 || c.kind == CellKind::Missing;
-    c.kind = !row.runStatus                               ? CellKind::Refused
-             : *row.runStatus == RunStatus::Diverged     ? CellKind::Diverged
-             : *row.runStatus == RunStatus::Finished     ? CellKind::Value
-                                                         : CellKind::Missing;
+    c.kind = !row.runStatus                          ? CellKind::Refused
+             : *row.runStatus == RunStatus::Diverged ? CellKind::Diverged
+             : *row.runStatus == RunStatus::Finished ? CellKind::Value
+                                                     : CellKind::Missing;
     for (std::size_t m = 0; m < figureMetrics().size(); ++m) {
         const std::optional<double> v = metricTable()[m].get(row.metrics);
         c.has[m] = v.has_value() && (first || c.has[m]);
@@ -146,7 +146,8 @@ bool SweepFigures::writeMaps(const QString& dir, QString* error) const {
             ++i;
         }
         figure.resize(columns * kPanelWidth, rows * kPanelHeight);
-        if (!render(figure, QDir(dir).filePath(QStringLiteral("heatmap-") + figureMetrics()[m].name),
+        if (!render(figure,
+                    QDir(dir).filePath(QStringLiteral("heatmap-") + figureMetrics()[m].name),
                     error))
             return false;
     }
@@ -157,9 +158,9 @@ bool SweepFigures::writeCurves(const QString& dir, QString* error) const {
     const std::size_t a = drawnAxes().front();
     for (std::size_t m = 0; m < figureMetrics().size(); ++m) {
         QWidget holder;
-        std::unique_ptr<Plot> plot =
-            makePlot(QString::fromUtf8(figureMetrics()[m].title), QString::fromStdString(varied_[a]),
-                     QString::fromUtf8(figureMetrics()[m].title), &holder);
+        std::unique_ptr<Plot> plot = makePlot(QString::fromUtf8(figureMetrics()[m].title),
+                                              QString::fromStdString(varied_[a]),
+                                              QString::fromUtf8(figureMetrics()[m].title), &holder);
         double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
         std::vector<QList<QPointF>> curves;
         int colour = 0;
@@ -194,8 +195,8 @@ bool SweepFigures::writeCurves(const QString& dir, QString* error) const {
         QCoreApplication::processEvents();  // laid out at full size before the frame
         plot->setFrame(curves, AxisRanges{x0, x1, y0, y1}, true);
         plot->flushChanges();
-        if (!render(holder,
-                    QDir(dir).filePath(QStringLiteral("curve-") + figureMetrics()[m].name), error))
+        if (!render(holder, QDir(dir).filePath(QStringLiteral("curve-") + figureMetrics()[m].name),
+                    error))
             return false;
     }
     return true;

@@ -49,19 +49,22 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
     title_ = new QLabel;
     title_->setWordWrap(true);
     objective_ = new QComboBox;
-    for (std::string_view o : objectiveNames()) objective_->addItem(QString::fromUtf8(o.data(), qsizetype(o.size())));
+    for (std::string_view o : objectiveNames())
+        objective_->addItem(QString::fromUtf8(o.data(), qsizetype(o.size())));
     objective_->setObjectName("tuneObjective");
     budget_ = new QLineEdit(QString::fromLatin1(kDefaultBudget));
     budget_->setObjectName("tuneBudget");
-    budget_->setToolTip(tr("metric<=limit, comma-separated; metrics: chattering, maxTorque, "
-                           "torqueEnergy; each must hold on every joint of every training "
-                           "scenario"));
+    budget_->setToolTip(
+        tr("metric<=limit, comma-separated; metrics: chattering, maxTorque, "
+           "torqueEnergy; each must hold on every joint of every training "
+           "scenario"));
     budgetError_ = new QLabel;
-    training_ = new QLineEdit(QString::fromUtf8(kDefaultTrainingSet.data(),
-                                                qsizetype(kDefaultTrainingSet.size())));
+    training_ = new QLineEdit(
+        QString::fromUtf8(kDefaultTrainingSet.data(), qsizetype(kDefaultTrainingSet.size())));
     training_->setObjectName("tuneTraining");
-    training_->setToolTip(tr("The scenarios the objective is the mean over: the run's "
-                             "scenario with these fields changed (docs/cli.md, tune --train)"));
+    training_->setToolTip(
+        tr("The scenarios the objective is the mean over: the run's "
+           "scenario with these fields changed (docs/cli.md, tune --train)"));
     trainingError_ = new QLabel;
     for (QLabel* l : {budgetError_, trainingError_}) {
         l->setStyleSheet("color: #b00020;");
@@ -111,8 +114,8 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
     status_ = new QLabel;
     status_->setWordWrap(true);
 
-    plot_ = makePlot(tr("Convergence: the best point so far"), tr("evaluation"),
-                     tr("objective"), this);
+    plot_ =
+        makePlot(tr("Convergence: the best point so far"), tr("evaluation"), tr("objective"), this);
     plot_->addSeries(tr("best so far"), QColor(0x1f, 0x77, 0xb4));
     plot_->setLegendVisible(false);
 
@@ -128,8 +131,8 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
     connect(apply_, &QPushButton::clicked, this, [this] {
         if (!tuned_) return;
         const std::string_view law = controllerEntry(tuned_->control.controller.kind).name;
-        emit applyRequested(*tuned_, QString::fromUtf8(law.data(), qsizetype(law.size())) +
-                                         tr(", tuned"));
+        emit applyRequested(*tuned_,
+                            QString::fromUtf8(law.data(), qsizetype(law.size())) + tr(", tuned"));
     });
     poll_.setInterval(kPollMs);
     connect(&poll_, &QTimer::timeout, this, &TunePanel::poll);
@@ -167,7 +170,8 @@ bool TunePanel::start(QString* error) {
     const auto budgets = parseBudgets(budget_->text().toStdString(), &why);
     if (!budgets) return refuse(budgetError_, tr("Budget: %1").arg(QString::fromStdString(why)));
     const auto points = parseScenarioSet(training_->text().toStdString(), &why);
-    if (!points) return refuse(trainingError_, tr("Training set: %1").arg(QString::fromStdString(why)));
+    if (!points)
+        return refuse(trainingError_, tr("Training set: %1").arg(QString::fromStdString(why)));
     Scenario base = run_;
     base.loop.duration = duration_->value();
     if (plant_->currentIndex() == 0) base.plant.kind = PlantKind::Analytic;
@@ -176,9 +180,9 @@ bool TunePanel::start(QString* error) {
         try {
             validate(s);
         } catch (const ValidationError& e) {
-            return refuse(trainingError_, tr("Training set, %1: %2")
-                                              .arg(QString::fromStdString(p.label()),
-                                                   QString::fromUtf8(e.what())));
+            return refuse(trainingError_,
+                          tr("Training set, %1: %2")
+                              .arg(QString::fromStdString(p.label()), QString::fromUtf8(e.what())));
         }
         job->training.push_back(s);
     }
@@ -244,19 +248,22 @@ void TunePanel::poll() {
     if (!curve.isEmpty()) {
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-12, 0.05 * std::abs(hi));
         const std::vector<QList<QPointF>> curves{curve};
-        plot_->setFrame(curves,
-                        {1.0, std::max(2.0, double(job_->settings.evaluations)), lo - pad, hi + pad},
-                        true);
+        plot_->setFrame(
+            curves, {1.0, std::max(2.0, double(job_->settings.evaluations)), lo - pad, hi + pad},
+            true);
     }
     const QString objective = objective_->currentText();
-    const QString bestText = curve.isEmpty() ? tr("none ran yet")
-                                             : tr("%1 = %2%3")
-                                                   .arg(objective)
-                                                   .arg(curve.back().y(), 0, 'g', 4)
-                                                   .arg(feasible ? tr(", budget met")
-                                                                 : tr(", budget not met"));
+    const QString bestText = curve.isEmpty()
+                                 ? tr("none ran yet")
+                                 : tr("%1 = %2%3")
+                                       .arg(objective)
+                                       .arg(curve.back().y(), 0, 'g', 4)
+                                       .arg(feasible ? tr(", budget met") : tr(", budget not met"));
     if (!job_->finished) {
-        status_->setText(tr("Evaluation %1 of %2; best %3").arg(done_).arg(job_->settings.evaluations).arg(bestText));
+        status_->setText(tr("Evaluation %1 of %2; best %3")
+                             .arg(done_)
+                             .arg(job_->settings.evaluations)
+                             .arg(bestText));
         return;
     }
     std::shared_ptr<Job> job = std::move(job_);

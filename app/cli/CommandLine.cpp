@@ -25,15 +25,16 @@ QString controllerList() {
     return QString::fromStdString(joinOptions(controllerNames()));
 }
 
-bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo,
-                     qulonglong hi, qulonglong& out) {
+bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo, qulonglong hi,
+                     qulonglong& out) {
     if (!p.isSet(name)) return true;
     bool ok = false;
     const qulonglong v = p.value(name).toULongLong(&ok);
     if (!ok || v < lo || v > hi) {
-        printError(QStringLiteral("command line: ") +
-                   optionError("--" + name, p.value(name),
-                               QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi)));
+        printError(
+            QStringLiteral("command line: ") +
+            optionError("--" + name, p.value(name),
+                        QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi)));
         return false;
     }
     out = v;

@@ -49,8 +49,8 @@ bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& k
 
 /// Option `name` (without the dashes) as a whole number in [lo, hi] into out, left alone
 /// when the option is not given; false after printing the refusal.
-bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo,
-                     qulonglong hi, qulonglong& out);
+bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo, qulonglong hi,
+                     qulonglong& out);
 
 /// --jobs: threads, a whole number in [0, 1024] (0: one per core), left alone when not
 /// given; false after printing the refusal.

@@ -212,16 +212,18 @@ int sweepCommand(const QStringList& args) {
     const bool report = spec || !plots.isEmpty();
     if (p.isSet(QStringLiteral("report"))) {
         if (!p.positionalArguments().isEmpty() || p.isSet(QStringLiteral("merge")) || !report) {
-            printError(QStringLiteral("sweep --report DIR: takes --spec and/or --plots, and no "
-                                      "SCENARIO or --merge"));
+            printError(
+                QStringLiteral("sweep --report DIR: takes --spec and/or --plots, and no "
+                               "SCENARIO or --merge"));
             return kExitBadInput;
         }
         return sweepReport(p.value(QStringLiteral("report")), spec, plots);
     }
     if (p.isSet(QStringLiteral("merge"))) {
         const int code = sweepMerge(p);
-        return code != kExitOk || !report ? code
-                                          : sweepReport(p.value(QStringLiteral("out")), spec, plots);
+        return code != kExitOk || !report
+                   ? code
+                   : sweepReport(p.value(QStringLiteral("out")), spec, plots);
     }
     if (p.positionalArguments().size() != 1) {
         printError(QStringLiteral("sweep: expects one SCENARIO (see slidingarm sweep --help)"));

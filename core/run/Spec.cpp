@@ -53,7 +53,8 @@ std::string Spec::text() const {
 std::optional<std::string> parseSpec(std::string_view text, Spec& out) {
     Spec spec;
     for (const MetricBoundText& part : splitMetricBounds(text)) {
-        if (part.text.empty()) return "an empty bound; give METRIC<=X or METRIC>=X, comma-separated";
+        if (part.text.empty())
+            return "an empty bound; give METRIC<=X or METRIC>=X, comma-separated";
         if (!part.atMost) return "bound " + quoted(part.text) + " has no <= or >=";
         if (!part.metric) {
             std::string why = "bound " + quoted(part.text);

@@ -18,8 +18,7 @@ MetricBoundText readPart(std::string_view part) {
     b.text = trimmed(part);
     b.name = b.text;
     const std::size_t op = b.text.find_first_of("<>");
-    if (op == std::string_view::npos || op + 1 >= b.text.size() || b.text[op + 1] != '=')
-        return b;
+    if (op == std::string_view::npos || op + 1 >= b.text.size() || b.text[op + 1] != '=') return b;
     b.name = trimmed(b.text.substr(0, op));
     b.metric = findMetric(b.name);
     b.atMost = b.text[op] == '<';

@@ -15,11 +15,11 @@ namespace sa {
 
 /// One comma-separated part of a list of bounds, read but not yet judged.
 struct MetricBoundText {
-    std::string_view text;       ///< the part, without the blanks around it
-    std::string_view name;       ///< before the operator, without blanks; the part when none
+    std::string_view text;  ///< the part, without the blanks around it
+    std::string_view name;  ///< before the operator, without blanks; the part when none
     const MetricInfo* metric = nullptr;  ///< the table's entry for name; null when unknown
-    std::optional<bool> atMost;  ///< <= (true) or >= (false); none without either
-    std::optional<double> limit;  ///< the number after the operator when it is finite
+    std::optional<bool> atMost;          ///< <= (true) or >= (false); none without either
+    std::optional<double> limit;         ///< the number after the operator when it is finite
 };
 
 /// The parts of text between its commas, in order; an empty text or an empty part (a

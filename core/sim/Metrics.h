@@ -34,8 +34,8 @@ struct MetricInfo {
     std::string_view name;   ///< the column and the word in a spec or a budget (a literal)
     std::string_view label;  ///< what a title calls it, without the unit
     std::string_view unit;
-    bool optional = false;   ///< may be missing (then empty in sweep.csv)
-    bool effort = false;     ///< a figure of effort, which a tuning's budget may limit
+    bool optional = false;  ///< may be missing (then empty in sweep.csv)
+    bool effort = false;    ///< a figure of effort, which a tuning's budget may limit
     std::optional<double> (*get)(const JointMetrics&) = nullptr;
     void (*set)(JointMetrics&, double) = nullptr;
 };

@@ -51,8 +51,7 @@ class Search {
         limit_ = settings_.evaluations;
         // The local search again from the best point while it improves on it and
         // evaluations remain: a fresh trust region after one has shrunk.
-        while (result_.best && result_.interruptedBy == 0 && !result_.stopped &&
-               used() < limit_) {
+        while (result_.best && result_.interruptedBy == 0 && !result_.stopped && used() < limit_) {
             const std::size_t bestBefore = result_.best->index;
             std::vector<double> from(n);
             for (std::size_t i = 0; i < n; ++i)

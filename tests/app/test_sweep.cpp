@@ -209,11 +209,23 @@ class TestSweep : public QObject {
     // at the two ends where Clopper-Pearson has a closed form: (α/2)^(1/n).
     void specCountsRunsMeetingIt() {
         QTemporaryDir dir;
-        const QStringList plan{"sweep", ":paper-sine", "--controllers", "smc,ctc", "--duration",
-                               "0.3", "--plant", "analytic", "--quiet", "--monte-carlo", "40",
-                               "--seed", "3", "--spread", "uncertainty.percent=±20"};
+        const QStringList plan{"sweep",
+                               ":paper-sine",
+                               "--controllers",
+                               "smc,ctc",
+                               "--duration",
+                               "0.3",
+                               "--plant",
+                               "analytic",
+                               "--quiet",
+                               "--monte-carlo",
+                               "40",
+                               "--seed",
+                               "3",
+                               "--spread",
+                               "uncertainty.percent=±20"};
         QCOMPARE(slidingarm(plan + QStringList{"--out", dir.filePath("all"), "--spec",
-                                                "rms<=1e9,maxTorque>=0"})
+                                               "rms<=1e9,maxTorque>=0"})
                      .code,
                  0);
         const CsvTable all = readCsvTable(dir.filePath("all/spec.csv"));
@@ -229,12 +241,14 @@ class TestSweep : public QObject {
         const CsvTable runs = readCsvTable(dir.filePath("all/sweep.csv"));
         std::vector<double> rms;
         for (std::size_t i = 0; i < runs.rows.size(); ++i)
-            if (runs.cell(i, "controller") == "smc") rms.push_back(runs.cell(i, "rmsError").toDouble());
+            if (runs.cell(i, "controller") == "smc")
+                rms.push_back(runs.cell(i, "rmsError").toDouble());
         std::vector<double> sorted = rms;
         std::sort(sorted.begin(), sorted.end());
         const double bound = sorted[sorted.size() / 2];
         int met = 0;
-        for (std::size_t r = 0; r + 1 < rms.size(); r += 2) met += rms[r] <= bound && rms[r + 1] <= bound;
+        for (std::size_t r = 0; r + 1 < rms.size(); r += 2)
+            met += rms[r] <= bound && rms[r + 1] <= bound;
         QVERIFY(met > 0 && met < 40);
         const Result r = slidingarm({"sweep", "--report", dir.filePath("all"), "--spec",
                                      "rms<=" + QString::number(bound, 'g', 17)});
@@ -244,7 +258,8 @@ class TestSweep : public QObject {
         QCOMPARE(some.cell(0, "controller"), QString("smc"));
         QCOMPARE(some.cell(0, "met"), QString::number(met));
         // None met: the upper end is 1 - (α/2)^(1/n).
-        QCOMPARE(slidingarm({"sweep", "--report", dir.filePath("all"), "--spec", "rms<=0"}).code, 0);
+        QCOMPARE(slidingarm({"sweep", "--report", dir.filePath("all"), "--spec", "rms<=0"}).code,
+                 0);
         const CsvTable none = readCsvTable(dir.filePath("all/spec.csv"));
         QCOMPARE(none.cell(0, "met"), QString("0"));
         QCOMPARE(none.cell(0, "lower95").toDouble(), 0.0);
@@ -267,7 +282,8 @@ class TestSweep : public QObject {
         f.close();
         const Result r = slidingarm({"sweep", "--report", dir.path(), "--spec", "rms<=1"});
         QCOMPARE(r.code, 2);
-        QVERIFY2(r.err.contains("sweep.csv: line 3: a joint that is not 1 or 2"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("sweep.csv: line 3: a joint that is not 1 or 2"),
+                 qPrintable(r.err));
         QVERIFY(!QFile::exists(dir.filePath("spec.csv")));
         const Result none = slidingarm({"sweep", "--report", dir.path()});
         QCOMPARE(none.code, 2);
@@ -277,9 +293,10 @@ class TestSweep : public QObject {
     void plotsFollowTheGrid() {
         QTemporaryDir dir;
         const QStringList base{"sweep", ":paper-sine", "--controllers", "smc,nftsmc", "--duration",
-                               "0.2", "--plant", "analytic", "--quiet"};
-        QCOMPARE(slidingarm(base + kGrid + QStringList{"--out", dir.filePath("map"), "--plots",
-                                                        dir.filePath("map/fig")})
+                               "0.2",   "--plant",     "analytic",      "--quiet"};
+        QCOMPARE(slidingarm(
+                     base + kGrid +
+                     QStringList{"--out", dir.filePath("map"), "--plots", dir.filePath("map/fig")})
                      .code,
                  0);
         for (const char* m : {"rmsError", "chattering", "maxTorque"})
@@ -287,8 +304,8 @@ class TestSweep : public QObject {
                 QVERIFY2(QFile::exists(dir.filePath(QString("map/fig/heatmap-") + m + ext)), m);
         QVERIFY(!QFile::exists(dir.filePath("map/fig/curve-rmsError.png")));
         QCOMPARE(slidingarm(base + QStringList{"--vary", "uncertainty.percent=-10:10:5", "--out",
-                                                dir.filePath("line"), "--plots",
-                                                dir.filePath("line/fig")})
+                                               dir.filePath("line"), "--plots",
+                                               dir.filePath("line/fig")})
                      .code,
                  0);
         QVERIFY(QFile::exists(dir.filePath("line/fig/curve-rmsError.png")));

@@ -170,7 +170,8 @@ class TestMetrics : public QObject {
                         std::optional<double>((k == i ? 10.0 : 1.0) * static_cast<double>(k + 1)));
         }
         // Only the figures that can be missing say so; only effort figures may be budgeted.
-        QVERIFY(sa::findMetric("maxErrorAfter")->optional && sa::findMetric("settlingTime")->optional);
+        QVERIFY(sa::findMetric("maxErrorAfter")->optional &&
+                sa::findMetric("settlingTime")->optional);
         QVERIFY(!sa::findMetric("rmsError")->optional && !sa::findMetric("maxTorque")->optional);
         QVERIFY(sa::findMetric("chattering")->effort && !sa::findMetric("rmsError")->effort);
         QVERIFY(!sa::findMetric("maxErrorAfter")->get(sa::JointMetrics{}).has_value());
