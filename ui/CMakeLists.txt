@@ -15,6 +15,7 @@ target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
   ChangeMarks.cpp ChangeMarks.h
   ChartExport.cpp ChartExport.h
+  ChartGrid.cpp ChartGrid.h
   ChartExportDialog.cpp ChartExportDialog.h
   ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
   ChoiceRow.cpp ChoiceRow.h

@@ -120,8 +120,7 @@ void ChartPanel::styleFor(std::span<const RunCurves> runs) {
                 else
                     p.setSeriesLook(i, QString::fromUtf8(q[i].name), q[i].colour, q[i].style, true);
             } else {
-                const QString name =
-                    c == Phase ? (i == 0 ? tr("joint 1") : tr("joint 2")) : QString::number(i + 1);
+                const QString name = QString::number(i + 1);
                 p.setSeriesLook(i, name, i == 0 ? kJoint1 : kJoint2, Qt::SolidLine, !overlay);
             }
         }

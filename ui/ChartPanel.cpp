@@ -51,9 +51,6 @@ AxisRanges fit(const std::vector<QList<QPointF>>& curves) {
 }  // namespace
 
 ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
-    auto* grid = new QGridLayout(this);
-    grid->setContentsMargins(0, 0, 0, 0);
-    grid->setSpacing(2);
     const QString t = tr("t [s]");
     plots_.push_back(makePlot(tr("Joint positions"), t, tr("q [rad]"), this));
     plots_.push_back(makePlot(tr("Tracking errors"), t, tr("e [rad]"), this));
@@ -67,8 +64,8 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
     q.addSeries("q₂", kJoint2);
     q.addSeries("q₂d", kJoint2.lighter(150), true);
     for (Chart c : {Errors, Torques, Sliding, Phase, State}) {
-        plots_[c]->addSeries(c == Phase ? "joint 1" : "1", kJoint1);
-        plots_[c]->addSeries(c == Phase ? "joint 2" : "2", kJoint2);
+        plots_[c]->addSeries("1", kJoint1);  // the joints, as in the other charts' legends
+        plots_[c]->addSeries("2", kJoint2);
     }
     // What a lecturer points at: the band the boundary layer allows, the surface itself.
     plots_[Sliding]->addSeries(tr("±φ"), kGuide, true);
@@ -88,12 +85,7 @@ ChartPanel::ChartPanel(QWidget* parent) : QWidget(parent) {
                                  false);
             }
     }
-    // Positions across the top; errors, torques, S and the phase plane below.
-    grid->addWidget(plots_[Positions]->widget(), 0, 0, 1, 2);
-    for (int c = Errors; c < State; ++c)
-        grid->addWidget(plots_[c]->widget(), 1 + (c - Errors) / 2, (c - Errors) % 2);
-    grid->addWidget(plots_[State]->widget(), 0, 1);
-    plots_[State]->widget()->hide();
+    relayout();
 }
 
 ChartPanel::~ChartPanel() = default;
@@ -193,12 +185,8 @@ void ChartPanel::setLaw(const ControlParams& p) {
 void ChartPanel::setStateName(const QString& name) {
     if (name == stateName_) return;
     stateName_ = name;
-    auto* grid = static_cast<QGridLayout*>(layout());
-    QWidget* positions = plots_[Positions]->widget();
-    grid->removeWidget(positions);
-    grid->addWidget(positions, 0, 0, 1, name.isEmpty() ? 2 : 1);
     plots_[State]->setTitle(name);
-    plots_[State]->widget()->setVisible(!name.isEmpty());
+    relayout();
     if (name.isEmpty())
         for (int i = 0; i < plots_[State]->seriesCount(); ++i) plots_[State]->setPoints(i, {});
 }
@@ -210,6 +198,80 @@ void ChartPanel::setMarks(std::span<const PlotMark> marks) {
 
 void ChartPanel::setStyle(double textPixels, double lineWidth) {
     for (auto& p : plots_) p->setStyle(textPixels, lineWidth);
+    relayout();  // the rows' least height follows the text
+    updateGeometry();
+}
+
+void ChartPanel::setWanted(Chart c, bool on) {
+    wanted_.at(c) = on;
+    if (on) {
+        priority_.erase(std::find(priority_.begin(), priority_.end(), int(c)));
+        priority_.insert(priority_.begin(), int(c));
+    }
+    relayout();
+}
+
+void ChartPanel::setFitRows(bool on) {
+    fitRows_ = on;
+    relayout();
+    updateGeometry();
+}
+
+bool ChartPanel::shown(Chart c) const {
+    return std::any_of(placed_.begin(), placed_.end(),
+                       [c](const ChartPlace& p) { return p.chart == c; });
+}
+
+std::vector<ChartPanel::Chart> ChartPanel::crowdedOut() const {
+    std::vector<Chart> out;
+    for (int c : priority_)
+        if (wanted_[c] && (c != State || showsState()) && !shown(Chart(c))) out.push_back(Chart(c));
+    return out;
+}
+
+namespace {
+constexpr int kSpacing = 2;
+}  // namespace
+
+// One row when the panel fits its rows to its height; else the grid's, all rows.
+QSize ChartPanel::minimumSizeHint() const {
+    if (!fitRows_) return QWidget::minimumSizeHint();
+    int w = 0, h = 0;
+    for (const auto& p : plots_) {
+        w = std::max(w, p->widget()->minimumWidth());
+        h = std::max(h, p->widget()->minimumHeight());
+    }
+    return {2 * w + kSpacing, h};
+}
+
+void ChartPanel::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
+    if (fitRows_) relayout();
+}
+
+void ChartPanel::relayout() {
+    std::vector<int> wanted;
+    for (int c : priority_)
+        if (wanted_[c] && (c != State || showsState())) wanted.push_back(c);
+    int rowHeight = 0;
+    for (const auto& p : plots_) rowHeight = std::max(rowHeight, p->widget()->minimumHeight());
+    const int rows = fitRows_ ? rowsThatFit(height(), rowHeight, kSpacing) : 0;
+    // Positions (with the law's state beside them) across the top; errors, torques, S
+    // and the phase plane below.
+    static constexpr int kLayout[] = {Positions, State, Errors, Torques, Sliding, Phase};
+    std::vector<ChartPlace> places = placeCharts(kLayout, wanted, rows);
+    if (places == placed_ && layout()) return;
+    placed_ = std::move(places);
+    // A new grid: the old one's empty rows and columns would keep their spacing.
+    delete layout();
+    auto* grid = new QGridLayout(this);
+    grid->setContentsMargins(0, 0, 0, 0);
+    grid->setSpacing(kSpacing);
+    for (int k = 0; k < 2; ++k) grid->setColumnStretch(k, 1);  // two columns of one width
+    for (int c = 0; c < ChartCount; ++c) plots_[c]->widget()->setVisible(shown(Chart(c)));
+    for (const ChartPlace& p : placed_)
+        grid->addWidget(plots_[p.chart]->widget(), p.row, p.column, 1, p.columnSpan);
+    emit shownChanged();
 }
 
 void ChartPanel::flushChanges() {

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "ChartGrid.h"
 #include "DecimationCache.h"
 #include "Plot.h"
 #include "control/ControlParams.h"
@@ -81,6 +82,21 @@ class ChartPanel : public QWidget {
     /// paint right after draws them (the window's timed frames).
     void flushChanges();
 
+    /// Whether the reader wants chart c (View → Charts); a chart wanted last comes first
+    /// when there is room for fewer than are wanted. All are wanted at first.
+    void setWanted(Chart c, bool on);
+    [[nodiscard]] bool wanted(Chart c) const { return wanted_.at(c); }
+    /// On: show only the charts that rows of their least height hold in the panel's
+    /// height (presentation mode), the most recently wanted first, and let the panel be
+    /// as short as one row. Off: every wanted chart, and room for them all.
+    void setFitRows(bool on);
+    [[nodiscard]] bool fitsRows() const { return fitRows_; }
+    /// Whether chart c is in the grid now.
+    [[nodiscard]] bool shown(Chart c) const;
+    /// Wanted charts the panel had no room for, in the order they would come back.
+    [[nodiscard]] std::vector<Chart> crowdedOut() const;
+    [[nodiscard]] QSize minimumSizeHint() const override;
+
     [[nodiscard]] Plot& plot(Chart c) const { return *plots_.at(c); }
     /// File-name stem of a chart, e.g. "positions".
     [[nodiscard]] static const char* stem(Chart c);
@@ -90,7 +106,16 @@ class ChartPanel : public QWidget {
     /// Draws the whole grid (exports of the window's charts).
     void renderAll(QPainter& p, const QRect& target);
 
+  signals:
+    /// The charts in the grid changed (setWanted, setFitRows, a resize or the law's state).
+    void shownChanged();
+
+  protected:
+    void resizeEvent(QResizeEvent* e) override;
+
   private:
+    // Places the shown charts in the grid again, when they or their cells change.
+    void relayout();
     // Keys of a run's decimation caches: a chart's index for an overlay's two joints,
     // these for one run's curves and the overlay's reference.
     enum CacheKey { kPositionsKey = ChartCount, kSmallKey, kStateKey, kReferenceKey };
@@ -114,6 +139,10 @@ class ChartPanel : public QWidget {
     QStringList overlayLook_;  // names and colours the overlay series were styled with
     QString stateName_;
     ControlParams law_;
+    std::vector<bool> wanted_ = std::vector<bool>(ChartCount, true);
+    std::vector<int> priority_{Positions, Errors, Sliding, Torques, Phase, State};
+    std::vector<ChartPlace> placed_;
+    bool fitRows_ = false;
 };
 
 }  // namespace sa::ui

@@ -1,11 +1,13 @@
 #include "ControlPanel.h"
 
+#include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <climits>
 #include <type_traits>
 
 #include "ChoiceRow.h"
@@ -48,7 +50,30 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     visitSections([this](auto section) { addSection(section); });
     for (Section& s : sections_) s.box->setCollapsed(rank(s.name) > 3);
     arrange();
+    fitSpinWidths();
     refresh();
+}
+
+// The spin boxes of a section share one width, so their sliders line up. On the desktop
+// one with a long unit may shrink to 14 digits' width (the tooltip has the unit); the few
+// gains of presentation mode show theirs whole, each row putting its editors under its
+// label if need be (SectionBox). The widths follow the text's size.
+void ControlPanel::fitSpinWidths() {
+    const int cap = gainsOnly_ ? INT_MAX : fontMetrics().horizontalAdvance(QString(14, QChar('0')));
+    for (const Section& s : sections_) {
+        int spinWidth = 0;
+        for (ParamRow* p : s.box->findChildren<ParamRow*>())
+            if (p->spinWidthHint() <= cap) spinWidth = std::max(spinWidth, p->spinWidthHint());
+        for (ParamRow* p : s.box->findChildren<ParamRow*>())
+            p->setSpinWidth(p->spinWidthHint() <= cap ? spinWidth : cap);
+    }
+}
+
+void ControlPanel::changeEvent(QEvent* e) {
+    QWidget::changeEvent(e);
+    // After the editors have taken the new font too (their hints follow it).
+    if (e->type() == QEvent::FontChange)
+        QMetaObject::invokeMethod(this, &ControlPanel::fitSpinWidths, Qt::QueuedConnection);
 }
 
 ControlPanel::~ControlPanel() = default;
@@ -125,14 +150,6 @@ void ControlPanel::addSection(S section) {
             tipText(in.symbol.empty() ? in.name : in.symbol, in.unit, in.doc, in.range.describe(),
                     in.needsReset));
     }
-    // The spin boxes of a section share one width, so their sliders line up; one with a
-    // long unit asks for more but may shrink to that width (the tooltip has the unit).
-    const int cap = fontMetrics().horizontalAdvance(QString(14, QChar('0')));
-    int spinWidth = 0;
-    for (ParamRow* p : box->findChildren<ParamRow*>())
-        if (p->spinWidthHint() <= cap) spinWidth = std::max(spinWidth, p->spinWidthHint());
-    for (ParamRow* p : box->findChildren<ParamRow*>())
-        p->setSpinWidth(p->spinWidthHint() <= cap ? spinWidth : cap);
     connect(box, &SectionBox::defaultsRequested, this,
             [this, sectionName] { restoreSectionDefaults(sectionName); });
     sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,
@@ -189,6 +206,7 @@ void ControlPanel::refresh() {
 // by rank; sections the law does not read stay in place, hidden.
 void ControlPanel::setGainsOnly(bool on) {
     gainsOnly_ = on;
+    fitSpinWidths();
     refresh();
 }
 

@@ -52,7 +52,11 @@ class ControlPanel : public QWidget {
     /// The selected law now does (or no longer does) run on the fuzzy nominal model.
     void fuzzyModelUsed(bool used);
 
+  protected:
+    void changeEvent(QEvent* e) override;
+
   private:
+    void fitSpinWidths();
     /// One field's editors and how they reach the scenario.
     struct Row {
         std::string key;  // "section.name"

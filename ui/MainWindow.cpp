@@ -68,8 +68,11 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
 }
 
 // The thread ends (quit + wait) before the panels that its queued batches would reach.
+// Hidden while its members live: QWidget's destructor hides a shown window's children only
+// after them, and the Runs table would then ask the runs, gone, for its column widths.
 MainWindow::~MainWindow() {
     sim_.reset();
+    hide();
 }
 
 // Opens inside the screen's available area, in its logical pixels (so a scale factor
@@ -103,7 +106,7 @@ void MainWindow::buildPanels() {
     auto* scroll = new QScrollArea;
     scroll->setWidget(controls_);
     scroll->setWidgetResizable(true);
-    scroll->setMinimumWidth(340);
+    scroll->setMinimumWidth(kSettingsWidth);
     auto* controlDock = new QDockWidget(tr("Settings"), this);
     controlDock->setObjectName("settingsDock");
     controlDock->setWidget(scroll);

@@ -45,6 +45,8 @@ class MainWindow : public QMainWindow {
     /// The time window's range, s. The charts draw from the run's history, which
     /// keeps at least 60 s after its cap.
     static constexpr double kMinWindowSeconds = 0.5, kMaxWindowSeconds = 60.0;
+    /// The settings dock's least width, px (wider in presentation mode if its rows need).
+    static constexpr int kSettingsWidth = 340;
 
     /// useSavedSettings: start from the last scenario and layout (QSettings) and save
     /// them on close; false leaves the saved settings untouched (scripted runs, --fresh).

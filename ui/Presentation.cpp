@@ -4,7 +4,10 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QMenu>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
+#include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
 
@@ -44,15 +47,40 @@ Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
     for (QDockWidget* d : w.findChildren<QDockWidget*>()) menu_->addAction(d->toggleViewAction());
     for (QToolBar* t : w.findChildren<QToolBar*>()) menu_->addAction(t->toggleViewAction());
     QMenu* charts = menu_->addMenu(tr("&Charts"));
+    ChartPanel* panel = &w.charts();
     for (int c = 0; c < ChartPanel::State; ++c) {  // State follows the law, not a menu
-        Plot& plot = w.charts().plot(ChartPanel::Chart(c));
-        QAction* a = charts->addAction(plot.title());
-        a->setObjectName(QString("chart.") + ChartPanel::stem(ChartPanel::Chart(c)));
+        const auto chart = ChartPanel::Chart(c);
+        QAction* a = charts->addAction(panel->plot(chart).title());
+        a->setObjectName(QString("chart.") + ChartPanel::stem(chart));
         a->setCheckable(true);
         a->setChecked(true);
-        connect(a, &QAction::toggled, plot.widget(), &QWidget::setVisible);
+        connect(a, &QAction::triggered, panel,
+                [panel, chart](bool on) { panel->setWanted(chart, on); });
+        chartActions_.push_back(a);
     }
+    connect(panel, &ChartPanel::shownChanged, this, &Presentation::showCharts);
     apply();
+}
+
+// The menu shows what the grid shows; a chart it had no room for is named once.
+void Presentation::showCharts() {
+    ChartPanel& panel = w_.charts();
+    for (int c = 0; c < int(chartActions_.size()); ++c) {
+        const QSignalBlocker block(chartActions_[c]);
+        chartActions_[c]->setChecked(panel.shown(ChartPanel::Chart(c)));
+    }
+    QStringList out;
+    for (ChartPanel::Chart c : panel.crowdedOut())
+        if (c != ChartPanel::State) out << panel.plot(c).title();
+    const QString said = out.join(", ");
+    if (said == crowdedSaid_) return;
+    crowdedSaid_ = said;
+    if (!said.isEmpty())
+        w_.statusBar()->showMessage(
+            tr("No room for %1 at this text size: View → Charts shows it in place of the chart "
+               "chosen longest ago")
+                .arg(said),
+            15000);
 }
 
 void Presentation::setPresenting(bool on) {
@@ -71,9 +99,6 @@ void Presentation::setPresenting(bool on) {
         w_.showNormal();
     }
     apply();
-    // The settings' rows grew with the text: the dock grows with them.
-    if (auto* settings = w_.findChild<QDockWidget*>("settingsDock"); settings && on)
-        w_.resizeDocks({settings}, {settings->widget()->sizeHint().width()}, Qt::Horizontal);
 }
 
 void Presentation::setTextScale(double k) {
@@ -96,6 +121,22 @@ void Presentation::apply() {
     w_.charts().setStyle(chartPixels_, presenting_ ? kPresentationPen : 1.0);
     w_.arm().setLineScale(presenting_ ? kPresentationArmLines : 1.0);
     w_.controls().setGainsOnly(presenting_);
+    // The settings' rows grew with the text: the dock is never narrower than they are
+    // (they wrap their fields under their labels first), so no unit is cut.
+    // Queued: after the rows have fitted their boxes to the new text (ControlPanel).
+    QMetaObject::invokeMethod(this, &Presentation::fitSettings, Qt::QueuedConnection);
+    // Full screen ignores the window's least height: the charts that fit, not all squeezed.
+    w_.charts().setFitRows(presenting_);
+}
+
+void Presentation::fitSettings() {
+    auto* settings = w_.findChild<QDockWidget*>("settingsDock");
+    auto* scroll = settings ? qobject_cast<QScrollArea*>(settings->widget()) : nullptr;
+    if (!scroll) return;
+    const int need = w_.controls().minimumSizeHint().width() +
+                     scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
+    scroll->setMinimumWidth(presenting_ ? std::max(MainWindow::kSettingsWidth, need)
+                                        : MainWindow::kSettingsWidth);
 }
 
 }  // namespace sa::ui

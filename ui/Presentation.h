@@ -6,6 +6,8 @@
 /// shown or hidden.
 
 #include <QObject>
+#include <QString>
+#include <vector>
 
 class QAction;
 class QMenu;
@@ -41,6 +43,9 @@ class Presentation : public QObject {
 
   private:
     void apply();
+    void showCharts();
+    // The settings dock no narrower than its rows in presentation mode.
+    void fitSettings();
 
     MainWindow& w_;
     QMenu* menu_ = nullptr;
@@ -49,6 +54,8 @@ class Presentation : public QObject {
     bool wasMaximized_ = false;
     double scale_ = 1.0;
     double chartPixels_ = 0.0;
+    std::vector<QAction*> chartActions_;  // View → Charts, by ChartPanel::Chart
+    QString crowdedSaid_;                 // the charts last said to have no room
 };
 
 }  // namespace sa::ui

@@ -46,9 +46,18 @@ namespace {
 // px more cover its text items' margins.
 constexpr double kLabelPadding = 4.0;
 constexpr double kLabelSlack = 3.0;
-// A chart's least height in lines of its label font (measured: 170 px keeps the x
-// axis' labels whole at 12 px, 160 px elides them).
-constexpr double kMinimumLines = 13.0;
+// A chart's least height, px, from the line height of its label font. Qt Charts gives
+// the x axis (its labels and title) at most 40 % of what the title and legend leave, and
+// elides its labels below that, so the least height grows about linearly with the line:
+// measured thresholds 168 px at 12 px text (14 px lines) and 244 px at 20 px (23.3 px
+// lines); these constants keep ~10 px above them from 12 px to 34 px text.
+constexpr double kLeastLines = 8.2, kLeastExtra = 64.0;
+// The least width: never below kLeastWidth px, never above kMostLeastLines lines; the
+// legend's marker and gaps per name, lines; the share of the width an axis may take (Qt
+// Charts' own); a y label as wide as the ticks' labels come ("−0.0015").
+constexpr int kLeastWidth = 240;
+constexpr double kMostLeastLines = 14.0, kLegendEntryLines = 1.6, kAxisShare = 0.4;
+const QString kWidestYLabel = QStringLiteral("\u22120.0015");
 // Pen width of the live curves: 1 px keeps the raster engine's fast line drawer
 // (1.5 px measured ~1.5 ms more per frame, stroked as polygons).
 constexpr double kPenWidth = 1.0;
@@ -179,10 +188,7 @@ class QtChartsPlot final : public Plot {
         // The x axis' last label is centred on the plot's right end: room for its half.
         const int m = qRound(textPixels / 3);
         chart_->setMargins(QMargins(m, m, qRound(textPixels * 1.4), m));
-        // Title, legend, the x axis' labels and title and a plot area in between: below
-        // this height Qt Charts elides the x axis' labels.
-        const QFontMetricsF fm(label);
-        view_->setMinimumSize(240, int(std::ceil(kMinimumLines * fm.height())));
+        fitLeastSize();
         fit(x_);
         fit(y_);
         placeCurves();
@@ -219,7 +225,10 @@ class QtChartsPlot final : public Plot {
     [[nodiscard]] QList<QPointF> points(int i) const override { return curves_->points(i); }
     [[nodiscard]] int seriesCount() const override { return static_cast<int>(series_.size()); }
     [[nodiscard]] QString title() const override { return chart_->title(); }
-    void setTitle(const QString& title) override { chart_->setTitle(title); }
+    void setTitle(const QString& title) override {
+        chart_->setTitle(title);
+        fitLeastSize();
+    }
     [[nodiscard]] QWidget* widget() override { return view_; }
 
   private:
@@ -232,6 +241,28 @@ class QtChartsPlot final : public Plot {
         double lo = 0.0, hi = 1.0;
         std::vector<double> ticks;  // where the grid lines are
     };
+
+    // The least size at which the title, the legend and both axes are drawn whole.
+    void fitLeastSize() {
+        const QFontMetricsF fm(chart_->legend()->font()), title(chart_->titleFont());
+        const double line = fm.height();
+        // Height: title, legend, the x axis' labels and title and a plot area in between.
+        const int height = int(std::ceil(kLeastLines * line + kLeastExtra));
+        // Width: the title; the legend (a marker and a gap beside each name); the y axis'
+        // labels and title, which Qt Charts also gives at most 40 % of the width.
+        double legend = line;
+        for (QLegendMarker* m : chart_->legend()->markers())
+            if (m->isVisible())
+                legend += fm.horizontalAdvance(m->label()) + kLegendEntryLines * line;
+        const double yAxis = fm.horizontalAdvance(kWidestYLabel) + line + 2 * kLabelPadding;
+        const QMargins mg = chart_->margins();
+        double width = std::max({title.horizontalAdvance(chart_->title()) + line, legend,
+                                 yAxis / kAxisShare}) +
+                       mg.left() + mg.right();
+        // Many runs' names in the legend may be elided rather than widen the window.
+        width = std::min(width, kMostLeastLines * line);
+        view_->setMinimumSize(std::max(kLeastWidth, int(std::ceil(width))), height);
+    }
 
     // The curves follow the plot area and the axes' ranges as shown.
     void placeCurves() {

@@ -47,6 +47,9 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     form_ = new QFormLayout(body_);
     form_->setContentsMargins(0, 0, 0, 0);
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A narrow panel (large text, a small screen) puts a field under its label rather
+    // than cutting the field's unit off.
+    form_->setRowWrapPolicy(QFormLayout::WrapLongRows);
     column->addWidget(body_);
 }
 
@@ -56,10 +59,26 @@ void SectionBox::placeHeader() {
     const QRect title =
         style()->subControlRect(QStyle::CC_GroupBox, &opt, QStyle::SC_GroupBoxLabel, this);
     const int h = std::max(title.height(), fontMetrics().height()) + 2;
+    // The fold button says "Hide" where the line has room for it, else shows its arrow.
+    fold_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    if (title.right() + 6 + fold_->sizeHint().width() + 6 + defaults_->sizeHint().width() + 2 >
+        width())
+        fold_->setToolButtonStyle(Qt::ToolButtonIconOnly);
     for (QToolButton* b : {fold_, defaults_}) b->resize(b->sizeHint().width(), h);
     const int y = title.center().y() - h / 2;
     fold_->move(title.right() + 6, y);
     defaults_->move(width() - defaults_->sizeHint().width() - 2, y);
+}
+
+QSize SectionBox::minimumSizeHint() const {
+    QStyleOptionGroupBox opt;
+    initStyleOption(&opt);
+    const QRect title =
+        style()->subControlRect(QStyle::CC_GroupBox, &opt, QStyle::SC_GroupBoxLabel, this);
+    // The header's line: the title, the fold button's arrow beside it and Defaults across.
+    const int arrow = fontMetrics().height() + 8;
+    const int header = title.right() + 6 + arrow + 6 + defaults_->sizeHint().width() + 2;
+    return QGroupBox::minimumSizeHint().expandedTo(QSize(header, 0));
 }
 
 void SectionBox::resizeEvent(QResizeEvent* e) {

@@ -26,6 +26,8 @@ class SectionBox : public QGroupBox {
     [[nodiscard]] bool collapsed() const;
     /// Shows a message about the whole section ("" hides it).
     void setNote(const QString& note);
+    /// Room for the header's title and buttons too.
+    [[nodiscard]] QSize minimumSizeHint() const override;
 
   signals:
     /// The user asked for the section's defaults.

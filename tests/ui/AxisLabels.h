@@ -8,6 +8,7 @@
 #include <QGraphicsScene>
 #include <QGraphicsTextItem>
 #include <QLegend>
+#include <QLegendMarker>
 #include <QStringList>
 #include <QWidget>
 #include <algorithm>
@@ -36,12 +37,17 @@ inline AxisLabels axisLabels(QWidget* chartWidget) {
         if (inLegend) continue;
         const QString s = text->toPlainText();
         if (s == chart->title()) continue;
-        const QPointF c = text->sceneBoundingRect().center();
+        const QRectF box = text->sceneBoundingRect();
+        const QPointF c = box.center();
         // Axis titles are words; tick labels are numbers (or what elision left of them).
         if (s.contains('[') || s == "S") continue;
-        if (c.y() > plot.bottom() && c.x() >= plot.left() - 40 && c.x() <= plot.right() + 40)
+        // An x label lies wholly below the plot; the y axis' lowest label is centred on
+        // the plot's bottom edge, and beside it.
+        if (box.top() > plot.bottom() - 2 && c.x() >= plot.left() - 40 &&
+            c.x() <= plot.right() + 40)
             xs.emplace_back(c.x(), s);
-        else if (c.x() < plot.left() && c.y() >= plot.top() - 20 && c.y() <= plot.bottom() + 20)
+        else if (box.right() < plot.left() + 2 && c.y() >= plot.top() - 20 &&
+                 c.y() <= plot.bottom() + 20)
             ys.emplace_back(-c.y(), s);
         else
             continue;
@@ -84,6 +90,38 @@ inline QString checkTicks(const QStringList& labels) {
             return "not a multiple of the step: " + labels[int(i)];
     }
     return {};
+}
+
+// The chart's plot area, in its view's pixels.
+inline QRectF plotArea(QWidget* chartWidget) {
+    auto* view = qobject_cast<QChartView*>(chartWidget);
+    return view && view->chart() ? view->chart()->plotArea() : QRectF();
+}
+
+// What of a chart a reader cannot read: its title, its legend's names or its axes'
+// titles drawn other than set (Qt Charts elides them where they do not fit), hidden,
+// or outside the view; "" when all are whole. The axes' titles are those given.
+inline QString wholeText(QWidget* chartWidget, const QStringList& axisTitles) {
+    auto* view = qobject_cast<QChartView*>(chartWidget);
+    if (!view || !view->chart()) return "not a chart";
+    QChart* chart = view->chart();
+    QStringList want = axisTitles;
+    want << chart->title();
+    for (QLegendMarker* m : chart->legend()->markers())
+        if (m->isVisible()) want << m->label();
+    QStringList wrong;
+    const QRectF inside = QRectF(view->rect());
+    for (const QString& text : want) {
+        bool whole = false;
+        for (QGraphicsItem* item : chart->scene()->items()) {
+            auto* t = dynamic_cast<QGraphicsTextItem*>(item);
+            if (!t || !t->isVisible() || t->toPlainText() != text) continue;
+            const QRectF r = view->mapFromScene(t->sceneBoundingRect()).boundingRect();
+            whole = whole || inside.contains(r.adjusted(2, 2, -2, -2));
+        }
+        if (!whole) wrong << "'" + text + "'";
+    }
+    return wrong.isEmpty() ? QString() : "not whole: " + wrong.join(", ");
 }
 
 }  // namespace sa::test

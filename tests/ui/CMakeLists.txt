@@ -3,6 +3,8 @@ slidingarm_add_test(test_ui_window SOURCES test_window.cpp
   LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
 slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_chart_grid SOURCES test_chart_grid.cpp
+  LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_charts SOURCES test_charts.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_plot_samples SOURCES test_plot_samples.cpp
@@ -52,3 +54,9 @@ target_compile_definitions(test_ui_clip PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:sl
 # Charts as figures at a size and resolution, with the record of what made them.
 slidingarm_add_test(test_ui_chart_export SOURCES test_chart_export.cpp
   LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
+# Presentation mode on a 1280 × 720 projector and on 1920 × 1080.
+slidingarm_add_test(test_ui_presentation_fit SOURCES test_presentation_fit.cpp AxisLabels.h
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
+add_test(NAME test_ui_presentation_fit_hd COMMAND test_ui_presentation_fit 1920x1080)
+set_tests_properties(test_ui_presentation_fit_hd PROPERTIES
+  ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)

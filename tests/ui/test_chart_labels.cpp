@@ -69,7 +69,12 @@ void showAt(ChartPanel& panel, QSize size, const std::vector<Sample>& s) {
 class TestChartLabels : public QObject {
     Q_OBJECT
   private slots:
-    void init() { QTest::failOnWarning(QRegularExpression(".*")); }
+    // Every warning fails but the offscreen platform's own, which it gives each time a
+    // window's size hints change (showPanel expects it once).
+    void init() {
+        QTest::failOnWarning(
+            QRegularExpression("^(?!This plugin does not support propagateSizeHints).*"));
+    }
 
     // Symmetric data put zero on a tick, where summing the step from the axis' end
     // used to print -2.77556e-17; narrow charts used to elide (-0.…).
@@ -104,6 +109,43 @@ class TestChartLabels : public QObject {
         verifyAllAxes(panel, "smallest charts, ±0.05");
         showAt(panel, panel.minimumSizeHint(), sines(0.0123));
         verifyAllAxes(panel, "smallest charts, ±0.0123");
+    }
+
+    // A chart at its least size (and wider) keeps its axes and titles whole at every text
+    // size the window can set, desktop to presentation with larger text. Qt Charts elides
+    // an axis' labels when they and its title take more than 40 % of the room left.
+    void leastSizeKeepsEveryText_data() {
+        QTest::addColumn<double>("pixels");
+        QTest::addColumn<bool>("wide");
+        for (double px : {12.0, 13.0, 14.0, 16.0, 18.0, 20.0, 21.0, 23.0, 26.0, 30.0, 34.0})
+            for (bool wide : {false, true})
+                QTest::addRow("%g px%s", px, wide ? ", wide" : "") << px << wide;
+    }
+    void leastSizeKeepsEveryText() {
+        QFETCH(double, pixels);
+        QFETCH(bool, wide);
+        ChartPanel panel;
+        panel.setStyle(pixels, 2.5);
+        showPanel(panel);
+        for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+            QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
+            w->setFixedSize(std::max(w->minimumWidth(), wide ? 624 : 0), w->minimumHeight());
+        }
+        for (double a : {0.05, 0.0123}) {
+            showAt(panel, panel.minimumSizeHint(), sines(a));
+            verifyAllAxes(panel, QString("%1 px text, ±%2").arg(pixels).arg(a));
+            for (int c = 0; c < ChartPanel::State; ++c) {
+                QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
+                const QString axis = c == ChartPanel::Phase ? "e [rad]" : "t [s]";
+                const QString bad = sa::test::wholeText(w, {axis});
+                QVERIFY2(bad.isEmpty(), qPrintable(QString("%1 at %2 px text, %3×%4: %5")
+                                                       .arg(ChartPanel::stem(ChartPanel::Chart(c)))
+                                                       .arg(pixels)
+                                                       .arg(w->width())
+                                                       .arg(w->height())
+                                                       .arg(bad)));
+            }
+        }
     }
 
     // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.
