@@ -20,12 +20,12 @@ slidingarm_add_test(test_ui_chart_labels SOURCES test_chart_labels.cpp AxisLabel
 slidingarm_add_test(test_ui_nice_ticks SOURCES test_nice_ticks.cpp
   LIBS slidingarm_ui LABELS ui)
 # The window on a 1280 × 720 screen, and on 1920 × 1080 at scale 1.5 (the same logical size).
-slidingarm_add_test(test_ui_window_fit SOURCES test_window_fit.cpp AxisLabels.h
+slidingarm_add_test(test_ui_window_fit SOURCES test_window_fit.cpp AxisLabels.h OffscreenScreen.h
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 add_test(NAME test_ui_window_fit_scaled COMMAND test_ui_window_fit 1920x1080@1.5)
 set_tests_properties(test_ui_window_fit_scaled PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)
-slidingarm_add_test(test_ui_presentation SOURCES test_presentation.cpp AxisLabels.h
+slidingarm_add_test(test_ui_presentation SOURCES test_presentation.cpp AxisLabels.h OffscreenScreen.h
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_recent_rms SOURCES test_recent_rms.cpp
   LIBS slidingarm_ui LABELS ui)
@@ -55,7 +55,7 @@ target_compile_definitions(test_ui_clip PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:sl
 slidingarm_add_test(test_ui_chart_export SOURCES test_chart_export.cpp
   LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
 # Presentation mode on a 1280 × 720 projector and on 1920 × 1080.
-slidingarm_add_test(test_ui_presentation_fit SOURCES test_presentation_fit.cpp AxisLabels.h
+slidingarm_add_test(test_ui_presentation_fit SOURCES test_presentation_fit.cpp AxisLabels.h OffscreenScreen.h
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 add_test(NAME test_ui_presentation_fit_hd COMMAND test_ui_presentation_fit 1920x1080)
 set_tests_properties(test_ui_presentation_fit_hd PROPERTIES

@@ -18,6 +18,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "MainWindow.h"
+#include "OffscreenScreen.h"
 #include "Presentation.h"
 
 using namespace sa;
@@ -174,13 +175,7 @@ class TestPresentation : public QObject {
 int main(int argc, char** argv) {
     // A 1920 × 1080 screen, the lecture hall's projector.
     QTemporaryDir dir;
-    const QString config = QDir(dir.path()).filePath("screen.json");
-    QFile f(config);
-    if (!f.open(QIODevice::WriteOnly)) return 2;
-    f.write(R"({"screens": [{"name": "hall", "x": 0, "y": 0, "width": 1920, "height": 1080}]})");
-    f.close();
-    qputenv("QT_QPA_PLATFORM", ("offscreen:configfile=" + config).toUtf8());
-    qputenv("XDG_RUNTIME_DIR", dir.path().toUtf8());
+    if (!sa::test::useOffscreenScreen("1920x1080", dir)) return 2;
     QApplication app(argc, argv);
     QApplication::setOrganizationName("slidingarm-test");
     TestPresentation t;

@@ -22,6 +22,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "MainWindow.h"
+#include "OffscreenScreen.h"
 #include "Presentation.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
@@ -195,25 +196,10 @@ class TestPresentationFit : public QObject {
 };
 
 int main(int argc, char** argv) {
-    std::vector<char*> args{argv[0]};
-    for (int i = 1; i < argc; ++i) {
-        if (i == 1 && std::strchr(argv[i], 'x') && argv[i][0] != '-')
-            screenSpec = argv[i];
-        else
-            args.push_back(argv[i]);
-    }
-    const QList<QByteArray> wh = screenSpec.split('x');
+    std::vector<char*> args;
+    screenSpec = sa::test::screenArgument(argc, argv, "1280x720", args);
     QTemporaryDir dir;
-    const QString config = QDir(dir.path()).filePath("screen.json");
-    QFile f(config);
-    if (!f.open(QIODevice::WriteOnly)) return 2;
-    f.write(QString(R"({"screens": [{"name": "hall", "x": 0, "y": 0, "width": %1, "height": %2}]})")
-                .arg(wh.value(0).toInt())
-                .arg(wh.value(1).toInt())
-                .toUtf8());
-    f.close();
-    qputenv("QT_QPA_PLATFORM", ("offscreen:configfile=" + config).toUtf8());
-    qputenv("XDG_RUNTIME_DIR", dir.path().toUtf8());  // private (0700), as Qt wants it
+    if (!sa::test::useOffscreenScreen(screenSpec, dir)) return 2;
     int n = int(args.size());
     QApplication app(n, args.data());
     TestPresentationFit t;

@@ -20,6 +20,7 @@
 #include "ChartPanel.h"
 #include "FuzzyView.h"
 #include "MainWindow.h"
+#include "OffscreenScreen.h"
 #include "ScreenFit.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
@@ -203,28 +204,10 @@ class TestWindowFit : public QObject {
 
 int main(int argc, char** argv) {
     // The screen: WxH[@scale], from the first argument (QTest takes the rest).
-    QByteArray spec = "1280x720";
-    std::vector<char*> args{argv[0]};
-    for (int i = 1; i < argc; ++i) {
-        if (i == 1 && std::strchr(argv[i], 'x') && argv[i][0] != '-')
-            spec = argv[i];
-        else
-            args.push_back(argv[i]);
-    }
-    const QList<QByteArray> parts = spec.split('@');
-    const QList<QByteArray> wh = parts[0].split('x');
+    std::vector<char*> args;
+    const QByteArray spec = sa::test::screenArgument(argc, argv, "1280x720", args);
     QTemporaryDir dir;
-    const QString config = QDir(dir.path()).filePath("screen.json");
-    QFile f(config);
-    if (!f.open(QIODevice::WriteOnly)) return 2;
-    f.write(QString(R"({"screens": [{"name": "test", "x": 0, "y": 0, "width": %1, "height": %2}]})")
-                .arg(wh.value(0).toInt())
-                .arg(wh.value(1).toInt())
-                .toUtf8());
-    f.close();
-    qputenv("QT_QPA_PLATFORM", ("offscreen:configfile=" + config).toUtf8());
-    if (parts.size() > 1) qputenv("QT_SCALE_FACTOR", parts[1]);
-    qputenv("XDG_RUNTIME_DIR", dir.path().toUtf8());  // private (0700), as Qt wants it
+    if (!sa::test::useOffscreenScreen(spec, dir)) return 2;
     int n = int(args.size());
     QApplication app(n, args.data());
     TestWindowFit t;
