@@ -1,13 +1,20 @@
 // slidingarm: dispatches to the window or to a headless subcommand (app/cli/).
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "GuiMain.h"
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
+#include "io/OptionText.h"
 
 int main(int argc, char** argv) {
+    if (const std::string bad = sa::io::nonUtf8Argument(argc, argv); !bad.empty()) {
+        std::fprintf(stderr, "slidingarm: %s\n", bad.c_str());
+        return sa::cli::kExitBadInput;
+    }
     const std::string_view command = argc > 1 ? argv[1] : "gui";
     if (command == "gui") {
         // The window gets [program, arguments after "gui"] and makes its own QApplication.

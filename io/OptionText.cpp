@@ -1,6 +1,10 @@
 #include "io/OptionText.h"
 
+#include <QStringConverter>
 #include <QStringList>
+
+#include <cstdio>
+#include <string_view>
 
 #include "io/JsonWriter.h"
 
@@ -39,6 +43,32 @@ QString repeatedOrEmptyOption(const QCommandLineParser& p, const QStringList& re
         for (const QString& v : values)
             if (v.trimmed().isEmpty())
                 return optionError(option, v, QStringLiteral("must not be empty"));
+    }
+    return {};
+}
+
+std::string nonUtf8Argument(int argc, const char* const* argv) {
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        QStringDecoder utf8(QStringConverter::Utf8, QStringConverter::Flag::Stateless);
+        // Converting to QString is what decodes (decode() alone is lazy).
+        [[maybe_unused]] const QString decoded =
+            utf8.decode(QByteArrayView(arg.data(), qsizetype(arg.size())));
+        if (!utf8.hasError()) continue;
+        std::string shown = "\"";  // the bytes as C escapes, so the message stays text
+        for (const char c : arg) {
+            const auto u = static_cast<unsigned char>(c);
+            if (u >= 0x20 && u < 0x7f && c != '"' && c != '\\') {
+                shown += c;
+            } else {
+                char buf[8];
+                std::snprintf(buf, sizeof buf, "\\x%02x", u);
+                shown += buf;
+            }
+        }
+        shown += '"';
+        return "argument " + std::to_string(i) + " = " + shown +
+               ": is not UTF-8; file names and options are read as UTF-8 (rename the file)";
     }
     return {};
 }

@@ -27,4 +27,9 @@ QString optionError(const QString& option, const QString& value, const QString& 
 /// every value counts) or an option with an empty value.
 QString repeatedOrEmptyOption(const QCommandLineParser& p, const QStringList& repeatable = {});
 
+/// The refusal of the first argument in argv[1..argc) that is not valid UTF-8, or an
+/// empty string. Qt turns such bytes into U+FFFD, so "r\xfe" and "r\xff" would name
+/// one folder and an existing "bad\xff.json" none: such names are refused instead.
+std::string nonUtf8Argument(int argc, const char* const* argv);
+
 }  // namespace sa::io

@@ -192,6 +192,9 @@ ScenarioFile loadScenario(const QString& spec) {
     if (spec.trimmed().isEmpty())
         throw ScenarioError(QStringLiteral("SCENARIO = \"%1\"").arg(spec), "",
                             "must name a file or a :preset");
+    // Messages show the name as typed, quoted when it holds spaces at its ends or
+    // control characters (":paper\nsine" must not read as two lines or as a preset).
+    const QString shown = QString::fromStdString(shownValue(spec));
     QString path = spec;
     if (spec.startsWith(':') && !spec.startsWith(QStringLiteral(":/"))) {
         path = presetPath(spec.mid(1));
@@ -199,17 +202,17 @@ ScenarioFile loadScenario(const QString& spec) {
             QStringList names;
             for (const auto& p : presets()) names << ':' + p.name;
             throw ScenarioError(
-                spec, "",
+                shown, "",
                 "no such preset; presets are " + names.join(QStringLiteral(", ")).toStdString());
         }
     }
     QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) throw ScenarioError(spec, "", f.errorString().toStdString());
+    if (!f.open(QIODevice::ReadOnly)) throw ScenarioError(shown, "", f.errorString().toStdString());
     // Read one byte more than the cap: size() is 0 for pipes and devices.
     const QByteArray bytes = f.read(kMaxScenarioBytes + 1);
     if (f.error() != QFileDevice::NoError)
-        throw ScenarioError(spec, "", f.errorString().toStdString());
-    return parseScenario(bytes, spec);
+        throw ScenarioError(shown, "", f.errorString().toStdString());
+    return parseScenario(bytes, shown);
 }
 
 QString scenarioName(const QString& spec) {

@@ -140,10 +140,12 @@ void ControlPanel::addSection(S section) {
         };
         row->applies = [&f](const Scenario& s) { return appliesIn(S::in(s), f.info.name); };
         Row* r = row.get();
-        connect(w, &ParamRow::edited, this, [this, r, &f](double v) {
+        connect(w, &ParamRow::edited, this, [this, r, &f, sectionName](double v) {
             Scenario candidate = scenario_;
             f.set(S::in(candidate), v);
-            if (!accept(candidate, r, nullptr)) refresh();
+            // The value itself first, by a file's rule: an int member would hold 1.5 as 1.
+            const auto value = [&f, sectionName, v] { checkRange(sectionName, f.info, v); };
+            if (!accept(candidate, r, nullptr, value)) refresh();
         });
         const ParamInfo& in = f.info;
         add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
@@ -158,8 +160,10 @@ void ControlPanel::addSection(S section) {
 
 // Validates the whole scenario, so cross-field rules (α > β) are checked too; a refused
 // value is named under its field (or its section) and the previous one comes back.
-bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box) {
+bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box,
+                          const std::function<void()>& checkValue) {
     try {
+        if (checkValue) checkValue();
         validate(candidate);
     } catch (const ValidationError& e) {
         refusal_ = tr("Refused: %1").arg(QString::fromUtf8(e.what()));

@@ -78,7 +78,9 @@ class ControlPanel : public QWidget {
 
     template <class S>
     void addSection(S section);
-    bool accept(const Scenario& candidate, Row* origin, SectionBox* box);
+    /// checkValue, when given, checks the edited value itself before the scenario's rules.
+    bool accept(const Scenario& candidate, Row* origin, SectionBox* box,
+                const std::function<void()>& checkValue = {});
     void refresh();
     void arrange();
 

@@ -10,6 +10,7 @@
 #include "io/OptionText.h"
 #include "params/Param.h"
 #include "sim/FieldPath.h"
+#include "sim/FieldValue.h"
 #include "sim/Scenario.h"
 
 namespace sa::ui {
@@ -72,6 +73,7 @@ bool readCompare(const QCommandLineParser& p, std::vector<ControllerKind>& out, 
 // --set FIELD=VALUE (repeatable): a numeric field of the scenario and a number in its range.
 bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, double>>& out,
               QString* error) {
+    FieldsNamed named;
     for (const QString& v : p.values("set")) {
         const qsizetype eq = v.indexOf('=');
         const std::string path = v.left(eq).trimmed().toStdString();
@@ -89,15 +91,17 @@ bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, do
                           .arg(QString::fromStdString(path)));
             return false;
         }
-        bool ok = false;
-        const double x = v.mid(eq + 1).trimmed().toDouble(&ok);
-        if (!ok || !f->info.range.contains(x)) {
-            *error = io::optionError("--set", v,
-                                     QString::fromStdString(path) + " must be a number in " +
-                                         QString::fromStdString(f->info.range.describe()));
+        std::string why;  // the file's rules: in range, whole numbers, true/false switches
+        const std::optional<double> x = parseFieldValue(*f, v.mid(eq + 1).toStdString(), &why);
+        if (!x) {
+            *error = io::optionError("--set", v, QString::fromStdString(why));
             return false;
         }
-        out.emplace_back(path, x);
+        if (!named.add(path)) {
+            *error = io::optionError("--set", v, QString::fromStdString(path) + " is set twice");
+            return false;
+        }
+        out.emplace_back(path, *x);
     }
     return true;
 }

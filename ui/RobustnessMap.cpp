@@ -26,7 +26,9 @@
 namespace sa::ui {
 
 namespace {
-QString r0Name(const std::vector<SweepAxis>& g) { return QString::fromStdString(g[0].field.path); }
+QString r0Name(const std::vector<SweepAxis>& g) {
+    return QString::fromStdString(g[0].field.path);
+}
 // A sweep in the window is a small one; larger ones belong to `slidingarm sweep`.
 constexpr std::size_t kMaxWindowRuns = 20'000;
 constexpr std::size_t kJobChunk = 64;  // runs between two looks at the cancel flag
@@ -138,7 +140,8 @@ QWidget* RobustnessMap::buildSetup() {
 std::vector<SweepAxis> RobustnessMap::requestedGrid(QString* error) const {
     std::vector<SweepAxis> grid;
     for (const AxisRow& r : axes_) {
-        const std::optional<ScenarioField> f = findScenarioField(r.field->currentText().toStdString());
+        const std::optional<ScenarioField> f =
+            findScenarioField(r.field->currentText().toStdString());
         if (!f) {
             *error = tr("unknown field %1").arg(r.field->currentText());
             return {};
@@ -163,7 +166,8 @@ bool RobustnessMap::openDirectory(const QString& dir, QString* error) {
     std::vector<SweepAxis> grid;
     for (const QJsonValue& v : meta.value("grid").toArray()) {
         const QJsonObject a = v.toObject();
-        std::optional<ScenarioField> f = findScenarioField(a.value("field").toString().toStdString());
+        std::optional<ScenarioField> f =
+            findScenarioField(a.value("field").toString().toStdString());
         if (!f) {
             *error = dir + tr("/sweep.json: an unknown field %1").arg(a.value("field").toString());
             return false;
@@ -235,7 +239,8 @@ void RobustnessMap::redraw() {
     // One colour scale over every controller's map of the metric, as in the figures.
     std::vector<HeatMapData> maps;
     for (int i = 0; i < controller_->count(); ++i)
-        maps.push_back(figures_->heatMap(static_cast<ControllerKind>(controller_->itemData(i).toInt()), m));
+        maps.push_back(
+            figures_->heatMap(static_cast<ControllerKind>(controller_->itemData(i).toInt()), m));
     std::vector<const HeatMapData*> all;
     for (const HeatMapData& d : maps) all.push_back(&d);
     view_->setData(figures_->heatMap(k, m), ColourScale::over(all));
@@ -252,9 +257,9 @@ std::optional<Scenario> RobustnessMap::scenarioOfCell(std::size_t cell) const {
     const std::size_t ix = cell % d.x.size(), iy = cell / d.x.size();
     std::vector<double> v;
     for (const SweepAxis& a : grid_)
-        v.push_back(a.count < 2 ? a.value(0)
+        v.push_back(a.count < 2                                        ? a.value(0)
                     : QString::fromStdString(a.field.path) == d.xLabel ? d.x[ix]
-                                                                        : d.y[iy]);
+                                                                       : d.y[iy]);
     return plan.scenarioWith(v, static_cast<ControllerKind>(controller_->currentData().toInt()));
 }
 
@@ -271,11 +276,8 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
                                QString* error) {
     std::size_t points = 1;
     for (const SweepAxis& a : grid) {
-        if (a.count < 1 || !a.field.info.range.contains(a.from) ||
-            !a.field.info.range.contains(a.to)) {
-            *error = tr("%1: FROM and TO must lie in %2, N at least 1")
-                         .arg(QString::fromStdString(a.field.path),
-                              QString::fromStdString(a.field.info.range.describe()));
+        if (const auto why = a.refusal()) {  // the rule `sweep --vary` refuses by
+            *error = QString::fromStdString(*why);
             return false;
         }
         points *= a.count;
@@ -286,7 +288,9 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
     job->plan.controllers.assign(allControllers().begin(), allControllers().end());
     const std::size_t runs = job->plan.runCount();
     if (runs > kMaxWindowRuns) {
-        *error = tr("%1 runs: the window sweeps at most %2; use slidingarm sweep").arg(runs).arg(kMaxWindowRuns);
+        *error = tr("%1 runs: the window sweeps at most %2; use slidingarm sweep")
+                     .arg(runs)
+                     .arg(kMaxWindowRuns);
         return false;
     }
     cancelSweep();

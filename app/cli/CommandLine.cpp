@@ -161,7 +161,9 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     try {
         validate(s);  // the overrides obey the same tables and rules as the file
     } catch (const ValidationError& e) {
-        throw io::ScenarioError(spec + QStringLiteral(" with options"), e.field(), e.what());
+        throw io::ScenarioError(
+            QString::fromStdString(shownValue(spec)) + QStringLiteral(" with options"), e.field(),
+            e.what());
     }
     return f;
 }

@@ -12,6 +12,7 @@
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
 #include "cli/MetricsJson.h"
+#include "control/ControllerRegistry.h"
 #include "io/AtomicFile.h"
 #include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
@@ -38,7 +39,13 @@ void printSummary(const RunResult& r, const QString& dir, const QString& csvName
                                   .c_str());
     std::printf("\n  max|e| late: for t >= %g s; settle: last time |e| > %g rad\n",
                 s.loop.settleWindow, s.loop.settleTolerance);
-    for (int j = 0; j < 2; ++j) {
+    const ControllerKind law = s.control.controller.kind;
+    if (!controllerEntry(law).reads("nftsmc"))
+        std::printf(
+            "  finite-time bound (eqs. 21-23): none for %s, which does not use the "
+            "nftsmc surface\n",
+            std::string(toString(law)).c_str());
+    for (int j = 0; j < 2 && controllerEntry(law).reads("nftsmc"); ++j) {
         const FiniteTimeBound& b = r.bounds[j];
         if (b.finite)
             std::printf("  finite-time bound of the nftsmc surface, joint %d: tc <= %.4g s\n",

@@ -6,6 +6,7 @@
 
 #include "cli/CommandLine.h"
 #include "params/Number.h"
+#include "sim/FieldValue.h"
 
 namespace sa::cli {
 
@@ -69,6 +70,7 @@ std::optional<QString> readSweepPlan(const QCommandLineParser& p, SweepPlan& pla
     const bool mc = p.isSet(QStringLiteral("monte-carlo"));
     if (mc == p.isSet(QStringLiteral("vary")))
         return QStringLiteral("give either --vary (a grid) or --monte-carlo with --spread");
+    FieldsNamed named;  // a field on two axes, or spread twice: which one counts?
     static const QRegularExpression axisForm(QStringLiteral("^([^=]+)=([^:]+):([^:]+):([^:]+)$"));
     for (const QString& spec : p.values(QStringLiteral("vary"))) {
         const QRegularExpressionMatch m = axisForm.match(spec);
@@ -81,13 +83,13 @@ std::optional<QString> readSweepPlan(const QCommandLineParser& p, SweepPlan& pla
             return optionError("--vary", spec, "FROM, TO and N must be numbers");
         if (*n < 1 || *n != std::floor(*n) || *n > 1e9)
             return optionError("--vary", spec, "N must be a whole number of at least 1");
-        for (const double v : {*from, *to})
-            if (!f->info.range.contains(v))
-                return optionError("--vary", spec,
-                                   QStringLiteral("%1 = %2 lies outside the field's range %3")
-                                       .arg(f->path.c_str(), QString::fromStdString(sa::number(v)),
-                                            rangeText(*f)));
-        plan.grid.push_back({*f, *from, *to, static_cast<std::size_t>(*n)});
+        if (!named.add(f->path))
+            return optionError("--vary", spec,
+                               QStringLiteral("%1 is varied twice").arg(f->path.c_str()));
+        const SweepAxis axis{*f, *from, *to, static_cast<std::size_t>(*n)};
+        if (const auto why = axis.refusal())
+            return optionError("--vary", spec, QString::fromStdString(*why));
+        plan.grid.push_back(axis);
     }
     if (mc) {
         const QString text = p.value(QStringLiteral("monte-carlo"));
@@ -102,14 +104,28 @@ std::optional<QString> readSweepPlan(const QCommandLineParser& p, SweepPlan& pla
                 return optionError("--seed", p.value(QStringLiteral("seed")),
                                    "must be a whole number in [0, 2^64)");
         }
-        static const QRegularExpression spreadForm(QStringLiteral("^([^=]+)=(±|\\+-)?(.+)$"));
+        // The half-width with its ± (or +-): "f=+10" or "f=10" would be a guess between
+        // a shift, a value and a spread.
+        static const QRegularExpression spreadForm(QStringLiteral("^([^=]+)=(±|\\+-)(.+)$"));
         for (const QString& spec : p.values(QStringLiteral("spread"))) {
             const QRegularExpressionMatch m = spreadForm.match(spec);
-            if (!m.hasMatch()) return optionError("--spread", spec, "must be FIELD=±X");
+            if (!m.hasMatch())
+                return optionError("--spread", spec, "must be FIELD=±X (or FIELD=+-X)");
             const auto f = fieldOf("--spread", spec, m.captured(1).trimmed(), &error);
             if (!f) return error;
-            const auto x = number(m.captured(3));
+            const QString width = m.captured(3).trimmed();
+            const auto x =
+                width.startsWith('+') || width.startsWith('-') ? std::nullopt : number(width);
             if (!x || *x < 0) return optionError("--spread", spec, "X must be a number >= 0");
+            if (f->info.integer)
+                return optionError(
+                    "--spread", spec,
+                    QStringLiteral("%1 is a whole number and a uniform draw gives fractions; "
+                                   "vary it on a grid (--vary)")
+                        .arg(f->path.c_str()));
+            if (!named.add(f->path))
+                return optionError("--spread", spec,
+                                   QStringLiteral("%1 is spread twice").arg(f->path.c_str()));
             const double base = f->get(plan.base);
             for (const double v : {base - *x, base + *x})
                 if (!f->info.range.contains(v))

@@ -1,7 +1,10 @@
 #include "run/Runner.h"
 
 #include <cstdio>
+#include <limits>
+#include <string>
 
+#include "control/ControllerRegistry.h"
 #include "run/Interrupt.h"
 #include "sim/Reference.h"
 
@@ -18,9 +21,19 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
 
     const Vec2 q0{s.initial.q1, s.initial.q2}, dq0{s.initial.dq1, s.initial.dq2};
     const ReferenceSample ref0 = evaluateReference(s.reference, 0.0, q0);
-    for (int j = 0; j < 2; ++j)
-        r.bounds[j] = finiteTimeBound(s.control.nftsmc, s.control.reaching, q0[j] - ref0.q[j],
-                                      dq0[j] - ref0.dq[j]);
+    // Eqs. (21)-(23) bound the reaching time of the nftsmc surface: a law that does not
+    // slide on it (ctc, smc, ...) has no such bound, whatever the nftsmc gains say.
+    const ControllerKind law = s.control.controller.kind;
+    for (int j = 0; j < 2; ++j) {
+        if (controllerEntry(law).reads("nftsmc")) {
+            r.bounds[j] = finiteTimeBound(s.control.nftsmc, s.control.reaching, q0[j] - ref0.q[j],
+                                          dq0[j] - ref0.dq[j]);
+        } else {
+            r.bounds[j].tc = std::numeric_limits<double>::infinity();
+            r.bounds[j].note = std::string(toString(law)) +
+                               " does not use the nftsmc surface, which the bound is about";
+        }
+    }
 
     while (!sim.finished()) {
         if (const int sig = interruptSignal()) {

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "params/Number.h"
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
+#include "sim/FieldValue.h"
 
 namespace sa {
 
@@ -25,6 +27,25 @@ double unit(std::uint64_t& state) {
 }
 
 }  // namespace
+
+std::optional<std::string> SweepAxis::refusal() const {
+    if (count < 1) return "N must be a whole number of at least 1";
+    for (const double v : {from, to})
+        if (!field.info.range.contains(v))
+            return field.path + " = " + number(v) + " lies outside the field's range " +
+                   field.info.range.describe();
+    if (!field.info.integer) return std::nullopt;
+    // A whole-number field: every value of the grid, not only its ends, must be whole.
+    if (count > 1 && std::abs(to - from) + 1 < static_cast<double>(count))
+        return field.path + " is a whole number: " + std::to_string(count) + " values from " +
+               number(from) + " to " + number(to) + " would hold fractions";
+    for (std::size_t i = 0; i < count; ++i) try {
+            checkFieldValue(field, value(i));
+        } catch (const ValidationError& e) {
+            return std::string(e.what());
+        }
+    return std::nullopt;
+}
 
 double SweepAxis::value(std::size_t i) const {
     if (count <= 1) return from;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -23,6 +24,10 @@ struct SweepAxis {
     double from = 0.0, to = 0.0;
     std::size_t count = 1;
     [[nodiscard]] double value(std::size_t i) const;
+    /// Why the axis may not run, or nullopt: FROM or TO outside the field's range, N < 1,
+    /// or a value a file could not hold (a fraction of a whole-number field). The
+    /// command line and the window refuse an axis by this one rule.
+    [[nodiscard]] std::optional<std::string> refusal() const;
 };
 
 /// `FIELD=±X`: draws uniform in [base − X, base + X] around the scenario's value.

@@ -8,4 +8,5 @@ target_sources(slidingarm_core PRIVATE
   Simulation.cpp
   SnapshotLog.cpp
   ScenarioDifference.cpp
-  FieldPath.cpp)
+  FieldPath.cpp
+  FieldValue.cpp)

@@ -1,9 +1,7 @@
 #include "tune/ScenarioSet.h"
 
-#include <charconv>
-#include <cmath>
-
 #include "params/Number.h"
+#include "sim/FieldValue.h"
 
 namespace sa {
 
@@ -62,6 +60,7 @@ std::optional<std::vector<SetPoint>> parseScenarioSet(std::string_view text, std
     for (std::string_view group : split(text, '+')) {
         if (group.empty()) return fail(text, "an empty group (between two '+' or at an end)");
         std::vector<Factor> factors;
+        FieldsNamed named;
         std::size_t count = 1;
         for (std::string_view factor : split(group, ';')) {
             const std::size_t eq = factor.find('=');
@@ -76,18 +75,14 @@ std::optional<std::vector<SetPoint>> parseScenarioSet(std::string_view text, std
                 why += kind == FieldLookup::Choice || field ? "' is not a numeric field" : "'";
                 return fail(factor, why);
             }
+            if (!named.add(field->path))
+                return fail(group, "names " + field->path + " twice; which value counts?");
             Factor f{.field = *field, .values = {}};
             for (std::string_view v : split(factor.substr(eq + 1), ',')) {
-                double x = 0.0;
-                const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-                if (v.empty() || ec != std::errc{} || end != v.data() + v.size() ||
-                    !std::isfinite(x)) {
-                    std::string why(1, '\'');
-                    why += v;
-                    why += "' is not a number";
-                    return fail(factor, why);
-                }
-                f.values.push_back(x);
+                std::string why;
+                const std::optional<double> x = parseFieldValue(*field, v, &why);
+                if (!x) return fail(factor, why);
+                f.values.push_back(*x);
             }
             count *= f.values.size();
             if (count > kMaxPoints) return fail(group, "more than 10000 scenarios");

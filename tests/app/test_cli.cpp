@@ -9,7 +9,12 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <dirent.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 
 #include "RunProgram.h"
 #include "ScenarioCompare.h"
@@ -382,6 +387,84 @@ class TestCli : public QObject {
             QCOMPARE(e.err.count('\n'), 1);
             QVERIFY2(e.err.startsWith("slidingarm: "), qPrintable(e.err));
         }
+    }
+
+    void nonUtf8NamesAreRefusedNotRewritten() {
+        // Qt reads argv as UTF-8 and turns a stray byte into U+FFFD: "r\xfe" and "r\xff"
+        // would both name "r\uFFFD", and an existing "bad\xff.json" none. The shell passes
+        // the bytes as they are (QProcess can only pass valid text).
+        QTemporaryDir dir;
+        const QByteArray root = QFile::encodeName(dir.path());
+        {
+            QFile f(QFile::decodeName(root + "/good.json"));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{}");
+        }
+        QVERIFY(::rename(root + "/good.json", root + "/bad\xff.json") == 0);
+        const auto viaShell = [&](const QString& script) {
+            QProcess p;
+            p.setWorkingDirectory(dir.path());
+            p.start("sh", {"-c", script, SLIDINGARM_EXE});
+            p.waitForFinished(60'000);
+            return Result{p.exitCode(), QString::fromUtf8(p.readAllStandardOutput()),
+                          QString::fromUtf8(p.readAllStandardError())};
+        };
+        const Result file =
+            viaShell(R"sh(exec "$0" run "$(printf 'bad\377.json')" --duration 0.01)sh");
+        QCOMPARE(file.code, 2);
+        QVERIFY2(file.err.contains(R"(argument 2 = "bad\xff.json": is not UTF-8)"),
+                 qPrintable(file.err));
+        QCOMPARE(file.err.count('\n'), 1);
+        for (const char* out : {R"(r\376)", R"(r\377)"}) {
+            const Result r = viaShell(
+                QString(R"sh(exec "$0" run :paper-sine --duration 0.01 --out "$(printf '%1')")sh")
+                    .arg(out));
+            QCOMPARE(r.code, 2);
+            QVERIFY2(r.err.contains("is not UTF-8"), qPrintable(r.err));
+        }
+        const Result gui = viaShell(R"sh(exec "$0" gui --screenshot "$(printf 'x\377.png')")sh");
+        QCOMPARE(gui.code, 2);
+        QVERIFY2(gui.err.contains("is not UTF-8"), qPrintable(gui.err));
+        // Nothing was written under any name: the folder holds the scenario alone (read
+        // with POSIX calls: Qt cannot name such a file either).
+        QStringList names;
+        if (DIR* d = ::opendir(root.constData())) {
+            while (const dirent* e = ::readdir(d))
+                if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0)
+                    names << QString::fromLatin1(e->d_name);
+            ::closedir(d);
+        }
+        QCOMPARE(names, QStringList{QString::fromLatin1("bad\xff.json")});
+        QCOMPARE(::unlink(root + "/bad\xff.json"), 0);
+    }
+    void presetNamesInMessagesAreQuoted() {
+        const Result r = slidingarm({"run", ":paper\nsine"});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.startsWith(R"(slidingarm: ":paper\nsine": no such preset)"),
+                 qPrintable(r.err));
+        QCOMPARE(r.err.count('\n'), 1);
+    }
+    void aLawOffTheNftsmcSurfaceHasNoFiniteTimeBound() {
+        // Eqs. (21)-(23) bound the nftsmc surface's reaching time; ctc does not use it.
+        QTemporaryDir dir;
+        const Result ctc = slidingarm({"run", ":paper-sine", "--controller", "ctc", "--duration",
+                                       "0.05", "--out", dir.filePath("ctc")});
+        QCOMPARE(ctc.code, 0);
+        QVERIFY2(ctc.out.contains("none for ctc, which does not use the nftsmc surface"),
+                 qPrintable(ctc.out));
+        QVERIFY2(!ctc.out.contains("bound of the nftsmc surface, joint"), qPrintable(ctc.out));
+        const QJsonObject b =
+            readJson(dir.filePath("ctc/metrics.json"))["finiteTimeBound"].toObject();
+        const QJsonObject j1 = b["joints"].toArray()[0].toObject();
+        QCOMPARE(j1["finite"].toBool(), false);
+        QVERIFY(j1["tc"].isNull());
+        QVERIFY2(j1["note"].toString().contains("ctc does not use the nftsmc surface"),
+                 qPrintable(j1["note"].toString()));
+        const Result nftsmc = slidingarm({"run", ":paper-sine", "--controller", "nftsmc",
+                                          "--duration", "0.05", "--out", dir.filePath("n")});
+        QCOMPARE(nftsmc.code, 0);
+        QVERIFY2(nftsmc.out.contains("finite-time bound of the nftsmc surface, joint 1"),
+                 qPrintable(nftsmc.out));
     }
 
     void divergenceExitsWith3AndKeepsTheRecord() {

@@ -333,6 +333,34 @@ class TestSweep : public QObject {
         QTest::newRow("spread too wide")
             << QStringList{"--monte-carlo", "5", "--spread", "uncertainty.percent=±70"}
             << "reaches -60, outside the field's range";
+        // A field named twice: which value counts would be a guess.
+        QTest::newRow("varied twice")
+            << QStringList{"--vary", "uncertainty.percent=-20:20:3", "--vary",
+                           "uncertainty.percent=0:10:2"}
+            << "--vary = uncertainty.percent=0:10:2: uncertainty.percent is varied twice";
+        QTest::newRow("spread twice") << QStringList{"--monte-carlo", "5",        "--spread",
+                                                     "arm.m1=±0.1",   "--spread", "arm.m1=±0.2"}
+                                      << "--spread = arm.m1=±0.2: arm.m1 is spread twice";
+        // A whole-number field takes no fraction on any path, as in a file.
+        QTest::newRow("grid of fractions of a whole number")
+            << QStringList{"--vary", "plant.substeps=1:2:3"}
+            << "plant.substeps is a whole number: 3 values from 1 to 2 would hold fractions";
+        QTest::newRow("grid of a whole number, uneven steps")
+            << QStringList{"--vary", "plant.substeps=1:4:3"}
+            << "plant.substeps = 2.5: must be a whole number";
+        QTest::newRow("spread of a whole number")
+            << QStringList{"--monte-carlo", "5", "--spread", "plant.substeps=±1"}
+            << "plant.substeps is a whole number and a uniform draw gives fractions";
+        // The spread needs its ±: "+10" is not ±10.
+        QTest::newRow("spread with a plus sign")
+            << QStringList{"--monte-carlo", "5", "--spread", "uncertainty.percent=+10"}
+            << "--spread = uncertainty.percent=+10: must be FIELD=±X (or FIELD=+-X)";
+        QTest::newRow("spread without a sign")
+            << QStringList{"--monte-carlo", "5", "--spread", "uncertainty.percent=10"}
+            << "must be FIELD=±X";
+        QTest::newRow("spread with a signed width")
+            << QStringList{"--monte-carlo", "5", "--spread", "uncertainty.percent=±+10"}
+            << "X must be a number >= 0";
         QTest::newRow("bad shard") << QStringList{"--vary", "arm.m1=1:2:2", "--shard", "3/2"}
                                    << "--shard = 3/2: must be K/N";
         QTest::newRow("unknown spec metric")

@@ -151,7 +151,12 @@ class TestTune : public QObject {
         row("train value", budget + QStringList{"--train", "initial.q1=1,y"},
             "'y' is not a number");
         row("validate refused", budget + QStringList{"--validate", "uncertainty.percent=0,-100"},
-            "uncertainty.percent=-100 is refused: uncertainty.percent");
+            "uncertainty.percent = -100: must lie in");
+        // The file's rules for every value: no fraction for a whole number, no field twice.
+        row("train fraction", budget + QStringList{"--train", "plant.substeps=1,1.5"},
+            "plant.substeps = 1.5: must be a whole number");
+        row("train twice", budget + QStringList{"--train", "initial.q1=0;initial.q1=1"},
+            "names initial.q1 twice");
         row("controller", budget + QStringList{"--controllers", "pid"}, "unknown controller pid");
     }
     void badInputExits2NamingIt() {

@@ -9,7 +9,8 @@ function(slidingarm_expected_files out source_dir id)
     share/metainfo/${id}.metainfo.xml
     share/icons/hicolor/scalable/apps/${id}.svg
     share/doc/slidingarm/LICENSE
-    share/doc/slidingarm/README.md)
+    share/doc/slidingarm/README.md
+    share/slidingarm/cluster/sweep-slurm.sh)
   foreach(size 16 24 32 48 64 128 256)
     list(APPEND files share/icons/hicolor/${size}x${size}/apps/${id}.png)
   endforeach()

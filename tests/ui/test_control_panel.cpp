@@ -32,6 +32,7 @@
 
 #include "ControlPanel.h"
 #include "MainWindow.h"
+#include "ParamRow.h"
 #include "control/ControllerRegistry.h"
 #include "sim/Scenario.h"
 
@@ -237,6 +238,23 @@ class TestControlPanel : public QObject {
 
     // 2. The refusal and the reset note sit under the field, and stay until its next
     // accepted edit.
+    void aWholeNumberTakesNoFraction() {
+        // The row's editor rounds to its decimals, so the rule is reached through the row's
+        // signal: a fraction for an int member would be stored cut (1.5 as 1) and pass.
+        ui::ControlPanel panel;
+        ui::ParamRow* substeps = nullptr;
+        for (auto* row : panel.findChildren<ui::ParamRow*>())
+            if (row->findChild<QDoubleSpinBox*>("plant.substeps")) substeps = row;
+        QVERIFY(substeps);
+        const Scenario before = panel.scenario();
+        emit substeps->edited(1.5);
+        QVERIFY2(panel.refusal().contains("plant.substeps = 1.5: must be a whole number"),
+                 qPrintable(panel.refusal()));
+        QCOMPARE(panel.scenario().plant.substeps, before.plant.substeps);
+        emit substeps->edited(3);
+        QVERIFY2(panel.refusal().isEmpty(), qPrintable(panel.refusal()));
+        QCOMPARE(panel.scenario().plant.substeps, 3);
+    }
     void aRefusalShowsUnderItsField() {
         ui::ControlPanel panel;
         layOut(panel);

@@ -89,7 +89,19 @@ class TestGuiOptions : public QObject {
             << "--set = plant.kind=1: plant.kind is a choice, not a number";
         QTest::newRow("set out of range")
             << QStringList{"--set", "nftsmc.beta=2.3"}
-            << "--set = nftsmc.beta=2.3: nftsmc.beta must be a number in (1, 2)";
+            << "--set = nftsmc.beta=2.3: nftsmc.beta = 2.3: must lie in (1, 2)";
+        // The rules of a scenario file's value, word for word (sim/FieldValue.h).
+        const QStringList branch{"--run-for", "1", "--branch-at", "0.5"};
+        QTest::newRow("set a fraction of a whole number")
+            << branch + QStringList{"--set", "plant.substeps=1.5"}
+            << "--set = plant.substeps=1.5: plant.substeps = 1.5: must be a whole number";
+        QTest::newRow("set a switch to a number")
+            << branch + QStringList{"--set", "uncertainty.scaleLengths=0.5"}
+            << "--set = uncertainty.scaleLengths=0.5: uncertainty.scaleLengths is a switch: "
+               "must be true or false";
+        QTest::newRow("set a field twice")
+            << branch + QStringList{"--set", "reaching.k01=10", "--set", "reaching.k01=20"}
+            << "--set = reaching.k01=20: reaching.k01 is set twice";
         // Figures and clips (FigureOptions.cpp).
         QTest::newRow("record avi") << QStringList{"--run-for", "1", "--record", "clip.avi"}
                                     << "--record = clip.avi: must end in .webm, .mp4 or .gif";

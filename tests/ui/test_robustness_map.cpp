@@ -64,10 +64,10 @@ class TestRobustnessMap : public QObject {
     void clickingACellHandsOverItsScenario() {
         RobustnessMap map;
         QString error;
-        QVERIFY(map.startSweep(shortSine(0.1),
-                               {axis("uncertainty.percent", 0, 20, 2),
-                                axis("disturbance.amplitude", 1, 2, 2)},
-                               &error));
+        QVERIFY(map.startSweep(
+            shortSine(0.1),
+            {axis("uncertainty.percent", 0, 20, 2), axis("disturbance.amplitude", 1, 2, 2)},
+            &error));
         QSignalSpy done(&map, &RobustnessMap::sweepFinished);
         QVERIFY(done.wait(60'000));
         map.setSelection(ControllerKind::Sta, 0);
@@ -89,10 +89,10 @@ class TestRobustnessMap : public QObject {
     void cancelStopsTheSweep() {
         RobustnessMap map;
         QString error;
-        QVERIFY(map.startSweep(shortSine(20.0),
-                               {axis("uncertainty.percent", -20, 40, 20),
-                                axis("disturbance.amplitude", 0.5, 2, 20)},
-                               &error));
+        QVERIFY(map.startSweep(
+            shortSine(20.0),
+            {axis("uncertainty.percent", -20, 40, 20), axis("disturbance.amplitude", 0.5, 2, 20)},
+            &error));
         QVERIFY(map.sweeping());
         map.cancelSweep();  // joins: returns once every thread has left its chunk
         QVERIFY(!map.sweeping());
@@ -101,15 +101,21 @@ class TestRobustnessMap : public QObject {
     void refusesBadAxesByName() {
         RobustnessMap map;
         QString error;
-        QVERIFY(!map.startSweep(shortSine(1.0),
-                                {axis("uncertainty.percent", -80, 40, 3),
-                                 axis("disturbance.amplitude", 0.5, 2, 2)},
-                                &error));
-        QVERIFY2(error.startsWith("uncertainty.percent: FROM and TO must lie in"), qPrintable(error));
-        QVERIFY(!map.startSweep(shortSine(20.0),
-                                {axis("uncertainty.percent", -20, 40, 100),
-                                 axis("disturbance.amplitude", 0.5, 2, 100)},
-                                &error));
+        QVERIFY(!map.startSweep(
+            shortSine(1.0),
+            {axis("uncertainty.percent", -80, 40, 3), axis("disturbance.amplitude", 0.5, 2, 2)},
+            &error));
+        // The words of `sweep --vary`, from the same rule (SweepAxis::refusal).
+        QVERIFY2(error.startsWith("uncertainty.percent = -80 lies outside the field's range"),
+                 qPrintable(error));
+        QVERIFY(!map.startSweep(
+            shortSine(1.0),
+            {axis("plant.substeps", 1, 2, 3), axis("disturbance.amplitude", 0.5, 2, 2)}, &error));
+        QVERIFY2(error.contains("plant.substeps is a whole number"), qPrintable(error));
+        QVERIFY(!map.startSweep(
+            shortSine(20.0),
+            {axis("uncertainty.percent", -20, 40, 100), axis("disturbance.amplitude", 0.5, 2, 100)},
+            &error));
         QVERIFY2(error.contains("80000 runs"), qPrintable(error));
         QVERIFY(!map.sweeping());
     }

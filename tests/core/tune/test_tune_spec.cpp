@@ -86,13 +86,13 @@ class TestTuneSpec : public QObject {
             QCOMPARE(s.uncertainty.percent, u[i]);
             QCOMPARE(s.disturbance.amplitude, a[i]);
         }
-        const auto product = sa::parseScenarioSet("initial.q1=1,2;initial.q2=3,4,5", &error);
+        const auto product = sa::parseScenarioSet("initial.q1=1,2;initial.q2=0.3,0.4,0.5", &error);
         QVERIFY(product.has_value());
         QCOMPARE(product->size(), std::size_t{6});
         QCOMPARE((*product)[1].applied(base).initial.q1, 1.0);  // the last factor fastest
-        QCOMPARE((*product)[1].applied(base).initial.q2, 4.0);
+        QCOMPARE((*product)[1].applied(base).initial.q2, 0.4);
         QCOMPARE((*product)[3].applied(base).initial.q1, 2.0);
-        QCOMPARE((*product)[1].label(), std::string("initial.q1=1 initial.q2=4"));
+        QCOMPARE((*product)[1].label(), std::string("initial.q1=1 initial.q2=0.4"));
         const auto validation = sa::parseScenarioSet(sa::kDefaultValidationSet, &error);
         QVERIFY2(validation.has_value(), error.c_str());
         QCOMPARE(validation->size(), std::size_t{6});
@@ -111,6 +111,15 @@ class TestTuneSpec : public QObject {
                                    << "'x' is not a number";
         QTest::newRow("empty value") << "initial.q1=1,,2"
                                      << "'' is not a number";
+        QTest::newRow("fraction of a whole number")
+            << "plant.substeps=2,2.5"
+            << "plant.substeps = 2.5: must be a whole number";
+        QTest::newRow("outside the range") << "uncertainty.percent=0,-100"
+                                           << "uncertainty.percent = -100: must lie in";
+        QTest::newRow("not finite") << "initial.q1=inf"
+                                    << "initial.q1 = inf: must be a finite number";
+        QTest::newRow("a field twice in a group") << "initial.q1=0;initial.q2=1;initial.q1=1"
+                                                  << "names initial.q1 twice";
         QTest::newRow("no equals") << "initial.q1"
                                    << "must read FIELD=V";
         QTest::newRow("empty group") << "initial.q1=1+"
