@@ -15,4 +15,8 @@ bool writeFileAtomically(const QString& path, const QByteArray& bytes, QString* 
 /// Creates dir and its parents; returns false and sets *error on failure.
 bool makeDirectory(const QString& dir, QString* error);
 
+/// Whether files can be made in the existing directory dir, found by making and
+/// removing a hidden one; false and *error ("dir: reason") when not.
+bool checkWritable(const QString& dir, QString* error);
+
 }  // namespace sa::io

@@ -38,7 +38,7 @@ QString temporaryTemplate(const QString& path) {
 
 StagedFiles::~StagedFiles() {
     for (const Entry& e : entries_)
-        if (!e.replaced) ::unlink(native(e.temporary).constData());
+        if (!e.replaced && !e.removal) ::unlink(native(e.temporary).constData());
 }
 
 bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* error) {
@@ -79,11 +79,17 @@ void StagedFiles::adopt(const QString& temporary, const QString& path) {
     entries_.push_back({temporary, QFileInfo(path).absoluteFilePath(), {}, false});
 }
 
+void StagedFiles::remove(const QString& path) {
+    entries_.push_back({{}, QFileInfo(path).absoluteFilePath(), {}, false, true});
+}
+
 bool StagedFiles::commit(QString* error) {
     for (Entry& e : entries_) {
         const QByteArray to = native(e.path);
         struct stat st {};
-        if (::lstat(to.constData(), &st) == 0 && S_ISREG(st.st_mode)) {
+        const bool exists = ::lstat(to.constData(), &st) == 0 && S_ISREG(st.st_mode);
+        if (e.removal && !exists) continue;  // nothing to remove, nothing to put back
+        if (exists) {
             // Keep the old file under a second name until every new one is in place.
             QByteArray backup = native(temporaryTemplate(e.path) + QStringLiteral(".old"));
             const int fd = ::mkstemps(backup.data(), 4);
@@ -94,6 +100,18 @@ bool StagedFiles::commit(QString* error) {
                 return fail(e.path, err, error);
             }
             e.backup = QFile::decodeName(backup);
+        }
+        if (e.removal) {
+            // The backup holds the file until the commit is whole.
+            if (::unlink(to.constData()) != 0) {
+                const int err = errno;
+                ::unlink(native(e.backup).constData());
+                e.backup.clear();
+                rollBack();
+                return fail(e.path, err, error);
+            }
+            e.replaced = true;
+            continue;
         }
         if (std::rename(native(e.temporary).constData(), to.constData()) != 0) {
             const int err = errno;
@@ -113,7 +131,7 @@ bool StagedFiles::commit(QString* error) {
 void StagedFiles::rollBack() {
     for (Entry& e : entries_) {
         if (!e.replaced) continue;
-        if (e.backup.isEmpty())
+        if (e.backup.isEmpty() && !e.removal)
             ::unlink(native(e.path).constData());  // there was no file before
         else
             std::rename(native(e.backup).constData(), native(e.path).constData());

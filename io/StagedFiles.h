@@ -4,7 +4,8 @@
 /// comparison's .csv and .md): each is written whole to a hidden temporary file
 /// beside its target, and only when all are written do they take their names. If a
 /// name cannot be taken, the files already renamed get their old contents back, so
-/// a reader finds the old result or the new one, never a mix.
+/// a reader finds the old result or the new one, never a mix. A file of the old
+/// result that the new one lacks can be removed in the same commit.
 
 #include <QByteArray>
 #include <QString>
@@ -26,6 +27,9 @@ class StagedFiles {
     /// Takes over a temporary file already written and synced (the CSV writer's):
     /// it becomes `path` at commit() or is removed.
     void adopt(const QString& temporary, const QString& path);
+    /// At commit(), in the order staged, removes the file at path (if there is one) as
+    /// part of the result; a failed commit puts it back.
+    void remove(const QString& path);
     /// Renames every staged file into place, in the order staged; false and *error
     /// when one rename fails, after the earlier ones were undone.
     bool commit(QString* error);
@@ -33,7 +37,8 @@ class StagedFiles {
   private:
     struct Entry {
         QString temporary, path, backup;
-        bool replaced = false;  ///< renamed into place
+        bool replaced = false;  ///< renamed into place (or removed, for a removal)
+        bool removal = false;   ///< no temporary file: path goes
     };
     void rollBack();
     std::vector<Entry> entries_;

@@ -17,6 +17,7 @@
 #include "TinyDisk.h"
 #include "io/AtomicFile.h"
 #include "io/ScenarioIo.h"
+#include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
 
 namespace {
@@ -185,6 +186,43 @@ class TestWriteFaults : public QObject {
         QCOMPARE(entries(dir.path()), QStringList({"trajectory.csv", "trajectory.partial.csv"}));
         QCOMPARE(readAll(dir.filePath("trajectory.partial.csv")).count('\n'), 2);
         QCOMPARE(readAll(path), QByteArray("earlier\n"));
+    }
+
+    // A file of the old result that the new one lacks goes with the commit, and comes
+    // back when the commit fails.
+    void aStagedRemovalGoesWithTheCommit() {
+        QTemporaryDir dir;
+        const auto write = [&](const char* name, const QByteArray& bytes) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(bytes);
+        };
+        write("kept", "old kept\n");
+        write("stale", "old stale\n");
+        QString error;
+        {
+            sa::io::StagedFiles files;
+            files.remove(dir.filePath("stale"));
+            files.remove(dir.filePath("never there"));
+            QVERIFY(files.stage(dir.filePath("kept"), "new kept\n", &error));
+            QVERIFY2(files.commit(&error), qPrintable(error));
+        }
+        QCOMPARE(entries(dir.path()), QStringList({"kept"}));
+        QCOMPARE(readAll(dir.filePath("kept")), QByteArray("new kept\n"));
+
+        write("stale", "old stale\n");
+        QVERIFY(QDir().mkpath(dir.filePath("blocked/inside")));  // a folder takes its name
+        {
+            sa::io::StagedFiles files;
+            QVERIFY(files.stage(dir.filePath("kept"), "newer kept\n", &error));
+            files.remove(dir.filePath("stale"));
+            QVERIFY(files.stage(dir.filePath("blocked"), "file\n", &error));
+            QVERIFY(!files.commit(&error));
+        }
+        QVERIFY2(error.startsWith(dir.filePath("blocked") + ": "), qPrintable(error));
+        QCOMPARE(entries(dir.path()), QStringList({"blocked", "kept", "stale"}));
+        QCOMPARE(readAll(dir.filePath("kept")), QByteArray("new kept\n"));
+        QCOMPARE(readAll(dir.filePath("stale")), QByteArray("old stale\n"));
     }
 };
 
