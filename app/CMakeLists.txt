@@ -14,6 +14,7 @@ add_library(slidingarm_cli STATIC
   cli/SweepReport.cpp
   cli/TuneCommand.cpp
   cli/TuneFiles.cpp
+  cli/TuneOutput.cpp
   cli/TuneReport.cpp
   # `slidingarm bench` (app/bench/, docs/performance.md)
   cli/BenchCommand.cpp

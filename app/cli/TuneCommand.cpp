@@ -2,10 +2,10 @@
 // optimizer, under the same budget, over the same training scenarios, then compared
 // on scenarios the tuner never saw (docs/cli.md).
 #include <QCommandLineParser>
-#include <QDir>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -16,7 +16,7 @@
 #include "cli/Commands.h"
 #include "cli/ExitCodes.h"
 #include "cli/TuneFiles.h"
-#include "io/StagedFiles.h"
+#include "cli/TuneOutput.h"
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 
@@ -57,15 +57,28 @@ bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& bud
     return true;
 }
 
-// The scenarios of a set made from base; false after printing which one is refused.
+// The scenarios of a set made from base; false after printing which one is refused. A
+// gain the tuning searches for one of the laws is refused in a set: every point of the
+// search, and the hand-tuned and tuned figures, set it, so the set's values would go
+// unused.
 bool readSet(const QCommandLineParser& p, const QString& option, std::string_view fallback,
-             const Scenario& base, std::string& text, std::vector<SetPoint>& points,
-             std::vector<Scenario>& scenarios) {
+             const Scenario& base, const std::vector<ControllerKind>& kinds, std::string& text,
+             std::vector<SetPoint>& points, std::vector<Scenario>& scenarios) {
     text = p.isSet(option) ? p.value(option).toStdString() : std::string(fallback);
     std::string error;
     auto set = parseScenarioSet(text, &error);
     if (!set) return refuse(option, QString::fromStdString(text), QString::fromStdString(error));
     points = std::move(*set);
+    for (const SetPoint& point : points)
+        for (const auto& [field, value] : point.changes)
+            for (const ControllerKind k : kinds)
+                for (const TunedGain& g : searchBox(k))
+                    if (g.field.path == field.path)
+                        return refuse(option, QString::fromStdString(text),
+                                      QStringLiteral("%1 is a gain the tuning searches for %2; a "
+                                                     "set cannot change it")
+                                          .arg(QString::fromStdString(field.path),
+                                               QString::fromUtf8(toString(k).data())));
     for (const SetPoint& point : points) {
         scenarios.push_back(point.applied(base));
         try {
@@ -105,6 +118,19 @@ class Progress {
     std::chrono::steady_clock::time_point shown_{};
 };
 
+// "1 s each" or "0.5 to 2 s": how long the runs of a set are.
+std::string durations(const std::vector<Scenario>& set) {
+    const auto [lo, hi] = std::minmax_element(
+        set.begin(), set.end(),
+        [](const Scenario& a, const Scenario& b) { return a.loop.duration < b.loop.duration; });
+    char buf[64];
+    if (lo->loop.duration == hi->loop.duration)
+        std::snprintf(buf, sizeof buf, "%g s each", lo->loop.duration);
+    else
+        std::snprintf(buf, sizeof buf, "%g to %g s", lo->loop.duration, hi->loop.duration);
+    return buf;
+}
+
 Scenario withGains(const Scenario& base, const TuneResult& r, const std::vector<double>& gains) {
     Scenario s = base;
     s.control.controller.kind = r.controller;
@@ -112,19 +138,45 @@ Scenario withGains(const Scenario& base, const TuneResult& r, const std::vector<
     return s;
 }
 
-// The figures of law k with the gains of `gains` over a set; none when a signal cut the
-// runs short.
+// The figures of law k over a set, with the gains searched set as in `gains` (the other
+// fields as each scenario of the set has them, as in the search); none when a signal cut
+// the runs short.
 std::optional<SetFigures> figuresOf(const std::vector<Scenario>& set, const Scenario& gains,
                                     ControllerKind k, const TuneSettings& st) {
+    const std::vector<TunedGain> box = searchBox(k);
+    std::vector<double> values;
+    for (const TunedGain& g : box) values.push_back(g.field.get(gains));
     std::vector<Scenario> runs = set;
     for (Scenario& s : runs) {
-        s.control = gains.control;
         s.control.controller.kind = k;
+        applyGains(s, box, values);
     }
     const std::vector<RunResult> results = runAll(runs, st.jobs);
     for (const RunResult& r : results)
         if (r.interruptedBy != 0) return std::nullopt;
     return summarize(results, st.objective, st.aggregate);
+}
+
+// Where a signal stopped the tune: "during ctc (12 evaluations); not started: smc, sta".
+QString interruption(const std::vector<TunedLaw>& laws, const std::vector<ControllerKind>& kinds) {
+    QString out;
+    if (laws.empty()) {
+        out = QStringLiteral("before the first law");
+    } else {
+        const TunedLaw& last = laws.back();
+        const QString name = QString::fromUtf8(toString(last.result.controller).data());
+        const bool cut = last.result.interruptedBy != 0 || !last.handTraining ||
+                         !last.handValidation || (last.result.best && !last.tunedValidation);
+        out = cut ? QStringLiteral("during %1 (%2 evaluations)")
+                        .arg(name)
+                        .arg(last.result.evaluations.size())
+                  : QStringLiteral("after %1").arg(name);
+    }
+    QStringList rest;
+    for (std::size_t i = laws.size(); i < kinds.size(); ++i)
+        rest << QString::fromUtf8(toString(kinds[i]).data());
+    if (!rest.isEmpty()) out += QStringLiteral("; not started: ") + rest.join(QStringLiteral(", "));
+    return out;
 }
 
 }  // namespace
@@ -135,10 +187,10 @@ int tuneCommand(const QStringList& args) {
         "Tunes every listed controller's gains with the same optimizer (NLopt GN_ISRES, then "
         "LN_COBYLA), the same number of evaluations, the same seed, budget and scenarios, "
         "and writes DIR/tuned/NAME.json, DIR/tuning.csv, DIR/convergence.csv and .svg, "
-        "DIR/fair-table.md and .csv.\n"
+        "DIR/fair-table.md and .csv, DIR/tune.json.\n"
         "Exit codes: 0 every law met the budget, 1 output not written, 2 bad input, 4 some "
         "law met the budget at no evaluated point (its closest point is written), 130/143 "
-        "interrupted (the best points so far are written)."));
+        "interrupted by SIGINT/SIGTERM (nothing written unless --keep-partial)."));
     p.addPositionalArgument(QStringLiteral("SCENARIO"),
                             QStringLiteral("Scenario file, or :preset (e.g. :paper-table1)."));
     p.addOption({QStringLiteral("out"),
@@ -170,6 +222,11 @@ int tuneCommand(const QStringList& args) {
     p.addOption({kAggregate, QStringLiteral("mean (default) or max over the training scenarios."),
                  QStringLiteral("A")});
     p.addOption({QStringLiteral("quiet"), QStringLiteral("No progress line on the terminal.")});
+    p.addOption({QStringLiteral("keep-partial"),
+                 QStringLiteral("When interrupted (SIGINT, SIGTERM), writes the best points so "
+                                "far under names marked partial (DIR/fair-table.partial.md, "
+                                "tune.partial.json, tuned.partial/NAME.json, ...); by default "
+                                "nothing.")});
     addScenarioOptions(p, false);
     if (const auto code = parseOrExit(p, args, "tune")) return *code;
     if (p.positionalArguments().size() != 1) {
@@ -178,7 +235,7 @@ int tuneCommand(const QStringList& args) {
     }
     TuneRun run;
     run.spec = p.positionalArguments().front();
-    std::vector<ControllerKind> kinds;
+    std::vector<ControllerKind>& kinds = run.controllers;
     if (!readControllers(p, kinds) || !readSettings(p, run.settings, run.budgetText))
         return kExitBadInput;
     try {
@@ -188,19 +245,29 @@ int tuneCommand(const QStringList& args) {
         return kExitBadInput;
     }
     std::vector<Scenario> training, validation;
-    if (!readSet(p, kTrain, kDefaultTrainingSet, run.base, run.trainText, run.training, training) ||
-        !readSet(p, kValidate, kDefaultValidationSet, run.base, run.validateText, run.validation,
-                 validation))
+    if (!readSet(p, kTrain, kDefaultTrainingSet, run.base, kinds, run.trainText, run.training,
+                 training) ||
+        !readSet(p, kValidate, kDefaultValidationSet, run.base, kinds, run.validateText,
+                 run.validation, validation))
         return kExitBadInput;
     const TuneSettings& st = run.settings;
+    const bool keepPartial = p.isSet(QStringLiteral("keep-partial"));
+    // Whatever can stop the writing is looked at before the search, which may take hours.
     const QString dir = outputDirectory(p, run.spec);
+    TuneOutput output(dir, kinds, keepPartial);
+    QString error;
+    if (!output.prepare(&error)) {
+        printError(error);
+        return kExitFailure;
+    }
 
     installInterruptHandlers();
     std::printf(
         "slidingarm tune %s: %zu controllers x %zu evaluations x %zu training scenarios "
-        "(%g s each), %zu validation scenarios, %zu threads\n",
-        qPrintable(run.spec), kinds.size(), st.evaluations, training.size(), run.base.loop.duration,
-        validation.size(), threadCount(st.jobs, training.size()));
+        "(%s), %zu validation scenarios (%s), %zu threads\n",
+        qPrintable(run.spec), kinds.size(), st.evaluations, training.size(),
+        durations(training).c_str(), validation.size(), durations(validation).c_str(),
+        threadCount(st.jobs, training.size()));
     std::fflush(stdout);
     Progress progress(::isatty(STDERR_FILENO) && !p.isSet(QStringLiteral("quiet")), st.evaluations);
     const auto start = std::chrono::steady_clock::now();
@@ -222,10 +289,11 @@ int tuneCommand(const QStringList& args) {
             law.result.best ? withGains(run.base, law.result, law.result.best->gains) : hand;
         if (law.result.best) law.tunedValidation = figuresOf(validation, law.tuned, k, st);
         const TuneResult& r = law.result;
-        std::printf("  %-10s %zu evaluations, ", std::string(toString(k)).c_str(),
-                    r.evaluations.size());
+        std::printf("  %-10s %zu evaluations%s, ", std::string(toString(k)).c_str(),
+                    r.evaluations.size(), r.interruptedBy != 0 ? " (interrupted)" : "");
         if (!r.best)
-            std::printf("no point ran to its end\n");
+            std::printf("%s\n",
+                        r.evaluations.empty() ? "no point evaluated" : "no point ran to its end");
         else
             std::printf("best %s %.6g at evaluation %zu%s: %s\n",
                         std::string(toString(st.objective)).c_str(), r.best->objective,
@@ -238,36 +306,40 @@ int tuneCommand(const QStringList& args) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    QString error;
-    io::StagedFiles files;  // every output replaces the old result together
-    const QDir out(dir);
-    bool ok = true;
-    for (const TunedLaw& l : laws)
-        if (l.result.best) {
-            const std::string name(toString(l.result.controller));
-            const QString description =
-                QStringLiteral("%1 tuned by slidingarm tune %2: %3, budget %4")
-                    .arg(QString::fromStdString(name), run.spec,
-                         QString::fromUtf8(toString(st.objective).data()),
-                         QString::fromStdString(run.budgetText));
-            ok = ok && files.stage(out.filePath("tuned/" + QString::fromStdString(name) + ".json"),
-                                   io::scenarioToJson(l.tuned, description), &error);
-        }
-    ok = ok && files.stage(out.filePath("tuning.csv"), tuningCsv(laws, run), &error) &&
-         files.stage(out.filePath("convergence.csv"), convergenceCsv(laws, run), &error) &&
-         files.stage(out.filePath("convergence.svg"), convergenceSvg(laws, run), &error) &&
-         files.stage(out.filePath("fair-table.csv"), fairTableCsv(laws, run), &error) &&
-         files.stage(out.filePath("fair-table.md"), fairTableMarkdown(laws, run), &error) &&
-         files.commit(&error);
-    if (!ok) {
+    std::size_t evaluated = 0;
+    for (const TunedLaw& l : laws) evaluated += l.result.evaluations.size();
+    if (run.interruptedBy != 0 && (!keepPartial || evaluated == 0)) {
+        output.abandon();
+        printError(QStringLiteral("%1: interrupted by %2 %3; nothing written%4")
+                       .arg(run.spec, QString::fromUtf8(signalName(run.interruptedBy)),
+                            evaluated == 0 ? QStringLiteral("before the first evaluation")
+                                           : interruption(laws, kinds),
+                            evaluated == 0 ? QString()
+                                           : QStringLiteral(" (--keep-partial keeps the best "
+                                                            "points so far)")));
+        return interruptedExitCode(run.interruptedBy);
+    }
+    QStringList written;
+    if (!output.write(laws, run, wall, &written, &error)) {
         printError(error);
         return kExitFailure;
     }
-    std::printf("%zu controllers tuned in %.1f s; wrote %s (fair-table.md, tuning.csv, tuned/)\n",
-                laws.size(), wall, qPrintable(dir));
+    // What the line names was written: the two main tables and each tuned file.
+    QStringList shown = written.filter(QStringLiteral("fair-table")).filter(QStringLiteral(".md"));
+    shown << written.filter(QStringLiteral("tuning")) << written.filter(QStringLiteral("/"));
+    std::size_t finished = 0;
+    for (const TunedLaw& l : laws) finished += l.result.interruptedBy == 0 ? 1 : 0;
+    if (run.interruptedBy != 0)
+        std::printf("%zu of %zu controllers tuned in %.1f s, then interrupted; ", finished,
+                    kinds.size(), wall);
+    else
+        std::printf("%zu controllers tuned in %.1f s; ", finished, wall);
+    std::printf("wrote %s (%s)\n", qPrintable(dir), qPrintable(shown.join(QStringLiteral(", "))));
     if (run.interruptedBy != 0) {
-        printError(QStringLiteral("%1: interrupted by %2; wrote the best points so far")
-                       .arg(run.spec, QString::fromUtf8(signalName(run.interruptedBy))));
+        printError(QStringLiteral("%1: interrupted by %2 %3; wrote the best points so far as a "
+                                  "partial result (%4)")
+                       .arg(run.spec, QString::fromUtf8(signalName(run.interruptedBy)),
+                            interruption(laws, kinds), written.back()));
         return interruptedExitCode(run.interruptedBy);
     }
     bool unmet = false;

@@ -27,11 +27,12 @@ struct TunedLaw {
 /// What every law was tuned for, for the tables' headers.
 struct TuneRun {
     QString spec;
+    std::vector<ControllerKind> controllers;  ///< every law listed, tuned or not
     Scenario base;
     TuneSettings settings;
     std::string budgetText, trainText, validateText;
     std::vector<SetPoint> training, validation;
-    int interruptedBy = 0;
+    int interruptedBy = 0;  ///< the signal that cut the tune short: a partial result
 };
 
 [[nodiscard]] QByteArray tuningCsv(const std::vector<TunedLaw>& laws, const TuneRun& run);

@@ -6,6 +6,7 @@
 
 #include "cli/TuneFiles.h"
 #include "params/Number.h"
+#include "run/Interrupt.h"
 
 namespace sa::cli {
 
@@ -40,6 +41,21 @@ std::string setList(const std::vector<SetPoint>& set) {
     return out;
 }
 
+// "1 s at 1000 Hz", or "0.5 to 2 s at 1000 Hz" when the set's runs differ.
+std::string lengthOf(const std::vector<SetPoint>& set, const Scenario& base) {
+    const auto range = [&](auto get, const char* unit) {
+        double lo = INFINITY, hi = -INFINITY;
+        for (const SetPoint& p : set) {
+            const double v = get(p.applied(base));
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        return (lo == hi ? number(lo) : number(lo) + " to " + number(hi)) + unit;
+    };
+    return range([](const Scenario& s) { return s.loop.duration; }, " s") + " at " +
+           range([](const Scenario& s) { return s.loop.rate; }, " Hz");
+}
+
 constexpr const char* kHeader =
     "| controller, gains | objective | RMS e₁ | RMS e₂ | max \\|e\\| late | chattering (N·m/s) "
     "| max \\|τ\\| (N·m) | ∫τ² (N²m²s) | budget met |\n"
@@ -50,20 +66,31 @@ constexpr const char* kHeader =
 QByteArray fairTableMarkdown(const std::vector<TunedLaw>& laws, const TuneRun& run) {
     const TuneSettings& st = run.settings;
     std::string out = "# A fair Table I: every controller tuned the same way\n\n";
+    const std::string base = lengthOf({SetPoint{}}, run.base),
+                      training = lengthOf(run.training, run.base),
+                      validation = lengthOf(run.validation, run.base);
     out += "`slidingarm tune " + run.spec.toStdString() + "`: plant " +
-           std::string(toString(run.base.plant.kind)) + ", " + number(run.base.loop.duration) +
-           " s at " + number(run.base.loop.rate) + " Hz. Objective **" +
-           std::string(toString(st.objective)) + "** (per scenario the mean of both joints), the " +
-           std::string(toString(st.aggregate)) +
+           std::string(toString(run.base.plant.kind)) + ", " +
+           (training == base && validation == base
+                ? base
+                : "training " + training + ", validation " + validation) +
+           ". Objective **" + std::string(toString(st.objective)) +
+           "** (per scenario the mean of both joints), the " + std::string(toString(st.aggregate)) +
            " over the training scenarios, under the budget **" + run.budgetText +
            "** on every joint of every training scenario. Every law: NLopt GN_ISRES then "
            "LN_COBYLA, at most " +
            std::to_string(st.evaluations) + " evaluations, seed " + std::to_string(st.seed) +
            ".\n\n";
-    if (run.interruptedBy != 0)
-        out +=
-            "**Interrupted**: the search stopped early; each law shows the best point it had "
-            "evaluated, and the validation of a law cut short was not run.\n\n";
+    if (run.interruptedBy != 0) {
+        out += "**Interrupted** by " + std::string(signalName(run.interruptedBy)) +
+               ", a partial result: the search stopped early; each law shows the best point it "
+               "had evaluated, and the validation of a law cut short was not run.";
+        std::string rest;
+        for (std::size_t i = laws.size(); i < run.controllers.size(); ++i)
+            rest += (rest.empty() ? "" : ", ") + std::string(toString(run.controllers[i]));
+        if (!rest.empty()) out += " Not started: " + rest + ".";
+        out += "\n\n";
+    }
     out += "Training (" + std::to_string(run.training.size()) + " scenarios, `" + run.trainText +
            "`): " + setList(run.training) + ".\n\n";
     out += "Validation (" + std::to_string(run.validation.size()) + " scenarios, `" +
