@@ -1,7 +1,6 @@
 #include "ChartPanel.h"
 
 #include <QGridLayout>
-#include <QPainter>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -283,16 +282,6 @@ qsizetype ChartPanel::totalPoints() const {
     for (const auto& p : plots_)
         for (int i = 0; i < p->seriesCount(); ++i) n += p->pointCount(i);
     return n;
-}
-
-void ChartPanel::renderAll(QPainter& p, const QRect& target) {
-    const QSize own = size();
-    p.save();
-    p.translate(target.topLeft());
-    p.scale(double(target.width()) / std::max(1, own.width()),
-            double(target.height()) / std::max(1, own.height()));
-    render(&p, QPoint(), QRegion(), QWidget::DrawChildren);
-    p.restore();
 }
 
 }  // namespace sa::ui

@@ -18,8 +18,6 @@
 #include "control/ControlParams.h"
 #include "sim/Sample.h"
 
-class QPainter;
-
 namespace sa::ui {
 
 class RunHistory;
@@ -102,9 +100,6 @@ class ChartPanel : public QWidget {
     [[nodiscard]] static const char* stem(Chart c);
     /// Total points currently shown, over every series of every chart.
     [[nodiscard]] qsizetype totalPoints() const;
-
-    /// Draws the whole grid (exports of the window's charts).
-    void renderAll(QPainter& p, const QRect& target);
 
   signals:
     /// The charts in the grid changed (setWanted, setFitRows, a resize or the law's state).

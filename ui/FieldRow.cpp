@@ -44,8 +44,4 @@ void FieldRow::setPendingReset(bool pending) {
     resetNote_->setVisible(pending);
 }
 
-bool FieldRow::pendingReset() const {
-    return !resetNote_->isHidden();
-}
-
 }  // namespace sa::ui

@@ -28,7 +28,6 @@ class FieldRow : public QWidget {
     [[nodiscard]] QString refusal() const;
     /// Shows or hides "applies at the next reset" under the field.
     void setPendingReset(bool pending);
-    [[nodiscard]] bool pendingReset() const;
 
   protected:
     [[nodiscard]] QHBoxLayout* line() const { return line_; }

@@ -173,7 +173,6 @@ void MainWindow::setRunning(bool on) {
     if (on) clearCursor();
     worker().setRunning(on);
     actions_->showRunning(on);
-    emit runningChanged(on);
 }
 
 void MainWindow::step() {

@@ -144,7 +144,6 @@ class MainWindow : public QMainWindow {
   signals:
     /// After each batch from the worker has been taken in.
     void batchTaken(double simTime, quint64 generation);
-    void runningChanged(bool running);
 
   protected:
     void closeEvent(QCloseEvent* e) override;

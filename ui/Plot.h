@@ -46,8 +46,6 @@ class Plot {
     /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis,
     /// whose ticks stay at round times while the range slides).
     virtual void setXRange(double min, double max, bool nice = false) = 0;
-    /// Rounded to tick-friendly ends; the axis is only laid out again when those change.
-    virtual void setYRange(double min, double max) = 0;
     /// One frame: both ranges, then every curve (curves[i] for series i), so each
     /// curve's geometry is computed once per frame rather than once per change.
     virtual void setFrame(std::span<const QList<QPointF>> curves, const AxisRanges& r,

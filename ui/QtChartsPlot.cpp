@@ -150,10 +150,6 @@ class QtChartsPlot final : public Plot {
         setAxis(x_, min, max, nice);
         placeCurves();
     }
-    void setYRange(double min, double max) override {
-        setAxis(y_, min, max, true);
-        placeCurves();
-    }
 
     void setMarks(std::span<const PlotMark> marks) override {
         if (marks_.set(marks)) placeMarks();

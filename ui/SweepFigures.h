@@ -52,7 +52,6 @@ class SweepFigures {
         std::array<bool, kMetricCount> has{};      ///< the figure exists on every joint so far
     };
     [[nodiscard]] std::vector<std::size_t> drawnAxes() const;
-    [[nodiscard]] std::vector<double> axisValues(std::size_t axis) const;
     bool writeMaps(const QString& dir, QString* error) const;
     bool writeCurves(const QString& dir, QString* error) const;
 

@@ -12,12 +12,6 @@ double Nftsmc::slidingSurface(const NftsmcParams& p, double e, double de) {
     return e + p.k1 * signedPow(e, p.alpha) + p.k2 * signedPow(de, p.beta);  // eq. (9)
 }
 
-double Nftsmc::surfaceRate(const NftsmcParams& p, double e, double de, double dde) {
-    // eq. (10): Ṡ = ė + αk₁|e|^(α−1) ė + βk₂|ė|^(β−1) ë
-    return de + p.alpha * p.k1 * absPow(std::abs(e), p.alpha - 1.0) * de +
-           p.beta * p.k2 * absPow(std::abs(de), p.beta - 1.0) * dde;
-}
-
 double Nftsmc::equivalentErrorAcceleration(const NftsmcParams& p, double e, double de) {
     // Ṡ = 0 in eq. (10) with ė = |ė| sign(ė) divided by βk₂|ė|^(β−1): the bracket of eq. (12).
     const double fast = 1.0 + p.alpha * p.k1 * absPow(std::abs(e), p.alpha - 1.0);

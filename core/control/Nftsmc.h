@@ -16,8 +16,6 @@ class Nftsmc final : public ModelBasedController {
 
     /// S = e + k₁|e|^α sign(e) + k₂|ė|^β sign(ė) for one joint, eq. (9).
     static double slidingSurface(const NftsmcParams& p, double e, double de);
-    /// Ṡ of eq. (10) for one joint, given the error acceleration ë.
-    static double surfaceRate(const NftsmcParams& p, double e, double de, double dde);
     /// The error acceleration that keeps Ṡ = 0 (eq. 10 solved for ë):
     /// −(βk₂)⁻¹ |ė|^(2−β) (1 + αk₁|e|^(α−1)) sign(ė); finite everywhere since 2 − β > 0.
     static double equivalentErrorAcceleration(const NftsmcParams& p, double e, double de);

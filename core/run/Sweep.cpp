@@ -90,10 +90,6 @@ std::vector<double> SweepPlan::values(std::size_t point) const {
     return v;
 }
 
-Scenario SweepPlan::scenarioOf(std::size_t run) const {
-    return scenarioWith(values(run / controllers.size()), controllers[run % controllers.size()]);
-}
-
 Scenario SweepPlan::scenarioWith(const std::vector<double>& v, ControllerKind k) const {
     Scenario s = base;
     s.control.controller.kind = k;

@@ -54,8 +54,6 @@ struct SweepPlan {
     /// The varied values at a point. A draw depends on the seed and the point's index
     /// alone, so any part of a sweep (a shard, a resumed rest) draws the same values.
     [[nodiscard]] std::vector<double> values(std::size_t point) const;
-    /// The scenario of run r, not yet validated.
-    [[nodiscard]] Scenario scenarioOf(std::size_t run) const;
     /// The base scenario with the varied values v (as values() gives them) and law k.
     [[nodiscard]] Scenario scenarioWith(const std::vector<double>& v, ControllerKind k) const;
 };

@@ -50,9 +50,6 @@ std::string_view toString(BudgetMetric m) {
 std::span<const std::string_view> objectiveNames() {
     return kObjectives;
 }
-std::span<const std::string_view> aggregateNames() {
-    return kAggregates;
-}
 std::span<const std::string_view> budgetMetricNames() {
     return kBudgetMetrics;
 }

@@ -55,7 +55,6 @@ struct TuneSettings {
 [[nodiscard]] std::string_view toString(TuneAggregate a);
 [[nodiscard]] std::string_view toString(BudgetMetric m);
 [[nodiscard]] std::span<const std::string_view> objectiveNames();
-[[nodiscard]] std::span<const std::string_view> aggregateNames();
 [[nodiscard]] std::span<const std::string_view> budgetMetricNames();
 bool parseObjective(std::string_view s, TuneObjective& out);
 bool parseAggregate(std::string_view s, TuneAggregate& out);
