@@ -4,6 +4,8 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "run/Interrupt.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -37,8 +39,10 @@ QString temporaryTemplate(const QString& path) {
 }
 
 StagedFiles::~StagedFiles() {
-    for (const Entry& e : entries_)
+    for (const Entry& e : entries_) {
         if (!e.replaced) ::unlink(native(e.temporary).constData());
+        forgetTemporary(e.token);
+    }
 }
 
 bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* error) {
@@ -50,7 +54,11 @@ bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* e
     QByteArray name = native(temporaryTemplate(path));
     const int fd = ::mkstemp(name.data());
     if (fd < 0) return fail(path, errno, error);
-    entries_.push_back({QFile::decodeName(name), info.absoluteFilePath(), {}, false});
+    entries_.push_back({QFile::decodeName(name),
+                        info.absoluteFilePath(),
+                        {},
+                        false,
+                        rememberTemporary(name.constData())});
     const char* p = bytes.constData();
     qsizetype left = bytes.size();
     while (left > 0) {
@@ -76,10 +84,15 @@ bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* e
 }
 
 void StagedFiles::adopt(const QString& temporary, const QString& path) {
-    entries_.push_back({temporary, QFileInfo(path).absoluteFilePath(), {}, false});
+    entries_.push_back({temporary,
+                        QFileInfo(path).absoluteFilePath(),
+                        {},
+                        false,
+                        rememberTemporary(native(temporary).constData())});
 }
 
 bool StagedFiles::commit(QString* error) {
+    writePauseForTest();
     for (Entry& e : entries_) {
         const QByteArray to = native(e.path);
         struct stat st {};
@@ -94,18 +107,23 @@ bool StagedFiles::commit(QString* error) {
                 return fail(e.path, err, error);
             }
             e.backup = QFile::decodeName(backup);
+            e.backupToken = rememberTemporary(backup.constData());
         }
         if (std::rename(native(e.temporary).constData(), to.constData()) != 0) {
             const int err = errno;
             if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+            forgetTemporary(e.backupToken);
             e.backup.clear();
             rollBack();
             return fail(e.path, err, error);
         }
         e.replaced = true;
+        forgetTemporary(e.token);
     }
-    for (const Entry& e : entries_)
+    for (const Entry& e : entries_) {
         if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+        forgetTemporary(e.backupToken);
+    }
     entries_.clear();
     return true;
 }
@@ -117,6 +135,7 @@ void StagedFiles::rollBack() {
             ::unlink(native(e.path).constData());  // there was no file before
         else
             std::rename(native(e.backup).constData(), native(e.path).constData());
+        forgetTemporary(e.backupToken);
         e.backup.clear();  // `replaced` stays: the temporary file is gone either way
     }
 }

@@ -4,7 +4,8 @@
 /// comparison's .csv and .md): each is written whole to a hidden temporary file
 /// beside its target, and only when all are written do they take their names. If a
 /// name cannot be taken, the files already renamed get their old contents back, so
-/// a reader finds the old result or the new one, never a mix.
+/// a reader finds the old result or the new one, never a mix. Every temporary file is named
+/// to the signal handler (run/Interrupt.h), which removes it should a signal end the process.
 
 #include <QByteArray>
 #include <QString>
@@ -33,7 +34,8 @@ class StagedFiles {
   private:
     struct Entry {
         QString temporary, path, backup;
-        bool replaced = false;  ///< renamed into place
+        bool replaced = false;             ///< renamed into place
+        int token = -1, backupToken = -1;  ///< for the signal handler (run/Interrupt.h)
     };
     void rollBack();
     std::vector<Entry> entries_;

@@ -8,6 +8,10 @@
 
 #include <unistd.h>
 
+#include <utility>
+
+#include "run/Interrupt.h"
+
 namespace sa::io {
 
 // QSaveFile cannot choose its final name at commit, and `run --keep-partial`
@@ -18,12 +22,17 @@ StreamedFile::StreamedFile(const QString& path)
                 .filePath(QStringLiteral(".") + QFileInfo(path).fileName() +
                           QStringLiteral(".XXXXXX"))) {}
 
-StreamedFile::~StreamedFile() = default;  // removes an uncommitted file
+// file_ removes an uncommitted file; a named one goes here, while the handler knows it.
+StreamedFile::~StreamedFile() {
+    if (token_ >= 0) file_.remove();
+    forgetTemporary(token_);
+}
 
 bool StreamedFile::fail(const QString& path, const QString& why, QString* error) {
     if (error) *error = path + QStringLiteral(": ") + why;
     file_.close();
     file_.remove();
+    forgetTemporary(std::exchange(token_, -1));
     ok_ = false;
     return false;
 }
@@ -34,6 +43,9 @@ bool StreamedFile::open(QString* error) {
         if (error) *error = path_ + QStringLiteral(": ") + file_.errorString();
         return false;
     }
+    // On Linux the file has no name until stageAs() gives it one, and goes with the process;
+    // where it has one from the start, the signal handler must know it.
+    if (file_.exists()) token_ = rememberTemporary(QFile::encodeName(file_.fileName()).constData());
     return true;
 }
 
@@ -70,12 +82,14 @@ bool StreamedFile::stageAs(StagedFiles& files, const QString& path, QString* err
     file_.close();
     file_.setAutoRemove(false);  // `files` owns it now
     files.adopt(temporary, path);
+    forgetTemporary(std::exchange(token_, -1));
     return true;
 }
 
 void StreamedFile::discard() {
     file_.close();
     file_.remove();
+    forgetTemporary(std::exchange(token_, -1));
     ok_ = false;
 }
 

@@ -46,6 +46,7 @@ class StreamedFile {
     std::string buffer_;
     QString why_;  ///< the first write error
     bool ok_ = true;
+    int token_ = -1;  ///< the temporary file's name for the signal handler, when it has one
 };
 
 }  // namespace sa::io

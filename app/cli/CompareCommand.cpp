@@ -170,6 +170,7 @@ int compareCommand(const QStringList& args) {
         std::printf("note: %s\n\n", note.c_str());
     std::fflush(stdout);
     const std::vector<RunResult> rs = runAll(file.scenario, kinds);
+    holdInterrupts();  // a signal from here on is noted: the table comes out whole
     const QString dir = outputDirectory(p, spec);
     const int signal = interruptSignal();
     if (signal != 0 && !p.isSet(QStringLiteral("keep-partial"))) {

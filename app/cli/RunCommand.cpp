@@ -125,6 +125,8 @@ int runCommand(const QStringList& args) {
         csv.add(s);
         if (plots) plotted.add(s);
     });
+    holdInterrupts();  // a signal from here on is noted: the files below come out whole
+
 
     const bool interrupted = r.interruptedBy != 0;
     if (interrupted && !p.isSet(QStringLiteral("keep-partial"))) {

@@ -334,6 +334,7 @@ int sweepCommand(const QStringList& args) {
         progress.update(fresh);
     });
     progress.end();
+    holdInterrupts();  // a signal from here on is noted: the files below come out whole
     const double wall = progress.seconds();
 
     const int signal = interruptSignal();

@@ -4,6 +4,7 @@
 // that cannot be written (full disk, read-only folder, a folder that cannot be
 // made): exit code 1, a message, the existing files intact.
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -67,6 +68,39 @@ Outcome interrupt(const QStringList& args, int sig) {
     o.code = p.exitCode();
     o.out = QString::fromUtf8(p.readAllStandardOutput());
     o.err = QString::fromUtf8(p.readAllStandardError());
+    return o;
+}
+
+// As interrupt(), with the write held by the test hook: a first SIGINT stops the run, a
+// second comes once the files are staged under their hidden temporary names.
+Outcome interruptDuringTheWrite(const QStringList& args) {
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("SLIDINGARM_TEST_WRITE_PAUSE", "60");
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(SLIDINGARM_EXE), args);
+    Outcome o;
+    if (!p.waitForStarted()) return o;
+    while (!p.canReadLine())
+        if (!p.waitForReadyRead(60'000)) return o;
+    const auto pid = static_cast<pid_t>(p.processId());
+    ::kill(pid, SIGINT);
+    p.setReadChannel(QProcess::StandardError);
+    QByteArray err;
+    while (!err.contains("test hook: the write waits")) {
+        if (!p.waitForReadyRead(60'000)) return o;
+        err += p.readAllStandardError();
+    }
+    ::kill(pid, SIGINT);
+    if (!p.waitForFinished(60'000)) {
+        p.kill();
+        p.waitForFinished();
+        return o;
+    }
+    o.status = p.exitStatus();
+    o.code = p.exitCode();
+    o.out = QString::fromUtf8(p.readAllStandardOutput());
+    o.err = QString::fromUtf8(err + p.readAllStandardError());
     return o;
 }
 
@@ -180,6 +214,103 @@ class TestCliFaults : public QObject {
             // Cut short, or never started (empty cells): never "finished".
             QVERIFY2(status == "partial" || status == "not-run", rows[i].constData());
             if (status == "not-run") QVERIFY(rows[i].endsWith(",,,,,,"));
+        }
+    }
+
+    // A signal while the result is being written is only noted: the write finishes, the
+    // partial result is there whole, and no hidden temporary file is left. A test hook
+    // (SLIDINGARM_TEST_WRITE_PAUSE) holds the write, its files staged, until the signal comes.
+    void signalDuringTheWrite_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QStringList>("written");
+        QTest::newRow("run") << QStringList{"run", "--keep-partial"}
+                             << QStringList{"metrics.partial.json", "trajectory.partial.csv"};
+        QTest::newRow("sweep") << QStringList{"sweep",
+                                              "--keep-partial",
+                                              "--quiet",
+                                              "--controllers",
+                                              "nftsmc",
+                                              "--vary",
+                                              "uncertainty.percent=0:10:2"}
+                               << QStringList{"sweep.partial.csv", "sweep.partial.json"};
+        QTest::newRow("compare") << QStringList{"compare", "--keep-partial", "--controllers",
+                                                "smc,sta"}
+                                 << QStringList{"comparison.partial.csv", "comparison.partial.md"};
+    }
+    void signalDuringTheWrite() {
+        QFETCH(QStringList, args);
+        QFETCH(QStringList, written);
+        QTemporaryDir dir;
+        writeFile(dir.filePath("long.json"), kLong);
+        const QString out = dir.filePath("out");
+        args.insert(1, dir.filePath("long.json"));
+        const Outcome o = interruptDuringTheWrite(args + QStringList{"--out", out});
+        QCOMPARE(o.status, QProcess::NormalExit);
+        QCOMPARE(o.code, 130);
+        QCOMPARE(entries(out), written);
+    }
+
+    // tune does not hold signals while it writes: the second one ends it at once, and the
+    // handler removes the staged files first.
+    void signalEndingTheWriteRemovesItsFiles() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out");
+        const Outcome o =
+            interruptDuringTheWrite({"tune", ":paper-table1", "--plant", "analytic", "--duration",
+                                     "2", "--quiet", "--controllers", "ctc", "--budget",
+                                     "maxTorque<=40", "--evals", "1000000", "--out", out});
+        QStringList hidden;
+        for (QDirIterator it(out, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
+             it.hasNext();)
+            if (const QString name = it.nextFileInfo().fileName(); name.startsWith('.'))
+                hidden << name;
+        QVERIFY2(hidden.isEmpty(), qPrintable(hidden.join(' ')));
+        if (o.status == QProcess::NormalExit)  // tune holding signals too, some day
+            QVERIFY(QFile::exists(out + "/fair-table.md"));
+    }
+
+    // Two signals at once: the second comes while the run stops (the process then ends at
+    // once) or once the write has begun (it is only noted). Either way the process ends
+    // promptly and no hidden temporary file is left; what is there is whole.
+    void twoSignalsAtOnce_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QStringList>("written");
+        QTest::newRow("run") << QStringList{"run", "--keep-partial"}
+                             << QStringList{"metrics.partial.json", "trajectory.partial.csv"};
+        QTest::newRow("run, nothing kept") << QStringList{"run"} << QStringList{};
+        QTest::newRow("sweep") << QStringList{"sweep",
+                                              "--keep-partial",
+                                              "--quiet",
+                                              "--controllers",
+                                              "nftsmc",
+                                              "--vary",
+                                              "uncertainty.percent=0:10:2"}
+                               << QStringList{"sweep.partial.csv", "sweep.partial.json"};
+    }
+    void twoSignalsAtOnce() {
+        QFETCH(QStringList, args);
+        QFETCH(QStringList, written);
+        QTemporaryDir dir;
+        writeFile(dir.filePath("long.json"), kLong);
+        const QString out = dir.filePath("out");
+        args.insert(1, dir.filePath("long.json"));
+        args << "--out" << out;
+        QProcess p;
+        p.start(QStringLiteral(SLIDINGARM_EXE), args);
+        QVERIFY(p.waitForStarted());
+        while (!p.canReadLine()) QVERIFY(p.waitForReadyRead(60'000));
+        QTest::qWait(300);  // rows in the CSV
+        const auto pid = static_cast<pid_t>(p.processId());
+        ::kill(pid, SIGINT);
+        ::kill(pid, SIGINT);
+        QVERIFY(p.waitForFinished(60'000));
+        const QStringList left = entries(out);
+        for (const QString& e : left) QVERIFY2(!e.startsWith('.'), qPrintable(e));
+        if (p.exitStatus() == QProcess::CrashExit) {
+            QVERIFY2(left.isEmpty(), qPrintable(left.join(' ')));
+        } else {
+            QCOMPARE(p.exitCode(), 130);
+            QCOMPARE(left, written);
         }
     }
 
