@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 namespace sa::io {
 
@@ -112,17 +113,17 @@ bool StagedFiles::commit(QString* error) {
         if (std::rename(native(e.temporary).constData(), to.constData()) != 0) {
             const int err = errno;
             if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
-            forgetTemporary(e.backupToken);
+            forgetTemporary(std::exchange(e.backupToken, -1));
             e.backup.clear();
             rollBack();
             return fail(e.path, err, error);
         }
         e.replaced = true;
-        forgetTemporary(e.token);
+        forgetTemporary(std::exchange(e.token, -1));
     }
-    for (const Entry& e : entries_) {
+    for (Entry& e : entries_) {
         if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
-        forgetTemporary(e.backupToken);
+        forgetTemporary(std::exchange(e.backupToken, -1));
     }
     entries_.clear();
     return true;
@@ -135,7 +136,7 @@ void StagedFiles::rollBack() {
             ::unlink(native(e.path).constData());  // there was no file before
         else
             std::rename(native(e.backup).constData(), native(e.path).constData());
-        forgetTemporary(e.backupToken);
+        forgetTemporary(std::exchange(e.backupToken, -1));
         e.backup.clear();  // `replaced` stays: the temporary file is gone either way
     }
 }
