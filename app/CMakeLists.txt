@@ -9,6 +9,7 @@ add_library(slidingarm_cli STATIC
   cli/RunCommand.cpp
   cli/SchemaCommand.cpp
   cli/SweepCommand.cpp
+  cli/SweepFiles.cpp
   cli/SweepMerge.cpp
   cli/SweepPlanOptions.cpp
   cli/SweepReport.cpp

@@ -113,10 +113,12 @@ bool SweepCsvReader::start(QIODevice& dev, QString* error) {
     dev_ = &dev;
     line_ = 1;
     varied_.clear();
-    const std::vector<std::string> head = cellsOf(dev.readLine().toStdString());
+    text_ = dev.readLine();
+    const std::vector<std::string> head = cellsOf(text_.toStdString());
     // run, point, the varied paths, controller, joint, status, then the metric columns
     const std::size_t fixed = 5 + metricColumns();
-    bool ok = head.size() >= fixed && head[0] == "run" && head[1] == "point";
+    bool ok =
+        text_.endsWith('\n') && head.size() >= fixed && head[0] == "run" && head[1] == "point";
     const std::size_t k = ok ? head.size() - fixed : 0;
     ok = ok && head[2 + k] == "controller" && head[3 + k] == "joint" && head[4 + k] == "status";
     ok = ok && head[5 + k] == "time" && head.back() == "message";
@@ -133,12 +135,16 @@ bool SweepCsvReader::start(QIODevice& dev, QString* error) {
 bool SweepCsvReader::next(SweepRow& row, QString* error) {
     if (dev_ == nullptr || dev_->atEnd()) return false;
     ++line_;
-    const std::vector<std::string> c = cellsOf(dev_->readLine().toStdString());
-    const std::size_t k = varied_.size();
+    text_ = dev_->readLine();
     const auto bad = [&](const char* why) {
         *error = QStringLiteral("line %1: %2").arg(line_).arg(QString::fromUtf8(why));
         return false;
     };
+    // A row is whole only with its line break: without it the file was cut in the row.
+    if (!text_.endsWith('\n')) return bad("a row cut short (no line break at its end)");
+    const std::vector<std::string> c =
+        cellsOf(std::string_view(text_.constData(), static_cast<std::size_t>(text_.size())));
+    const std::size_t k = varied_.size();
     if (c.size() != 5 + k + metricColumns()) return bad("not as many cells as the header");
     if (!countOf(c[0], row.run) || !countOf(c[1], row.point))
         return bad("a run or point that is not a whole number");
@@ -177,6 +183,84 @@ bool SweepCsvReader::next(SweepRow& row, QString* error) {
         }
         metric.set(row.metrics, v);
     }
+    return true;
+}
+
+bool SweepRunReader::start(QIODevice& dev, QString* error) {
+    next_ = range_.firstRun;
+    if (!rows_.start(dev, error)) return false;
+    if (rows_.variedPaths() != range_.variedPaths) {
+        std::string expected;
+        for (const std::string& p : range_.variedPaths)
+            expected += (expected.empty() ? "" : ", ") + p;
+        *error = QStringLiteral("line 1: varied fields other than the sweep's (%1)")
+                     .arg(QString::fromStdString(expected.empty() ? "none" : expected));
+        return false;
+    }
+    return true;
+}
+
+bool SweepRunReader::next(SweepRunRows& run, QString* error) {
+    error->clear();
+    const auto bad = [&](long line, const QString& why) {
+        *error = QStringLiteral("line %1: %2").arg(line).arg(why);
+        return false;
+    };
+    const auto due = [](std::size_t r, int joint) {
+        return QStringLiteral("run %1 joint %2").arg(r).arg(joint);
+    };
+    const std::size_t r = next_;
+    if (!rows_.next(run.joint1, error)) {
+        if (!error->isEmpty() || r >= range_.endRun) return false;
+        return bad(rows_.line() + 1,
+                   QStringLiteral("the end of the file where %1 was due").arg(due(r, 1)));
+    }
+    const SweepRow& a = run.joint1;
+    const QString found = due(a.run, a.joint);
+    if (r >= range_.endRun)
+        return bad(
+            rows_.line(),
+            r == range_.firstRun
+                ? QStringLiteral("%1 where the file must hold no run").arg(found)
+                : QStringLiteral("%1 where the file must end, after run %2").arg(found).arg(r - 1));
+    if (a.run != r || a.joint != 1)
+        return bad(rows_.line(), QStringLiteral("%1 where %2 was due").arg(found, due(r, 1)));
+    const std::size_t n = range_.controllers.size();
+    const ControllerKind k = range_.controllers[r % n];
+    if (a.point != r / n || a.controller != k)
+        return bad(rows_.line(), QStringLiteral("run %1 is %2 at point %3; the sweep's run %1 is "
+                                                "%4 at point %5")
+                                     .arg(r)
+                                     .arg(QString::fromUtf8(toString(a.controller).data()))
+                                     .arg(a.point)
+                                     .arg(QString::fromUtf8(toString(k).data()))
+                                     .arg(r / n));
+    if (range_.values && a.values != range_.values(a.point))
+        return bad(
+            rows_.line(),
+            QStringLiteral("point %1 has other varied values than the sweep's").arg(a.point));
+    if (a.status == "partial")
+        return bad(rows_.line(), QStringLiteral("run %1 was cut short (status partial); a sweep "
+                                                "keeps whole runs only")
+                                     .arg(r));
+    run.text = rows_.rowText();
+    if (!rows_.next(run.joint2, error)) {
+        if (!error->isEmpty()) return false;
+        return bad(rows_.line() + 1,
+                   QStringLiteral("the end of the file where %1 was due").arg(due(r, 2)));
+    }
+    const SweepRow& b = run.joint2;
+    if (b.run != r || b.joint != 2)
+        return bad(rows_.line(),
+                   QStringLiteral("%1 where %2 was due").arg(due(b.run, b.joint), due(r, 2)));
+    if (b.point != a.point || b.values != a.values || b.controller != a.controller ||
+        b.status != a.status || b.time != a.time || b.message != a.message)
+        return bad(rows_.line(), QStringLiteral("run %1's joint 2 row differs from its joint 1 row "
+                                                "in point, values, controller, status, time or "
+                                                "message")
+                                     .arg(r));
+    run.text += rows_.rowText();
+    ++next_;
     return true;
 }
 

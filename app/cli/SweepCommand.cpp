@@ -32,12 +32,8 @@ namespace sa::cli {
 
 namespace {
 
-struct Tally {
-    std::size_t finished = 0, diverged = 0, refused = 0;
-};
-
 QByteArray sweepJson(const SweepPlan& plan, const QString& spec, RunRange range, std::size_t done,
-                     double wall, const std::map<ControllerKind, Tally>& tally) {
+                     double wall, const StatusTally& tally) {
     io::JsonWriter w;
     w.beginObject();
     w.key("slidingarm");
@@ -274,7 +270,7 @@ int sweepCommand(const QStringList& args) {
     }
     const std::string header = io::sweepCsvHeader(plan.variedPaths());
     csv.append(header);
-    std::map<ControllerKind, Tally> tally;
+    StatusTally tally;
     for (const ControllerKind k : plan.controllers) tally[k];
     std::size_t begin = range->begin, resumed = 0;
     if (resume) {
@@ -289,7 +285,7 @@ int sweepCommand(const QStringList& args) {
         const QJsonObject kept = QJsonDocument::fromJson(metaKept).object();
         const QJsonObject now =
             QJsonDocument::fromJson(sweepJson(plan, source, *range, 0, 0, tally)).object();
-        if (!rowsKept.startsWith(QByteArray::fromStdString(header)) || !samePlan(kept, now) ||
+        if (!rowsKept.startsWith(QByteArray::fromStdString(header)) || planDifference(kept, now) ||
             kept.value("firstRun") != now.value("firstRun") ||
             kept.value("endRun") != now.value("endRun")) {
             printError(QStringLiteral("%1: the interrupted sweep there had another plan, "
@@ -306,7 +302,7 @@ int sweepCommand(const QStringList& args) {
             ControllerKind k{};
             if (!parseController(cells[column].toStdString(), k)) continue;
             const QByteArray& status = cells[column + 2];
-            Tally& t = tally[k];
+            StatusCount& t = tally[k];
             (status == "refused" ? t.refused : status == "diverged" ? t.diverged : t.finished)++;
         }
         csv.append(std::string_view(body.constData(), static_cast<std::size_t>(body.size())));
@@ -321,7 +317,7 @@ int sweepCommand(const QStringList& args) {
         rows.clear();
         for (const SweepRun& r : chunk) {
             io::appendSweepRows(rows, r);
-            Tally& t = tally[r.controller];
+            StatusCount& t = tally[r.controller];
             if (!r.refusal.empty())
                 ++t.refused;
             else if (r.result.status == RunStatus::Diverged)

@@ -7,14 +7,38 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <cstddef>
+#include <functional>
+#include <map>
+
+#include "io/SweepCsv.h"
+
 namespace sa::cli {
 
-/// True when two sweep.json documents describe the same plan: grid or draws, scenario,
-/// controllers and run count (not the part done, the wall time or the tallies).
-bool samePlan(const QJsonObject& a, const QJsonObject& b);
+/// The first part of the plan in which two sweep.json documents differ: "grid",
+/// "monteCarlo", "scenario", "controllers" or "runs" (not the part done, the wall time or
+/// the tallies); nullptr when they describe the same plan.
+const char* planDifference(const QJsonObject& a, const QJsonObject& b);
 
 /// Reads a whole file; false and *error ("path: reason") when it cannot.
 bool readWholeFile(const QString& path, QByteArray& out, QString* error);
+
+/// Reads the sweep.csv at path run by run through io::SweepRunReader, so every row is
+/// checked against `range`, and hands each run to onRun. False and *error ("path: line N:
+/// what") at the first row that is not as the range wants it.
+bool readSweepRuns(const QString& path, io::SweepRunRange range,
+                   const std::function<void(const io::SweepRunRows&)>& onRun, QString* error);
+
+/// One controller's runs by status, as sweep.json's "status" counts them.
+struct StatusCount {
+    std::size_t finished = 0, diverged = 0, refused = 0;
+    /// Counts a run by its status ("refused", "diverged", else finished).
+    void add(const std::string& status);
+};
+using StatusTally = std::map<ControllerKind, StatusCount>;
+
+/// sweep.json's "status": per controller, {"finished", "diverged", "refused"}.
+QJsonObject statusJson(const StatusTally& tally);
 
 /// `sweep --merge DIR... --out DIR`.
 int sweepMerge(const QCommandLineParser& p);
