@@ -3,15 +3,19 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cli/CommandLine.h"
@@ -116,6 +120,71 @@ QByteArray sweepJson(const SweepPlan& plan, const QString& spec, RunRange range,
     w.endObject();
     w.endObject();
     return w.bytes();
+}
+
+// `--resume DIR`: carries the runs the interrupted sweep in DIR kept over into csv and
+// tally, every row read and checked as merge checks a shard's. The number of runs carried,
+// or none after printing why not: a damaged partial sweep is refused whole, since rows
+// that parse may still have been changed.
+std::optional<std::size_t> carryOver(const QString& dir, const SweepPlan& plan,
+                                     const QString& source, RunRange range, io::StreamedFile& csv,
+                                     StatusTally& tally) {
+    const QString keptRows = QDir(dir).filePath(QStringLiteral("sweep.partial.csv"));
+    const QString keptMeta = QDir(dir).filePath(QStringLiteral("sweep.partial.json"));
+    const QString damaged = QStringLiteral(
+        "the partial sweep is damaged: remove sweep.partial.csv and sweep.partial.json to run "
+        "it afresh");
+    QByteArray metaKept;
+    QString error;
+    if (!QFileInfo::exists(keptRows)) {
+        printError(keptRows + QStringLiteral(": no such file (nothing to resume)"));
+        return std::nullopt;
+    }
+    if (!readWholeFile(keptMeta, metaKept, &error)) {
+        printError(error + QStringLiteral(" (nothing to resume)"));
+        return std::nullopt;
+    }
+    const QJsonObject kept = QJsonDocument::fromJson(metaKept).object();
+    const QJsonObject now =
+        QJsonDocument::fromJson(sweepJson(plan, source, range, 0, 0, tally)).object();
+    if (planDifference(kept, now) || kept.value("firstRun") != now.value("firstRun") ||
+        kept.value("endRun") != now.value("endRun")) {
+        printError(QStringLiteral("%1: the interrupted sweep there had another plan, scenario "
+                                  "or shard; give the same arguments again")
+                       .arg(dir));
+        return std::nullopt;
+    }
+    if (kept.value("slidingarm") != now.value("slidingarm")) {
+        printError(
+            QStringLiteral("%1: the interrupted sweep there was run by slidingarm %2, "
+                           "this is %3; resume it with that version")
+                .arg(dir, kept.value("slidingarm").toString(), QStringLiteral(SLIDINGARM_VERSION)));
+        return std::nullopt;
+    }
+    const double runsKept = kept.value("runsDone").toDouble(-1);
+    if (runsKept < 0 || runsKept != std::floor(runsKept) ||
+        runsKept > static_cast<double>(range.end - range.begin)) {
+        printError(keptMeta +
+                   QStringLiteral(": no count of the runs done (runsDone) within the "
+                                  "sweep's; ") +
+                   damaged);
+        return std::nullopt;
+    }
+    const io::SweepRunRange rows{plan.variedPaths(), plan.controllers, range.begin,
+                                 range.begin + static_cast<std::size_t>(runsKept),
+                                 [&plan](std::size_t point) { return plan.values(point); }};
+    std::size_t carried = 0;
+    const auto carry = [&](const io::SweepRunRows& run) {
+        csv.append(
+            std::string_view(run.text.constData(), static_cast<std::size_t>(run.text.size())));
+        tally[run.joint1.controller].add(run.joint1.status);
+        ++carried;
+    };
+    if (!readSweepRuns(keptRows, rows, carry, &error)) {
+        printError(error + QStringLiteral("; ") + damaged);
+        return std::nullopt;
+    }
+    return carried;
 }
 
 // Points done of total, runs per second and the time left, on one terminal line.
@@ -274,38 +343,9 @@ int sweepCommand(const QStringList& args) {
     for (const ControllerKind k : plan.controllers) tally[k];
     std::size_t begin = range->begin, resumed = 0;
     if (resume) {
-        // The rows an interrupted run kept are whole chunks, in run order: carry them
-        // over and go on from the first run they lack.
-        QByteArray rowsKept, metaKept;
-        if (!readWholeFile(QDir(dir).filePath("sweep.partial.csv"), rowsKept, &error) ||
-            !readWholeFile(QDir(dir).filePath("sweep.partial.json"), metaKept, &error)) {
-            printError(error + QStringLiteral(" (nothing to resume)"));
-            return kExitBadInput;
-        }
-        const QJsonObject kept = QJsonDocument::fromJson(metaKept).object();
-        const QJsonObject now =
-            QJsonDocument::fromJson(sweepJson(plan, source, *range, 0, 0, tally)).object();
-        if (!rowsKept.startsWith(QByteArray::fromStdString(header)) || planDifference(kept, now) ||
-            kept.value("firstRun") != now.value("firstRun") ||
-            kept.value("endRun") != now.value("endRun")) {
-            printError(QStringLiteral("%1: the interrupted sweep there had another plan, "
-                                      "scenario or shard; give the same arguments again")
-                           .arg(dir));
-            return kExitBadInput;
-        }
-        const QByteArray body = rowsKept.mid(static_cast<qsizetype>(header.size()));
-        resumed = static_cast<std::size_t>(body.count('\n')) / 2;
-        const std::size_t column = 2 + plan.variedPaths().size();  // controller, joint, status
-        for (const QByteArray& line : body.split('\n')) {
-            const QList<QByteArray> cells = line.split(',');
-            if (cells.size() <= qsizetype(column + 2) || cells[column + 1] != "1") continue;
-            ControllerKind k{};
-            if (!parseController(cells[column].toStdString(), k)) continue;
-            const QByteArray& status = cells[column + 2];
-            StatusCount& t = tally[k];
-            (status == "refused" ? t.refused : status == "diverged" ? t.diverged : t.finished)++;
-        }
-        csv.append(std::string_view(body.constData(), static_cast<std::size_t>(body.size())));
+        const auto kept = carryOver(dir, plan, source, *range, csv, tally);
+        if (!kept) return kExitBadInput;
+        resumed = *kept;
         begin += resumed;
         std::printf("resuming after %zu runs done\n", resumed);
     }

@@ -363,6 +363,73 @@ class TestSweep : public QObject {
         QVERIFY2(other.err.contains("had another plan"), qPrintable(other.err));
     }
 
+    // The rows a partial file carries over are read and checked as merge checks a shard's:
+    // a damaged one is refused, naming the line, and nothing is written.
+    void resumeRefusesADamagedPartialFile() {
+        struct Damage {
+            const char* name;
+            LineEdit edit;
+            int runsDone = 4;
+            QString named;  // empty: resumes
+        };
+        // The partial file's lines: 1 the header, then runs 0 to 3 (smc, sta, smc, sta) two
+        // rows each, as an interruption after 4 runs keeps them.
+        const std::vector<Damage> damages{
+            {"intact", [](auto&) {}, 4, {}},
+            {"a line twice", [](auto& l) { l.insert(4, l[3]); }, 4, "line 5: "},
+            {"the last row cut short", [](auto& l) { l[8] = l[8].left(l[8].size() / 2); }, 4,
+             "line 9: "},
+            {"a row deleted", [](auto& l) { l.removeAt(3); }, 4, "line 4: "},
+            {"a run twice",
+             [](auto& l) {
+                 const QByteArray a = l[3], b = l[4];
+                 l.insert(5, b);
+                 l.insert(5, a);
+             },
+             4, "line 6: "},
+            {"another controller",
+             [](auto& l) {
+                 l[3].replace(",sta,", ",ctc,");
+                 l[4].replace(",sta,", ",ctc,");
+             },
+             4, "line 4: "},
+            {"a varied value changed",
+             [](auto& l) {
+                 l[3].replace("1,0,-10,", "1,0,-9,");
+                 l[4].replace("1,0,-10,", "1,0,-9,");
+             },
+             4, "line 4: "},
+            {"more runs than its json counts", [](auto&) {}, 3, "line 8: "},
+            {"fewer runs than its json counts", [](auto&) {}, 5, "line 10: "},
+        };
+        const QByteArray whole = readAll(small("whole/sweep.csv"));
+        for (const Damage& d : damages) {
+            QTemporaryDir dir;
+            const QString cut = dir.filePath("cut");
+            copySweep(small("whole"), cut, "sweep.partial");
+            editLines(cut + "/sweep.partial.csv", [&](QList<QByteArray>& l) {
+                l.resize(1 + 4 * 2);
+                d.edit(l);
+            });
+            setJson(cut + "/sweep.partial.json", "runsDone", d.runsDone);
+            const Result r = slidingarm(kSmall + QStringList{"--resume", cut});
+            if (d.named.isEmpty()) {
+                QVERIFY2(r.code == 0, qPrintable(r.err));
+                QVERIFY2(r.out.contains("resuming after 4 runs done"), qPrintable(r.out));
+                QCOMPARE(readAll(cut + "/sweep.csv"), whole);
+                continue;
+            }
+            QVERIFY2(r.code == 2, d.name);
+            QVERIFY2(r.err.contains(cut + "/sweep.partial.csv: " + d.named),
+                     qPrintable(d.name + (": " + r.err)));
+            QVERIFY2(r.err.contains("damaged: remove sweep.partial.csv and sweep.partial.json"),
+                     qPrintable(r.err));
+            QCOMPARE(r.err.count('\n'), 1);
+            QVERIFY2(!QFile::exists(cut + "/sweep.csv"), d.name);
+            QVERIFY(QFile::exists(cut + "/sweep.partial.csv"));
+        }
+    }
+
     // The fraction meeting a spec, counted again here from sweep.csv, and its interval
     // at the two ends where Clopper-Pearson has a closed form: (α/2)^(1/n).
     void specCountsRunsMeetingIt() {
