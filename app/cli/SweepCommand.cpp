@@ -122,6 +122,40 @@ QByteArray sweepJson(const SweepPlan& plan, const QString& spec, RunRange range,
     return w.bytes();
 }
 
+// --merge and --report take only the options in `takes`: any other would be ignored.
+std::optional<int> refuseUnused(const QCommandLineParser& p, const QString& mode,
+                                const QStringList& takes, const QString& takesText) {
+    QStringList unused;
+    for (const QString& name : p.optionNames())
+        if (!takes.contains(name) && !unused.contains("--" + name)) unused << "--" + name;
+    if (unused.isEmpty()) return std::nullopt;
+    printError(QStringLiteral("sweep %1: does not take %2 (it takes %3)")
+                   .arg(mode, unused.join(QStringLiteral(", ")), takesText));
+    return kExitBadInput;
+}
+
+// --duration sets loop.duration, as a --vary or --spread of it would: which one counts
+// would be a guess.
+std::optional<QString> durationGivenTwice(const QCommandLineParser& p, const SweepPlan& plan) {
+    if (!p.isSet(QStringLiteral("duration"))) return std::nullopt;
+    const auto both = [&](const char* option, const QString& spec) {
+        return QStringLiteral(
+                   "%1 = %2 and --duration = %3 both set loop.duration; give one of "
+                   "them")
+            .arg(QString::fromUtf8(option), QString::fromStdString(shownValue(spec)),
+                 QString::fromStdString(shownValue(p.value(QStringLiteral("duration")))));
+    };
+    // One axis per --vary and one spread per --spread, in the order given.
+    for (std::size_t i = 0; i < plan.grid.size(); ++i)
+        if (plan.grid[i].field.path == "loop.duration")
+            return both("--vary", p.values(QStringLiteral("vary")).at(static_cast<qsizetype>(i)));
+    for (std::size_t i = 0; i < plan.spreads.size(); ++i)
+        if (plan.spreads[i].field.path == "loop.duration")
+            return both("--spread",
+                        p.values(QStringLiteral("spread")).at(static_cast<qsizetype>(i)));
+    return std::nullopt;
+}
+
 // `--resume DIR`: carries the runs the interrupted sweep in DIR kept over into csv and
 // tally, every row read and checked as merge checks a shard's. The number of runs carried,
 // or none after printing why not: a damaged partial sweep is refused whole, since rows
@@ -276,7 +310,11 @@ int sweepCommand(const QStringList& args) {
     const QString plots = p.value(QStringLiteral("plots"));
     const bool report = spec || !plots.isEmpty();
     if (p.isSet(QStringLiteral("report"))) {
-        if (!p.positionalArguments().isEmpty() || p.isSet(QStringLiteral("merge")) || !report) {
+        if (const auto code =
+                refuseUnused(p, QStringLiteral("--report DIR"), {"report", "spec", "plots"},
+                             QStringLiteral("--spec and --plots")))
+            return *code;
+        if (!p.positionalArguments().isEmpty() || !report) {
             printError(
                 QStringLiteral("sweep --report DIR: takes --spec and/or --plots, and no "
                                "SCENARIO or --merge"));
@@ -285,6 +323,10 @@ int sweepCommand(const QStringList& args) {
         return sweepReport(p.value(QStringLiteral("report")), spec, plots);
     }
     if (p.isSet(QStringLiteral("merge"))) {
+        if (const auto code =
+                refuseUnused(p, QStringLiteral("--merge"), {"merge", "out", "spec", "plots"},
+                             QStringLiteral("shard folders, --out, --spec and --plots")))
+            return *code;
         const int code = sweepMerge(p);
         return code != kExitOk || !report
                    ? code
@@ -307,7 +349,9 @@ int sweepCommand(const QStringList& args) {
         return kExitBadInput;
     }
     QString error;
-    if (const auto refusal = readSweepPlan(p, plan)) {
+    std::optional<QString> refusal = readSweepPlan(p, plan);
+    if (!refusal) refusal = durationGivenTwice(p, plan);
+    if (refusal) {
         printError(QStringLiteral("command line: ") + *refusal);
         return kExitBadInput;
     }

@@ -256,6 +256,33 @@ class TestSweep : public QObject {
         }
     }
 
+    // The options --merge and --report have no use for are refused, not ignored.
+    void mergeAndReportTakeOnlyTheirOptions() {
+        QTemporaryDir dir;
+        const QStringList merge{"sweep",        "--merge", small("part1"),
+                                small("part2"), "--out",   dir.filePath("merged")};
+        const QStringList report{"sweep", "--report", small("whole"), "--spec", "rms<=1"};
+        const std::vector<std::pair<QStringList, QString>> cases{
+            {merge + QStringList{"--vary", "arm.m1=1:2:2"}, "--vary"},
+            {merge + QStringList{"--resume", small("whole")}, "--resume"},
+            {merge + QStringList{"--jobs", "2"}, "--jobs"},
+            {merge + QStringList{"--duration", "1", "--controllers", "smc"},
+             "--duration, --controllers"},
+            {merge + QStringList{"--keep-partial"}, "--keep-partial"},
+            {report + QStringList{"--out", dir.filePath("elsewhere")}, "--out"},
+            {report + QStringList{"--shard", "1/2"}, "--shard"},
+            {report + QStringList{"--monte-carlo", "4"}, "--monte-carlo"},
+        };
+        for (const auto& [args, named] : cases) {
+            const Result r = slidingarm(args);
+            QVERIFY2(r.code == 2, qPrintable(args.join(' ')));
+            QVERIFY2(r.err.contains("does not take " + named), qPrintable(r.err));
+            QCOMPARE(r.err.count('\n'), 1);
+            QVERIFY(!QFileInfo::exists(dir.filePath("merged")));
+            QVERIFY(!QFileInfo::exists(small("whole/spec.csv")));
+        }
+    }
+
     void monteCarloFollowsTheSeed() {
         QTemporaryDir dir;
         auto draw = [&](const QString& seed, const QString& out) {
@@ -565,6 +592,12 @@ class TestSweep : public QObject {
             << "--spec = rsm<=0.1: bound 'rsm<=0.1': unknown metric 'rsm'";
         QTest::newRow("spec without operator")
             << QStringList{"--vary", "arm.m1=1:2:2", "--spec", "rms=0.1"} << "has no <= or >=";
+        QTest::newRow("duration twice")
+            << QStringList{"--vary", "loop.duration=1:2:2", "--duration", "3"}
+            << "--vary = loop.duration=1:2:2 and --duration = 3 both set loop.duration";
+        QTest::newRow("duration twice, Monte Carlo")
+            << QStringList{"--monte-carlo", "2", "--spread", "loop.duration=±1", "--duration", "3"}
+            << "--spread = loop.duration=±1 and --duration = 3 both set loop.duration";
         QTest::newRow("unknown controller")
             << QStringList{"--vary", "arm.m1=1:2:2", "--controllers", "pid"}
             << "unknown controller pid";
