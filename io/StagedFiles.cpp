@@ -4,12 +4,15 @@
 #include <QFile>
 #include <QFileInfo>
 
+#include "run/Interrupt.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 namespace sa::io {
 
@@ -37,8 +40,10 @@ QString temporaryTemplate(const QString& path) {
 }
 
 StagedFiles::~StagedFiles() {
-    for (const Entry& e : entries_)
+    for (const Entry& e : entries_) {
         if (!e.replaced && !e.removal) ::unlink(native(e.temporary).constData());
+        forgetTemporary(e.token);
+    }
 }
 
 bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* error) {
@@ -50,7 +55,9 @@ bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* e
     QByteArray name = native(temporaryTemplate(path));
     const int fd = ::mkstemp(name.data());
     if (fd < 0) return fail(path, errno, error);
-    entries_.push_back({QFile::decodeName(name), info.absoluteFilePath(), {}, false});
+    entries_.push_back({.temporary = QFile::decodeName(name),
+                        .path = info.absoluteFilePath(),
+                        .token = rememberTemporary(name.constData())});
     const char* p = bytes.constData();
     qsizetype left = bytes.size();
     while (left > 0) {
@@ -76,14 +83,17 @@ bool StagedFiles::stage(const QString& path, const QByteArray& bytes, QString* e
 }
 
 void StagedFiles::adopt(const QString& temporary, const QString& path) {
-    entries_.push_back({temporary, QFileInfo(path).absoluteFilePath(), {}, false});
+    entries_.push_back({.temporary = temporary,
+                        .path = QFileInfo(path).absoluteFilePath(),
+                        .token = rememberTemporary(native(temporary).constData())});
 }
 
 void StagedFiles::remove(const QString& path) {
-    entries_.push_back({{}, QFileInfo(path).absoluteFilePath(), {}, false, true});
+    entries_.push_back({.path = QFileInfo(path).absoluteFilePath(), .removal = true});
 }
 
 bool StagedFiles::commit(QString* error) {
+    writePauseForTest();
     for (Entry& e : entries_) {
         const QByteArray to = native(e.path);
         struct stat st {};
@@ -100,12 +110,14 @@ bool StagedFiles::commit(QString* error) {
                 return fail(e.path, err, error);
             }
             e.backup = QFile::decodeName(backup);
+            e.backupToken = rememberTemporary(backup.constData());
         }
         if (e.removal) {
             // The backup holds the file until the commit is whole.
             if (::unlink(to.constData()) != 0) {
                 const int err = errno;
                 ::unlink(native(e.backup).constData());
+                forgetTemporary(std::exchange(e.backupToken, -1));
                 e.backup.clear();
                 rollBack();
                 return fail(e.path, err, error);
@@ -116,14 +128,18 @@ bool StagedFiles::commit(QString* error) {
         if (std::rename(native(e.temporary).constData(), to.constData()) != 0) {
             const int err = errno;
             if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+            forgetTemporary(std::exchange(e.backupToken, -1));
             e.backup.clear();
             rollBack();
             return fail(e.path, err, error);
         }
         e.replaced = true;
+        forgetTemporary(std::exchange(e.token, -1));
     }
-    for (const Entry& e : entries_)
+    for (Entry& e : entries_) {
         if (!e.backup.isEmpty()) ::unlink(native(e.backup).constData());
+        forgetTemporary(std::exchange(e.backupToken, -1));
+    }
     entries_.clear();
     return true;
 }
@@ -135,6 +151,7 @@ void StagedFiles::rollBack() {
             ::unlink(native(e.path).constData());  // there was no file before
         else
             std::rename(native(e.backup).constData(), native(e.path).constData());
+        forgetTemporary(std::exchange(e.backupToken, -1));
         e.backup.clear();  // `replaced` stays: the temporary file is gone either way
     }
 }

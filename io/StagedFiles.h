@@ -5,7 +5,9 @@
 /// beside its target, and only when all are written do they take their names. If a
 /// name cannot be taken, the files already renamed get their old contents back, so
 /// a reader finds the old result or the new one, never a mix. A file of the old
-/// result that the new one lacks can be removed in the same commit.
+/// result that the new one lacks can be removed in the same commit. Every temporary
+/// file is named to the signal handler (run/Interrupt.h), which removes it should a
+/// signal end the process.
 
 #include <QByteArray>
 #include <QString>
@@ -37,8 +39,9 @@ class StagedFiles {
   private:
     struct Entry {
         QString temporary, path, backup;
-        bool replaced = false;  ///< renamed into place (or removed, for a removal)
-        bool removal = false;   ///< no temporary file: path goes
+        bool replaced = false;             ///< renamed into place (or removed, for a removal)
+        bool removal = false;              ///< no temporary file: path goes
+        int token = -1, backupToken = -1;  ///< for the signal handler (run/Interrupt.h)
     };
     void rollBack();
     std::vector<Entry> entries_;
