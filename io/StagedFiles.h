@@ -38,7 +38,7 @@ class StagedFiles {
 
   private:
     struct Entry {
-        QString temporary, path, backup;
+        QString temporary{}, path{}, backup{};
         bool replaced = false;             ///< renamed into place (or removed, for a removal)
         bool removal = false;              ///< no temporary file: path goes
         int token = -1, backupToken = -1;  ///< for the signal handler (run/Interrupt.h)
