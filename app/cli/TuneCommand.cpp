@@ -303,6 +303,7 @@ int tuneCommand(const QStringList& args) {
         laws.push_back(std::move(law));
     }
     run.interruptedBy = interruptSignal();
+    holdInterrupts();  // a signal from here on is noted: the result below comes out whole
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 

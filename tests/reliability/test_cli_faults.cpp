@@ -73,7 +73,7 @@ Outcome interrupt(const QStringList& args, int sig) {
 
 // As interrupt(), with the write held by the test hook: a first SIGINT stops the run, a
 // second comes once the files are staged under their hidden temporary names.
-Outcome interruptDuringTheWrite(const QStringList& args) {
+Outcome interruptDuringTheWrite(const QStringList& args, int firstSignalAfterMs = 0) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("SLIDINGARM_TEST_WRITE_PAUSE", "60");
@@ -84,6 +84,7 @@ Outcome interruptDuringTheWrite(const QStringList& args) {
     while (!p.canReadLine())
         if (!p.waitForReadyRead(60'000)) return o;
     const auto pid = static_cast<pid_t>(p.processId());
+    if (firstSignalAfterMs > 0) QTest::qWait(firstSignalAfterMs);
     ::kill(pid, SIGINT);
     p.setReadChannel(QProcess::StandardError);
     QByteArray err;
@@ -252,21 +253,28 @@ class TestCliFaults : public QObject {
 
     // tune does not hold signals while it writes: the second one ends it at once, and the
     // handler removes the staged files first.
-    void signalEndingTheWriteRemovesItsFiles() {
+    void aSignalDuringTuneWriteIsOnlyNoted() {
+        // As run, sweep and compare: once tune writes its (here partial) result, a second
+        // signal is noted and the files come out whole, with no hidden temporary left.
         QTemporaryDir dir;
         const QString out = dir.filePath("out");
-        const Outcome o =
-            interruptDuringTheWrite({"tune", ":paper-table1", "--plant", "analytic", "--duration",
-                                     "2", "--quiet", "--controllers", "ctc", "--budget",
-                                     "maxTorque<=40", "--evals", "1000000", "--out", out});
+        const Outcome o = interruptDuringTheWrite(
+            {"tune", ":paper-table1", "--plant", "analytic", "--duration", "2", "--quiet",
+             "--controllers", "ctc", "--budget", "maxTorque<=40", "--evals", "1000000",
+             "--keep-partial", "--out", out},
+            1500);  // past the first evaluations (each ~10 ms): a tune stopped before them
+                    // writes nothing, not even a partial result
+        QCOMPARE(o.status, QProcess::NormalExit);
+        QCOMPARE(o.code, 130);
         QStringList hidden;
         for (QDirIterator it(out, QDir::Files | QDir::Hidden, QDirIterator::Subdirectories);
              it.hasNext();)
             if (const QString name = it.nextFileInfo().fileName(); name.startsWith('.'))
                 hidden << name;
         QVERIFY2(hidden.isEmpty(), qPrintable(hidden.join(' ')));
-        if (o.status == QProcess::NormalExit)  // tune holding signals too, some day
-            QVERIFY(QFile::exists(out + "/fair-table.md"));
+        QVERIFY(QFile::exists(out + "/fair-table.partial.md"));
+        QVERIFY(QFile::exists(out + "/tuned.partial/ctc.json"));
+        QVERIFY(!QFile::exists(out + "/fair-table.md"));  // a partial never passes for whole
     }
 
     // Two signals at once: the second comes while the run stops (the process then ends at
