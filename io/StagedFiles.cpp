@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <cstring>
 
@@ -30,10 +31,21 @@ QString systemError(int error) {
     return QString::fromLocal8Bit(std::strerror(error));
 }
 
-QString temporaryTemplate(const QString& path) {
+long longestName(const QString& folder) {
+    const long n = ::pathconf(native(folder).constData(), _PC_NAME_MAX);
+    return n > 0 ? n : NAME_MAX;
+}
+
+QString temporaryTemplate(const QString& path, const QString& suffix) {
     const QFileInfo info(path);
-    return QDir(info.absolutePath())
-        .filePath(QStringLiteral(".") + info.fileName() + QStringLiteral(".XXXXXX"));
+    // Hidden by the dot, unique by the six letters mkstemp fills in: the name between
+    // them is only for a reader, so it keeps as much of its start as fits.
+    const QString tail = QStringLiteral(".XXXXXX") + suffix;
+    const qsizetype room = longestName(info.absolutePath()) - 1 - native(tail).size();
+    QString name = info.fileName();
+    while (!name.isEmpty() && native(name).size() > room)
+        name.chop(name.size() > 1 && name.back().isLowSurrogate() ? 2 : 1);
+    return QDir(info.absolutePath()).filePath(QStringLiteral(".") + name + tail);
 }
 
 StagedFiles::~StagedFiles() {
@@ -85,7 +97,7 @@ bool StagedFiles::commit(QString* error) {
         struct stat st {};
         if (::lstat(to.constData(), &st) == 0 && S_ISREG(st.st_mode)) {
             // Keep the old file under a second name until every new one is in place.
-            QByteArray backup = native(temporaryTemplate(e.path) + QStringLiteral(".old"));
+            QByteArray backup = native(temporaryTemplate(e.path, QStringLiteral(".old")));
             const int fd = ::mkstemps(backup.data(), 4);
             if (fd < 0 || ::close(fd) != 0 || ::unlink(backup.constData()) != 0 ||
                 ::link(to.constData(), backup.constData()) != 0) {

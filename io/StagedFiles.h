@@ -39,8 +39,13 @@ class StagedFiles {
     std::vector<Entry> entries_;
 };
 
-/// A hidden name beside `path` for its temporary file: ".<name>.XXXXXX" for mkstemp.
-QString temporaryTemplate(const QString& path);
+/// A hidden name beside `path` for its temporary file, ".<name>.XXXXXX<suffix>" for
+/// mkstemp (mkstemps with a suffix): with the start of <name> only where the whole would
+/// not fit, so it fits in the folder whenever `path`'s own name does.
+QString temporaryTemplate(const QString& path, const QString& suffix = {});
+
+/// The longest file name the folder takes, in bytes (NAME_MAX where it does not say).
+long longestName(const QString& folder);
 
 /// The text of errno, for messages.
 QString systemError(int error);

@@ -12,11 +12,7 @@ namespace sa::io {
 
 // QSaveFile cannot choose its final name at commit, and `run --keep-partial`
 // must: so a QTemporaryFile (removed unless committed) and rename(2).
-StreamedFile::StreamedFile(const QString& path)
-    : path_(path),
-      file_(QDir(QFileInfo(path).absolutePath())
-                .filePath(QStringLiteral(".") + QFileInfo(path).fileName() +
-                          QStringLiteral(".XXXXXX"))) {}
+StreamedFile::StreamedFile(const QString& path) : path_(path), file_(temporaryTemplate(path)) {}
 
 StreamedFile::~StreamedFile() = default;  // removes an uncommitted file
 

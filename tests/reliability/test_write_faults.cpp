@@ -6,10 +6,12 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QWidget>
 
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #include "TinyDisk.h"
 #include "io/AtomicFile.h"
 #include "io/ScenarioIo.h"
+#include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
 
 namespace {
@@ -156,6 +159,50 @@ class TestWriteFaults : public QObject {
             QVERIFY2(w.write(path, &error), qPrintable(error));
             QVERIFY(QFileInfo(path).size() > 0);
         }
+    }
+
+    // The longest names a folder takes (NAME_MAX, 255 bytes) are written, over an old file
+    // of that name too: the temporary name and the old file's backup name fit as well.
+    void longestNamesAreWritten() {
+        QTemporaryDir dir;
+        QWidget widget;
+        for (const Named& w : writers(widget)) {
+            for (const qsizetype length : {qsizetype(247), qsizetype(250), qsizetype(255)}) {
+                const QString name = QString(length - qsizetype(strlen(w.name)), 'n') + w.name;
+                const QString path = dir.filePath(name);
+                QString error;
+                QVERIFY2(w.write(path, &error), qPrintable(error));  // a new file
+                QVERIFY2(w.write(path, &error), qPrintable(error));  // over the old one
+                QCOMPARE(entries(dir.path()), QStringList{name});    // no temporary left
+                QVERIFY(QFile::remove(path));
+            }
+        }
+    }
+
+    // A temporary name is hidden, ends in the XXXXXX mkstemp fills (and the suffix asked
+    // for) and fits wherever its target's name fits, cut at a whole character.
+    void temporaryNamesFitWhereTheTargetFits() {
+        for (const QString& unit :
+             {QStringLiteral("n"), QStringLiteral("é"), QStringLiteral("€")}) {
+            const qsizetype bytes = unit.toUtf8().size();
+            for (qsizetype n = 1; n * bytes <= 255; ++n) {
+                const QString name = QString(unit).repeated(n);
+                for (const QString& suffix : {QString(), QStringLiteral(".old")}) {
+                    const QString t =
+                        QFileInfo(sa::io::temporaryTemplate("/tmp/d/" + name, suffix)).fileName();
+                    const QByteArray encoded = QFile::encodeName(t);
+                    QVERIFY2(encoded.size() <= 255, qPrintable(t));
+                    QVERIFY(t.startsWith('.'));
+                    QVERIFY(t.endsWith(".XXXXXX" + suffix));
+                    // What is kept of the name is a whole start of it.
+                    const QString kept = t.mid(1, t.size() - 8 - suffix.size());
+                    QVERIFY2(name.startsWith(kept) && !kept.isEmpty(), qPrintable(t));
+                    QCOMPARE(QFile::decodeName(encoded), t);
+                    if (name.toUtf8().size() + 8 + suffix.size() <= 255) QCOMPARE(kept, name);
+                }
+            }
+        }
+        QCOMPARE(sa::io::temporaryTemplate("/tmp/d/a.csv"), "/tmp/d/.a.csv.XXXXXX");
     }
 
     // A CSV writer that is never committed (a run that failed or was interrupted)
