@@ -70,6 +70,10 @@ QByteArray exportRecordJson(const ExportRecord& r) {
     return w.bytes();
 }
 
+QString recordPathFor(const QString& path) {
+    return path + QStringLiteral(".json");
+}
+
 std::string exportCaption(const ExportRecord& r) {
     std::string laws;
     for (const RecordedRun& x : r.runs) {

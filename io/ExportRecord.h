@@ -2,9 +2,11 @@
 /// @file ExportRecord.h
 /// What made an exported file: the program's version, the time range, and per run its
 /// law, switching function, gains and whole scenario. Written as a JSON file beside a
-/// CSV, and into a chart's PNG text chunk or SVG description (docs/window.md).
+/// CSV, a clip or the figures (recordPathFor), and into a chart's PNG text chunk or SVG
+/// description (docs/window.md).
 
 #include <QByteArray>
+#include <QString>
 
 #include <string>
 #include <vector>
@@ -34,6 +36,12 @@ struct ExportRecord {
 /// "name", "controller", "switching", "gains": {the law's sections}, "scenario": {a whole
 /// scenario file}, "timeRange", "samples"}]}.
 QByteArray exportRecordJson(const ExportRecord& r);
+
+/// Where the record of what an export wrote to `path` goes: beside it, under its whole
+/// name with ".json" after it (clip.gif → clip.gif.json, trajectory.csv →
+/// trajectory.csv.json), so it never takes the name of another file, the scenario
+/// clip.json or the record of clip.webm. Every record file's name comes from here.
+QString recordPathFor(const QString& path);
 
 /// The same in one line of text for a caption: "slidingarm 0.9.0, nftsmc-t2 (sat), t 0-10 s".
 std::string exportCaption(const ExportRecord& r);

@@ -10,6 +10,7 @@
 #include "RunRecord.h"
 #include "control/ControllerRegistry.h"
 #include "io/AtomicFile.h"
+#include "io/ExportRecord.h"
 #include "io/StagedFiles.h"
 
 namespace sa::ui {
@@ -135,7 +136,7 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
         if (!bytes && error) *error = path + ": " + *error;
         ok = bytes && files.stage(path, *bytes, error);
     }
-    paths << dir.filePath("charts.json");
+    paths << io::recordPathFor(dir.filePath("charts"));  // the figures' record: charts.json
     ok = ok && files.stage(paths.back(), json, error) && files.commit(error);
     for (int c = 0; c < ChartPanel::ChartCount; ++c)
         delete panel.plot(ChartPanel::Chart(c)).widget();

@@ -4,6 +4,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QEvent>
+#include <QFile>
 #include <QFileInfo>
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "MainWindow.h"
 #include "RunRecord.h"
 #include "io/ExportRecord.h"
+#include "io/StagedFiles.h"
 
 namespace sa::ui {
 
@@ -46,7 +48,25 @@ QWidget& ClipRecorder::area() const {
     return area_ == Area::View && view ? *view : static_cast<QWidget&>(w_);
 }
 
+QString ClipRecorder::recordProblem(const QString& path) {
+    const QFileInfo record(io::recordPathFor(path));
+    const qsizetype bytes = QFile::encodeName(record.fileName()).size();
+    const long most = io::longestName(record.absolutePath());
+    if (bytes > most)
+        return QStringLiteral(
+                   "its record's name would be %1 bytes, more than the %2 a file name can have "
+                   "here")
+            .arg(bytes)
+            .arg(most);
+    if (record.isDir()) return "its record " + record.fileName() + " is a folder";
+    return {};
+}
+
 bool ClipRecorder::start(const QString& path, Area area, QString* error) {
+    if (const QString why = recordProblem(path); !why.isEmpty()) {
+        if (error) *error = path + ": " + why;
+        return false;
+    }
     area_ = area;
     // A shown window painted into a raster backing store is recorded as it paints; else
     // (hidden, or another kind of surface) each frame is the area rendered anew.
@@ -140,9 +160,7 @@ bool ClipRecorder::stop(QString* error) {
     w_.removeEventFilter(this);
     io::ExportRecord record = recordRuns(w_.runs(), "clip", startTime_, lastTime_);
     record.files.push_back(QFileInfo(encoder_.path()).fileName().toStdString());
-    const QFileInfo info(encoder_.path());
-    const QString beside = info.dir().filePath(info.completeBaseName() + ".json");
-    return encoder_.finish(error, beside, io::exportRecordJson(record));
+    return encoder_.finish(error, io::recordPathFor(encoder_.path()), io::exportRecordJson(record));
 }
 
 void ClipRecorder::abandon() {

@@ -4,7 +4,7 @@
 /// the first frame painted once the simulation has run k/fps seconds since the clip began,
 /// so a second of clip is a second of simulated time whatever the speed, and a pause
 /// (nothing moves) adds nothing. Written by ClipEncoder, with a record beside it
-/// (<stem>.json, io/ExportRecord.h).
+/// (clip.gif.json for clip.gif: io::recordPathFor).
 
 #include <QObject>
 #include <QString>
@@ -31,6 +31,11 @@ class ClipRecorder : public QObject {
 
     /// "window" or "view" (for --record-area); false for neither.
     static bool parseArea(const QString& name, Area* area);
+
+    /// Why the record of a clip at path could not be written beside it, or an empty
+    /// string ("its record's name would be 256 bytes, more than the 255 ..."): known
+    /// before the clip is recorded, not only at stop().
+    static QString recordProblem(const QString& path);
 
     /// Starts recording into path (.webm, .mp4 or .gif); false and *error.
     bool start(const QString& path, Area area, QString* error);

@@ -1,7 +1,6 @@
 #include "Export.h"
 
 #include <QBuffer>
-#include <QDir>
 #include <QFileInfo>
 #include <QImage>
 #include <QPainter>
@@ -13,6 +12,7 @@
 #include "RunList.h"
 #include "io/AtomicFile.h"
 #include "io/CsvCell.h"
+#include "io/ExportRecord.h"
 #include "io/StagedFiles.h"
 #include "io/StreamedFile.h"
 #include "io/TrajectoryCsv.h"
@@ -29,16 +29,11 @@ namespace {
 bool commitWithRecord(auto& csv, const QString& path, const QByteArray& record, QString* error) {
     if (record.isEmpty()) return csv.commit(error);
     io::StagedFiles files;
-    return csv.stageAs(files, path, error) && files.stage(recordPathFor(path), record, error) &&
+    return csv.stageAs(files, path, error) && files.stage(io::recordPathFor(path), record, error) &&
            files.commit(error);
 }
 
 }  // namespace
-
-QString recordPathFor(const QString& csvPath) {
-    const QFileInfo f(csvPath);
-    return f.dir().filePath(f.completeBaseName() + ".json");
-}
 
 bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* error,
                  const QByteArray& record) {

@@ -17,8 +17,8 @@ namespace sa::ui {
 class ChartPanel;
 
 /// The samples as the CLI's trajectory.csv: a header row, then one row per sample. With a
-/// record (io/ExportRecord.h), its JSON goes beside, as <stem>.json; both files take their
-/// names together (io/StagedFiles.h) or neither does.
+/// record (io/ExportRecord.h), its JSON goes beside, as <name>.csv.json (io::recordPathFor);
+/// both files take their names together (io/StagedFiles.h) or neither does.
 bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* error,
                  const QByteArray& record = {});
 
@@ -28,9 +28,6 @@ class RunList;
 /// column with the run's name, the runs one after another in the list's order.
 bool writeRunsCsv(const RunList& runs, const QString& path, QString* error,
                   const QByteArray& record = {});
-
-/// Where a CSV's record goes: the same name with .json.
-QString recordPathFor(const QString& csvPath);
 
 /// A figure's size: `pixels` at `dpi`. The widget is laid out at the size a 96-dpi screen
 /// gives that physical size (layout()), then drawn at dpi/96 device pixels per pixel, so

@@ -19,6 +19,7 @@
 #include "ChartExportDialog.h"
 #include "ClipRecorder.h"
 #include "MainWindow.h"
+#include "io/ExportRecord.h"
 
 namespace sa::ui {
 
@@ -76,7 +77,7 @@ void FigureActions::toggleRecording() {
                                             .arg(path)
                                             .arg(frames)
                                             .arg(seconds, 0, 'f', 2)
-                                            .arg(QFileInfo(path).completeBaseName() + ".json"),
+                                            .arg(QFileInfo(io::recordPathFor(path)).fileName()),
                                         10000);
         showRecording();
         return;

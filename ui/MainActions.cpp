@@ -228,7 +228,7 @@ void MainActions::exportCsv() {
         w_.statusBar()->showMessage(
             tr("%1 samples written to %2 (what made them: %3)%4")
                 .arg(history.samples().size())
-                .arg(path, QFileInfo(recordPathFor(path)).fileName(),
+                .arg(path, QFileInfo(io::recordPathFor(path)).fileName(),
                      history.truncated() ? tr(" (the oldest were dropped at the cap)") : QString()),
             6000);
 }
@@ -247,7 +247,7 @@ void MainActions::exportAllCsv() {
         w_.statusBar()->showMessage(tr("%1 runs, %2 samples written to %3 (what made them: %4)")
                                         .arg(w_.runs().size())
                                         .arg(w_.runs().samplesHeld())
-                                        .arg(path, QFileInfo(recordPathFor(path)).fileName()),
+                                        .arg(path, QFileInfo(io::recordPathFor(path)).fileName()),
                                     6000);
 }
 

@@ -210,7 +210,7 @@ class TestChartExport : public QObject {
         QString error;
         QVERIFY2(ui::writeRunCsv(w.history().samples(), csv, &error, io::exportRecordJson(r)),
                  qPrintable(error));
-        const QJsonObject record = json(readAll(dir.filePath("trajectory.json")));
+        const QJsonObject record = json(readAll(dir.filePath("trajectory.csv.json")));
         QCOMPARE(record["what"].toString(), "trajectory");
         QCOMPARE(record["runs"].toArray().first()["samples"].toInt(),
                  int(w.history().samples().size()));
@@ -220,7 +220,7 @@ class TestChartExport : public QObject {
             ui::writeRunsCsv(w.runs(), runs, &error,
                              io::exportRecordJson(ui::recordRuns(w.runs(), "runs", 0, 1, true))),
             qPrintable(error));
-        QCOMPARE(json(readAll(dir.filePath("runs.json")))["what"].toString(), "runs");
+        QCOMPARE(json(readAll(dir.filePath("runs.csv.json")))["what"].toString(), "runs");
     }
 };
 

@@ -235,14 +235,14 @@ class TestClip : public QObject {
         }
         // What made it, beside the clip: the law and the time span.
         const QJsonObject record =
-            QJsonDocument::fromJson(readAll(QDir(dir.path()).filePath("clip.json"))).object();
+            QJsonDocument::fromJson(readAll(QDir(dir.path()).filePath(file + ".json"))).object();
         QCOMPARE(record["what"].toString(), "clip");
         QCOMPARE(record["files"].toArray().first().toString(), file);
         QCOMPARE(record["runs"].toArray().first()["controller"].toString(), "nftsmc");
         QCOMPARE(record["timeRange"].toArray().at(1).toDouble(), w.simTime());
         if (!file.endsWith(".gif"))  // a GIF has no tags
             QCOMPARE(QJsonDocument::fromJson(info.comment.toUtf8())["what"].toString(), "clip");
-        QStringList written{"clip.json", file};
+        QStringList written{file + ".json", file};
         written.sort();
         QCOMPARE(entries(dir.path()), written);
     }
@@ -300,7 +300,7 @@ class TestClip : public QObject {
         const ClipInfo info = readClip(path);
         QCOMPARE(info.frames, 30L);
         QVERIFY(std::abs(info.end - 0.5) < 0.5 / 60);
-        QCOMPARE(entries(dir.path()), (QStringList{"run.json", "run.webm"}));
+        QCOMPARE(entries(dir.path()), (QStringList{"run.webm", "run.webm.json"}));
     }
 
     // A refused --record: exit 2, one line naming the option, nothing written.
