@@ -12,6 +12,7 @@ target_sources(slidingarm_io PRIVATE
   ExportRecord.cpp
   JsonWriter.cpp
   OptionText.cpp
+  OutputPath.cpp
   ScenarioIo.cpp
   ScenarioJson.cpp
   ScenarioSchema.cpp

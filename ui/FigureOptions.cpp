@@ -7,7 +7,9 @@
 
 #include "ChartExport.h"
 #include "ClipEncoder.h"
+#include "ClipRecorder.h"
 #include "io/OptionText.h"
+#include "io/OutputPath.h"
 
 namespace sa::ui {
 
@@ -15,7 +17,7 @@ QList<QCommandLineOption> figureOptions() {
     return {
         {"record",
          "Record a clip from the start to --run-for: .webm (VP9), .mp4 (H.264) or .gif; "
-         "FILE.json beside it says what made it.",
+         "FILE.json beside it (e.g. clip.gif.json) says what made it.",
          "FILE"},
         {"record-area", "What the clip shows: window (all of it) or view (the arm and charts).",
          "window|view", "window"},
@@ -34,8 +36,23 @@ QList<QCommandLineOption> figureOptions() {
     };
 }
 
+bool readScreenshotOption(const QCommandLineParser& p, GuiOptions& o, QString* error) {
+    if (!p.isSet("screenshot")) return true;
+    const QString path = p.value("screenshot");
+    const QString suffix = QFileInfo(path).suffix().toLower();  // as writeWidgetImage reads it
+    const QString why = suffix != "png" && suffix != "svg" && suffix != "pdf"
+                            ? QStringLiteral("must end in .png, .svg or .pdf")
+                            : io::fileOutputProblem(path, true);
+    if (!why.isEmpty()) {
+        *error = io::optionError("--screenshot", path, why);
+        return false;
+    }
+    o.screenshot = path;
+    return true;
+}
+
 // --record FILE: a kind of clip this FFmpeg can write, into a folder that exists, over
-// the run of --run-for.
+// the run of --run-for, with room beside it for its record.
 bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* error) {
     if (p.isSet("record-area") && !p.isSet("record")) {
         *error =
@@ -46,13 +63,10 @@ bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
     const QString path = p.value("record");
     ClipKind kind{};
     QString why;
-    const QFileInfo info(path);
     if (ClipEncoder::kindFor(path, &kind, &why)) {
-        if (info.isDir())
-            why = QStringLiteral("is a folder");
-        else if (!info.absoluteDir().exists())
-            why = "the folder " + info.absolutePath() + " does not exist";
-        else if (!(o.runFor > 0.0))
+        why = io::fileOutputProblem(path, false);
+        if (why.isEmpty()) why = ClipRecorder::recordProblem(path);
+        if (why.isEmpty() && !(o.runFor > 0.0))
             why = QStringLiteral("needs --run-for, how long to record");
     }
     if (!why.isEmpty()) {
@@ -82,6 +96,10 @@ bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
         return true;
     }
     o.exportCharts = p.value("export-charts");
+    if (const QString why = io::folderOutputProblem(o.exportCharts); !why.isEmpty()) {
+        *error = io::optionError("--export-charts", o.exportCharts, why);
+        return false;
+    }
     bool ok = false;
     o.exportDpi = p.value("export-dpi").toDouble(&ok);
     if (!ok || !(o.exportDpi >= kMinFigureDpi && o.exportDpi <= kMaxFigureDpi)) {

@@ -118,7 +118,8 @@ void describeGuiOptions(QCommandLineParser& p) {
          "Run until this simulated time, then pause; before a profile, run there as fast as "
          "possible, then profile.",
          "SECONDS"},
-        {"screenshot", "After --run-for (or at once), save the window as PNG.", "FILE.png"},
+        {"screenshot", "After --run-for (or at once), save the window as PNG, SVG or PDF.",
+         "FILE.png"},
         {"quit", "Exit after the screenshot or profile."},
         {"speed", "Sim time per wall time, 0.1 to 10; 0 for as fast as possible.", "X", "1"},
         {"profile-frames", "Run at the speed for this wall time and print frame times.", "SECONDS"},
@@ -172,7 +173,6 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
     }
     GuiOptions o;
     o.scenario = p.value("scenario");
-    o.screenshot = p.value("screenshot");
     o.quit = p.isSet("quit");
     o.fresh = p.isSet("fresh");
     o.presentation = p.isSet("presentation");
@@ -254,7 +254,9 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         }
         o.lesson = int(l - lessons().data());
     }
-    if (!readRecordOptions(p, o, error) || !readExportOptions(p, o, error)) return std::nullopt;
+    if (!readScreenshotOption(p, o, error) || !readRecordOptions(p, o, error) ||
+        !readExportOptions(p, o, error))
+        return std::nullopt;
     bool ok = false;
     o.speed = p.value("speed").toDouble(&ok);
     if (!ok || !(o.speed == 0.0 || (o.speed >= 0.1 && o.speed <= 10.0))) {

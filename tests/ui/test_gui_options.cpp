@@ -90,6 +90,11 @@ class TestGuiOptions : public QObject {
         QTest::newRow("set out of range")
             << QStringList{"--set", "nftsmc.beta=2.3"}
             << "--set = nftsmc.beta=2.3: nftsmc.beta must be a number in (1, 2)";
+        QTest::newRow("screenshot jpg") << QStringList{"--screenshot", "out.jpg"}
+                                        << "--screenshot = out.jpg: must end in .png, .svg or .pdf";
+        QTest::newRow("screenshot no suffix")
+            << QStringList{"--screenshot", "out"}
+            << "--screenshot = out: must end in .png, .svg or .pdf";
         // Figures and clips (FigureOptions.cpp).
         QTest::newRow("record avi") << QStringList{"--run-for", "1", "--record", "clip.avi"}
                                     << "--record = clip.avi: must end in .webm, .mp4 or .gif";
