@@ -58,6 +58,7 @@ target_sources(slidingarm_ui PRIVATE
   RunsPanel.cpp RunsPanel.h
   RunsTable.cpp RunsTable.h
   SavedSettings.cpp SavedSettings.h
+  ScriptPlan.cpp ScriptPlan.h
   SampleBatch.h
   ScreenFit.cpp ScreenFit.h
   SectionBox.cpp SectionBox.h

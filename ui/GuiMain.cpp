@@ -16,6 +16,7 @@
 #include "MainWindow.h"
 #include "Presentation.h"
 #include "Profiling.h"
+#include "ScriptPlan.h"
 #include "params/Param.h"
 #include "sim/FieldPath.h"
 
@@ -122,8 +123,9 @@ int guiMain(int argc, char** argv) {
         if (o.timeWindow > 0.0) window.setTimeWindow(o.timeWindow);
     }
     // The branch's settings: the first run's, with the --set changes, checked as a whole.
-    Scenario branched = window.base();
-    if (!o.compare.empty()) branched.control.controller.kind = o.compare.front();
+    Scenario first = window.base();
+    if (!o.compare.empty()) first.control.controller.kind = o.compare.front();
+    Scenario branched = first;
     for (const auto& [path, v] : o.sets) findScenarioField(path)->set(branched, v);
     try {
         validate(branched);
@@ -131,6 +133,13 @@ int guiMain(int argc, char** argv) {
         fail(QStringLiteral("--set: %1").arg(QString::fromUtf8(e.what())));
         return 2;
     }
+    // The stops on the runs' control grid; a branch that cannot be made is refused here.
+    const std::optional<ScriptPlan> plan = planScript(o, first, branched, &error);
+    if (!plan) {
+        fail(error);
+        return 2;
+    }
+    for (const QString& note : plan->notes) std::printf("note: %s\n", qPrintable(note));
     if (o.size.isValid()) {
         window.placeRunsDock(o.size.height());
         window.resize(o.size.expandedTo(window.minimumSizeHint()));
@@ -150,10 +159,13 @@ int guiMain(int argc, char** argv) {
 
     const QString& shot = o.screenshot;
     const bool quit = o.quit;
-    // A scripted run that diverges says so and exits 3, as `slidingarm run` does.
-    QString divergence;
+    // A scripted run that diverges says so and exits 3, as `slidingarm run` does; one
+    // whose branch was not made (or the worker refused it) says why and exits 1.
+    QString divergence, refused;
     QObject::connect(&window.worker(), &SimulationWorker::diverged, &window,
                      [&](const QString& m) { divergence = m; });
+    QObject::connect(&window.worker(), &SimulationWorker::settingsRefused, &window,
+                     [&](const QString& m) { refused = m; });
     auto finish = [&] {
         window.refreshFrame();
         QCoreApplication::processEvents();
@@ -171,7 +183,8 @@ int guiMain(int argc, char** argv) {
             return;
         }
         if (!divergence.isEmpty()) fail(divergence);
-        const int code = divergence.isEmpty() ? 0 : 3;
+        if (!refused.isEmpty()) fail(refused);
+        const int code = !divergence.isEmpty() ? 3 : !refused.isEmpty() ? 1 : 0;
         if (quit) window.close(), QCoreApplication::exit(code);
     };
 
@@ -191,12 +204,17 @@ int guiMain(int argc, char** argv) {
         finish();
         if (!quit) window.close(), QCoreApplication::quit();
     };
+    // Each stop is waited for by the rule the worker pauses by, on the grid's times: a
+    // stop between two steps no longer waits for a step that never comes.
+    const double dt = plan->dt;
     if (o.profiling() && o.runFor > 0.0) {
         window.setSpeed(SimulationWorker::kAsFastAsPossible);
-        window.setStopTime(o.runFor);
+        window.setStopTime(plan->runFor());
         QObject::connect(&window, &MainWindow::batchTaken, &window, [&](double t, quint64) {
             const bool over = window.runStatus() != RunStatus::Running;
-            if ((t < o.runFor - 1e-9 && !over) || window.worker().running()) return;
+            if ((!SimulationWorker::reachedStop(t, plan->runFor(), dt) && !over) ||
+                window.worker().running())
+                return;
             QObject::disconnect(&window, &MainWindow::batchTaken, nullptr, nullptr);
             window.setStopTime(-1.0);
             window.setSpeed(o.speed);
@@ -206,22 +224,31 @@ int guiMain(int argc, char** argv) {
     } else if (o.profiling()) {
         QTimer::singleShot(0, &window, profile);
     } else if (o.runFor > 0.0) {
-        const double runFor = o.runFor;
+        const double runFor = plan->runFor();
         // With --branch-at, a first stop there: the branch, then on to --run-for.
-        double stop = o.branchAt > 0.0 ? o.branchAt : runFor;
+        double stop = plan->branchStep > 0 ? plan->branchAt() : runFor;
         window.setStopTime(stop);
         QObject::connect(
             &window, &MainWindow::batchTaken, &window, [&, stop](double t, quint64) mutable {
                 // Paused at the stop, or earlier at loop.duration or a divergence.
                 const bool over = window.runStatus() != RunStatus::Running;
-                if ((t < stop - 1e-9 && !over) || window.worker().running()) return;
-                if (!over && stop < runFor) {
-                    window.setCursorTime(stop);
-                    window.branchHere(&branched);
-                    stop = runFor;
-                    window.setStopTime(runFor);
-                    window.setRunning(true);
+                if ((!SimulationWorker::reachedStop(t, stop, dt) && !over) ||
+                    window.worker().running())
                     return;
+                if (stop < runFor) {  // the branch is due
+                    window.setCursorTime(stop);
+                    if (over || !window.branchHere(&branched)) {
+                        refused = QStringLiteral(
+                                      "--branch-at = %1: no branch made; the first "
+                                      "run stopped at t = %2 s")
+                                      .arg(o.branchAt)
+                                      .arg(window.simTime());
+                    } else {
+                        stop = runFor;
+                        window.setStopTime(runFor);
+                        window.setRunning(true);
+                        return;
+                    }
                 }
                 QObject::disconnect(&window, &MainWindow::batchTaken, nullptr, nullptr);
                 QTimer::singleShot(50, &window, finish);  // let a frame show the last samples

@@ -8,8 +8,11 @@
 #include "FigureOptions.h"
 #include "Lessons.h"
 #include "io/OptionText.h"
+#include "params/Number.h"
 #include "params/Param.h"
+#include "run/RunSet.h"
 #include "sim/FieldPath.h"
+#include "sim/LiveSettings.h"
 #include "sim/Scenario.h"
 
 namespace sa::ui {
@@ -102,6 +105,29 @@ bool readSets(const QCommandLineParser& p, std::vector<std::pair<std::string, do
     return true;
 }
 
+// The --set changes of a branch, which goes on from the run's state at --branch-at:
+// each must act mid-run, and loop.duration must leave the branch some of it.
+bool checkBranchSets(const QCommandLineParser& p, const GuiOptions& o, QString* error) {
+    const QStringList texts = p.values("set");
+    for (std::size_t i = 0; i < o.sets.size(); ++i) {
+        const auto& [path, v] = o.sets[i];
+        const QString name = QString::fromStdString(path);
+        QString why;
+        if (!actsLive(*findScenarioField(path)))
+            why = name +
+                  " acts only from a run's start (at a reset); the branch goes on from "
+                  "the run's state at --branch-at";
+        else if (path == "loop.duration" && !(v > o.branchAt))
+            why = QStringLiteral("%1 must exceed --branch-at = %2 s, where the branch starts")
+                      .arg(name, QString::fromStdString(number(o.branchAt)));
+        if (!why.isEmpty()) {
+            *error = io::optionError("--set", texts[qsizetype(i)], why);
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 bool GuiOptions::scripted() const {
@@ -136,11 +162,12 @@ void describeGuiOptions(QCommandLineParser& p) {
         {"fresh", "Ignore the settings and layout saved last time, and keep them as they are."},
         {"presentation", "Open in presentation mode (F11): full screen, larger text."},
         {"compare",
-         "Runs these laws side by side on the scenario (at most 8), e.g. nftsmc-t2,smc,fsmc.",
+         "Runs these laws side by side on the scenario (at most 8, 7 with --branch-at), e.g. "
+         "nftsmc-t2,smc,fsmc.",
          "a,b,..."},
         {"branch-at",
-         "With --run-for: at this sim time, branches the first run (its exact state) with "
-         "the --set changes; both go on to --run-for.",
+         "With --run-for: at this sim time (the nearest control step), branches the first run "
+         "(its exact state) with the --set changes; both go on to --run-for.",
          "SECONDS"},
         {"set", "A changed setting of the branch, e.g. reaching.k01=10 (repeatable).",
          "FIELD=VALUE"},
@@ -232,6 +259,15 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
                                      "must come before --run-for, which it needs");
             return std::nullopt;
         }
+        if (o.compare.size() >= RunSet::kMaxRuns) {
+            *error = io::optionError(
+                "--branch-at", p.value("branch-at"),
+                QStringLiteral("--compare gives %1 runs, the most the window holds side by "
+                               "side; a branch needs room for one more")
+                    .arg(o.compare.size()));
+            return std::nullopt;
+        }
+        if (!checkBranchSets(p, o, error)) return std::nullopt;
     } else if (!o.sets.empty()) {
         *error = io::optionError("--set", p.values("set").front(),
                                  "changes a branch: give --branch-at too");

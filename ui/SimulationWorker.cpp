@@ -185,8 +185,7 @@ void SimulationWorker::stepOnce() {
         stampStep_ = false;
     }
     const double stop = stopAt_.load();
-    if (!runs_.running() || (stop >= 0.0 && runs_.time() >= stop - 0.5 * runs_.dt()))
-        running_.store(false);
+    if (!runs_.running() || reachedStop(runs_.time(), stop, runs_.dt())) running_.store(false);
     checkDivergence();
 }
 

@@ -74,6 +74,11 @@ class SimulationWorker : public QObject {
     void requestReset();
     /// Pauses by itself once sim time reaches t (scripted runs); t < 0 for never.
     void setStopTime(double t) { stopAt_.store(t); }
+    /// Whether runs at time t have reached the stop time `stop`, their period being dt:
+    /// the step nearest it. The one rule of the pause and of whoever waits for it.
+    [[nodiscard]] static constexpr bool reachedStop(double t, double stop, double dt) {
+        return stop >= 0.0 && t >= stop - 0.5 * dt;
+    }
 
   public slots:
     /// Starts the pacing timer; call in the worker's thread (connect to QThread::started).

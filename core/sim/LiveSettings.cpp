@@ -37,4 +37,13 @@ Scenario liveSettings(const Scenario& running, const Scenario& posted) {
     return next;
 }
 
+bool actsLive(const ScenarioField& field) {
+    // Asked of liveSettings itself, so the answer cannot drift from what a run does.
+    const Scenario running;
+    Scenario posted = running;
+    const double now = field.get(running);
+    field.set(posted, now == 0.0 ? 1.0 : 0.0);  // another value, a flag's other state too
+    return field.get(liveSettings(running, posted)) != now;
+}
+
 }  // namespace sa

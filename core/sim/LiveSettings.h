@@ -2,6 +2,7 @@
 /// @file LiveSettings.h
 /// Which of a run's new settings act at once and which wait for its next reset.
 
+#include "sim/FieldPath.h"
 #include "sim/Scenario.h"
 
 namespace sa {
@@ -11,5 +12,10 @@ namespace sa {
 /// plant and the initial state (built only at a reset). Simulation::setScenario takes
 /// exactly these.
 [[nodiscard]] Scenario liveSettings(const Scenario& running, const Scenario& posted);
+
+/// Whether a new value of the field reaches a run while it runs (liveSettings keeps
+/// it); false for what acts only from a run's start: a needsReset field, the plant's,
+/// the initial state's.
+[[nodiscard]] bool actsLive(const ScenarioField& field);
 
 }  // namespace sa

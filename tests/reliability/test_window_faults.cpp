@@ -4,6 +4,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QProcess>
 #include <QSettings>
@@ -16,6 +19,7 @@
 #include "Export.h"
 #include "MainWindow.h"
 #include "OutOfRange.h"
+#include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
 
@@ -43,12 +47,13 @@ QLabel* alert(const ui::MainWindow& w) {
     return nullptr;
 }
 
-// The built program's window, offscreen, with its own settings folder.
+// The built program's window, offscreen, with its own settings folder; a run that
+// outlasts timeoutMs is killed and fails (code -1), so a hang cannot hang the suite.
 struct Gui {
     int code = -1;
-    QString err;
+    QString err, out;
 };
-Gui runGui(const QStringList& args, const QString& configHome) {
+Gui runGui(const QStringList& args, const QString& configHome, int timeoutMs = 60'000) {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("QT_QPA_PLATFORM", "offscreen");
@@ -57,13 +62,24 @@ Gui runGui(const QStringList& args, const QString& configHome) {
     env.insert("XDG_RUNTIME_DIR", configHome);
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(SLIDINGARM_EXE), QStringList{"gui"} + args);
-    if (!p.waitForFinished(60'000)) {
+    if (!p.waitForFinished(timeoutMs)) {
         p.kill();
         p.waitForFinished();
-        return {-1, "timed out"};
+        return {-1, "timed out", {}};
     }
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardError())};
+            QString::fromUtf8(p.readAllStandardError()),
+            QString::fromUtf8(p.readAllStandardOutput())};
+}
+
+void writeFile(const QString& path, const QByteArray& bytes) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(bytes);
+}
+
+QStringList entries(const QString& dir) {
+    return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot, QDir::Name);
 }
 
 QByteArray readAll(const QString& path) {
@@ -246,6 +262,232 @@ class TestWindowFaults : public QObject {
             QVERIFY2(g.code == 0, qPrintable(g.err));
             QCOMPARE(readAll(conf), saved);
         }
+    }
+
+    // A branch time off the control grid (1 ms here) branches at the nearest step and
+    // says so; the window used to wait there forever, idle. On the grid, no note.
+    void offGridBranchTimesBranchAtTheNearestStep_data() {
+        QTest::addColumn<QString>("at");
+        QTest::addColumn<QString>("step");  // the nearest step's time, as the note says it
+        QTest::newRow("0.2004") << "0.2004"
+                                << "0.2";
+        QTest::newRow("0.2005") << "0.2005"
+                                << "0.201";  // half-way: away from zero
+        QTest::newRow("0.2006") << "0.2006"
+                                << "0.201";
+        QTest::newRow("0.3333") << "0.3333"
+                                << "0.333";
+        QTest::newRow("0.1234") << "0.1234"
+                                << "0.123";
+        QTest::newRow("0.0015") << "0.0015"
+                                << "0.002";
+        QTest::newRow("0.4995") << "0.4995"
+                                << "0.5";  // rounds to --run-for: refused
+        QTest::newRow("0.25 on the grid") << "0.25" << QString();
+    }
+    void offGridBranchTimesBranchAtTheNearestStep() {
+        QFETCH(QString, at);
+        QFETCH(QString, step);
+        QTemporaryDir config;
+        const Gui g = runGui({"--fresh", "--scenario", ":paper-sine", "--speed", "0", "--run-for",
+                              "0.5", "--branch-at", at, "--set", "reaching.k01=10", "--quit"},
+                             config.path(), 30'000);
+        if (step == "0.5") {
+            QCOMPARE(g.code, 2);
+            QCOMPARE(g.err, "slidingarm gui: --branch-at = " + at +
+                                ": must come before --run-for, which ends at t = 0.5 s; at "
+                                "1000 Hz the nearest step to it is t = 0.5 s\n");
+            return;
+        }
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QVERIFY2(!g.err.contains("slidingarm gui:"), qPrintable(g.err));
+        if (step.isEmpty()) {
+            QVERIFY2(!g.out.contains("note:"), qPrintable(g.out));
+        } else {
+            QVERIFY2(g.out.contains("note: --branch-at = " + at +
+                                    " s is not on the control grid (1000 Hz); branches at the "
+                                    "nearest step, t = " +
+                                    step + " s\n"),
+                     qPrintable(g.out));
+        }
+    }
+
+    // --run-for off the grid ends at the nearest step, with or without a branch.
+    void offGridRunForEndsAtTheNearestStep() {
+        QTemporaryDir config;
+        const QString shot = config.filePath("end.png");
+        const Gui g = runGui({"--fresh", "--scenario", ":paper-sine", "--speed", "0", "--run-for",
+                              "0.2004", "--screenshot", shot, "--quit"},
+                             config.path(), 30'000);
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QVERIFY2(g.out.contains("note: --run-for = 0.2004 s is not on the control grid "
+                                "(1000 Hz); runs to the nearest step, t = 0.2 s\n"),
+                 qPrintable(g.out));
+        QVERIFY2(g.out.contains("at t = 0.200 s"), qPrintable(g.out));
+    }
+
+    // A branch that cannot be made is refused before the window opens (exit 2, one
+    // line); the window used to run and exit 0, without the branch, saying nothing.
+    void branchesThatCannotBeMadeAreRefused_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("after the run's end")
+            << QStringList{"--duration", "1", "--run-for", "3", "--branch-at", "2"}
+            << "--branch-at = 2: must lie inside the run, which ends at t = 1 s (loop.duration)";
+        QTest::newRow("at the run's end")
+            << QStringList{"--duration", "1", "--run-for", "3", "--branch-at", "1"}
+            << "--branch-at = 1: must lie inside the run, which ends at t = 1 s (loop.duration)";
+        QTest::newRow("eight runs")
+            << QStringList{"--compare",   "nftsmc-t2,nftsmc,fsmc,tsmc,ntsmc,smc,ctc,sta",
+                           "--run-for",   "0.3",
+                           "--branch-at", "0.1"}
+            << "--branch-at = 0.1: --compare gives 8 runs, the most the window holds side by "
+               "side; a branch needs room for one more";
+        QTest::newRow("before the first step")
+            << QStringList{"--run-for", "0.3", "--branch-at", "0.0004"}
+            << "--branch-at = 0.0004: must come at least one control step (0.001 s at 1000 "
+               "Hz) into the run";
+        QTest::newRow("initial state")
+            << QStringList{"--run-for", "0.3", "--branch-at", "0.2", "--set", "initial.q1=1"}
+            << "--set = initial.q1=1: initial.q1 acts only from a run's start (at a reset); the "
+               "branch goes on from the run's state at --branch-at";
+        QTest::newRow("control rate")
+            << QStringList{"--run-for", "0.3", "--branch-at", "0.2", "--set", "loop.rate=500"}
+            << "--set = loop.rate=500: loop.rate acts only from a run's start (at a reset); the "
+               "branch goes on from the run's state at --branch-at";
+        QTest::newRow("duration before the branch")
+            << QStringList{"--run-for", "0.3", "--branch-at", "0.2", "--set", "loop.duration=0.1"}
+            << "--set = loop.duration=0.1: loop.duration must exceed --branch-at = 0.2 s, where "
+               "the branch starts";
+        QTest::newRow("duration at the branch")
+            << QStringList{"--run-for", "0.3", "--branch-at", "0.2", "--set", "loop.duration=0.2"}
+            << "--set = loop.duration=0.2: loop.duration must exceed --branch-at = 0.2 s, where "
+               "the branch starts";
+    }
+    void branchesThatCannotBeMadeAreRefused() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QTemporaryDir config;
+        const Gui g = runGui(QStringList{"--fresh", "--scenario", ":paper-sine", "--speed", "0"} +
+                                 args + QStringList{"--quit"},
+                             config.path(), 30'000);
+        QCOMPARE(g.err, "slidingarm gui: " + message + "\n");
+        QCOMPARE(g.code, 2);
+    }
+
+    // A branch's settings that act mid-run are taken: the branch runs to --run-for.
+    void aLongerBranchDurationIsTaken() {
+        QTemporaryDir config;
+        const Gui g = runGui(
+            {"--fresh", "--scenario", ":paper-sine", "--speed", "0", "--duration", "0.3",
+             "--run-for", "0.5", "--branch-at", "0.2", "--set", "loop.duration=0.5", "--quit"},
+            config.path(), 30'000);
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QVERIFY2(!g.err.contains("slidingarm gui:"), qPrintable(g.err));
+    }
+
+    // A clip's record is named after the whole clip's name, CLIP.gif.json: it used to be
+    // CLIP.json, the user's scenario of that name (overwritten), and one record for the
+    // clips a.gif, a.webm and a.mp4 of one folder (the last one's).
+    void aClipsRecordTakesNoOtherFilesName() {
+        QTemporaryDir dir, config;
+        const QByteArray scenario = R"({"loop": {"duration": 5}, "plant": {"kind": "analytic"}})";
+        writeFile(dir.filePath("short.json"), scenario);
+        for (const char* clip : {"short.gif", "short.webm"}) {
+            const Gui g =
+                runGui({"--fresh", "--scenario", dir.filePath("short.json"), "--speed", "0",
+                        "--run-for", "0.3", "--record", dir.filePath(clip), "--quit"},
+                       config.path());
+            QVERIFY2(g.code == 0, qPrintable(g.err));
+            QCOMPARE(readAll(dir.filePath("short.json")), scenario);
+            const QJsonObject record =
+                QJsonDocument::fromJson(readAll(dir.filePath(clip + QString(".json")))).object();
+            QCOMPARE(record["what"].toString(), "clip");
+            QCOMPARE(record["files"].toArray(), QJsonArray{clip});
+        }
+        QCOMPARE(entries(dir.path()), (QStringList{"short.gif", "short.gif.json", "short.json",
+                                                   "short.webm", "short.webm.json"}));
+    }
+
+    // The window's Export run and Export all runs: the record is CSV.csv.json, and a
+    // file named CSV.json (a scenario) stays as it was.
+    void aCsvsRecordTakesNoOtherFilesName() {
+        QTemporaryDir dir;
+        writeFile(dir.filePath("trajectory.json"), "mine");
+        std::vector<Sample> samples(3);
+        QString error;
+        QVERIFY2(ui::writeRunCsv(samples, dir.filePath("trajectory.csv"), &error, "{}\n"),
+                 qPrintable(error));
+        QCOMPARE(readAll(dir.filePath("trajectory.json")), QByteArray("mine"));
+        QCOMPARE(readAll(dir.filePath("trajectory.csv.json")), QByteArray("{}\n"));
+        QCOMPARE(io::recordPathFor(dir.filePath("clip.mp4")), dir.filePath("clip.mp4.json"));
+    }
+
+    // Names of 254 bytes, as long as a folder takes but one: the screenshot and the clip
+    // (whose record needs 5 bytes more: a clip of 250 bytes) are written; they used to
+    // be refused, "File name too long", for the temporary name's 8 bytes more.
+    void theLongestNamesAreWritten() {
+        QTemporaryDir dir, config;
+        const QString shot = dir.filePath(QString(250, 's') + ".png");
+        const QString clip = dir.filePath(QString(246, 'c') + ".gif");
+        QCOMPARE(QFileInfo(shot).fileName().size(), 254);
+        writeFile(shot, "earlier");  // replaced: its backup name is longer still
+        const Gui g = runGui({"--fresh", "--scenario", ":paper-sine", "--speed", "0", "--run-for",
+                              "0.2", "--screenshot", shot, "--record", clip, "--quit"},
+                             config.path());
+        QVERIFY2(g.code == 0, qPrintable(g.err));
+        QVERIFY(readAll(shot).startsWith("\x89PNG"));
+        QVERIFY(QFileInfo(clip).size() > 0);
+        QCOMPARE(QFileInfo(clip + ".json").fileName().size(), 255);
+        QCOMPARE(entries(dir.path()),
+                 (QStringList{QFileInfo(clip).fileName(), QFileInfo(clip).fileName() + ".json",
+                              QFileInfo(shot).fileName()}));
+    }
+
+    // Every scripted output is checked before the window opens: exit 2, one line, and
+    // nothing written (--screenshot out.jpg used to run the whole window, then exit 1).
+    void badOutputsAreRefusedUpFront_data() {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");  // %1: the folder
+        QTest::newRow("screenshot jpg")
+            << QStringList{"--run-for", "0.2", "--screenshot", "%1/out.jpg"}
+            << "--screenshot = %1/out.jpg: must end in .png, .svg or .pdf";
+        QTest::newRow("screenshot a folder") << QStringList{"--screenshot", "%1/taken.png"}
+                                             << "--screenshot = %1/taken.png: is a folder";
+        QTest::newRow("screenshot under a file")
+            << QStringList{"--screenshot", "%1/file/out.png"}
+            << "--screenshot = %1/file/out.png: %1/file is a file, not a folder";
+        QTest::newRow("screenshot name too long")
+            << QStringList{"--screenshot", "%1/" + QString(252, 'n') + ".png"}
+            << "--screenshot = %1/" + QString(252, 'n') +
+                   ".png: its name is 256 bytes, more than the 255 a file name can have here";
+        QTest::newRow("record name too long for its record")
+            << QStringList{"--run-for", "0.2", "--record", "%1/" + QString(247, 'n') + ".gif"}
+            << "--record = %1/" + QString(247, 'n') +
+                   ".gif: its record's name would be 256 bytes, more than the 255 a file name "
+                   "can have here";
+        QTest::newRow("record under a file")
+            << QStringList{"--run-for", "0.2", "--record", "%1/file/clip.gif"}
+            << "--record = %1/file/clip.gif: %1/file is a file, not a folder";
+        QTest::newRow("export charts into a file")
+            << QStringList{"--run-for", "0.2", "--export-charts", "%1/file"}
+            << "--export-charts = %1/file: is a file, not a folder";
+        QTest::newRow("export charts under a file")
+            << QStringList{"--run-for", "0.2", "--export-charts", "%1/file/figs"}
+            << "--export-charts = %1/file/figs: %1/file is a file, not a folder";
+    }
+    void badOutputsAreRefusedUpFront() {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QTemporaryDir dir, config;
+        QVERIFY(QDir(dir.path()).mkdir("taken.png"));
+        writeFile(dir.filePath("file"), "mine");
+        for (QString& a : args) a.replace("%1", dir.path());
+        const Gui g = runGui(QStringList{"--fresh", "--speed", "0"} + args + QStringList{"--quit"},
+                             config.path(), 30'000);
+        QCOMPARE(g.err, "slidingarm gui: " + message.arg(dir.path()) + "\n");
+        QCOMPARE(g.code, 2);
+        QCOMPARE(entries(dir.path()), (QStringList{"file", "taken.png"}));
     }
 
     // A settings file that cannot be read: the window starts from the defaults, says

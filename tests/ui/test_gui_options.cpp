@@ -90,6 +90,24 @@ class TestGuiOptions : public QObject {
         QTest::newRow("set out of range")
             << QStringList{"--set", "nftsmc.beta=2.3"}
             << "--set = nftsmc.beta=2.3: nftsmc.beta must be a number in (1, 2)";
+        QTest::newRow("branch with eight runs")
+            << QStringList{"--compare",   "nftsmc-t2,nftsmc,fsmc,tsmc,ntsmc,smc,ctc,sta",
+                           "--run-for",   "2",
+                           "--branch-at", "1"}
+            << "--branch-at = 1: --compare gives 8 runs, the most the window holds side by side; "
+               "a branch needs room for one more";
+        QTest::newRow("set the initial state of a branch")
+            << QStringList{"--run-for", "2", "--branch-at", "1", "--set", "initial.dq2=1"}
+            << "--set = initial.dq2=1: initial.dq2 acts only from a run's start (at a reset); the "
+               "branch goes on from the run's state at --branch-at";
+        QTest::newRow("set a plant field of a branch")
+            << QStringList{"--run-for", "2", "--branch-at", "1", "--set", "loop.settleWindow=3"}
+            << "--set = loop.settleWindow=3: loop.settleWindow acts only from a run's start (at a "
+               "reset); the branch goes on from the run's state at --branch-at";
+        QTest::newRow("set a branch's end before it")
+            << QStringList{"--run-for", "2", "--branch-at", "1", "--set", "loop.duration=0.5"}
+            << "--set = loop.duration=0.5: loop.duration must exceed --branch-at = 1 s, where the "
+               "branch starts";
         QTest::newRow("screenshot jpg") << QStringList{"--screenshot", "out.jpg"}
                                         << "--screenshot = out.jpg: must end in .png, .svg or .pdf";
         QTest::newRow("screenshot no suffix")

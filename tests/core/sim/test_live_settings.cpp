@@ -13,10 +13,10 @@ class TestLiveSettings : public QObject {
         sa::Scenario posted = running;
         posted.control.reaching.k01 = 7.0;
         posted.disturbance.amplitude = 2.0;
-        posted.loop.rate = 500.0;              // needsReset
-        posted.initial.q1 = 0.3;               // the initial state: at a reset
+        posted.loop.rate = 500.0;                     // needsReset
+        posted.initial.q1 = 0.3;                      // the initial state: at a reset
         posted.plant.kind = sa::PlantKind::Analytic;  // the plant: at a reset
-        posted.control.fsmc.g0 = 2.0;     // needsReset in the fsmc table
+        posted.control.fsmc.g0 = 2.0;                 // needsReset in the fsmc table
         const sa::Scenario live = sa::liveSettings(running, posted);
         QCOMPARE(live.control.reaching.k01, 7.0);
         QCOMPARE(live.disturbance.amplitude, 2.0);
@@ -39,6 +39,21 @@ class TestLiveSettings : public QObject {
         sim.setScenario(posted);
         QVERIFY(sim.activeScenario() == sa::liveSettings(s, posted));
         QVERIFY(sim.scenario() == posted);
+    }
+
+    // Field by field, what a branch's --set may change: the gains and the disturbance,
+    // not the initial state, the plant or a needsReset field.
+    void actsLiveFollowsTheTables() {
+        for (const char* path : {"reaching.k01", "disturbance.amplitude", "nftsmc.beta",
+                                 "loop.duration", "loop.torqueLimit"})
+            QVERIFY2(sa::actsLive(*sa::findScenarioField(path)), path);
+        for (const char* path :
+             {"initial.q1", "initial.dq2", "loop.rate", "loop.settleWindow", "fsmc.g0"})
+            QVERIFY2(!sa::actsLive(*sa::findScenarioField(path)), path);
+        int live = 0, waiting = 0;
+        for (const std::string& path : sa::scenarioFieldPaths())
+            (sa::actsLive(*sa::findScenarioField(path)) ? live : waiting) += 1;
+        QVERIFY(live > 20 && waiting >= 9);
     }
 };
 
