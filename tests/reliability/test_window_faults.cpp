@@ -265,34 +265,32 @@ class TestWindowFaults : public QObject {
     }
 
     // A branch time off the control grid (1 ms here) branches at the nearest step and
-    // says so; the window used to wait there forever, idle. On the grid, no note.
+    // says so; the window used to wait there forever, idle. On the grid, no note. The
+    // figures' record shows the branch, from that step on.
     void offGridBranchTimesBranchAtTheNearestStep_data() {
         QTest::addColumn<QString>("at");
-        QTest::addColumn<QString>("step");  // the nearest step's time, as the note says it
-        QTest::newRow("0.2004") << "0.2004"
-                                << "0.2";
-        QTest::newRow("0.2005") << "0.2005"
-                                << "0.201";  // half-way: away from zero
-        QTest::newRow("0.2006") << "0.2006"
-                                << "0.201";
-        QTest::newRow("0.3333") << "0.3333"
-                                << "0.333";
-        QTest::newRow("0.1234") << "0.1234"
-                                << "0.123";
-        QTest::newRow("0.0015") << "0.0015"
-                                << "0.002";
-        QTest::newRow("0.4995") << "0.4995"
-                                << "0.5";  // rounds to --run-for: refused
-        QTest::newRow("0.25 on the grid") << "0.25" << QString();
+        QTest::addColumn<double>("step");  // the nearest step's time
+        QTest::addColumn<bool>("onGrid");
+        QTest::newRow("0.2004") << "0.2004" << 0.2 << false;
+        QTest::newRow("0.2005") << "0.2005" << 0.201 << false;  // half-way: the later step
+        QTest::newRow("0.2006") << "0.2006" << 0.201 << false;
+        QTest::newRow("0.3333") << "0.3333" << 0.333 << false;
+        QTest::newRow("0.1234") << "0.1234" << 0.123 << false;
+        QTest::newRow("0.0015") << "0.0015" << 0.002 << false;
+        QTest::newRow("0.4995") << "0.4995" << 0.5 << false;  // --run-for's step: refused
+        QTest::newRow("0.25 on the grid") << "0.25" << 0.25 << true;
     }
     void offGridBranchTimesBranchAtTheNearestStep() {
         QFETCH(QString, at);
-        QFETCH(QString, step);
+        QFETCH(double, step);
+        QFETCH(bool, onGrid);
         QTemporaryDir config;
+        const QString figs = config.filePath("figs");
         const Gui g = runGui({"--fresh", "--scenario", ":paper-sine", "--speed", "0", "--run-for",
-                              "0.5", "--branch-at", at, "--set", "reaching.k01=10", "--quit"},
+                              "0.5", "--branch-at", at, "--set", "reaching.k01=10",
+                              "--export-charts", figs, "--export-range", "run", "--quit"},
                              config.path(), 30'000);
-        if (step == "0.5") {
+        if (step == 0.5) {
             QCOMPARE(g.code, 2);
             QCOMPARE(g.err, "slidingarm gui: --branch-at = " + at +
                                 ": must come before --run-for, which ends at t = 0.5 s; at "
@@ -301,15 +299,18 @@ class TestWindowFaults : public QObject {
         }
         QVERIFY2(g.code == 0, qPrintable(g.err));
         QVERIFY2(!g.err.contains("slidingarm gui:"), qPrintable(g.err));
-        if (step.isEmpty()) {
-            QVERIFY2(!g.out.contains("note:"), qPrintable(g.out));
-        } else {
-            QVERIFY2(g.out.contains("note: --branch-at = " + at +
-                                    " s is not on the control grid (1000 Hz); branches at the "
-                                    "nearest step, t = " +
-                                    step + " s\n"),
-                     qPrintable(g.out));
-        }
+        const QString note = "note: --branch-at = " + at +
+                             " s is not on the control grid (1000 Hz); branches at the nearest "
+                             "step, t = " +
+                             QString::number(step) + " s\n";
+        QVERIFY2(onGrid ? !g.out.contains("note:") : g.out.contains(note), qPrintable(g.out));
+        const QJsonArray runs =
+            QJsonDocument::fromJson(readAll(figs + "/charts.json")).object()["runs"].toArray();
+        QCOMPARE(runs.size(), 2);
+        QCOMPARE(runs[1]["timeRange"].toArray()[0].toDouble(), step);
+        QCOMPARE(runs[1]["scenario"]["reaching"]["k01"].toDouble(), 10.0);
+        QCOMPARE(runs[0]["timeRange"].toArray()[1].toDouble(), 0.499);  // both ran to the end
+        QCOMPARE(runs[1]["timeRange"].toArray()[1].toDouble(), 0.499);
     }
 
     // --run-for off the grid ends at the nearest step, with or without a branch.

@@ -4,9 +4,11 @@
 #include <QTest>
 
 #include "GuiOptions.h"
+#include "ScriptPlan.h"
 
 using sa::ui::GuiOptions;
 using sa::ui::parseGuiOptions;
+using sa::ui::planScript;
 
 class TestGuiOptions : public QObject {
     Q_OBJECT
@@ -254,6 +256,58 @@ class TestGuiOptions : public QObject {
         QVERIFY(o->profiling());
         QVERIFY(o->scripted());
         QVERIFY(!parseGuiOptions({"slidingarm", "--run-for", "3"}, &error)->profiling());
+    }
+
+    // The stops of a scripted run on the control grid: the nearest step, half-way the
+    // later one, a note for each time off the grid; a branch its step cannot hold refused.
+    void stopsOnTheControlGrid() {
+        sa::Scenario s;
+        s.loop.rate = 1000.0;
+        s.loop.duration = 20.0;
+        GuiOptions o;
+        o.runFor = 0.5004;
+        o.branchAt = 0.2005;
+        QString error;
+        std::optional<sa::ui::ScriptPlan> plan = planScript(o, s, s, &error);
+        QVERIFY2(plan, qPrintable(error));
+        QCOMPARE(plan->runSteps, 500L);
+        QCOMPARE(plan->branchStep, 201L);
+        QCOMPARE(plan->branchAt(), 201 * 0.001);
+        QCOMPARE(plan->notes,
+                 (QStringList{"--run-for = 0.5004 s is not on the control grid (1000 Hz); runs to "
+                              "the nearest step, t = 0.5 s",
+                              "--branch-at = 0.2005 s is not on the control grid (1000 Hz); "
+                              "branches at the nearest step, t = 0.201 s"}));
+        o.runFor = 0.5;
+        o.branchAt = 0.25;
+        plan = planScript(o, s, s, &error);
+        QVERIFY2(plan, qPrintable(error));
+        QVERIFY(plan->notes.isEmpty());
+        o.branchAt = -1.0;  // no branch
+        QCOMPARE(planScript(o, s, s, &error)->branchStep, -1L);
+
+        // A duration past --branch-at that still ends on its step.
+        o.branchAt = 0.2;
+        sa::Scenario branched = s;
+        branched.loop.duration = 0.2004;
+        QVERIFY(!planScript(o, s, branched, &error));
+        QCOMPARE(error,
+                 "--set = loop.duration=0.2004: loop.duration must exceed --branch-at = "
+                 "0.2 s, where the branch starts; at 1000 Hz both come to step 200");
+        // At 3 Hz, 0.5 s is 1.5 periods: the second step, t = 2/3 s, before --run-for's third.
+        s.loop.rate = 3.0;
+        o.runFor = 1.0;
+        o.branchAt = 0.5;
+        plan = planScript(o, s, s, &error);
+        QVERIFY2(plan, qPrintable(error));
+        QCOMPARE(plan->branchStep, 2L);
+        QCOMPARE(plan->runSteps, 3L);
+        QCOMPARE(plan->notes.size(), 1);
+        o.branchAt = 0.9;  // rounds to --run-for's step
+        QVERIFY(!planScript(o, s, s, &error));
+        QCOMPARE(error,
+                 "--branch-at = 0.9: must come before --run-for, which ends at t = 1 s; at "
+                 "3 Hz the nearest step to it is t = 1 s");
     }
 
     // Only a plain interactive start reads and writes the saved settings.
