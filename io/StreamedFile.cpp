@@ -16,11 +16,7 @@ namespace sa::io {
 
 // QSaveFile cannot choose its final name at commit, and `run --keep-partial`
 // must: so a QTemporaryFile (removed unless committed) and rename(2).
-StreamedFile::StreamedFile(const QString& path)
-    : path_(path),
-      file_(QDir(QFileInfo(path).absolutePath())
-                .filePath(QStringLiteral(".") + QFileInfo(path).fileName() +
-                          QStringLiteral(".XXXXXX"))) {}
+StreamedFile::StreamedFile(const QString& path) : path_(path), file_(temporaryTemplate(path)) {}
 
 // file_ removes an uncommitted file; a named one goes here, while the handler knows it.
 StreamedFile::~StreamedFile() {
