@@ -7,13 +7,13 @@
 
 #include "GuiMain.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
 #include "io/OptionText.h"
+#include "run/ExitCodes.h"
 
 int main(int argc, char** argv) {
     if (const std::string bad = sa::io::nonUtf8Argument(argc, argv); !bad.empty()) {
         std::fprintf(stderr, "slidingarm: %s\n", bad.c_str());
-        return sa::cli::kExitBadInput;
+        return sa::kExitBadInput;
     }
     const std::string_view command = argc > 1 ? argv[1] : "gui";
     if (command == "gui") {
@@ -35,12 +35,12 @@ int main(int argc, char** argv) {
     if (command == "bench") return sa::cli::benchCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
         sa::cli::printUsage(false);
-        return sa::cli::kExitOk;
+        return sa::kExitOk;
     }
     if (command == "--version") {
         std::printf("slidingarm %s\n", SLIDINGARM_VERSION);
-        return sa::cli::kExitOk;
+        return sa::kExitOk;
     }
     sa::cli::printUsage(true);
-    return sa::cli::kExitBadInput;
+    return sa::kExitBadInput;
 }

@@ -33,16 +33,6 @@ ClipRecorder::ClipRecorder(MainWindow& w) : QObject(&w), w_(w) {
 
 ClipRecorder::~ClipRecorder() = default;
 
-bool ClipRecorder::parseArea(const QString& name, Area* area) {
-    if (name == "window")
-        *area = Area::Window;
-    else if (name == "view")
-        *area = Area::View;
-    else
-        return false;
-    return true;
-}
-
 QWidget& ClipRecorder::area() const {
     QWidget* view = w_.centralWidget();
     return area_ == Area::View && view ? *view : static_cast<QWidget&>(w_);

@@ -29,9 +29,6 @@ class ClipRecorder : public QObject {
     explicit ClipRecorder(MainWindow& w);
     ~ClipRecorder() override;
 
-    /// "window" or "view" (for --record-area); false for neither.
-    static bool parseArea(const QString& name, Area* area);
-
     /// Why the record of a clip at path could not be written beside it, or an empty
     /// string ("its record's name would be 256 bytes, more than the 255 ..."): known
     /// before the clip is recorded, not only at stop().

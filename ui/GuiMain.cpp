@@ -18,6 +18,7 @@
 #include "Profiling.h"
 #include "ScriptPlan.h"
 #include "params/Param.h"
+#include "run/ExitCodes.h"
 #include "sim/FieldPath.h"
 
 #ifndef SLIDINGARM_VERSION
@@ -79,7 +80,7 @@ int guiMain(int argc, char** argv) {
         QCommandLineParser args;
         describeGuiOptions(args);
         args.process(help);  // prints the help and exits
-        return 0;
+        return kExitOk;
     }
     QApplication app(argc, argv);
     QApplication::setOrganizationName("slidingarm");
@@ -94,7 +95,7 @@ int guiMain(int argc, char** argv) {
         parseGuiOptions(QCoreApplication::arguments(), &error);
     if (!options) {
         fail(error);
-        return 2;
+        return kExitBadInput;
     }
     const GuiOptions& o = *options;
 
@@ -103,7 +104,7 @@ int guiMain(int argc, char** argv) {
     if (o.timeWindow > 0.0) window.setTimeWindow(o.timeWindow);
     if (!o.scenario.isEmpty() && !window.loadScenario(o.scenario, &error)) {
         fail(error);
-        return 2;
+        return kExitBadInput;
     }
     if (o.duration > 0.0) {
         Scenario s = window.base();
@@ -112,7 +113,7 @@ int guiMain(int argc, char** argv) {
             validate(s);  // duration × rate within its bound
         } catch (const ValidationError& e) {
             fail(QStringLiteral("--duration: %1").arg(QString::fromUtf8(e.what())));
-            return 2;
+            return kExitBadInput;
         }
         window.useScenario(s);
     }
@@ -131,13 +132,13 @@ int guiMain(int argc, char** argv) {
         validate(branched);
     } catch (const ValidationError& e) {
         fail(QStringLiteral("--set: %1").arg(QString::fromUtf8(e.what())));
-        return 2;
+        return kExitBadInput;
     }
     // The stops on the runs' control grid; a branch that cannot be made is refused here.
     const std::optional<ScriptPlan> plan = planScript(o, first, branched, &error);
     if (!plan) {
         fail(error);
-        return 2;
+        return kExitBadInput;
     }
     for (const QString& note : plan->notes) std::printf("note: %s\n", qPrintable(note));
     if (o.size.isValid()) {
@@ -153,7 +154,7 @@ int guiMain(int argc, char** argv) {
         const auto area = o.recordView ? ClipRecorder::Area::View : ClipRecorder::Area::Window;
         if (!clip->start(o.record, area, &error)) {
             fail(error);
-            return 1;
+            return kExitFailure;
         }
     }
 
@@ -173,18 +174,20 @@ int guiMain(int argc, char** argv) {
             QString error;
             if (!writeWidgetImage(window, shot, &error)) {
                 fail(error);
-                QCoreApplication::exit(1);
+                QCoreApplication::exit(kExitFailure);
                 return;
             }
             std::printf("screenshot %s at t = %.3f s\n", qPrintable(shot), window.simTime());
         }
         if (!writeFigures(window, o, clip)) {
-            QCoreApplication::exit(1);
+            QCoreApplication::exit(kExitFailure);
             return;
         }
         if (!divergence.isEmpty()) fail(divergence);
         if (!refused.isEmpty()) fail(refused);
-        const int code = !divergence.isEmpty() ? 3 : !refused.isEmpty() ? 1 : 0;
+        const int code = !divergence.isEmpty() ? kExitDiverged
+                         : !refused.isEmpty()  ? kExitFailure
+                                               : kExitOk;
         if (quit) window.close(), QCoreApplication::exit(code);
     };
 

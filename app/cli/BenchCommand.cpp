@@ -11,7 +11,7 @@
 #include "bench/Machine.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
 

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 
 namespace sa::cli {
 

@@ -11,7 +11,7 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/MetricsJson.h"
 #include "io/CsvCell.h"
 #include "io/StagedFiles.h"

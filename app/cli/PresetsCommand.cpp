@@ -5,7 +5,7 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "io/ScenarioIo.h"
 
 namespace sa::cli {

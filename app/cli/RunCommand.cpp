@@ -10,7 +10,7 @@
 #include "PlotSamples.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/MetricsJson.h"
 #include "control/ControllerRegistry.h"
 #include "io/AtomicFile.h"

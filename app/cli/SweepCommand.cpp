@@ -20,7 +20,7 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "cli/SweepPlanOptions.h"
 #include "cli/SweepReport.h"

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "cli/CommandLine.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 #include "io/SweepCsv.h"

@@ -11,7 +11,7 @@
 #include <string>
 
 #include "cli/CommandLine.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 #include "io/SweepCsv.h"

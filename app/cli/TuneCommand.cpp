@@ -14,7 +14,7 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 #include "cli/TuneFiles.h"
 #include "cli/TuneOutput.h"
 #include "run/Interrupt.h"

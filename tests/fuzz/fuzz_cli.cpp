@@ -11,7 +11,7 @@
 #include <cstdlib>
 
 #include "cli/Commands.h"
-#include "cli/ExitCodes.h"
+#include "run/ExitCodes.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static int argc = 1;
@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     sa::cli::RunRequest request;
     try {
         const auto code = sa::cli::parseRun(args, request);
-        if (code && *code != sa::cli::kExitOk && *code != sa::cli::kExitBadInput) {
+        if (code && *code != sa::kExitOk && *code != sa::kExitBadInput) {
             std::fprintf(stderr, "fuzz_cli: exit code %d from the parser\n", *code);
             std::abort();
         }

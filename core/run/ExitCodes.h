@@ -1,8 +1,9 @@
 #pragma once
 /// @file ExitCodes.h
-/// What `slidingarm` returns; documented in docs/cli.md and in each --help.
+/// What `slidingarm` returns, its headless commands and the window alike; documented in
+/// docs/cli.md and in each --help.
 
-namespace sa::cli {
+namespace sa {
 
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   ///< could not write the output
@@ -11,4 +12,4 @@ inline constexpr int kExitDiverged = 3;  ///< what was recorded until then is st
 /// `tune`: no evaluated point met the budget; the closest one is written.
 inline constexpr int kExitBudgetUnmet = 4;
 
-}  // namespace sa::cli
+}  // namespace sa
