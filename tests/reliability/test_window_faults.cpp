@@ -19,6 +19,7 @@
 #include "Export.h"
 #include "MainWindow.h"
 #include "OutOfRange.h"
+#include "WindowTest.h"
 #include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
@@ -92,10 +93,7 @@ QByteArray readAll(const QString& path) {
 class TestWindowFaults : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
     void init() { QTest::failOnWarning(QRegularExpression(".*")); }
 
     void divergencePausesWithAMessageAndKeepsTheRun() {

@@ -14,6 +14,7 @@
 #include "Plot.h"
 #include "RunHistory.h"
 #include "SimulationThread.h"
+#include "WindowTest.h"
 
 using namespace sa;
 
@@ -48,10 +49,7 @@ double k1Of(quint64 g) {
 class TestWorkerLoad : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
 
     void hundredThousandSettingChanges() {
         constexpr quint64 kChanges = 100'000;

@@ -9,6 +9,7 @@
 #include "ChartPanel.h"
 #include "ControlPanel.h"
 #include "MainWindow.h"
+#include "WindowTest.h"
 
 using namespace sa;
 using sa::ui::ChangeMarks;
@@ -32,10 +33,7 @@ QStringList hoverTexts(ui::Plot& plot) {
 class TestChangeMarks : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
 
     void aChangeThatActsIsMarkedWhereItActs() {
         const Scenario s;
@@ -71,8 +69,7 @@ class TestChangeMarks : public QObject {
         }
         QCOMPARE(m.marks().size(), std::size_t(1));
         QCOMPARE(m.marks()[0].t, 4.01);
-        QCOMPARE(m.marks()[0].what,
-                 QString("k01 = %1").arg(s.control.reaching.k01 + 20));
+        QCOMPARE(m.marks()[0].what, QString("k01 = %1").arg(s.control.reaching.k01 + 20));
         // Dragged back where it started within the join: no mark is left.
         m.take(4.3, s);
         QVERIFY(m.marks().empty());
@@ -117,7 +114,8 @@ class TestChangeMarks : public QObject {
                                      .arg(at, 0, 'f', 3)
                                      .arg(QString::fromLatin1(k01Text, end - k01Text));
         const QStringList errors = hoverTexts(w.charts().plot(ui::ChartPanel::Errors));
-        QVERIFY2(errors == QStringList{expected}, qPrintable(errors.join(" | ") + " vs " + expected));
+        QVERIFY2(errors == QStringList{expected},
+                 qPrintable(errors.join(" | ") + " vs " + expected));
         QCOMPARE(hoverTexts(w.charts().plot(ui::ChartPanel::Torques)), QStringList{expected});
         QVERIFY(hoverTexts(w.charts().plot(ui::ChartPanel::Phase)).isEmpty());
         // A reset starts again without marks.

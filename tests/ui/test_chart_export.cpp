@@ -18,6 +18,7 @@
 #include "Export.h"
 #include "MainWindow.h"
 #include "RunRecord.h"
+#include "WindowTest.h"
 #include "io/ScenarioIo.h"
 
 using namespace sa;
@@ -61,20 +62,15 @@ SvgHead svgHead(const QString& path) {
 }
 
 Scenario quickScenario() {
-    Scenario s;
+    Scenario s = test::quickScenario();
     s.control.controller.kind = ControllerKind::Smc;
-    s.plant.kind = PlantKind::Analytic;
     s.reference.amplitude1 = 0.7;  // not the default: the record must say so
     return s;
 }
 
 void runTo(MainWindow& w, double t) {
-    w.setSpeed(0.0);
-    w.setStopTime(t);
-    w.setRunning(true);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 60000);
-    QTest::qWait(50);
-    w.refreshFrame();
+    test::runTo(w, t);
+    w.refreshFrame();  // the charts as exported
 }
 
 }  // namespace

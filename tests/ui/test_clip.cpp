@@ -14,6 +14,7 @@
 #include "ClipRecorder.h"
 #include "MainWindow.h"
 #include "RunProgram.h"
+#include "WindowTest.h"
 #include "control/ControllerRegistry.h"
 
 extern "C" {
@@ -104,12 +105,7 @@ ClipInfo readClip(const QString& path) {
     return out;
 }
 
-Scenario quickScenario() {
-    Scenario s;
-    s.control.controller.kind = ControllerKind::Nftsmc;
-    s.plant.kind = PlantKind::Analytic;
-    return s;
-}
+using test::quickScenario;
 
 // The largest difference between a clip's luma and an image's (BT.601, limited range, as
 // FFmpeg converts it), over blocks of 16 × 16 pixels: a block's mean averages out the
@@ -136,12 +132,7 @@ double blockLumaDifference(const QImage& luma, const QImage& image) {
 }
 
 // Runs the window as fast as it goes until sim time t, where it pauses by itself.
-void runTo(MainWindow& w, double t) {
-    w.setStopTime(t);
-    w.setRunning(true);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 60000);
-    QTest::qWait(50);  // the last batch taken
-}
+using test::runTo;
 
 // Every entry of dir, hidden temporary files too.
 QStringList entries(const QString& dir) {

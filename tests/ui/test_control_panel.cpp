@@ -33,6 +33,7 @@
 #include "ControlPanel.h"
 #include "MainWindow.h"
 #include "ParamRow.h"
+#include "WindowTest.h"
 #include "control/ControllerRegistry.h"
 #include "sim/Scenario.h"
 
@@ -101,10 +102,7 @@ void forEachNumber(Fn&& fn) {
 class TestControlPanel : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
     void init() { QTest::failOnWarning(QRegularExpression(".*")); }
 
     void eachLawShowsTheSectionsItReads() {

@@ -10,6 +10,7 @@
 #include "LessonPanel.h"
 #include "Lessons.h"
 #include "MainWindow.h"
+#include "WindowTest.h"
 #include "sim/Simulation.h"
 
 using namespace sa;
@@ -19,8 +20,8 @@ using sa::ui::MainWindow;
 namespace {
 
 // Each run of the lesson, run to its end on the lesson's own scenario (its plant, 20 s).
-std::vector<std::array<JointMetrics, 2>> runLesson(const QString& key,
-                                                   const std::function<void(Scenario&)>& also = {}) {
+std::vector<std::array<JointMetrics, 2>> runLesson(
+    const QString& key, const std::function<void(Scenario&)>& also = {}) {
     const Lesson* l = ui::findLesson(key);
     if (!l) qFatal("no lesson %s", qPrintable(key));
     std::vector<std::array<JointMetrics, 2>> out;
@@ -42,10 +43,7 @@ double late(const std::array<JointMetrics, 2>& m, int j) {
 class TestLessons : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
 
     void fiveLessonsEachWithRunsAndText() {
         QCOMPARE(ui::lessons().size(), std::size_t(5));
@@ -93,8 +91,10 @@ class TestLessons : public QObject {
     void robustnessAsTheLessonSays() {
         const auto m = runLesson("robustness");
         for (int j = 0; j < 2; ++j)
-            for (std::size_t other : {1u, 2u, 3u}) QVERIFY(late(m[0], j) > 10.0 * late(m[other], j));
-        const auto wider = runLesson("robustness", [](Scenario& s) { s.control.reaching.a0 = 6.0; });
+            for (std::size_t other : {1u, 2u, 3u})
+                QVERIFY(late(m[0], j) > 10.0 * late(m[other], j));
+        const auto wider =
+            runLesson("robustness", [](Scenario& s) { s.control.reaching.a0 = 6.0; });
         for (int j = 0; j < 2; ++j) QVERIFY(late(wider[0], j) < 2.0 * late(m[1], j));
     }
 

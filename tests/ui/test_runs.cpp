@@ -23,6 +23,7 @@
 #include "RunsPanel.h"
 #include "RunsTable.h"
 #include "Timeline.h"
+#include "WindowTest.h"
 #include "io/TrajectoryCsv.h"
 #include "sim/Simulation.h"
 
@@ -32,20 +33,14 @@ using sa::ui::MainWindow;
 namespace {
 
 Scenario quickScenario() {
-    Scenario s;
-    s.control.controller.kind = ControllerKind::Nftsmc;
-    s.plant.kind = PlantKind::Analytic;
+    Scenario s = test::quickScenario();
     s.loop.duration = 2.0;
     return s;
 }
 
 // Runs the window's set to t (as fast as it goes), paused there, every batch taken.
 void runTo(MainWindow& w, double t) {
-    w.setSpeed(ui::SimulationWorker::kAsFastAsPossible);
-    w.setStopTime(t);
-    w.setRunning(true);
-    QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running() && w.simTime() >= t - 1e-9, 20000);
-    for (int i = 0; i < 10; ++i) QTest::qWait(20);
+    test::runTo(w, t, 20000);
 }
 
 // The run of s alone, stepped n times.
@@ -60,10 +55,7 @@ std::array<JointMetrics, 2> alone(const Scenario& s, long n) {
 class TestRuns : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
     void init() { QTest::failOnWarning(QRegularExpression(".*")); }
 
     void threeLawsSideBySide() {

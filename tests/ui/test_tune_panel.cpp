@@ -13,6 +13,7 @@
 #include "MainWindow.h"
 #include "Plot.h"
 #include "TunePanel.h"
+#include "WindowTest.h"
 #include "sim/ScenarioDifference.h"
 #include "tune/ScenarioSet.h"
 #include "tune/Tuner.h"
@@ -40,10 +41,7 @@ void small(TunePanel& p, int n) {
 class TestTunePanel : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
 
     void aBadFieldIsNamedAndNothingStarts() {
         TunePanel p;

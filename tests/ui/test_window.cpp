@@ -22,6 +22,7 @@
 #include "MainWindow.h"
 #include "PlotExport.h"
 #include "Tolerance.h"
+#include "WindowTest.h"
 #include "control/Controller.h"
 #include "control/ControllerRegistry.h"
 #include "sim/Reference.h"
@@ -33,12 +34,7 @@ using sa::ui::MainWindow;
 namespace {
 
 // A quick, exactly reproducible run: exact-model NFTSMC on the RK4 plant.
-Scenario quickScenario() {
-    Scenario s;
-    s.control.controller.kind = ControllerKind::Nftsmc;
-    s.plant.kind = PlantKind::Analytic;
-    return s;
-}
+using test::quickScenario;
 
 // Lets every queued batch arrive.
 void settle() {
@@ -68,10 +64,7 @@ double newestPlotted(const ui::ChartPanel& charts) {
 class TestWindow : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-        qputenv("XDG_RUNTIME_DIR", QDir::tempPath().toUtf8());
-    }
+    void initTestCase() { test::useTestPaths(); }
     void init() { QTest::failOnWarning(QRegularExpression(".*")); }
 
     void gainSliderChangesTheRunningController() {

@@ -9,18 +9,14 @@
 #include <vector>
 
 #include "SimulationThread.h"
+#include "WindowTest.h"
 
 using namespace sa;
 
 namespace {
 
 // Exact-model NFTSMC on the RK4 plant: quick and reproducible.
-Scenario quickScenario() {
-    Scenario s;
-    s.control.controller.kind = ControllerKind::Nftsmc;
-    s.plant.kind = PlantKind::Analytic;
-    return s;
-}
+using test::quickScenario;
 
 // The latest of what a worker published, as received in the test's thread.
 struct Received {
