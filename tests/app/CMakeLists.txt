@@ -14,10 +14,15 @@ slidingarm_add_test(test_bench_cli SOURCES test_bench_cli.cpp LIBS Qt6::Core LAB
 add_dependencies(test_bench_cli slidingarm)
 target_compile_definitions(test_bench_cli PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
 
-# `slidingarm sweep`: grids against single runs, shards, Monte Carlo, bad plans.
+# `slidingarm sweep`: grids against single runs, Monte Carlo, specs, bad plans.
 slidingarm_add_test(test_sweep SOURCES test_sweep.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
 add_dependencies(test_sweep slidingarm)
 target_compile_definitions(test_sweep PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+
+# Shards, --merge and --resume: every row read is checked, damaged files refused.
+slidingarm_add_test(test_sweep_files SOURCES test_sweep_files.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_sweep_files slidingarm)
+target_compile_definitions(test_sweep_files PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
 
 # The window's lockstep of runs (core/run/RunSet) against `compare` on :paper-table1.
 slidingarm_add_test(test_run_set SOURCES test_run_set.cpp LIBS slidingarm_io LABELS app)
