@@ -23,7 +23,7 @@ target_sources(slidingarm_io PRIVATE
 
 # The presets, embedded as :/scenarios/<name>.json. Through the target (an object
 # library in a static build) the resources are registered without Q_INIT_RESOURCE.
-set(SLIDINGARM_PRESETS paper-sine.json paper-square.json paper-table1.json)
+set(SLIDINGARM_PRESETS lab-arm.json paper-sine.json paper-square.json paper-table1.json)
 list(TRANSFORM SLIDINGARM_PRESETS PREPEND ${PROJECT_SOURCE_DIR}/resources/scenarios/)
 qt_add_resources(slidingarm_io slidingarm_presets
   PREFIX /scenarios

@@ -13,6 +13,7 @@
 namespace sa::io {
 
 /// The header row (without newline). The first 13 columns are the promised ones;
+/// columns are only ever appended (the measured state and the applied torque last);
 /// SI units, radians.
 const char* trajectoryCsvHeader();
 

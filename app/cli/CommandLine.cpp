@@ -175,21 +175,22 @@ QString outputDirectory(const QCommandLineParser& p, const QString& spec) {
 
 std::string metricsHeader(int labelWidth) {
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%-*s %5s %12s %12s %10s %13s %12s %12s", labelWidth,
-                  "controller", "joint", "RMS e [rad]", "max|e| late", "settle [s]",
+    std::snprintf(buf, sizeof buf, "%-*s %5s %12s %12s %12s %10s %13s %12s %12s", labelWidth,
+                  "controller", "joint", "RMS e [rad]", "steady RMS", "max|e| late", "settle [s]",
                   "chatter[Nm/s]", "max|tau|[Nm]", "int tau^2");
     return buf;
 }
 
 std::string metricsRow(const std::string& label, int labelWidth, int joint, const JointMetrics& m) {
     // A missing figure shows as n/a (the summary says why), never as 0.
-    char late[32] = "n/a", settle[32] = "n/a";
+    char late[32] = "n/a", settle[32] = "n/a", steady[32] = "n/a";
     if (m.maxErrorAfter) std::snprintf(late, sizeof late, "%.5f", *m.maxErrorAfter);
     if (m.settlingTime) std::snprintf(settle, sizeof settle, "%.3f", *m.settlingTime);
+    if (m.steadyRms) std::snprintf(steady, sizeof steady, "%.4e", *m.steadyRms);
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%-*s %5d %12.5f %12s %10s %13.5g %12.5g %12.5g", labelWidth,
-                  label.c_str(), joint, m.rmsError, late, settle, m.chattering, m.maxTorque,
-                  m.torqueEnergy);
+    std::snprintf(buf, sizeof buf, "%-*s %5d %12.5f %12s %12s %10s %13.5g %12.5g %12.5g",
+                  labelWidth, label.c_str(), joint, m.rmsError, steady, late, settle, m.chattering,
+                  m.maxTorque, m.torqueEnergy);
     return buf;
 }
 

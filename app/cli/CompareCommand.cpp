@@ -51,13 +51,13 @@ std::string csvField(const std::string& text) {
 QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
     std::string out =
         "controller,joint,status,rmsError,maxErrorAfter,settlingTime,chattering,maxTorque,"
-        "torqueEnergy,note\n";
+        "torqueEnergy,note,steadyRms,iae\n";
     for (const RunResult& r : rs)
         for (int j = 0; j < 2; ++j) {
             const JointMetrics& m = r.joints[j];
             out += toString(r.scenario.control.controller.kind);
             if (notRun(r)) {  // empty cells, not zeros that would read as a perfect run
-                out += ',' + std::to_string(j + 1) + ",not-run,,,,,,,\n";
+                out += ',' + std::to_string(j + 1) + ",not-run,,,,,,,,,\n";
                 continue;
             }
             out += ',' + std::to_string(j + 1) + ',' + statusName(r);
@@ -69,7 +69,13 @@ QByteArray comparisonCsv(const std::vector<RunResult>& rs) {
                 out += ',';
                 if (v) appendNumber(out, *v, NumberForm::Shortest);
             }
-            out += ',' + csvField(runNote(r)) + '\n';
+            out += ',' + csvField(runNote(r));
+            // Appended after the note, so that the earlier columns read as they always did.
+            for (const std::optional<double> v : {m.steadyRms, std::optional(m.iae)}) {
+                out += ',';
+                if (v) appendNumber(out, *v, NumberForm::Shortest);
+            }
+            out += '\n';
         }
     return QByteArray::fromStdString(out);
 }
@@ -86,25 +92,29 @@ QByteArray comparisonMarkdown(const std::vector<RunResult>& rs, const QString& s
                   s.loop.settleWindow, s.loop.settleTolerance);
     out += buf;
     out +=
-        "| controller | joint | RMS e (rad) | max abs e late (rad) | settling (s) | "
-        "chattering (N·m/s) | max abs τ (N·m) | ∫τ² dt (N²·m²·s) | status |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|---|\n";
+        "| controller | joint | RMS e (rad) | steady RMS e (rad) | max abs e late (rad) | "
+        "settling (s) | IAE (rad·s) | chattering (N·m/s) | max abs τ (N·m) | ∫τ² dt (N²·m²·s) "
+        "| status |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
     for (const RunResult& r : rs)
         for (int j = 0; j < 2; ++j) {
             const JointMetrics& m = r.joints[j];
             if (notRun(r)) {
-                std::snprintf(buf, sizeof buf, "| %s | %d | – | – | – | – | – | – | not run |\n",
+                std::snprintf(buf, sizeof buf,
+                              "| %s | %d | – | – | – | – | – | – | – | – | not run |\n",
                               toString(r.scenario.control.controller.kind).data(), j + 1);
                 out += buf;
                 continue;
             }
-            char late[32] = "n/a", settle[32] = "n/a";
+            char late[32] = "n/a", settle[32] = "n/a", steady[32] = "n/a";
             if (m.maxErrorAfter) std::snprintf(late, sizeof late, "%.4f", *m.maxErrorAfter);
             if (m.settlingTime) std::snprintf(settle, sizeof settle, "%.3f", *m.settlingTime);
+            if (m.steadyRms) std::snprintf(steady, sizeof steady, "%.3e", *m.steadyRms);
             std::snprintf(buf, sizeof buf,
-                          "| %s | %d | %.4f | %s | %s | %.4g | %.4g | %.4g | %s |\n",
+                          "| %s | %d | %.4f | %s | %s | %s | %.4g | %.4g | %.4g | %.4g | %s |\n",
                           toString(r.scenario.control.controller.kind).data(), j + 1, m.rmsError,
-                          late, settle, m.chattering, m.maxTorque, m.torqueEnergy, statusName(r));
+                          steady, late, settle, m.iae, m.chattering, m.maxTorque, m.torqueEnergy,
+                          statusName(r));
             out += buf;
         }
     bool first = true;

@@ -57,7 +57,8 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
                                {"chattering", "N m/s"},
                                {"maxTorque", "N m"},
                                {"iae", "rad s"},
-                               {"itae", "rad s^2"}}) {
+                               {"itae", "rad s^2"},
+                               {"steadyRms", "rad"}}) {
         w.key(k);
         w.value(u);
     }
@@ -94,6 +95,9 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
         w.value(m.iae);
         w.key("itae");
         w.value(m.itae);
+        // After the earlier keys, so that they read as they always did; null as max|e| late.
+        w.key("steadyRms");
+        m.steadyRms ? w.value(*m.steadyRms) : w.null();
         w.endObject();
     }
     w.endArray();

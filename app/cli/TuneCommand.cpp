@@ -37,7 +37,8 @@ bool refuse(const QString& name, const QString& value, const QString& why) {
 
 bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& budgetText) {
     if (p.isSet(kObjective) && !parseObjective(p.value(kObjective).toStdString(), s.objective))
-        return refuse(kObjective, p.value(kObjective), QStringLiteral("must be rms, iae or itae"));
+        return refuse(kObjective, p.value(kObjective),
+                      QStringLiteral("must be rms, steadyRms, iae or itae"));
     if (p.isSet(kAggregate) && !parseAggregate(p.value(kAggregate).toStdString(), s.aggregate))
         return refuse(kAggregate, p.value(kAggregate), QStringLiteral("must be mean or max"));
     if (!p.isSet(kBudget))
@@ -200,7 +201,11 @@ int tuneCommand(const QStringList& args) {
         {QStringLiteral("controllers"),
          QStringLiteral("Comma-separated controllers, or all (default): %1.").arg(controllerList()),
          QStringLiteral("a,b,...|all")});
-    p.addOption({kObjective, QStringLiteral("rms (default), iae or itae."), QStringLiteral("O")});
+    p.addOption(
+        {kObjective,
+         QStringLiteral(
+             "rms (default), steadyRms (the RMS error after loop.settleWindow), iae or itae."),
+         QStringLiteral("O")});
     p.addOption({kBudget,
                  QStringLiteral("Required: limits on every joint of every training scenario, "
                                 "e.g. 'chattering<=20,maxTorque<=25' (chattering, maxTorque, "
@@ -251,6 +256,18 @@ int tuneCommand(const QStringList& args) {
                  run.validation, validation))
         return kExitBadInput;
     const TuneSettings& st = run.settings;
+    // The steady RMS exists only for a run that reaches loop.settleWindow.
+    if (st.objective == TuneObjective::SteadyRms)
+        for (const std::vector<Scenario>* set : {&training, &validation})
+            for (const Scenario& s : *set)
+                if (static_cast<double>(s.loop.stepCount()) / s.loop.rate <= s.loop.settleWindow) {
+                    printError(QStringLiteral("command line: --objective steadyRms needs every "
+                                              "scenario to run past loop.settleWindow = %1 s; "
+                                              "one ends at %2 s")
+                                   .arg(s.loop.settleWindow)
+                                   .arg(static_cast<double>(s.loop.stepCount()) / s.loop.rate));
+                    return kExitBadInput;
+                }
     const bool keepPartial = p.isSet(QStringLiteral("keep-partial"));
     // Whatever can stop the writing is looked at before the search, which may take hours.
     const QString dir = outputDirectory(p, run.spec);

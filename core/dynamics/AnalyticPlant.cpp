@@ -11,13 +11,26 @@ AnalyticPlant::AnalyticPlant(const ArmParams& arm, CoriolisForm form, int subste
 }
 
 void AnalyticPlant::advance(const Vec2& torque, double dt) {
+    // Without friction the step is the frictionless one to the bit (no + 0 on the torque).
+    if (friction_.active())
+        integrate<true>(torque, dt);
+    else
+        integrate<false>(torque, dt);
+}
+
+template <bool WithFriction>
+void AnalyticPlant::integrate(const Vec2& torque, double dt) {
     const double h = dt / substeps_;
     for (int i = 0; i < substeps_; ++i) {
         // The state derivative of ẋ = (q̇, q̈(x, Γ)); Γ is held constant over the period.
         // The stages lie within h |q̇| of the start: their sines are the start's, shifted.
         const JointTrig trig = JointTrig::of(x_.q);
         const auto f = [&](const ArmState& x, const JointTrig& tr) {
-            return ArmState{x.dq, model_.acceleration(x, tr, torque)};
+            if constexpr (WithFriction)
+                return ArmState{
+                    x.dq, model_.acceleration(x, tr, torque + frictionForce(friction_, x.dq))};
+            else
+                return ArmState{x.dq, model_.acceleration(x, tr, torque)};
         };
         const auto stage = [&](const ArmState& d, double s) {
             const Vec2 dq = s * d.q;

@@ -25,6 +25,8 @@ class AnalyticPlant final : public Plant {
     [[nodiscard]] std::vector<double> saveState() const override;
     void loadState(std::span<const double> state) override;
     void setArm(const ArmParams& p) override { model_ = ArmModel(p, model_.coriolisForm()); }
+    /// Friction enters the state derivative, so every RK4 stage evaluates it at its own rates.
+    void setFriction(const FrictionParams& f) override { friction_ = f; }
     /// "analytic", or "paper (as printed)" for the printed Coriolis sign.
     [[nodiscard]] std::string_view name() const override;
 
@@ -32,7 +34,11 @@ class AnalyticPlant final : public Plant {
     [[nodiscard]] int substeps() const { return substeps_; }
 
   private:
+    template <bool WithFriction>
+    void integrate(const Vec2& torque, double dt);
+
     ArmModel model_;
+    FrictionParams friction_;
     int substeps_;
     ArmState x_;
 };

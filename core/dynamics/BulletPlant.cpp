@@ -130,7 +130,7 @@ void BulletPlant::advance(const Vec2& torque, double dt) {
     const double h = dt / substeps_;
     for (int i = 0; i < substeps_; ++i) {
         // Joint torques are cleared after every internal step: apply them before each one.
-        w_->applyTorque(torque);
+        applyTorque(torque);
         w_->step(h);
     }
 }
@@ -138,10 +138,18 @@ void BulletPlant::advance(const Vec2& torque, double dt) {
 void BulletPlant::advanceThroughWorld(const Vec2& torque, double dt) {
     const double h = dt / substeps_;
     for (int i = 0; i < substeps_; ++i) {
-        w_->applyTorque(torque);
+        applyTorque(torque);
         // maxSubSteps = 0: exactly one internal step of h (the defaults would step 1/60 s).
         w_->world.stepSimulation(h, 0);
     }
+}
+
+void BulletPlant::applyTorque(const Vec2& torque) {
+    w_->applyTorque(torque);
+    if (!friction_.active()) return;
+    // Each joint's friction against its own (relative) rate θ̇ⱼ, as a joint torque.
+    for (int j = 0; j < 2; ++j)
+        w_->body->addJointTorque(j, jointFriction(friction_, w_->body->getJointVel(j)));
 }
 
 void BulletPlant::stepMultiBody(double h) {

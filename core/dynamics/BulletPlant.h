@@ -45,6 +45,9 @@ class BulletPlant final : public Plant {
     void loadState(std::span<const double> state) override;
     /// Rebuilds the multibody with the new parameters at the current state (saveState's, exact).
     void setArm(const ArmParams& p) override;
+    /// Friction as joint torques from the joint rates at the start of each internal step,
+    /// added to the applied ones (explicit, as Bullet treats every applied torque).
+    void setFriction(const FrictionParams& f) override { friction_ = f; }
     /// "bullet", or "bullet (RK4)" with Bullet's RK4 integration.
     [[nodiscard]] std::string_view name() const override {
         return rk4_ ? "bullet (RK4)" : "bullet";
@@ -74,7 +77,10 @@ class BulletPlant final : public Plant {
     struct World;
     void build();
 
+    void applyTorque(const Vec2& torque);
+
     ArmParams arm_;
+    FrictionParams friction_;
     int substeps_;
     bool rk4_;
     std::unique_ptr<World> w_;

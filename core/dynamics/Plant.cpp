@@ -51,17 +51,23 @@ std::span<const ChoiceField<PlantParams>> PlantParams::choices() {
     return table;
 }
 
-std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm) {
+std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm,
+                                 const FrictionParams& friction) {
     validate(pp, "plant");
+    std::unique_ptr<Plant> plant;
     switch (pp.kind) {
         case PlantKind::Bullet:
-            return std::make_unique<BulletPlant>(arm, pp.substeps, pp.bulletRK4);
+            plant = std::make_unique<BulletPlant>(arm, pp.substeps, pp.bulletRK4);
+            break;
         case PlantKind::Analytic:
-            return std::make_unique<AnalyticPlant>(arm, CoriolisForm::Correct, pp.substeps);
+            plant = std::make_unique<AnalyticPlant>(arm, CoriolisForm::Correct, pp.substeps);
+            break;
         case PlantKind::Paper:
-            return std::make_unique<AnalyticPlant>(arm, CoriolisForm::AsPrinted, pp.substeps);
+            plant = std::make_unique<AnalyticPlant>(arm, CoriolisForm::AsPrinted, pp.substeps);
+            break;
     }
-    return nullptr;
+    if (plant) plant->setFriction(friction);
+    return plant;
 }
 
 }  // namespace sa

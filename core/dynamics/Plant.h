@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynamics/ArmParams.h"
+#include "dynamics/Friction.h"
 #include "dynamics/Types.h"
 #include "params/EnumNames.h"
 #include "params/Param.h"
@@ -66,10 +67,13 @@ class Plant {
     virtual void loadState(std::span<const double> state) = 0;
     /// Changes the physical parameters, keeping the current state (used for live uncertainty).
     virtual void setArm(const ArmParams& p) = 0;
+    /// Sets the joints' friction, acting from the next advance() (docs/model.md §10).
+    virtual void setFriction(const FrictionParams& f) = 0;
     [[nodiscard]] virtual std::string_view name() const = 0;
 };
 
 /// Builds the plant of the given kind with the plant's true (perturbed) parameters.
-std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm);
+std::unique_ptr<Plant> makePlant(const PlantParams& pp, const ArmParams& arm,
+                                 const FrictionParams& friction = {});
 
 }  // namespace sa

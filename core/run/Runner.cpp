@@ -62,6 +62,7 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
         for (JointMetrics& m : r.joints) {
             m.maxErrorAfter.reset();
             m.settlingTime.reset();
+            m.steadyRms.reset();
         }
         r.lateNote = r.settleNote = note;
     } else if (!r.joints[0].maxErrorAfter) {

@@ -1,6 +1,7 @@
 #include "run/Sweep.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "params/Number.h"
@@ -97,9 +98,28 @@ Scenario SweepPlan::scenarioOf(std::size_t run) const {
 Scenario SweepPlan::scenarioWith(const std::vector<double>& v, ControllerKind k) const {
     Scenario s = base;
     s.control.controller.kind = k;
+    bool seedVaried = false;
     for (std::size_t i = 0; i < v.size(); ++i) {
         const ScenarioField& f = draws > 0 ? spreads[i].field : grid[i].field;
         f.set(s, f.info.integer ? std::round(v[i]) : v[i]);
+        seedVaried = seedVaried || f.path == "sensor.seed" || f.path == "disturbance.seed";
+    }
+    if (!seedVaried) {
+        // Each point its own noise, the same for every controller at the point (common
+        // random numbers): the seeds mixed with the point's varied values (docs/model.md §10).
+        std::uint64_t h = 0x6A09E667F3BCC909ull;
+        for (const double x : v) {
+            std::uint64_t state = h ^ std::bit_cast<std::uint64_t>(x);
+            h = splitMix(state);
+        }
+        const auto mixed = [&](int seed) {
+            std::uint64_t state = h ^ static_cast<std::uint64_t>(seed);
+            return static_cast<int>(1 + splitMix(state) % 0x7FFFFFFEull);  // in [1, 2³¹ − 1]
+        };
+        if (!v.empty()) {
+            s.sensor.seed = mixed(s.sensor.seed);
+            s.disturbance.seed = mixed(s.disturbance.seed);
+        }
     }
     return s;
 }

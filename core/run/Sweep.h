@@ -56,7 +56,9 @@ struct SweepPlan {
     [[nodiscard]] std::vector<double> values(std::size_t point) const;
     /// The scenario of run r, not yet validated.
     [[nodiscard]] Scenario scenarioOf(std::size_t run) const;
-    /// The base scenario with the varied values v (as values() gives them) and law k.
+    /// The base scenario with the varied values v (as values() gives them) and law k. Unless
+    /// a seed is among the varied fields, sensor.seed and disturbance.seed are mixed with v:
+    /// every point has noise of its own, every controller at a point the same noise.
     [[nodiscard]] Scenario scenarioWith(const std::vector<double>& v, ControllerKind k) const;
 };
 

@@ -1,5 +1,7 @@
 target_sources(slidingarm_core PRIVATE
+  Actuator.cpp
   Disturbance.cpp
+  Sensor.cpp
   LiveSettings.cpp
   MetricBound.cpp
   Metrics.cpp

@@ -22,6 +22,10 @@ std::span<const MetricInfo> metricTable() {
          [](const J& m) -> O { return m.chattering; }, [](J& m, double v) { m.chattering = v; }},
         {"maxTorque", "max |τ|", "N·m", false, true, [](const J& m) -> O { return m.maxTorque; },
          [](J& m, double v) { m.maxTorque = v; }},
+        {"steadyRms", "steady RMS error", "rad", true, false,
+         [](const J& m) { return m.steadyRms; }, [](J& m, double v) { m.steadyRms = v; }},
+        {"iae", "IAE", "rad·s", false, false, [](const J& m) -> O { return m.iae; },
+         [](J& m, double v) { m.iae = v; }},
     }};
     return table;
 }
@@ -41,15 +45,17 @@ void Metrics::reset() {
 
 void Metrics::add(const Sample& s, double dt) {
     ++n_;
+    if (s.t >= window_) ++steadyN_;
     duration_ += dt;
     for (std::size_t j = 0; j < 2; ++j) {
         const double e = std::abs(s.e[j]);
-        const double tau = s.tau[j];
+        const double tau = s.tauApplied[j];  // what reached the arm
         sumE2_[j] += e * e;
         sumAbsE_[j] += e * dt;
         sumTAbsE_[j] += s.t * e * dt;
         if (s.t >= window_) {
             maxAfter_[j] = std::max(maxAfter_[j], e);
+            steadyE2_[j] += e * e;
             windowReached_ = true;
         }
         if (e > tol_) lastOut_[j] = s.t;
@@ -67,7 +73,10 @@ std::array<JointMetrics, 2> Metrics::joints() const {
     if (n_ == 0) return out;  // nothing measured: no late error, no settling time
     for (std::size_t j = 0; j < 2; ++j) {
         out[j].rmsError = std::sqrt(sumE2_[j] / static_cast<double>(n_));  // Table I's "MSTE"
-        if (windowReached_) out[j].maxErrorAfter = maxAfter_[j];
+        if (windowReached_) {
+            out[j].maxErrorAfter = maxAfter_[j];
+            out[j].steadyRms = std::sqrt(steadyE2_[j] / static_cast<double>(steadyN_));
+        }
         out[j].settlingTime = lastOut_[j];
         out[j].torqueEnergy = energy_[j];
         out[j].chattering = duration_ > 0.0 ? tv_[j] / duration_ : 0.0;

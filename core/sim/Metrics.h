@@ -14,16 +14,19 @@ namespace sa {
 
 /// The figures of one joint.
 struct JointMetrics {
-    double rmsError = 0.0;  ///< rad, sqrt(mean e²): the paper's "MSTE" (Table I)
+    double rmsError = 0.0;  ///< rad, sqrt(mean e²) over the whole run: the paper's "MSTE" (Table I)
     /// rad, max |e| for t ≥ the settle window; none when no sample reached the window
     /// (a 0 would read as perfect tracking)
     std::optional<double> maxErrorAfter;
     /// s, last time |e| exceeded the tolerance (0 if never); none for a diverged run,
     /// which never settled (the runner clears it)
     std::optional<double> settlingTime;
-    double torqueEnergy = 0.0;  ///< N²m²s, ∫ τ² dt
-    double chattering = 0.0;    ///< N·m/s, total variation of τ per second
-    double maxTorque = 0.0;     ///< N·m, max |τ|
+    /// rad, sqrt(mean e²) over t ≥ the settle window: the tracking once the transient is
+    /// over; none when no sample reached the window
+    std::optional<double> steadyRms;
+    double torqueEnergy = 0.0;  ///< N²m²s, ∫ τ² dt of the applied torque
+    double chattering = 0.0;    ///< N·m/s, total variation of the applied τ per second
+    double maxTorque = 0.0;     ///< N·m, max |τ| applied
     double iae = 0.0;           ///< rad·s, ∫ |e| dt (rectangle rule over the control steps)
     double itae = 0.0;          ///< rad·s², ∫ t |e| dt (the same rule, t of each sample)
 };
@@ -41,10 +44,11 @@ struct MetricInfo {
 };
 
 /// How many figures metricTable() holds.
-inline constexpr std::size_t kMetricCount = 6;
+inline constexpr std::size_t kMetricCount = 8;
 
-/// The figures sweep.csv reports, in its column order (iae and itae, figures only a
-/// tuning's objective reads, are not among them).
+/// The figures sweep.csv reports, in its column order (itae, a figure only a tuning's
+/// objective reads, is not among them). The error figures are of the true error, the
+/// effort figures of the applied torque (after the actuator).
 [[nodiscard]] std::span<const MetricInfo> metricTable();
 /// The entry named `name`, or "rms" (Table I's word for rmsError); null when unknown.
 [[nodiscard]] const MetricInfo* findMetric(std::string_view name);
@@ -67,8 +71,9 @@ class Metrics {
     long n_ = 0;
     bool windowReached_ = false;  ///< a sample had t ≥ window_
     double duration_ = 0.0;
-    std::array<double, 2> sumE2_{}, sumAbsE_{}, sumTAbsE_{}, maxAfter_{}, lastOut_{}, energy_{},
-        tv_{}, maxTau_{}, prevTau_{};
+    long steadyN_ = 0;  ///< samples with t ≥ window_
+    std::array<double, 2> steadyE2_{}, sumE2_{}, sumAbsE_{}, sumTAbsE_{}, maxAfter_{}, lastOut_{},
+        energy_{}, tv_{}, maxTau_{}, prevTau_{};
     bool havePrev_ = false;
 };
 

@@ -9,8 +9,8 @@
 
 namespace sa {
 
-/// The whole run, up to a cap. A Sample is 184 bytes, so the default cap of
-/// 600,000 samples (10 simulated minutes at 1 kHz) is about 110 MB; beyond the
+/// The whole run, up to a cap. A Sample is 232 bytes, so the default cap of
+/// 600,000 samples (10 simulated minutes at 1 kHz) is about 140 MB; beyond the
 /// cap recording stops, the run goes on, and truncated() says so.
 class Recorder {
   public:

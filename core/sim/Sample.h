@@ -7,13 +7,15 @@
 namespace sa {
 
 /// One control step, plain doubles so it copies cheaply across threads.
-/// The state is the one the controller saw at time t; tau was then held for dt.
+/// q, dq and e are the arm's true state at time t; qMeas, dqMeas what the controller saw
+/// (the same with the ideal sensor). tau is the command, tauApplied the mean torque the
+/// drive then held on the arm for dt (the same with the ideal actuator).
 struct Sample {
     double t = 0.0;
     std::array<double, 2> q{}, dq{};    ///< rad, rad/s
     std::array<double, 2> qd{}, dqd{};  ///< reference
     std::array<double, 2> e{}, de{};    ///< e = q − qd
-    std::array<double, 2> tau{};        ///< applied control torque (after any limit), N·m
+    std::array<double, 2> tau{};        ///< commanded torque (after any limit), N·m
     std::array<double, 2> tauEq{};      ///< equivalent part Γe
     std::array<double, 2> tauSw{};      ///< switching part Γs
     std::array<double, 2> s{};          ///< sliding variable
@@ -21,6 +23,8 @@ struct Sample {
     /// Norm of the controller's internal state per joint, as compute() saw it (|v| of
     /// sta, ‖θ‖ of fsmc; 0 for a stateless law).
     std::array<double, 2> stateNorm{};
+    std::array<double, 2> qMeas{}, dqMeas{};  ///< measured angles and velocities
+    std::array<double, 2> tauApplied{};       ///< torque on the arm (after the actuator), N·m
 };
 
 }  // namespace sa

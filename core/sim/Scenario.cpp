@@ -125,6 +125,31 @@ std::string LoopParams::roundingNote() const {
     return note;
 }
 
+std::span<const Field<EventParams>> EventParams::fields() {
+    static const std::array<Field<EventParams>, 2> table{{
+        field<&EventParams::time>({.name = "time",
+                                   .label = "event time",
+                                   .unit = "s",
+                                   .range = {.min = 0.0, .max = 86400.0},
+                                   .doc = "when the payload is added (from the first control "
+                                          "step at or after it)"}),
+        field<&EventParams::payload>(
+            {.name = "payload",
+             .label = "payload",
+             .unit = "kg",
+             .range = {.min = 0.0, .max = 100.0},
+             .doc = "mass added at the tip of link 2 of the plant only (the controller's model "
+                    "keeps its m₂); q and q̇ carry on unchanged; 0 = no event"}),
+    }};
+    return table;
+}
+
+ArmParams plantArmAt(const Scenario& s, double t) {
+    ArmParams p = perturbed(s.arm, s.uncertainty);
+    if (s.event.payload != 0.0 && t >= s.event.time) p.m2 += s.event.payload;
+    return p;
+}
+
 void validate(const Scenario& s) {
     forEachSection(
         s, [](std::string_view section, const auto& params) { sa::validate(params, section); });

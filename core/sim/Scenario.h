@@ -7,10 +7,13 @@
 
 #include "control/ControlParams.h"
 #include "dynamics/ArmParams.h"
+#include "dynamics/Friction.h"
 #include "dynamics/Plant.h"
 #include "fuzzy/FuzzyNominalModel.h"
+#include "sim/Actuator.h"
 #include "sim/Disturbance.h"
 #include "sim/Reference.h"
+#include "sim/Sensor.h"
 
 namespace sa {
 
@@ -52,6 +55,22 @@ struct LoopParams {
     bool operator==(const LoopParams&) const = default;
 };
 
+/// A change of the plant during the run that the controller is not told of: a payload added
+/// at the tip of link 2 (docs/model.md §10).
+struct EventParams {
+    double time = 0.0;     ///< s, from the first control step with t ≥ time
+    double payload = 0.0;  ///< kg added to the plant's m₂; 0 = no event
+
+    static std::span<const Field<EventParams>> fields();
+    static std::span<const ChoiceField<EventParams>> choices() { return {}; }
+    void check(std::string_view) const {}
+    [[nodiscard]] bool uses(std::string_view name) const {
+        return name != "time" || payload != 0.0;
+    }
+
+    bool operator==(const EventParams&) const = default;
+};
+
 /// Maximum number of control steps in one run (duration × rate).
 inline constexpr double kMaxSteps = 1.0e8;
 
@@ -63,6 +82,10 @@ struct Scenario {
     InitialState initial;
     ReferenceParams reference;
     DisturbanceParams disturbance;
+    SensorParams sensor;      ///< what the controller measures (the ideal sensor by default)
+    ActuatorParams actuator;  ///< between command and arm (the ideal drive by default)
+    FrictionParams friction;  ///< in the plant's joints (none by default)
+    EventParams event;        ///< a payload the controller is not told of (none by default)
     LoopParams loop;
     FuzzyModelParams fuzzy;
     ControlParams control;
@@ -72,6 +95,10 @@ struct Scenario {
 
 /// Validates every section; throws ValidationError naming "section.field".
 void validate(const Scenario& s);
+
+/// The plant's true arm at time t: the nominal one perturbed by the uncertainty, with the
+/// event's payload on m₂ once t ≥ event.time.
+[[nodiscard]] ArmParams plantArmAt(const Scenario& s, double t);
 
 /// One section of a scenario: its key in the files, a title for people, and the path of
 /// members that leads to it, so a caller keeps hold of a section instead of finding it
@@ -103,6 +130,10 @@ constexpr void visitSections(Fn&& fn) {
     fn(Section<&S::initial>{"initial", "Initial state"});
     fn(Section<&S::reference>{"reference", "Reference"});
     fn(Section<&S::disturbance>{"disturbance", "Disturbance Γ_ext"});
+    fn(Section<&S::sensor>{"sensor", "Sensor (what the controller measures)"});
+    fn(Section<&S::actuator>{"actuator", "Actuator (between command and arm)"});
+    fn(Section<&S::friction>{"friction", "Joint friction"});
+    fn(Section<&S::event>{"event", "Payload event (unknown to the controller)"});
     fn(Section<&S::loop>{"loop", "Loop"});
     fn(Section<&S::fuzzy>{"fuzzy", "Type-2 fuzzy nominal model"});
     fn(Section<&S::control, &C::controller>{"controller", "Controller"});

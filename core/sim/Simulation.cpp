@@ -34,8 +34,10 @@ bool stateOk(const ArmState& x, double limit) {
     return true;
 }
 
-// The state the controller saw and the reference it tracked, with e = q − q_d.
-void recordState(Sample& smp, const ArmState& x, const ReferenceSample& r) {
+// The arm's true state, what the controller measured of it, and the reference it tracked,
+// with the true error e = q − q_d.
+void recordState(Sample& smp, const ArmState& x, const ArmState& measured,
+                 const ReferenceSample& r) {
     for (int j = 0; j < 2; ++j) {
         smp.q[j] = x.q[j];
         smp.dq[j] = x.dq[j];
@@ -43,6 +45,8 @@ void recordState(Sample& smp, const ArmState& x, const ReferenceSample& r) {
         smp.dqd[j] = r.dq[j];
         smp.e[j] = x.q[j] - r.q[j];
         smp.de[j] = x.dq[j] - r.dq[j];
+        smp.qMeas[j] = measured.q[j];
+        smp.dqMeas[j] = measured.dq[j];
     }
 }
 
@@ -78,11 +82,26 @@ void Simulation::rebuildModel() {
     model_ = nominalModelOf(active_);
 }
 
+void Simulation::syncPlantArm() {
+    const ArmParams want = plantArmAt(active_, t_);
+    if (want != plantArm_) {
+        plant_->setArm(want);
+        plantArm_ = want;
+    }
+    eventPending_ = active_.event.payload != 0.0 && t_ < active_.event.time;
+}
+
 void Simulation::reset() {
     active_ = pending_;
     dt_ = 1.0 / active_.loop.rate;
-    plant_ = makePlant(active_.plant, perturbed(active_.arm, active_.uncertainty));
+    plantArm_ = plantArmAt(active_, 0.0);
+    eventPending_ = active_.event.payload != 0.0 && 0.0 < active_.event.time;
+    plant_ = makePlant(active_.plant, plantArm_, active_.friction);
+    plantFriction_ = active_.friction;
     plant_->reset(initialState(active_));
+    sensor_.reset(active_.sensor, dt_, initialState(active_));
+    actuator_.reset(active_.actuator);
+    disturbance_.reset(active_.disturbance, dt_);
     rebuildModel();
     controller_ = makeController(active_.control, model_);
     controller_->reset();
@@ -98,7 +117,7 @@ void Simulation::reset() {
     last_ = Sample{};
     const ArmState x = plant_->state();
     const ReferenceSample r = evaluateReference(active_.reference, 0.0, startPose(active_));
-    recordState(last_, x, r);
+    recordState(last_, x, x, r);
 }
 
 void Simulation::setScenario(const Scenario& s) {
@@ -108,13 +127,18 @@ void Simulation::setScenario(const Scenario& s) {
     const Scenario next = liveSettings(active_, s);
 
     const bool armChanged = next.arm != active_.arm;
-    const bool plantArmChanged = armChanged || next.uncertainty != active_.uncertainty;
     const bool kindChanged = next.control.controller.kind != active_.control.controller.kind;
     const bool modelChanged = kindChanged || armChanged || next.fuzzy != active_.fuzzy;
 
     pending_ = s;
     active_ = next;
-    if (plantArmChanged) plant_->setArm(perturbed(active_.arm, active_.uncertainty));
+    syncPlantArm();  // a new arm, uncertainty or payload
+    if (next.friction != plantFriction_) {
+        plant_->setFriction(active_.friction);
+        plantFriction_ = active_.friction;
+    }
+    sensor_.setParams(active_.sensor, dt_);
+    actuator_.setParams(active_.actuator);
     if (modelChanged) rebuildModel();
     if (kindChanged) {
         controller_ = makeController(active_.control, model_);  // a new law starts afresh
@@ -134,6 +158,9 @@ Snapshot Simulation::snapshot() const {
                     .message = message_,
                     .plant = plant_->saveState(),
                     .controller = controller_->saveState(),
+                    .sensor = sensor_.saveState(),
+                    .actuator = actuator_.saveState(),
+                    .disturbance = disturbance_.saveState(),
                     .metrics = metrics_,
                     .last = last_};
 }
@@ -142,18 +169,35 @@ void Simulation::restore(const Snapshot& s) {
     validate(s.scenario);
     // Build everything first, so that a refused snapshot leaves the run as it was.
     const Scenario& sc = s.scenario;
-    auto plant = makePlant(sc.plant, perturbed(sc.arm, sc.uncertainty));
+    const double dt = 1.0 / sc.loop.rate;
+    const ArmParams arm = plantArmAt(sc, s.t);
+    auto plant = makePlant(sc.plant, arm, sc.friction);
     plant->loadState(s.plant);
     auto model = nominalModelOf(sc);
     auto controller = makeController(sc.control, model);
     controller->loadState(s.controller);
+    Sensor sensor;
+    sensor.reset(sc.sensor, dt, initialState(sc));
+    sensor.loadState(s.sensor);
+    Actuator actuator;
+    actuator.reset(sc.actuator);
+    actuator.loadState(s.actuator);
+    DisturbanceSource disturbance;
+    disturbance.reset(sc.disturbance, dt);
+    disturbance.loadState(s.disturbance);
 
     active_ = sc;
     pending_ = sc;
-    dt_ = 1.0 / active_.loop.rate;
+    dt_ = dt;
     plant_ = std::move(plant);
+    plantArm_ = arm;
+    plantFriction_ = sc.friction;
+    eventPending_ = sc.event.payload != 0.0 && s.t < sc.event.time;
     model_ = std::move(model);
     controller_ = std::move(controller);
+    sensor_ = std::move(sensor);
+    actuator_ = actuator;
+    disturbance_ = disturbance;
     metrics_ = s.metrics;
     recorder_.clear();
     recorder_.reserve(static_cast<std::size_t>(std::max(0L, totalSteps() - s.step)));
@@ -167,24 +211,32 @@ void Simulation::restore(const Snapshot& s) {
 const Sample& Simulation::step() {
     if (diverged_) return last_;
 
+    // The payload arrives at the first step at or after its time (docs/model.md §10).
+    if (eventPending_ && t_ >= active_.event.time) syncPlantArm();
+
     const ArmState x = plant_->state();
+    // The law sees the sensor's reading; the metrics keep the true state.
+    const ArmState xm = sensor_.measure(x);
     const ReferenceSample r = evaluateReference(active_.reference, t_, startPose(active_));
-    const ControlOutput out = controller_->compute(x, r, t_);
+    const ControlOutput out = controller_->compute(xm, r, t_);
     const Vec2 stateNorm = controller_->stateNorm();
     Vec2 tau = out.torque;
+    // The limit clamps the command; the drive's lag and rate limit keep within it.
     const double limit = active_.loop.torqueLimit;
     if (limit > 0.0) tau = tau.cwiseMax(-limit).cwiseMin(limit);
-    controller_->advance(x, r, tau, dt_);  // once per control step, with the held torque
-    const Vec2 d = disturbance(active_.disturbance, t_);
+    controller_->advance(xm, r, tau, dt_);  // once per control step, with the held command
+    const Vec2 d = disturbance_.next(active_.disturbance, t_, dt_);
+    const Vec2 applied = actuator_.apply(tau, dt_);
 
-    // Zero-order hold: τ + Γ_ext(t) acts on the plant for the whole control period.
-    plant_->advance(tau + d, dt_);
+    // Zero-order hold: the drive's mean torque + Γ_ext acts on the plant for the period.
+    plant_->advance(applied + d, dt_);
 
     Sample& smp = last_;
     smp.t = t_;
-    recordState(smp, x, r);
+    recordState(smp, x, xm, r);
     for (int j = 0; j < 2; ++j) {
         smp.tau[j] = tau[j];
+        smp.tauApplied[j] = applied[j];
         smp.tauEq[j] = out.equivalent[j];
         smp.tauSw[j] = out.switching[j];
         smp.s[j] = out.sliding[j];

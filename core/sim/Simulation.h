@@ -1,15 +1,19 @@
 #pragma once
 /// @file Simulation.h
-/// The fixed-step loop: reference, controller, zero-order hold, plant, metrics, recorder.
+/// The fixed-step loop: sensor, reference, controller, torque limit, actuator, zero-order
+/// hold, plant (with its friction and payload event), metrics, recorder.
 
 #include <memory>
 #include <string>
 
 #include "control/Controller.h"
 #include "dynamics/Plant.h"
+#include "sim/Actuator.h"
+#include "sim/Disturbance.h"
 #include "sim/Metrics.h"
 #include "sim/Recorder.h"
 #include "sim/Scenario.h"
+#include "sim/Sensor.h"
 #include "sim/Snapshot.h"
 
 namespace sa {
@@ -78,12 +82,20 @@ class Simulation {
 
   private:
     void rebuildModel();
+    // Puts the plant's arm to plantArmAt(active_, t_) when it differs from the one it has.
+    void syncPlantArm();
 
     Scenario active_;   // what the loop runs now
     Scenario pending_;  // latest settings; reset-only fields move to active_ at reset()
     std::unique_ptr<Plant> plant_;
     std::shared_ptr<const NominalModel> model_;
     std::unique_ptr<Controller> controller_;
+    Sensor sensor_;
+    Actuator actuator_;
+    DisturbanceSource disturbance_;
+    ArmParams plantArm_;            // the arm the plant has now
+    FrictionParams plantFriction_;  // the friction it has now
+    bool eventPending_ = false;     // a payload still to come
     Metrics metrics_;
     Recorder recorder_;
     Sample last_;

@@ -1,6 +1,7 @@
 #include "tune/TuneSpec.h"
 
 #include <array>
+#include <limits>
 
 #include "sim/MetricBound.h"
 
@@ -8,7 +9,7 @@ namespace sa {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kObjectives{"rms", "iae", "itae"};
+constexpr std::array<std::string_view, 4> kObjectives{"rms", "iae", "itae", "steadyRms"};
 constexpr std::array<std::string_view, 2> kAggregates{"mean", "max"};
 constexpr std::array<std::string_view, 3> kBudgetMetrics{"chattering", "maxTorque", "torqueEnergy"};
 
@@ -108,6 +109,9 @@ double objectiveOf(TuneObjective o, const JointMetrics& m) {
             return m.iae;
         case TuneObjective::Itae:
             return m.itae;
+        case TuneObjective::SteadyRms:
+            // Missing only before loop.settleWindow, which `tune` refuses up front.
+            return m.steadyRms.value_or(std::numeric_limits<double>::infinity());
     }
     return m.rmsError;
 }

@@ -20,6 +20,9 @@ enum class TuneObjective {
     Rms,   ///< "rms": RMS error, rad (Table I's figure)
     Iae,   ///< "iae": ∫|e| dt, rad·s
     Itae,  ///< "itae": ∫t|e| dt, rad·s²
+    /// "steadyRms": RMS error over t ≥ loop.settleWindow, rad: the tracking after the
+    /// transient, which the whole-run RMS hardly sees (docs/cli.md)
+    SteadyRms,
 };
 
 /// How the training scenarios' objectives become one number.

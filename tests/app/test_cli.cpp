@@ -90,9 +90,9 @@ class TestCli : public QObject {
     void presetsAreListed() {
         const Result r = slidingarm({"presets"});
         QCOMPARE(r.code, 0);
-        for (const char* name : {":paper-sine ", ":paper-square ", ":paper-table1 "})
+        for (const char* name : {":lab-arm ", ":paper-sine ", ":paper-square ", ":paper-table1 "})
             QVERIFY2(r.out.contains(name), qPrintable(r.out));
-        QCOMPARE(r.out.count('\n'), 3);
+        QCOMPARE(r.out.count('\n'), 4);
     }
 
     void shippedSchemaIsTheGeneratedOne() {
@@ -107,7 +107,7 @@ class TestCli : public QObject {
 
     void runWritesWhatItPromises_data() {
         QTest::addColumn<QString>("preset");
-        for (const char* p : {":paper-sine", ":paper-square", ":paper-table1"})
+        for (const char* p : {":paper-sine", ":paper-square", ":paper-table1", ":lab-arm"})
             QTest::newRow(p) << p;
     }
     void runWritesWhatItPromises() {
@@ -146,7 +146,8 @@ class TestCli : public QObject {
         QTemporaryDir dir;
         const QString file = writeScenario(
             dir, "m.json",
-            R"({"loop": {"duration": 0.6, "settleWindow": 0.3, "settleTolerance": 0.05}})");
+            R"({"loop": {"duration": 0.6, "settleWindow": 0.3, "settleTolerance": 0.05},
+                "actuator": {"timeConstant": 0.003}, "sensor": {"noise": 0.001}})");
         const Result r = slidingarm({"run", file, "--out", dir.path()});
         QVERIFY2(r.code == 0, qPrintable(r.err));
         const Csv csv = readCsv(dir.filePath("trajectory.csv"));
@@ -157,10 +158,23 @@ class TestCli : public QObject {
         QCOMPARE(n, std::size_t(600));
         for (int j = 1; j <= 2; ++j) {
             const auto e = csv.column(QString("e%1").arg(j));
-            const auto tau = csv.column(QString("tau%1").arg(j));
+            // The effort figures are of the torque that reached the arm, after the drive's lag;
+            // the errors are the true ones (e, not the noisy reading).
+            const auto tau = csv.column(QString("tauapplied%1").arg(j));
+            const auto commanded = csv.column(QString("tau%1").arg(j));
+            const auto q = csv.column(QString("q%1").arg(j));
+            const auto measured = csv.column(QString("qmeas%1").arg(j));
+            QVERIFY(tau[5] != commanded[5] && q[5] != measured[5]);
             double sumE2 = 0, maxLate = 0, settle = 0, energy = 0, tv = 0, maxTau = 0;
+            double steadyE2 = 0, iae = 0;
+            std::size_t steadyN = 0;
             for (std::size_t k = 0; k < n; ++k) {
                 sumE2 += e[k] * e[k];
+                iae += std::abs(e[k]) * dt;
+                if (t[k] >= 0.3) {
+                    steadyE2 += e[k] * e[k];
+                    ++steadyN;
+                }
                 if (t[k] >= 0.3) maxLate = std::max(maxLate, std::abs(e[k]));
                 if (std::abs(e[k]) > 0.05) settle = t[k];
                 energy += tau[k] * tau[k] * dt;
@@ -175,6 +189,9 @@ class TestCli : public QObject {
             SA_COMPARE_NEAR(jm["torqueEnergy"].toDouble(), energy, 1e-9 * energy);
             SA_COMPARE_NEAR(jm["chattering"].toDouble(), tv / (n * dt), 1e-9 * tv / (n * dt));
             SA_COMPARE_NEAR(jm["maxTorque"].toDouble(), maxTau, 1e-15);
+            QCOMPARE(steadyN, std::size_t(300));
+            SA_COMPARE_NEAR(jm["steadyRms"].toDouble(), std::sqrt(steadyE2 / steadyN), 1e-12);
+            SA_COMPARE_NEAR(jm["iae"].toDouble(), iae, 1e-12);
             QVERIFY(maxLate > 0 && maxTau > 0 && tv > 0);
         }
     }
@@ -186,8 +203,9 @@ class TestCli : public QObject {
         QVERIFY2(r.code == 0, qPrintable(r.err + r.out));
         const QList<QByteArray> lines = readAll(dir.filePath("cmp/comparison.csv")).split('\n');
         const QByteArray md = readAll(dir.filePath("cmp/comparison.md"));
-        QCOMPARE(lines.value(0), QByteArray("controller,joint,status,rmsError,maxErrorAfter,"
-                                            "settlingTime,chattering,maxTorque,torqueEnergy,note"));
+        QCOMPARE(lines.value(0),
+                 QByteArray("controller,joint,status,rmsError,maxErrorAfter,"
+                            "settlingTime,chattering,maxTorque,torqueEnergy,note,steadyRms,iae"));
         int row = 1;
         for (const sa::ControllerKind k : sa::allControllers()) {
             const QString name = QString::fromUtf8(sa::toString(k).data(), sa::toString(k).size());

@@ -97,7 +97,7 @@ class TestScenarioIo : public QObject {
 
     void roundTripOfPresets() {
         const auto presets = sa::io::presets();
-        QCOMPARE(presets.size(), std::size_t(3));
+        QCOMPARE(presets.size(), std::size_t(4));
         for (const auto& p : presets) {
             QVERIFY2(!p.description.isEmpty() && !p.description.startsWith("(broken"),
                      qPrintable(p.description));
@@ -300,7 +300,7 @@ class TestScenarioIo : public QObject {
             sa::io::loadScenario(":nope");
             QFAIL("accepted");
         } catch (const ScenarioError& e) {
-            QVERIFY2(QString(e.what()).contains("presets are :paper-sine"), e.what());
+            QVERIFY2(QString(e.what()).contains("presets are :lab-arm, :paper-sine"), e.what());
         }
         // A preset is a name, never a path into or out of the resources.
         for (const char* spec :

@@ -376,7 +376,7 @@ class TestTune : public QObject {
         row("seed", budget + QStringList{"--seed", "-1"}, "--seed = -1");
         row("jobs", budget + QStringList{"--jobs", "2000"}, "--jobs = 2000");
         row("objective", budget + QStringList{"--objective", "mse"},
-            "--objective = mse: must be rms, iae or itae");
+            "--objective = mse: must be rms, steadyRms, iae or itae");
         row("aggregate", budget + QStringList{"--aggregate", "median"},
             "--aggregate = median: must be mean or max");
         row("train field", budget + QStringList{"--train", "foo.bar=1"}, "unknown field 'foo.bar'");

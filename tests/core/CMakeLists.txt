@@ -1,4 +1,5 @@
 add_subdirectory(params)
+add_subdirectory(math)
 add_subdirectory(dynamics)
 add_subdirectory(fuzzy)
 add_subdirectory(control)

@@ -10,3 +10,4 @@ slidingarm_add_test(test_snapshot SOURCES test_snapshot.cpp LIBS slidingarm::cor
 slidingarm_add_test(test_snapshot_log SOURCES test_snapshot_log.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_scenario_difference SOURCES test_scenario_difference.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_live_settings SOURCES test_live_settings.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_real_arm SOURCES test_real_arm.cpp LIBS slidingarm::core LABELS core)

@@ -13,6 +13,7 @@ sa::Sample sample(double t, double e1, double tau1, double e2 = 0.0, double tau2
     s.t = t;
     s.e = {e1, e2};
     s.tau = {tau1, tau2};
+    s.tauApplied = s.tau;
     return s;
 }
 
@@ -38,6 +39,9 @@ class TestMetrics : public QObject {
         SA_COMPARE_NEAR(j[0].rmsError, std::sqrt(9.0625 / 4.0), 1e-15);
         QCOMPARE(j[0].maxErrorAfter.value(), 2.0);  // max over t ≥ 1 of |e| = max(2, 0.25)
         QCOMPARE(j[0].settlingTime.value(), 1.0);   // last |e| > 0.5 at t = 1
+        // The steady RMS over t ≥ 1 s only: sqrt((4 + 1/16) / 2).
+        SA_COMPARE_NEAR(j[0].steadyRms.value(), std::sqrt(4.0625 / 2.0), 1e-15);
+        SA_COMPARE_NEAR(j[0].iae, (1.0 + 2.0 + 2.0 + 0.25) * dt, 1e-15);
         // Total variation |2−0| + |−1−2| + |3+1| = 9 over 2 s.
         SA_COMPARE_NEAR(j[0].chattering, 4.5, 1e-15);
         // ∫τ² dt with the torque held: (0 + 4 + 1 + 9) × 0.5.
@@ -71,6 +75,22 @@ class TestMetrics : public QObject {
         SA_COMPARE_NEAR(m.joints()[0].torqueEnergy, 1.0, 1e-12);
     }
 
+    void effortIsOfTheAppliedTorque() {
+        // The command and what the drive applied differ: every effort figure is the applied's.
+        sa::Metrics m;
+        sa::Sample s;
+        for (int k = 0; k < 4; ++k) {
+            s.t = k * 0.5;
+            s.tau = {100.0 * (k % 2), 0.0};
+            s.tauApplied = {1.0 + k, 0.0};
+            m.add(s, 0.5);
+        }
+        const auto j = m.joints();
+        QCOMPARE(j[0].maxTorque, 4.0);
+        SA_COMPARE_NEAR(j[0].torqueEnergy, (1.0 + 4.0 + 9.0 + 16.0) * 0.5, 1e-15);
+        SA_COMPARE_NEAR(j[0].chattering, 3.0 / 2.0, 1e-15);
+    }
+
     void noLateErrorBeforeTheWindow() {
         // Every sample before the settle window: the late error does not exist (a 0
         // would read as perfect tracking); the settling time does.
@@ -83,6 +103,7 @@ class TestMetrics : public QObject {
         }
         QVERIFY(!m.joints()[0].maxErrorAfter.has_value());
         QVERIFY(!m.joints()[1].maxErrorAfter.has_value());
+        QVERIFY(!m.joints()[0].steadyRms.has_value());
         QVERIFY(m.joints()[0].settlingTime.has_value());
         s.t = 5.0;  // the first sample in the window
         m.add(s, 1e-3);
@@ -155,8 +176,10 @@ class TestMetrics : public QObject {
         m.torqueEnergy = 4;
         m.chattering = 5;
         m.maxTorque = 6;
-        const char* names[] = {"rmsError",     "maxErrorAfter", "settlingTime",
-                               "torqueEnergy", "chattering",    "maxTorque"};
+        m.steadyRms = 7;
+        m.iae = 8;
+        const char* names[] = {"rmsError",   "maxErrorAfter", "settlingTime", "torqueEnergy",
+                               "chattering", "maxTorque",     "steadyRms",    "iae"};
         QCOMPARE(sa::metricTable().size(), std::size(names));
         for (std::size_t i = 0; i < std::size(names); ++i) {
             const sa::MetricInfo& info = sa::metricTable()[i];
