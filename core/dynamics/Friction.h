@@ -40,11 +40,14 @@ inline double jointFriction(const FrictionParams& f, double w) {
 
 /// The friction of both joints as a generalized force in the paper's absolute coordinates:
 /// joint torques φ₁ = f(q̇₁), φ₂ = f(q̇₂ − q̇₁) do the virtual work φ₁ δq₁ + φ₂ (δq₂ − δq₁), so
-/// Γ_f = (φ₁ − φ₂, φ₂) and Γ_f · q̇ = φ₁ q̇₁ + φ₂ (q̇₂ − q̇₁) ≤ 0.
+/// Γ_f = (φ₁ − φ₂, φ₂) and Γ_f · q̇ = φ₁ q̇₁ + φ₂ (q̇₂ − q̇₁) ≤ 0. Both joints in one pair of
+/// vector operations (one square root and one division for the two): RK4 takes it at every
+/// stage. The same numbers as jointFriction, joint by joint.
 inline Vec2 frictionForce(const FrictionParams& f, const Vec2& dq) {
-    const double p1 = jointFriction(f, dq(0));
-    const double p2 = jointFriction(f, dq(1) - dq(0));
-    return {p1 - p2, p2};
+    const Eigen::Array2d w(dq(0), dq(1) - dq(0));
+    Eigen::Array2d p = -f.viscous * w;
+    if (f.coulomb != 0.0) p -= f.coulomb * w / (w * w + f.smoothing * f.smoothing).sqrt();
+    return {p(0) - p(1), p(1)};
 }
 
 }  // namespace sa

@@ -91,6 +91,8 @@ void Sensor::setParams(const SensorParams& p, double dt) {
     dt_ = dt;
     ideal_ = p_.ideal();
     step_ = p_.resolution > 0 ? 2.0 * std::numbers::pi / p_.resolution : 0.0;
+    countsPerRad_ = p_.resolution > 0 ? p_.resolution / (2.0 * std::numbers::pi) : 0.0;
+    rate_ = 1.0 / dt;
     // ẏ = 2π f_c (u − y) with u held over the period: y ← y + (1 − e^(−2π f_c dt)) (u − y).
     alpha_ = -std::expm1(-2.0 * std::numbers::pi * p_.velocityCutoff * dt);
 }
@@ -108,7 +110,7 @@ void Sensor::reset(const SensorParams& p, double dt, const ArmState& x0) {
 }
 
 double Sensor::quantize(double q) const {
-    return step_ > 0.0 ? std::nearbyint(q / step_) * step_ : q;
+    return step_ > 0.0 ? std::nearbyint(q * countsPerRad_) * step_ : q;
 }
 
 ArmState Sensor::measureReal(const ArmState& x) {
@@ -123,10 +125,10 @@ ArmState Sensor::measureReal(const ArmState& x) {
             m.dq = x.dq;
             break;
         case VelocitySource::Difference:
-            m.dq = (m.q - lastAngle_) / dt_;
+            m.dq = (m.q - lastAngle_) * rate_;
             break;
         case VelocitySource::Filtered:
-            filtered_ += alpha_ * ((m.q - lastAngle_) / dt_ - filtered_);
+            filtered_ += alpha_ * ((m.q - lastAngle_) * rate_ - filtered_);
             m.dq = filtered_;
             break;
     }

@@ -86,7 +86,9 @@ class Sensor {
     SensorParams p_;
     bool ideal_ = true;
     double dt_ = 1e-3;
-    double step_ = 0.0;   // rad per count, 0 when not quantized
+    double step_ = 0.0;  // rad per count, 0 when not quantized
+    double countsPerRad_ = 0.0;
+    double rate_ = 1e3;   // 1/dt
     double alpha_ = 1.0;  // the low-pass's gain per period
     Random random_;
     std::vector<ArmState> line_;  // the delay line, delay + 1 readings

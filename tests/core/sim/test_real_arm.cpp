@@ -110,7 +110,7 @@ class TestRealArm : public QObject {
             } else if (k > static_cast<std::size_t>(delay)) {
                 const sa::Sample& before = v[k - static_cast<std::size_t>(delay) - 1];
                 for (int j = 0; j < 2; ++j)
-                    QCOMPARE(late.dqMeas[j], (then.q[j] - before.q[j]) / dt);
+                    QCOMPARE(late.dqMeas[j], (then.q[j] - before.q[j]) * (1.0 / dt));
             }
         }
         // Before the first reading arrives the law sees the initial pose.
