@@ -54,7 +54,9 @@ struct SweepPlan {
     /// The varied values at a point. A draw depends on the seed and the point's index
     /// alone, so any part of a sweep (a shard, a resumed rest) draws the same values.
     [[nodiscard]] std::vector<double> values(std::size_t point) const;
-    /// The base scenario with the varied values v (as values() gives them) and law k.
+    /// The base scenario with the varied values v (as values() gives them) and law k. Unless
+    /// a seed is among the varied fields, sensor.seed and disturbance.seed are mixed with v:
+    /// every point has noise of its own, every controller at a point the same noise.
     [[nodiscard]] Scenario scenarioWith(const std::vector<double>& v, ControllerKind k) const;
 };
 
