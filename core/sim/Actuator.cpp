@@ -60,9 +60,18 @@ ActuatorPeriod actuatorPeriod(const ActuatorParams& p, double a0, double u, doub
 }
 
 Vec2 Actuator::applyReal(const Vec2& u, double h) {
+    const double m = decayOver(h);
+    const double T = p_.timeConstant, r = p_.rateLimit;
     Vec2 mean;
     for (int j = 0; j < 2; ++j) {
-        const ActuatorPeriod k = actuatorPeriod(p_, a_(j), u(j), h, decayOver(h));
+        const double d = u(j) - a_(j);
+        if (T > 0.0 && (r == 0.0 || std::abs(d) <= r * T)) {
+            // Not at the rate limit all period: the decay alone, with its factors of h kept.
+            mean(j) = u(j) - d * cachedMeanFactor_;
+            a_(j) = u(j) - d * (1.0 - m);
+            continue;
+        }
+        const ActuatorPeriod k = actuatorPeriod(p_, a_(j), u(j), h, m);
         a_(j) = k.end;
         mean(j) = k.mean;
     }
@@ -75,6 +84,7 @@ double Actuator::decayOver(double h) {
         cachedH_ = h;
         cachedT_ = p_.timeConstant;
         cachedDecay_ = -std::expm1(-h / p_.timeConstant);
+        cachedMeanFactor_ = p_.timeConstant * cachedDecay_ / h;  // (T/h)(1 − e^(−h/T))
     }
     return cachedDecay_;
 }

@@ -66,7 +66,7 @@ class Actuator {
     Vec2 applyReal(const Vec2& u, double h);
     double decayOver(double h);  // 1 − e^(−h/T), kept while h and T stay
 
-    double cachedH_ = -1.0, cachedT_ = -1.0, cachedDecay_ = -1.0;
+    double cachedH_ = -1.0, cachedT_ = -1.0, cachedDecay_ = -1.0, cachedMeanFactor_ = 0.0;
 
     ActuatorParams p_;
     bool ideal_ = true;

@@ -110,7 +110,15 @@ void Sensor::reset(const SensorParams& p, double dt, const ArmState& x0) {
 }
 
 double Sensor::quantize(double q) const {
-    return step_ > 0.0 ? std::nearbyint(q * countsPerRad_) * step_ : q;
+    if (step_ == 0.0) return q;
+    // To the nearest count (ties to even) by adding and taking away 1.5·2⁵²: two additions
+    // instead of a call of nearbyint, which saves and restores the floating-point state. Exact
+    // for |counts| < 2⁵¹, far beyond any angle of the arm (the divergence guard stops at
+    // 10³ rad).
+    constexpr double kShift = 0x1.8p52;
+    const double counts = q * countsPerRad_;
+    if (!(std::abs(counts) < 0x1.0p51)) return std::nearbyint(counts) * step_;
+    return ((counts + kShift) - kShift) * step_;
 }
 
 ArmState Sensor::measureReal(const ArmState& x) {

@@ -37,9 +37,11 @@ class Simulation {
     void reset();
 
     /// Takes a new scenario. Gains, switching, disturbance, reference, uncertainty,
-    /// torque limit and the fuzzy model act from the next step, and the controller keeps
+    /// torque limit, the fuzzy model, friction, the payload event, the actuator and the
+    /// sensor's noise, resolution and cut-off act from the next step, and the controller keeps
     /// its internal state unless the law itself changes; plant kind, substeps,
-    /// initial state and rate wait for reset(). Throws ValidationError and keeps the
+    /// initial state, rate, the sensor's delay, velocity source and seed, and the
+    /// disturbance's seed wait for reset(). Throws ValidationError and keeps the
     /// old settings when s is invalid.
     void setScenario(const Scenario& s);
     [[nodiscard]] const Scenario& scenario() const { return pending_; }
