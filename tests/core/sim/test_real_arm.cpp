@@ -299,18 +299,23 @@ class TestRealArm : public QObject {
 
     void sweepPointsHaveNoiseOfTheirOwn() {
         sa::SweepPlan plan;
+        // Run r is point r / controllers with controller r % controllers (run/Sweep.h).
+        const auto scenarioOf = [&plan](std::size_t r) {
+            const std::size_t n = plan.controllers.size();
+            return plan.scenarioWith(plan.values(r / n), plan.controllers[r % n]);
+        };
         plan.base.sensor.noise = 1e-4;
         plan.controllers = {sa::ControllerKind::Smc, sa::ControllerKind::Ctc};
         plan.grid.push_back({*sa::findScenarioField("uncertainty.percent"), 0.0, 10.0, 3});
-        const sa::Scenario a = plan.scenarioOf(0), b = plan.scenarioOf(1), c = plan.scenarioOf(2);
+        const sa::Scenario a = scenarioOf(0), b = scenarioOf(1), c = scenarioOf(2);
         QCOMPARE(a.sensor.seed, b.sensor.seed);  // two controllers at one point: the same noise
         QVERIFY(a.sensor.seed != c.sensor.seed);
         QVERIFY(a.disturbance.seed != c.disturbance.seed);
-        QCOMPARE(plan.scenarioOf(2).sensor.seed, c.sensor.seed);  // a function of the point
+        QCOMPARE(scenarioOf(2).sensor.seed, c.sensor.seed);  // a function of the point
         // A sweep that varies a seed runs the seeds it names.
         plan.grid = {{*sa::findScenarioField("sensor.seed"), 5.0, 7.0, 3}};
-        QCOMPARE(plan.scenarioOf(0).sensor.seed, 5);
-        QCOMPARE(plan.scenarioOf(4).sensor.seed, 7);
+        QCOMPARE(scenarioOf(0).sensor.seed, 5);
+        QCOMPARE(scenarioOf(4).sensor.seed, 7);
     }
 };
 
