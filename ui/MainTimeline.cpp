@@ -58,17 +58,15 @@ void MainWindow::clearCursor() {
 
 // q, e, Γ and S of every shown run at the cursor, a line each in the run's colour.
 void MainWindow::showCursorValues() {
-    QString html;
+    std::vector<CursorLine> lines;
     for (const auto& [id, s] : atCursor_) {
         const RunView* r = runs_.find(id);
         if (!r) continue;
-        html += QStringLiteral(
-                    "<span style='color:%1'>■ <b>%2</b></span> q = %3 rad, e = %4 "
-                    "rad, Γ = %5 N·m, S = %6<br>")
-                    .arg(r->colour.name(), r->name.toHtmlEscaped(), pair(s.q), pair(s.e),
-                         pair(s.tau), pair(s.s));
+        lines.push_back({r->colour, r->name,
+                         QStringLiteral("q = %1 rad, e = %2 rad, Γ = %3 N·m, S = %4")
+                             .arg(pair(s.q), pair(s.e), pair(s.tau), pair(s.s))});
     }
-    timeline_->setValues(html);
+    timeline_->setValues(std::move(lines));
 }
 
 bool MainWindow::branchHere(const Scenario* changed) {

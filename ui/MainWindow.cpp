@@ -92,6 +92,23 @@ void MainWindow::fitScreen() {
     if (available.height() >= kCompactHeight) placeRunsDock(available.height());  // its height
 }
 
+void MainWindow::keepOnScreen() {
+    if (isFullScreen() || isMaximized() || !screen()) return;
+    const QRect avail = screen()->availableGeometry();
+    const QMargins frame(geometry().left() - frameGeometry().left(),
+                         geometry().top() - frameGeometry().top(),
+                         frameGeometry().right() - geometry().right(),
+                         frameGeometry().bottom() - geometry().bottom());
+    const QSize room = avail.size().shrunkBy(frame);
+    if (width() > room.width() || height() > room.height()) resize(size().boundedTo(room));
+    QRect f = frameGeometry();
+    f.moveRight(std::min(f.right(), avail.right()));
+    f.moveBottom(std::min(f.bottom(), avail.bottom()));
+    f.moveLeft(std::max(f.left(), avail.left()));
+    f.moveTop(std::max(f.top(), avail.top()));
+    if (f.topLeft() != frameGeometry().topLeft()) move(f.topLeft());
+}
+
 void MainWindow::buildPanels() {
     charts_ = new ChartPanel;
     arm_ = new ArmView;

@@ -125,8 +125,9 @@ void Presentation::apply() {
     // (they wrap their fields under their labels first), so no unit is cut.
     // Queued: after the rows have fitted their boxes to the new text (ControlPanel).
     QMetaObject::invokeMethod(this, &Presentation::fitSettings, Qt::QueuedConnection);
-    // Full screen ignores the window's least height: the charts that fit, not all squeezed.
-    w_.charts().setFitRows(presenting_);
+    // Full screen ignores the window's least height, and larger text would raise it past a
+    // small screen: the charts that fit, not all squeezed (the others wait in View → Charts).
+    w_.charts().setFitRows(presenting_ || scale_ > 1.0);
 }
 
 void Presentation::fitSettings() {
@@ -137,6 +138,8 @@ void Presentation::fitSettings() {
                      scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
     scroll->setMinimumWidth(presenting_ ? std::max(MainWindow::kSettingsWidth, need)
                                         : MainWindow::kSettingsWidth);
+    // The text's new size laid out (and the dock widened): the window stays on its screen.
+    QMetaObject::invokeMethod(&w_, &MainWindow::keepOnScreen, Qt::QueuedConnection);
 }
 
 }  // namespace sa::ui

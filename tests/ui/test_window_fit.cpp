@@ -21,7 +21,10 @@
 #include "FuzzyView.h"
 #include "MainWindow.h"
 #include "OffscreenScreen.h"
+#include "Presentation.h"
 #include "ScreenFit.h"
+#include "Timeline.h"
+#include "WindowTest.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
 
@@ -163,6 +166,65 @@ class TestWindowFit : public QObject {
                                     .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)),
                                          plot.title(), drawn)));
         }
+    }
+
+    // Nothing a lecturer does pushes the window off its screen: scrubbing the timeline of
+    // four runs (each a line of values under it, long ones too), back to Live, and the
+    // text two steps larger.
+    void staysOnTheScreen() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QRect avail = w.screen()->availableGeometry();
+        const auto inside = [&](const char* when) {
+            for (int i = 0; i < 5; ++i) QTest::qWait(20);  // queued layouts and fits
+            const QRect f = w.frameGeometry();
+            return avail.contains(f) ? QString()
+                                     : QString("%1: frame %2,%3 %4×%5 leaves %6×%7")
+                                           .arg(when)
+                                           .arg(f.x())
+                                           .arg(f.y())
+                                           .arg(f.width())
+                                           .arg(f.height())
+                                           .arg(avail.width())
+                                           .arg(avail.height());
+        };
+        w.useScenario(sa::test::quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc, ControllerKind::Ctc,
+                   ControllerKind::Nftsmc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(4));
+        sa::test::runTo(w, 0.5);
+        for (const double t : {0.1, 0.25, 0.4}) {
+            w.setCursorTime(t);
+            w.refreshFrame();
+            QString bad = inside("scrubbed");
+            QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        }
+        // A readout longer than any screen is wide.
+        w.timeline().setValues(
+            {{Qt::red, "a run with a long name", QString("q = (1.0000, 2.0000) ").repeated(20)},
+             {Qt::blue, "another", QString("e = (0.0001, 0.0002) ").repeated(20)}});
+        QString bad = inside("a long readout");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        w.clearCursor();
+        bad = inside("live");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        for (int i = 0; i < 2; ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            bad = inside("Ctrl+=");
+            QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        }
+        w.setCursorTime(0.3);
+        bad = inside("scrubbed at the larger text");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        // A window that hangs off the screen comes back inside it with the next text size.
+        w.setGeometry(120, 80, 1200, 700);
+        QVERIFY(!avail.contains(w.frameGeometry()));
+        QTest::keyClick(&w, Qt::Key_Minus, Qt::ControlModifier);
+        bad = inside("Ctrl+-");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        w.presentation().setTextScale(1.0);
     }
 
     void nothingClippedAtTheWholeScreen() {
