@@ -64,6 +64,7 @@ target_sources(slidingarm_ui PRIVATE
   SectionBox.cpp SectionBox.h
   SliderScale.cpp SliderScale.h
   SpecFractionView.cpp SpecFractionView.h
+  StatusLine.cpp StatusLine.h
   SteadyWidth.cpp SteadyWidth.h
   SweepFigures.cpp SweepFigures.h
   Timeline.cpp Timeline.h

@@ -21,6 +21,7 @@
 #include "RunsPanel.h"
 #include "SavedSettings.h"
 #include "ScreenFit.h"
+#include "StatusLine.h"
 #include "control/ControllerRegistry.h"
 #include "io/ScenarioIo.h"
 
@@ -143,14 +144,23 @@ void MainWindow::buildPanels() {
     // The fuzzy model's view shows while the selected law runs on that model.
     connect(controls_, &ControlPanel::fuzzyModelUsed, fuzzyDock, &QDockWidget::setVisible);
 
-    timeLabel_ = new QLabel;
-    rtfLabel_ = new QLabel;
-    rmsLabel_ = new QLabel;
+    // Messages on the left, in their own room; the readouts on the right (StatusLine).
+    auto* line = new StatusLine(*statusBar());
     alertLabel_ = new QLabel;
     alertLabel_->setStyleSheet("color: #b00020; font-weight: bold;");
     alertLabel_->hide();
-    statusBar()->addWidget(alertLabel_, 1);
-    for (QLabel* l : {timeLabel_, rtfLabel_, rmsLabel_}) statusBar()->addPermanentWidget(l);
+    line->addLeft(alertLabel_);
+    timeLabel_ = new QLabel;
+    timeLabel_->setObjectName("statusTime");
+    rtfLabel_ = new QLabel;
+    rtfLabel_->setObjectName("statusPace");
+    rtfLabel_->setToolTip(tr("The measured real-time factor: sim time per wall time"));
+    rmsLabel_ = new QLabel;
+    rmsLabel_->setObjectName("statusRms");
+    rmsLabel_->setToolTip(
+        tr("The RMS error of each joint since the last reset, then over the "
+           "charts' time window"));
+    for (QLabel* l : {timeLabel_, rtfLabel_, rmsLabel_}) line->addReadout(l);
 }
 
 void MainWindow::post(const Scenario& s) {
@@ -278,22 +288,23 @@ void MainWindow::setAutoRefresh(bool on) {
 
 void MainWindow::updateStatus() {
     timeLabel_->setText(status_ == RunStatus::Finished
-                            ? tr("t = %1 s, the end of the run").arg(simTime_, 0, 'f', 3)
+                            ? tr("t = %1 s, the end").arg(simTime_, 0, 'f', 3)
                             : tr("t = %1 s").arg(simTime_, 0, 'f', 3));
     double rtf = 0.0;
     if (pace_.size() >= 2 && pace_.back().first > pace_.front().first)
         rtf = (pace_.back().second - pace_.front().second) /
               (pace_.back().first - pace_.front().first);
-    rtfLabel_->setText(tr("real-time factor %1×").arg(rtf, 0, 'f', 2));
-    QString rms = tr("RMS since reset e₁ = %1 rad, e₂ = %2 rad")
-                      .arg(metrics_[0].rmsError, 0, 'e', 3)
-                      .arg(metrics_[1].rmsError, 0, 'e', 3);
+    rtfLabel_->setText(tr("%1× real time").arg(rtf, 0, 'f', 2));
+    // Short, so that a message beside it has room: the tooltip says what the figures are.
+    QString rms = tr("RMS e₁ %1, e₂ %2 rad")
+                      .arg(metrics_[0].rmsError, 0, 'e', 2)
+                      .arg(metrics_[1].rmsError, 0, 'e', 2);
     // Over the charts' time window too, where a gain change shows within seconds.
     if (const auto recent = recentRms(history().samples(), windowSeconds_))
-        rms += tr("; last %1 s e₁ = %2, e₂ = %3")
+        rms += tr("; last %1 s %2, %3")
                    .arg(windowSeconds_)
-                   .arg((*recent)[0], 0, 'e', 3)
-                   .arg((*recent)[1], 0, 'e', 3);
+                   .arg((*recent)[0], 0, 'e', 2)
+                   .arg((*recent)[1], 0, 'e', 2);
     rmsLabel_->setText(rms);
 }
 

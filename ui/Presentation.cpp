@@ -75,12 +75,14 @@ void Presentation::showCharts() {
     const QString said = out.join(", ");
     if (said == crowdedSaid_) return;
     crowdedSaid_ = said;
-    if (!said.isEmpty())
-        w_.statusBar()->showMessage(
-            tr("No room for %1 at this text size: View → Charts shows it in place of the chart "
-               "chosen longest ago")
-                .arg(said),
-            15000);
+    // What was said of the charts before is no longer true: it goes (another message stays).
+    if (w_.statusBar()->currentMessage() == crowdedMessage_) w_.statusBar()->clearMessage();
+    crowdedMessage_.clear();
+    if (said.isEmpty()) return;
+    crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
+                         "the chart chosen longest ago")
+                          .arg(said);
+    w_.statusBar()->showMessage(crowdedMessage_, 15000);
 }
 
 void Presentation::setPresenting(bool on) {

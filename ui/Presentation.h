@@ -56,6 +56,7 @@ class Presentation : public QObject {
     double chartPixels_ = 0.0;
     std::vector<QAction*> chartActions_;  // View → Charts, by ChartPanel::Chart
     QString crowdedSaid_;                 // the charts last said to have no room
+    QString crowdedMessage_;              // and the message that said so
 };
 
 }  // namespace sa::ui

@@ -8,8 +8,10 @@
 #include <QDockWidget>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLabel>
 #include <QScreen>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstring>
@@ -225,6 +227,73 @@ class TestWindowFit : public QObject {
         bad = inside("Ctrl+-");
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
         w.presentation().setTextScale(1.0);
+    }
+
+    // A message in the status bar has its own room, left of the time and RMS readouts: it is
+    // never drawn under them, and cut (with "…") only after its first words.
+    void messagesBesideTheReadout() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.useScenario(sa::test::quickScenario());
+        sa::test::runTo(w, 0.5);
+        w.refreshFrame();
+        const QString m =
+            "No room for Phase plane at this text size: View → Charts shows it in "
+            "place of the chart chosen longest ago";
+        for (const QString& said : {m, QString("Clip written: /tmp/a/long/folder/lecture-clip.mp4 "
+                                               "(240 frames, 8 s) and its record "
+                                               "/tmp/a/long/folder/lecture-clip.json")}) {
+            w.statusBar()->showMessage(said);
+            QCoreApplication::processEvents();
+            auto* label = w.statusBar()->findChild<QLabel*>("statusMessage");
+            QVERIFY(label && label->isVisible());
+            const QString shown = label->text();
+            QVERIFY2(shown == said || (shown.endsWith(u'…') && said.startsWith(shown.chopped(1)) &&
+                                       shown.size() >= 24),
+                     qPrintable(shown));
+            QVERIFY(label->fontMetrics().horizontalAdvance(shown) <= label->contentsRect().width());
+            const QRect at(label->mapTo(&w, QPoint(0, 0)), label->size());
+            for (const char* name : {"statusTime", "statusPace", "statusRms"}) {
+                auto* readout = w.statusBar()->findChild<QLabel*>(name);
+                QVERIFY2(readout && readout->isVisible() && !readout->text().isEmpty(), name);
+                const QRect r(readout->mapTo(&w, QPoint(0, 0)), readout->size());
+                QVERIFY2(!at.intersects(r), name);
+                QVERIFY2(w.rect().contains(r), name);
+            }
+        }
+    }
+
+    // "No room for X" holds only while X has no room: the message goes when X is back.
+    void noRoomOnlyWhileThereIsNone() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        for (int i = 0; i < 8 && w.charts().crowdedOut().empty(); ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            QTest::qWait(50);
+        }
+        QVERIFY(!w.charts().crowdedOut().empty());
+        QVERIFY2(w.statusBar()->currentMessage().startsWith("No room for"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+        QTRY_VERIFY(w.charts().crowdedOut().empty());
+        QTest::qWait(50);
+        QVERIFY2(!w.statusBar()->currentMessage().contains("No room"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        // A message said since stays when the charts come back.
+        for (int i = 0; i < 8 && w.charts().crowdedOut().empty(); ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            QTest::qWait(50);
+        }
+        QVERIFY(!w.charts().crowdedOut().empty());
+        w.statusBar()->showMessage("Branched smc at t = 0.3 s");
+        QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+        QTRY_VERIFY(w.charts().crowdedOut().empty());
+        QTest::qWait(50);
+        QCOMPARE(w.statusBar()->currentMessage(), QString("Branched smc at t = 0.3 s"));
     }
 
     void nothingClippedAtTheWholeScreen() {
