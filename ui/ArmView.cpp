@@ -1,9 +1,12 @@
 #include "ArmView.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
+#include <QPainterPathStroker>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace sa::ui {
@@ -61,15 +64,95 @@ void ArmView::clearTrace() {
     update();
 }
 
+// Arm coordinates: x right, y up (m); the screen's y points down.
+ArmView::Frame ArmView::frame() const {
+    Frame f;
+    const double reach = model_.params().l1 + model_.params().l2;
+    f.scale = 0.45 * std::min(width(), height()) / reach;
+    f.base = QPointF(width() / 2.0, height() / 2.0);
+    f.linkWidth = std::max(3.0, 0.04 * f.scale) * lineScale_;
+    f.r = 1.8 * f.linkWidth;
+    const auto [elbow, tip] = model_.forwardKinematics(Vec2(sample_.q[0], sample_.q[1]));
+    f.elbow = f.px(toPoint(elbow));
+    f.tip = f.px(toPoint(tip));
+    return f;
+}
+
+std::array<QString, 2> ArmView::torqueLabels() const {
+    std::array<QString, 2> out;
+    for (int j = 0; j < 2; ++j)
+        out[j] = QString("Γ%1 = %2 N·m").arg(j + 1).arg(sample_.tau[j], 0, 'f', 2);
+    return out;
+}
+
+QPainterPath ArmView::armShape() const {
+    QPainterPath shape;
+    if (!haveSample_) return shape;
+    const Frame f = frame();
+    QPainterPathStroker stroke;
+    stroke.setWidth(f.linkWidth);
+    stroke.setCapStyle(Qt::RoundCap);
+    const auto arm = [&](const Vec2& q, double disc) {
+        const auto [e, t] = model_.forwardKinematics(q);
+        QPainterPath links(f.base);
+        links.lineTo(f.px(toPoint(e)));
+        links.lineTo(f.px(toPoint(t)));
+        shape.addPath(stroke.createStroke(links));
+        if (disc > 0) {
+            shape.addEllipse(f.px(toPoint(e)), disc, disc);
+            shape.addEllipse(f.px(toPoint(t)), disc, disc);
+        }
+    };
+    arm(Vec2(sample_.qd[0], sample_.qd[1]), 0.0);  // the reference pose: links only
+    for (const Ghost& g : ghosts_) arm(Vec2(g.sample.q[0], g.sample.q[1]), 1.4 * f.linkWidth);
+    arm(Vec2(sample_.q[0], sample_.q[1]), f.r);
+    shape.addRect(QRectF(f.base - QPointF(f.r, f.r), QSizeF(2 * f.r, 2 * f.r)));
+    return shape.simplified();
+}
+
+// A legend of two lines in a corner of the view, the first of bottom left, bottom right, top
+// left and top right (under the time) that no arm covers: fixed while the arms leave it
+// clear, so the eye finds it in the same place; the one least covered if none is clear.
+std::array<QRectF, 2> ArmView::torqueLabelRects() const {
+    const QFontMetricsF fm(font());
+    const std::array<QString, 2> labels = torqueLabels();
+    const double pad = 3.0, margin = 4.0, lineHeight = fm.height() + 2.0;
+    const QSizeF line0(fm.horizontalAdvance(labels[0]) + 2 * pad, lineHeight);
+    const QSizeF line1(fm.horizontalAdvance(labels[1]) + 2 * pad, lineHeight);
+    const double w = std::max(line0.width(), line1.width()), h = 2 * lineHeight;
+    const double top = margin + fm.height() + 2.0;  // under "t = … s"
+    const double left = margin, right = width() - margin - w, bottom = height() - margin - h;
+    const QPointF corners[4] = {{left, bottom}, {right, bottom}, {left, top}, {right, top}};
+    const QPainterPath arms = armShape();
+    std::array<QRectF, 2> best;
+    double bestCover = std::numeric_limits<double>::infinity();
+    for (const QPointF& c : corners) {
+        const QRectF box(c, QSizeF(w, h));
+        double cover = 0.0;
+        if (arms.intersects(box)) {
+            QPainterPath b;
+            b.addRect(box);
+            const QRectF hit = arms.intersected(b).boundingRect();
+            cover = std::max(1.0, hit.width() * hit.height());
+        }
+        if (cover < bestCover) {
+            bestCover = cover;
+            best = {QRectF(c, line0), QRectF(c + QPointF(0, lineHeight), line1)};
+        }
+        if (cover == 0.0) break;
+    }
+    return best;
+}
+
 void ArmView::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
     const double reach = model_.params().l1 + model_.params().l2;
-    const double scale = 0.45 * std::min(width(), height()) / reach;  // px per m
-    const QPointF base(width() / 2.0, height() / 2.0);
-    // Arm coordinates: x right, y up (m); the screen's y points down.
-    auto px = [&](const QPointF& m) { return base + QPointF(m.x() * scale, -m.y() * scale); };
+    const Frame f = frame();
+    const double scale = f.scale;
+    const QPointF base = f.base;
+    auto px = [&](const QPointF& m) { return f.px(m); };
 
     // The reachable disc and the upward vertical (q = 0) for orientation.
     p.setPen(QPen(palette().mid().color(), lineScale_, Qt::DotLine));
@@ -82,7 +165,7 @@ void ArmView::paintEvent(QPaintEvent*) {
 
     const auto [elbow, tip] = model_.forwardKinematics(Vec2(sample_.q[0], sample_.q[1]));
     const auto [gElbow, gTip] = model_.forwardKinematics(Vec2(sample_.qd[0], sample_.qd[1]));
-    const double linkWidth = std::max(3.0, 0.04 * scale) * lineScale_;
+    const double linkWidth = f.linkWidth;
 
     // Reference pose, as a ghost behind the arm.
     p.setPen(QPen(kGhost, linkWidth, Qt::SolidLine, Qt::RoundCap));
@@ -123,7 +206,7 @@ void ArmView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(link, linkWidth, Qt::SolidLine, Qt::RoundCap));
     p.drawPolyline(QList<QPointF>{px({0, 0}), px(toPoint(elbow)), px(toPoint(tip))});
     p.setBrush(link);
-    const double r = 1.8 * linkWidth;
+    const double r = f.r;
     p.drawEllipse(px(toPoint(elbow)), r, r);
     p.drawEllipse(px(toPoint(tip)), r, r);
     p.setBrush(palette().base());
@@ -154,13 +237,19 @@ void ArmView::paintEvent(QPaintEvent*) {
         head.lineTo(tipPt - 4 * tangent - 4 * normal);
         head.closeSubpath();
         p.fillPath(head, kTorque);
-        p.setPen(kTorque);
-        // Beside the joint, kept inside the view however narrow it is.
-        const QString label = QString("Γ%1 = %2 N·m").arg(j + 1).arg(sample_.tau[j], 0, 'f', 2);
-        const double w = p.fontMetrics().horizontalAdvance(label);
-        const double x = std::clamp(joints[j].x() + rad + 4, 2.0, std::max(2.0, width() - w - 2));
-        p.drawText(QPointF(x, joints[j].y() - rad), label);
     }
+    // The labels last, over everything, where torqueLabelRects() puts them, on the view's
+    // background (the trace and the reachable disc may pass there).
+    const std::array<QString, 2> labels = torqueLabels();
+    const std::array<QRectF, 2> boxes = torqueLabelRects();
+    QColor back = palette().base().color();
+    back.setAlpha(220);
+    p.setPen(Qt::NoPen);
+    p.setBrush(back);
+    for (const QRectF& b : boxes) p.drawRect(b);
+    p.setPen(kTorque);
+    for (int j = 0; j < 2; ++j)
+        p.drawText(boxes[j].adjusted(3, 0, -3, 0), Qt::AlignLeft | Qt::AlignVCenter, labels[j]);
 }
 
 }  // namespace sa::ui

@@ -4,8 +4,11 @@
 /// arcs at the joints and the end-effector trace.
 
 #include <QColor>
+#include <QPainterPath>
 #include <QPointF>
+#include <QRectF>
 #include <QWidget>
+#include <array>
 #include <deque>
 #include <vector>
 
@@ -43,10 +46,29 @@ class ArmView : public QWidget {
     [[nodiscard]] const Sample& sample() const { return sample_; }
     [[nodiscard]] QSize sizeHint() const override { return {360, 360}; }
 
+    /// What the view draws of the arms, in its pixels: every run's links (of their width)
+    /// and joint discs, and the reference pose's links; empty without a sample.
+    [[nodiscard]] QPainterPath armShape() const;
+    /// Where the labels Γ1 and Γ2 are drawn, in the view's pixels (drawn last, over all).
+    [[nodiscard]] std::array<QRectF, 2> torqueLabelRects() const;
+
   protected:
     void paintEvent(QPaintEvent*) override;
 
   private:
+    // The view's scale and the selected arm's points, px, for the size and sample now.
+    struct Frame {
+        QPointF base, elbow, tip;
+        double scale = 1.0;      // px per m
+        double linkWidth = 3.0;  // px
+        double r = 5.4;          // the joint discs' radius, px
+        [[nodiscard]] QPointF px(const QPointF& m) const {
+            return base + QPointF(m.x() * scale, -m.y() * scale);
+        }
+    };
+    [[nodiscard]] Frame frame() const;
+    [[nodiscard]] std::array<QString, 2> torqueLabels() const;
+
     ArmModel model_;
     Sample sample_;
     bool haveSample_ = false;

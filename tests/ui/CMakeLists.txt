@@ -60,3 +60,5 @@ slidingarm_add_test(test_ui_presentation_fit SOURCES test_presentation_fit.cpp A
 add_test(NAME test_ui_presentation_fit_hd COMMAND test_ui_presentation_fit 1920x1080)
 set_tests_properties(test_ui_presentation_fit_hd PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)
+# The arm view's torque labels clear of the arms at several poses.
+slidingarm_add_test(test_ui_arm_view SOURCES test_arm_view.cpp LIBS slidingarm_ui LABELS ui)
