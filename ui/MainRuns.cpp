@@ -1,6 +1,8 @@
 // MainWindow's runs: taking them from the batches, drawing them, and what the Runs
 // panel asks for (compare with, all controllers, select, show, solo, remove).
 #include <QDockWidget>
+#include <QMessageBox>
+#include <QPushButton>
 #include <QStatusBar>
 #include <algorithm>
 #include <cmath>
@@ -176,9 +178,37 @@ void MainWindow::compare(const std::vector<ControllerKind>& kinds) {
     worker().replaceRuns(list);
 }
 
+// One run per law from t = 0 takes the place of every run: asked first when that loses
+// something (several runs, a branch, a history), Cancel the default.
 void MainWindow::addAllControllers() {
     const auto all = allControllers();
-    compare(std::vector<ControllerKind>(all.begin(), all.end()));
+    const std::vector<ControllerKind> kinds(all.begin(), all.end());
+    const auto& runs = runs_.runs();
+    const bool branched =
+        std::any_of(runs.begin(), runs.end(), [](const RunView& r) { return r.branchedAt >= 0.0; });
+    const bool started =
+        std::any_of(runs.begin(), runs.end(), [](const RunView& r) { return r.time > 0.0; });
+    if (runs.size() <= 1 && !branched && !started) return compare(kinds);
+    if (auto* open = findChild<QMessageBox*>("replaceRuns"); open && open->isVisible()) {
+        open->raise();
+        return;
+    }
+    const QString what = runs.size() == 1 ? tr("the run and its history")
+                                          : tr("the %1 runs and their histories").arg(runs.size());
+    auto* ask = new QMessageBox(QMessageBox::Question, tr("All controllers"),
+                                tr("Replace %1%2 with one run of each of the %3 laws from t = 0?")
+                                    .arg(what, branched ? tr(", the branches included") : QString())
+                                    .arg(kinds.size()),
+                                QMessageBox::Ok | QMessageBox::Cancel, this);
+    ask->setObjectName("replaceRuns");
+    ask->setAttribute(Qt::WA_DeleteOnClose);
+    ask->button(QMessageBox::Ok)->setText(tr("Replace"));
+    ask->setDefaultButton(QMessageBox::Cancel);
+    ask->setEscapeButton(QMessageBox::Cancel);
+    connect(ask, &QMessageBox::finished, this, [this, ask, kinds] {
+        if (ask->clickedButton() == ask->button(QMessageBox::Ok)) compare(kinds);
+    });
+    ask->open();
 }
 
 void MainWindow::removeRun(int id) {

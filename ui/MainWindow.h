@@ -103,7 +103,8 @@ class MainWindow : public QMainWindow {
     /// in the background, Apply adds them as a new run beside it.
     void showTuner();
     [[nodiscard]] TunePanel* tuner() const { return tuner_; }
-    /// Replaces the runs by one per law, on the selected run's settings (Table I live).
+    /// Replaces the runs by one per law, on the selected run's settings (Table I live); asks
+    /// first (Replace / Cancel, a dialog named "replaceRuns") when runs would be lost.
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
     void compare(const std::vector<ControllerKind>& kinds);
