@@ -3,6 +3,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QLabel>
+#include <QResizeEvent>
 #include <QScreen>
 #include <QScrollArea>
 #include <QSettings>
@@ -91,6 +92,18 @@ void MainWindow::fitScreen() {
     if (available.width() >= kCompactWidth)
         resizeDocks({settings, fuzzy}, {400, 330}, Qt::Horizontal);
     if (available.height() >= kCompactHeight) placeRunsDock(available.height());  // its height
+}
+
+// A window its layout made grow to a larger minimum (the timeline's values shown, larger
+// text) stays on its screen; a size asked for (--size, the user's) is left as it is.
+void MainWindow::resizeEvent(QResizeEvent* e) {
+    QMainWindow::resizeEvent(e);
+    const QSize was = e->oldSize(), now = e->size();
+    const bool grownToMinimum =
+        was.isValid() && ((now.height() > was.height() && now.height() == minimumHeight()) ||
+                          (now.width() > was.width() && now.width() == minimumWidth()));
+    if (grownToMinimum && screen() && !screen()->availableGeometry().contains(frameGeometry()))
+        QMetaObject::invokeMethod(this, &MainWindow::keepOnScreen, Qt::QueuedConnection);
 }
 
 void MainWindow::keepOnScreen() {

@@ -73,8 +73,9 @@ class MainWindow : public QMainWindow {
     /// The Runs dock under everything for a window at least kCompactHeight high, else a
     /// tab beside the settings (done for the screen on opening; --size asks again).
     void placeRunsDock(int height);
-    /// Brings a window that leaves its screen's available area (after a larger text size)
-    /// back inside it, shrunk to the area if need be; full screen and maximized stay.
+    /// Brings a window that leaves its screen's available area (after a larger text size,
+    /// the timeline's values shown) back inside it, shrunk to the area if need be; full
+    /// screen and maximized stay.
     void keepOnScreen();
     /// Off: the window stops refreshing by itself and whoever turned it off calls
     /// refreshFrame() (a profile that times each frame).
@@ -151,6 +152,7 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
   private:
     void buildPanels();

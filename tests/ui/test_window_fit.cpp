@@ -197,17 +197,21 @@ class TestWindowFit : public QObject {
                    ControllerKind::Nftsmc});
         QTRY_COMPARE(w.runs().size(), std::size_t(4));
         sa::test::runTo(w, 0.5);
+        // Its bottom on the screen's: the readout's lines must not push it below.
+        w.move(w.frameGeometry().x(), avail.bottom() + 1 - w.frameGeometry().height());
+        QString bad = inside("moved down");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
         for (const double t : {0.1, 0.25, 0.4}) {
             w.setCursorTime(t);
             w.refreshFrame();
-            QString bad = inside("scrubbed");
+            bad = inside("scrubbed");
             QVERIFY2(bad.isEmpty(), qPrintable(bad));
         }
         // A readout longer than any screen is wide.
         w.timeline().setValues(
             {{Qt::red, "a run with a long name", QString("q = (1.0000, 2.0000) ").repeated(20)},
              {Qt::blue, "another", QString("e = (0.0001, 0.0002) ").repeated(20)}});
-        QString bad = inside("a long readout");
+        bad = inside("a long readout");
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
         w.clearCursor();
         bad = inside("live");
