@@ -73,6 +73,10 @@ class MainWindow : public QMainWindow {
     /// The Runs dock under everything for a window at least kCompactHeight high, else a
     /// tab beside the settings (done for the screen on opening; --size asks again).
     void placeRunsDock(int height);
+    /// Brings a window that leaves its screen's available area (after a larger text size,
+    /// the timeline's values shown) back inside it, shrunk to the area if need be; full
+    /// screen and maximized stay.
+    void keepOnScreen();
     /// Off: the window stops refreshing by itself and whoever turned it off calls
     /// refreshFrame() (a profile that times each frame).
     void setAutoRefresh(bool on);
@@ -100,7 +104,8 @@ class MainWindow : public QMainWindow {
     /// in the background, Apply adds them as a new run beside it.
     void showTuner();
     [[nodiscard]] TunePanel* tuner() const { return tuner_; }
-    /// Replaces the runs by one per law, on the selected run's settings (Table I live).
+    /// Replaces the runs by one per law, on the selected run's settings (Table I live); asks
+    /// first (Replace / Cancel, a dialog named "replaceRuns") when runs would be lost.
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
     void compare(const std::vector<ControllerKind>& kinds);
@@ -147,6 +152,7 @@ class MainWindow : public QMainWindow {
 
   protected:
     void closeEvent(QCloseEvent* e) override;
+    void resizeEvent(QResizeEvent* e) override;
 
   private:
     void buildPanels();

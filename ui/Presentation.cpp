@@ -75,12 +75,14 @@ void Presentation::showCharts() {
     const QString said = out.join(", ");
     if (said == crowdedSaid_) return;
     crowdedSaid_ = said;
-    if (!said.isEmpty())
-        w_.statusBar()->showMessage(
-            tr("No room for %1 at this text size: View → Charts shows it in place of the chart "
-               "chosen longest ago")
-                .arg(said),
-            15000);
+    // What was said of the charts before is no longer true: it goes (another message stays).
+    if (w_.statusBar()->currentMessage() == crowdedMessage_) w_.statusBar()->clearMessage();
+    crowdedMessage_.clear();
+    if (said.isEmpty()) return;
+    crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
+                         "the chart chosen longest ago")
+                          .arg(said);
+    w_.statusBar()->showMessage(crowdedMessage_, 15000);
 }
 
 void Presentation::setPresenting(bool on) {
@@ -125,8 +127,9 @@ void Presentation::apply() {
     // (they wrap their fields under their labels first), so no unit is cut.
     // Queued: after the rows have fitted their boxes to the new text (ControlPanel).
     QMetaObject::invokeMethod(this, &Presentation::fitSettings, Qt::QueuedConnection);
-    // Full screen ignores the window's least height: the charts that fit, not all squeezed.
-    w_.charts().setFitRows(presenting_);
+    // Full screen ignores the window's least height, and larger text would raise it past a
+    // small screen: the charts that fit, not all squeezed (the others wait in View → Charts).
+    w_.charts().setFitRows(presenting_ || scale_ > 1.0);
 }
 
 void Presentation::fitSettings() {
@@ -137,6 +140,8 @@ void Presentation::fitSettings() {
                      scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
     scroll->setMinimumWidth(presenting_ ? std::max(MainWindow::kSettingsWidth, need)
                                         : MainWindow::kSettingsWidth);
+    // The text's new size laid out (and the dock widened): the window stays on its screen.
+    QMetaObject::invokeMethod(&w_, &MainWindow::keepOnScreen, Qt::QueuedConnection);
 }
 
 }  // namespace sa::ui

@@ -8,8 +8,10 @@
 #include <QDockWidget>
 #include <QGraphicsTextItem>
 #include <QGraphicsView>
+#include <QLabel>
 #include <QScreen>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <cstring>
@@ -21,7 +23,10 @@
 #include "FuzzyView.h"
 #include "MainWindow.h"
 #include "OffscreenScreen.h"
+#include "Presentation.h"
 #include "ScreenFit.h"
+#include "Timeline.h"
+#include "WindowTest.h"
 #include "io/ScenarioIo.h"
 #include "sim/Simulation.h"
 
@@ -163,6 +168,136 @@ class TestWindowFit : public QObject {
                                     .arg(ui::ChartPanel::stem(ui::ChartPanel::Chart(c)),
                                          plot.title(), drawn)));
         }
+    }
+
+    // Nothing a lecturer does pushes the window off its screen: scrubbing the timeline of
+    // four runs (each a line of values under it, long ones too), back to Live, and the
+    // text two steps larger.
+    void staysOnTheScreen() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const QRect avail = w.screen()->availableGeometry();
+        const auto inside = [&](const char* when) {
+            for (int i = 0; i < 5; ++i) QTest::qWait(20);  // queued layouts and fits
+            const QRect f = w.frameGeometry();
+            return avail.contains(f) ? QString()
+                                     : QString("%1: frame %2,%3 %4×%5 leaves %6×%7")
+                                           .arg(when)
+                                           .arg(f.x())
+                                           .arg(f.y())
+                                           .arg(f.width())
+                                           .arg(f.height())
+                                           .arg(avail.width())
+                                           .arg(avail.height());
+        };
+        w.useScenario(sa::test::quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc, ControllerKind::Ctc,
+                   ControllerKind::Nftsmc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(4));
+        sa::test::runTo(w, 0.5);
+        // Its bottom on the screen's: the readout's lines must not push it below.
+        w.move(w.frameGeometry().x(), avail.bottom() + 1 - w.frameGeometry().height());
+        QString bad = inside("moved down");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        for (const double t : {0.1, 0.25, 0.4}) {
+            w.setCursorTime(t);
+            w.refreshFrame();
+            bad = inside("scrubbed");
+            QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        }
+        // A readout longer than any screen is wide.
+        w.timeline().setValues(
+            {{Qt::red, "a run with a long name", QString("q = (1.0000, 2.0000) ").repeated(20)},
+             {Qt::blue, "another", QString("e = (0.0001, 0.0002) ").repeated(20)}});
+        bad = inside("a long readout");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        w.clearCursor();
+        bad = inside("live");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        for (int i = 0; i < 2; ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            bad = inside("Ctrl+=");
+            QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        }
+        w.setCursorTime(0.3);
+        bad = inside("scrubbed at the larger text");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        // A window that hangs off the screen comes back inside it with the next text size.
+        w.setGeometry(120, 80, 1200, 700);
+        QVERIFY(!avail.contains(w.frameGeometry()));
+        QTest::keyClick(&w, Qt::Key_Minus, Qt::ControlModifier);
+        bad = inside("Ctrl+-");
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        w.presentation().setTextScale(1.0);
+    }
+
+    // A message in the status bar has its own room, left of the time and RMS readouts: it is
+    // never drawn under them, and cut (with "…") only after its first words.
+    void messagesBesideTheReadout() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.useScenario(sa::test::quickScenario());
+        sa::test::runTo(w, 0.5);
+        w.refreshFrame();
+        const QString m =
+            "No room for Phase plane at this text size: View → Charts shows it in "
+            "place of the chart chosen longest ago";
+        for (const QString& said : {m, QString("Clip written: /tmp/a/long/folder/lecture-clip.mp4 "
+                                               "(240 frames, 8 s) and its record "
+                                               "/tmp/a/long/folder/lecture-clip.json")}) {
+            w.statusBar()->showMessage(said);
+            QCoreApplication::processEvents();
+            auto* label = w.statusBar()->findChild<QLabel*>("statusMessage");
+            QVERIFY(label && label->isVisible());
+            const QString shown = label->text();
+            QVERIFY2(shown == said || (shown.endsWith(u'…') && said.startsWith(shown.chopped(1)) &&
+                                       shown.size() >= 24),
+                     qPrintable(shown));
+            QVERIFY(label->fontMetrics().horizontalAdvance(shown) <= label->contentsRect().width());
+            const QRect at(label->mapTo(&w, QPoint(0, 0)), label->size());
+            for (const char* name : {"statusTime", "statusPace", "statusRms"}) {
+                auto* readout = w.statusBar()->findChild<QLabel*>(name);
+                QVERIFY2(readout && readout->isVisible() && !readout->text().isEmpty(), name);
+                const QRect r(readout->mapTo(&w, QPoint(0, 0)), readout->size());
+                QVERIFY2(!at.intersects(r), name);
+                QVERIFY2(w.rect().contains(r), name);
+            }
+        }
+    }
+
+    // "No room for X" holds only while X has no room: the message goes when X is back.
+    void noRoomOnlyWhileThereIsNone() {
+        MainWindow w(false);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        for (int i = 0; i < 8 && w.charts().crowdedOut().empty(); ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            QTest::qWait(50);
+        }
+        QVERIFY(!w.charts().crowdedOut().empty());
+        QVERIFY2(w.statusBar()->currentMessage().startsWith("No room for"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+        QTRY_VERIFY(w.charts().crowdedOut().empty());
+        QTest::qWait(50);
+        QVERIFY2(!w.statusBar()->currentMessage().contains("No room"),
+                 qPrintable(w.statusBar()->currentMessage()));
+        // A message said since stays when the charts come back.
+        for (int i = 0; i < 8 && w.charts().crowdedOut().empty(); ++i) {
+            QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            QTest::qWait(50);
+        }
+        QVERIFY(!w.charts().crowdedOut().empty());
+        w.statusBar()->showMessage("Branched smc at t = 0.3 s");
+        QTest::keyClick(&w, Qt::Key_0, Qt::ControlModifier);
+        QTRY_VERIFY(w.charts().crowdedOut().empty());
+        QTest::qWait(50);
+        QCOMPARE(w.statusBar()->currentMessage(), QString("Branched smc at t = 0.3 s"));
     }
 
     void nothingClippedAtTheWholeScreen() {
