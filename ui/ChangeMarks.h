@@ -12,9 +12,9 @@ namespace sa::ui {
 
 /// One change of a run's settings that acted on its law.
 struct ChangeMark {
-    double t = 0.0;  ///< the run's sim time when it took the change, s
-    QString what;    ///< "k01 = 10, switching = sign" (describeChange)
-    Scenario before; ///< the settings it ran with until t
+    double t = 0.0;   ///< the run's sim time when it took the change, s
+    QString what;     ///< "k01 = 10, switching = sign" (describeChange)
+    Scenario before;  ///< the settings it ran with until t
 };
 
 /// A run's marks since its last reset, and the settings it steps with now.

@@ -40,15 +40,19 @@ std::pair<double, double> cellEdges(const std::vector<double>& v, std::size_t i)
     return {a, b};
 }
 
-QString shortNumber(double v) { return QString::number(v, 'g', 4); }
+QString shortNumber(double v) {
+    return QString::number(v, 'g', 4);
+}
 
 }  // namespace
 
 QColor rampColour(double u) {
     // Anchors of the viridis colour map (van der Walt and Smith, 2015) at 0, ¼, ½, ¾, 1.
-    static constexpr std::array<std::array<int, 3>, 5> kAnchors{
-        {{0x44, 0x01, 0x54}, {0x3b, 0x52, 0x8b}, {0x21, 0x91, 0x8c}, {0x5e, 0xc9, 0x62},
-         {0xfd, 0xe7, 0x25}}};
+    static constexpr std::array<std::array<int, 3>, 5> kAnchors{{{0x44, 0x01, 0x54},
+                                                                 {0x3b, 0x52, 0x8b},
+                                                                 {0x21, 0x91, 0x8c},
+                                                                 {0x5e, 0xc9, 0x62},
+                                                                 {0xfd, 0xe7, 0x25}}};
     u = std::clamp(u, 0.0, 1.0) * 4.0;
     const auto i = std::min<std::size_t>(3, static_cast<std::size_t>(u));
     const double f = u - double(i);
@@ -100,10 +104,12 @@ std::optional<std::size_t> HeatMapView::cellAt(QPoint p) const {
     const double x = mx.lo + (p.x() - g.left()) / g.width() * (mx.hi - mx.lo);
     const double y = my.lo + (g.bottom() - p.y()) / g.height() * (my.hi - my.lo);
     const auto nearest = [](const std::vector<double>& v, double t) {
-        return static_cast<std::size_t>(
-            std::min_element(v.begin(), v.end(),
-                             [t](double a, double b) { return std::abs(a - t) < std::abs(b - t); }) -
-            v.begin());
+        return static_cast<std::size_t>(std::min_element(v.begin(), v.end(),
+                                                         [t](double a, double b) {
+                                                             return std::abs(a - t) <
+                                                                    std::abs(b - t);
+                                                         }) -
+                                        v.begin());
     };
     return data_.index(nearest(data_.x, x), nearest(data_.y, y));
 }
@@ -112,10 +118,18 @@ QString HeatMapView::cellText(std::size_t cell) const {
     const std::size_t ix = cell % data_.x.size(), iy = cell / data_.x.size();
     QString what;
     switch (data_.kind[cell]) {
-        case CellKind::Value: what = data_.valueLabel + " = " + shortNumber(data_.value[cell]); break;
-        case CellKind::Diverged: what = QStringLiteral("diverged"); break;
-        case CellKind::Refused: what = QStringLiteral("refused (a cross-field rule)"); break;
-        case CellKind::Missing: what = QStringLiteral("no value (not run, or the figure does not exist)"); break;
+        case CellKind::Value:
+            what = data_.valueLabel + " = " + shortNumber(data_.value[cell]);
+            break;
+        case CellKind::Diverged:
+            what = QStringLiteral("diverged");
+            break;
+        case CellKind::Refused:
+            what = QStringLiteral("refused (a cross-field rule)");
+            break;
+        case CellKind::Missing:
+            what = QStringLiteral("no value (not run, or the figure does not exist)");
+            break;
     }
     return QStringLiteral("%1 = %2\n%3 = %4\n%5")
         .arg(data_.xLabel, shortNumber(data_.x[ix]), data_.yLabel, shortNumber(data_.y[iy]), what);
@@ -157,7 +171,9 @@ void HeatMapView::paintEvent(QPaintEvent*) {
             const QRectF r(QPointF(px(x0), py(y1)), QPointF(px(x1), py(y0)));
             const std::size_t c = data_.index(ix, iy);
             switch (data_.kind[c]) {
-                case CellKind::Value: p.fillRect(r, rampColour(scale_.position(data_.value[c]))); break;
+                case CellKind::Value:
+                    p.fillRect(r, rampColour(scale_.position(data_.value[c])));
+                    break;
                 case CellKind::Diverged:
                     p.fillRect(r, kDiverged);
                     p.fillRect(r, QBrush(Qt::white, Qt::BDiagPattern));
@@ -168,7 +184,8 @@ void HeatMapView::paintEvent(QPaintEvent*) {
                     p.fillRect(r, QBrush(Qt::black, Qt::DiagCrossPattern));
                     anyRefused = true;
                     break;
-                case CellKind::Missing: break;
+                case CellKind::Missing:
+                    break;
             }
         }
     p.setPen(QPen(Qt::black, 1));
@@ -192,8 +209,8 @@ void HeatMapView::paintEvent(QPaintEvent*) {
     p.save();
     p.translate(fm.height() / 2 + 2, g.center().y());
     p.rotate(-90);
-    p.drawText(QRectF(-g.height() / 2, -fm.height() / 2, g.height(), fm.height()),
-               Qt::AlignCenter, data_.yLabel);
+    p.drawText(QRectF(-g.height() / 2, -fm.height() / 2, g.height(), fm.height()), Qt::AlignCenter,
+               data_.yLabel);
     p.restore();
     // The colour bar, its ticks and the legend of the cells that carry no value.
     const QRectF bar(g.right() + 12, g.top(), kBarWidth, g.height() * 0.7);
@@ -222,8 +239,7 @@ void HeatMapView::paintEvent(QPaintEvent*) {
         p.fillRect(sw, fill);
         p.fillRect(sw, QBrush(ink, hatch));
         p.drawRect(sw);
-        p.drawText(QRectF(sw.right() + 4, ly - 2, kRight, kBarWidth + 4), Qt::AlignVCenter,
-                   text);
+        p.drawText(QRectF(sw.right() + 4, ly - 2, kRight, kBarWidth + 4), Qt::AlignVCenter, text);
         ly += kBarWidth + 6;
     };
     if (anyDiverged) legend(kDiverged, Qt::BDiagPattern, Qt::white, QStringLiteral("diverged"));

@@ -143,8 +143,8 @@ Lesson finiteTime() {
 }  // namespace
 
 const std::vector<Lesson>& lessons() {
-    static const std::vector<Lesson> all{chattering(), boundaryLayer(), fuzzyModel(),
-                                         robustness(), finiteTime()};
+    static const std::vector<Lesson> all{chattering(), boundaryLayer(), fuzzyModel(), robustness(),
+                                         finiteTime()};
     return all;
 }
 

@@ -14,9 +14,9 @@
 namespace sa::ui {
 
 struct Lesson {
-    QString key;    ///< for `gui --lesson KEY`, e.g. "chattering"
-    QString title;  ///< the menu's entry
-    QString preset; ///< the scenario every run starts from, ":paper-sine"
+    QString key;     ///< for `gui --lesson KEY`, e.g. "chattering"
+    QString title;   ///< the menu's entry
+    QString preset;  ///< the scenario every run starts from, ":paper-sine"
     /// One change of the preset per run, in the order the Runs panel lists them.
     std::vector<std::function<void(Scenario&)>> runs;
     double timeWindow = 10.0;  ///< the charts' time window, s

@@ -39,7 +39,8 @@ void SpecFractionView::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(px(v) - 30, g.bottom() + 4, 60, fm.height()), Qt::AlignHCenter,
                    tickLabel(v, t.step));
     p.drawText(QRectF(g.left(), height() - fm.height() - 2, g.width(), fm.height()),
-               Qt::AlignHCenter, QStringLiteral("fraction of runs meeting the spec (95 % interval)"));
+               Qt::AlignHCenter,
+               QStringLiteral("fraction of runs meeting the spec (95 % interval)"));
     if (rows_.empty()) return;
     const double band = g.height() / double(rows_.size());
     for (std::size_t i = 0; i < rows_.size(); ++i) {

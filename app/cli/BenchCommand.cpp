@@ -11,9 +11,9 @@
 #include "bench/Machine.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
+#include "run/ExitCodes.h"
 
 namespace sa::cli {
 

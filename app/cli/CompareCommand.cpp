@@ -11,11 +11,11 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "cli/MetricsJson.h"
 #include "io/CsvCell.h"
 #include "io/StagedFiles.h"
 #include "params/Number.h"
+#include "run/ExitCodes.h"
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 

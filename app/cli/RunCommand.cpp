@@ -10,12 +10,12 @@
 #include "PlotSamples.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "cli/MetricsJson.h"
 #include "control/ControllerRegistry.h"
 #include "io/AtomicFile.h"
 #include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
+#include "run/ExitCodes.h"
 #include "run/Interrupt.h"
 
 namespace sa::cli {
@@ -133,7 +133,6 @@ int runCommand(const QStringList& args) {
         if (plots) plotted.add(s);
     });
     holdInterrupts();  // a signal from here on is noted: the files below come out whole
-
 
     const bool interrupted = r.interruptedBy != 0;
     if (interrupted && !p.isSet(QStringLiteral("keep-partial"))) {

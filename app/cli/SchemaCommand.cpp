@@ -5,8 +5,8 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "io/ScenarioSchema.h"
+#include "run/ExitCodes.h"
 
 namespace sa::cli {
 

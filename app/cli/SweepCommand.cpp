@@ -20,7 +20,6 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "cli/SweepPlanOptions.h"
 #include "cli/SweepReport.h"
@@ -29,6 +28,7 @@
 #include "io/StagedFiles.h"
 #include "io/StreamedFile.h"
 #include "io/SweepCsv.h"
+#include "run/ExitCodes.h"
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 

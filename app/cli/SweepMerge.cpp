@@ -16,10 +16,10 @@
 #include <vector>
 
 #include "cli/CommandLine.h"
-#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 #include "io/SweepCsv.h"
+#include "run/ExitCodes.h"
 
 namespace sa::cli {
 

@@ -10,14 +10,14 @@
 #include <map>
 #include <string>
 
+#include "SweepFigures.h"
 #include "cli/CommandLine.h"
-#include "run/ExitCodes.h"
 #include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 #include "io/SweepCsv.h"
 #include "math/ClopperPearson.h"
 #include "params/Number.h"
-#include "SweepFigures.h"
+#include "run/ExitCodes.h"
 
 namespace sa::cli {
 
@@ -51,10 +51,10 @@ void specTables(const Spec& spec, const std::map<ControllerKind, SpecCount>& tal
             std::snprintf(interval, sizeof interval, "[%.3f, %.3f]", p.lower, p.upper);
         }
         csv += name + ',' + std::to_string(t.runs) + ',' + std::to_string(t.met) + ',' + f + ',' +
-               lo + ',' + hi + ',' + std::to_string(t.refused) + ',' +
-               std::to_string(t.diverged) + '\n';
-        md += "| " + name + " | " + std::to_string(t.runs) + " | " + std::to_string(t.met) +
-              " | " + fraction + " | " + interval + " | " + std::to_string(t.refused) + " | " +
+               lo + ',' + hi + ',' + std::to_string(t.refused) + ',' + std::to_string(t.diverged) +
+               '\n';
+        md += "| " + name + " | " + std::to_string(t.runs) + " | " + std::to_string(t.met) + " | " +
+              fraction + " | " + interval + " | " + std::to_string(t.refused) + " | " +
               std::to_string(t.diverged) + " |\n";
     }
 }

@@ -14,9 +14,9 @@
 
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
-#include "run/ExitCodes.h"
 #include "cli/TuneFiles.h"
 #include "cli/TuneOutput.h"
+#include "run/ExitCodes.h"
 #include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 

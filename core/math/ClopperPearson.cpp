@@ -13,8 +13,12 @@ ProportionInterval clopperPearson(std::size_t k, std::size_t n, double level) {
     const auto dk = static_cast<double>(k), dn = static_cast<double>(n);
     ProportionInterval r;
     r.estimate = dk / dn;
-    if (k > 0) r.lower = boost::math::quantile(boost::math::beta_distribution<>(dk, dn - dk + 1.0), alpha / 2);
-    if (k < n) r.upper = boost::math::quantile(boost::math::beta_distribution<>(dk + 1.0, dn - dk), 1.0 - alpha / 2);
+    if (k > 0)
+        r.lower =
+            boost::math::quantile(boost::math::beta_distribution<>(dk, dn - dk + 1.0), alpha / 2);
+    if (k < n)
+        r.upper = boost::math::quantile(boost::math::beta_distribution<>(dk + 1.0, dn - dk),
+                                        1.0 - alpha / 2);
     return r;
 }
 

@@ -21,15 +21,19 @@ class TestHelpPages : public QObject {
         MainWindow w(false);
         std::map<QString, QString> rows;
         for (const auto& [action, keys] : shortcutRows(w)) rows[action] = keys;
-        QCOMPARE(rows["Simulation > Reset"], QKeySequence(QStringLiteral("Ctrl+R")).toString(QKeySequence::NativeText));
-        QVERIFY2(rows["View > Presentation mode"].contains("F11"), qPrintable(rows["View > Presentation mode"]));
+        QCOMPARE(rows["Simulation > Reset"],
+                 QKeySequence(QStringLiteral("Ctrl+R")).toString(QKeySequence::NativeText));
+        QVERIFY2(rows["View > Presentation mode"].contains("F11"),
+                 qPrintable(rows["View > Presentation mode"]));
         QVERIFY(rows.count("File > Open scenario"));
         // Every action with a shortcut in every menu is listed, none without one.
         int withKeys = 0;
         std::function<void(const QMenu&)> count = [&](const QMenu& m) {
             for (QAction* a : m.actions()) {
-                if (a->menu()) count(*a->menu());
-                else withKeys += !a->shortcuts().isEmpty();
+                if (a->menu())
+                    count(*a->menu());
+                else
+                    withKeys += !a->shortcuts().isEmpty();
             }
         };
         for (QAction* a : w.menuBar()->actions())

@@ -44,10 +44,11 @@ class TestSweepFigures : public QObject {
         const double u[] = {10, 0, -10}, d[] = {1, 2};
         for (std::size_t p = 0; p < 6; ++p) {
             const char* status = p == 4 ? "diverged" : p == 1 ? "refused" : "finished";
-            addRun(f, p, ControllerKind::Smc, status, 0.01 * double(p + 1), 0.005, {u[p / 2], d[p % 2]});
+            addRun(f, p, ControllerKind::Smc, status, 0.01 * double(p + 1), 0.005,
+                   {u[p / 2], d[p % 2]});
         }
         const HeatMapData m = f.heatMap(ControllerKind::Smc, 0);  // rmsError
-        QCOMPARE(m.x, (std::vector<double>{-10, 0, 10}));  // reversed to increase
+        QCOMPARE(m.x, (std::vector<double>{-10, 0, 10}));         // reversed to increase
         QCOMPARE(m.y, (std::vector<double>{1, 2}));
         QCOMPARE(m.xLabel, QString("uncertainty.percent"));
         // Point p sits at u[p / 2], d[p % 2]; x index of u = 10, 0, -10 is 2, 1, 0.
