@@ -19,8 +19,8 @@ std::vector<QList<QPointF>> decimateMinMax(std::span<const Sample> samples,
         return out;
     }
     for (QList<QPointF>& o : out) o.reserve(2 * (columns + 1));
-    // One pass over the samples (184 B each) for every value: a 60 s window at
-    // 1 kHz is 10 MB, read once per frame rather than once per curve.
+    // One pass over the samples (248 B each) for every value: a 60 s window at
+    // 1 kHz is 15 MB, read once per frame rather than once per curve.
     const double perSecond = columns / (t1 - t0);  // column k = floor(t * perSecond)
     std::vector<ColumnPoints> column(m);
     for (std::size_t i = 0; i < n;) {

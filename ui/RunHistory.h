@@ -11,9 +11,10 @@
 
 namespace sa::ui {
 
-/// Every sample since the last reset, up to a cap. A Sample is 184 bytes, so
-/// the default cap of 120,000 samples (2 simulated minutes at 1 kHz) is about
-/// 20 MB: a run of any length keeps the window's memory bounded. Beyond the cap
+/// Every sample since the last reset, up to a cap. A Sample is 248 bytes (with the
+/// measured state and the applied torque), so the default cap of 120,000 samples
+/// (2 simulated minutes at 1 kHz) is about 30 MB: a run of any length keeps the
+/// window's memory bounded. Beyond the cap
 /// the oldest half is dropped, so the charts keep scrolling; truncated() then
 /// says the export no longer starts at t = 0 (the window says so once, in the
 /// status bar). For longer complete records use `slidingarm run`, which streams.
