@@ -31,6 +31,7 @@ packages=(
 if ((test)); then
   # for window tests under a virtual display, packaging checks and the fuzzer
   packages+=(xvfb xauth desktop-file-utils appstream dpkg-dev file clang libclang-rt-14-dev)
+  packages+=(clang-format)  # the style check of every C++ file (tests/architecture)
 fi
 
 if ((list)); then
