@@ -177,7 +177,7 @@ void describeGuiOptions(QCommandLineParser& p) {
          "FIELD=VALUE"},
         {"lesson",
          "Opens a lesson of Help > Lessons: chattering, boundary-layer, fuzzy-model, "
-         "robustness or finite-time.",
+         "robustness, finite-time, noise or actuator-lag.",
          "KEY"},
         {"size",
          "The window's size, e.g. 1600x960 (offscreen, the screen is 800x600); "

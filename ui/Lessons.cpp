@@ -140,11 +140,86 @@ Lesson finiteTime() {
     return l;
 }
 
+Lesson noise() {
+    Lesson l;
+    l.key = "noise";
+    l.title = QObject::tr("Noise and the terminal surface");
+    l.preset = ":paper-sine";
+    l.timeWindow = 5.0;
+    const auto noisy = [](Scenario& s) {
+        s.sensor.noise = 1.0e-3;  // rad on each measured angle
+        s.sensor.velocity = VelocitySource::Difference;
+    };
+    l.runs = {[](Scenario& s) { s.control.controller.kind = ControllerKind::Nftsmc; },
+              [noisy](Scenario& s) {
+                  noisy(s);
+                  s.control.controller.kind = ControllerKind::Nftsmc;
+              },
+              [noisy](Scenario& s) {
+                  noisy(s);
+                  s.control.controller.kind = ControllerKind::Smc;
+              }};
+    l.text = QObject::tr(
+        "<h3>Noise and the terminal surface</h3>"
+        "<p>The NFTSMC (on the exact model, so that only its surface differs) with an ideal "
+        "sensor, then the NFTSMC and a linear SMC whose encoders add 1 mrad of noise and "
+        "whose rates are the difference of two noisy angles. At 1 kHz that difference turns "
+        "1 mrad into about 1.4 rad/s of noise on ė, a hundred times the true rate while the "
+        "arm tracks.</p>"
+        "<p><b>Look at</b> the S chart and the torques: S is now mostly noise, far outside "
+        "the boundary layer, so both laws switch at random and the chattering index in the "
+        "Runs table is thousands of times the ideal run's. Without noise the NFTSMC "
+        "tracks within 15 % of what the SMC would; with noise its late error is more than "
+        "twice the SMC's. Its "
+        "surface weighs ė by k₂|ė|^β, and Ṡ acts on ë through βk₂|ė|^(β−1), which vanishes "
+        "as ė → 0: the equivalent control of eq. (12) divides by it, so it takes ė to the "
+        "power 2 − β and follows each noisy rate as a large, changing torque. The linear "
+        "surface passes the noise on only in proportion.</p>"
+        "<p><b>Then change</b> the velocity of the noisy NFTSMC run from difference to "
+        "filtered (Sensor, cut-off 50 Hz, then Reset): its late error falls more than "
+        "five times and its chattering about three times. Rates for a terminal surface "
+        "want a filter, or an observer.</p>");
+    return l;
+}
+
+Lesson actuatorLag() {
+    Lesson l;
+    l.key = "actuator-lag";
+    l.title = QObject::tr("Actuator lag and chattering");
+    l.preset = ":paper-sine";
+    l.timeWindow = 2.0;
+    const auto law = [](Scenario& s, SwitchingKind switching, double lag) {
+        s.control.controller.kind = ControllerKind::Nftsmc;
+        s.control.controller.switching = switching;
+        s.actuator.timeConstant = lag;  // s, first-order drive
+    };
+    l.runs = {[law](Scenario& s) { law(s, SwitchingKind::Sign, 0.0); },
+              [law](Scenario& s) { law(s, SwitchingKind::Sign, 0.03); },
+              [law](Scenario& s) { law(s, SwitchingKind::Saturation, 0.0); },
+              [law](Scenario& s) { law(s, SwitchingKind::Saturation, 0.03); }};
+    l.text = QObject::tr(
+        "<h3>Actuator lag and chattering</h3>"
+        "<p>The NFTSMC with the sign function and with sat (φ = 0.01 rad), each once with "
+        "an ideal drive and once with a drive that follows its command with a 30 ms "
+        "first-order lag, as a current loop or a hydraulic valve does.</p>"
+        "<p><b>Look at</b> the torque chart: it draws the command, which with sign still "
+        "jumps at every step. The Runs table's chattering index is that of the torque that "
+        "reaches the arm, and the lag smooths it to a fiftieth. The price is in the late "
+        "error: the switching now acts 30 ms late, the state no longer stays on S = 0 but "
+        "circles it, and the sign run's late error grows more than five times. The sat "
+        "runs hardly notice the lag (within half again): their torque was smooth "
+        "already, and their boundary layer costs more than the lag.</p>"
+        "<p><b>Then change</b> the lag of the second run (Actuator, time constant) to "
+        "50 ms: its late error grows again, about three times. A lag turns the ideal "
+        "sliding mode into a real one, whose size the lag sets.</p>");
+    return l;
+}
+
 }  // namespace
 
 const std::vector<Lesson>& lessons() {
     static const std::vector<Lesson> all{chattering(), boundaryLayer(), fuzzyModel(), robustness(),
-                                         finiteTime()};
+                                         finiteTime(), noise(),         actuatorLag()};
     return all;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file Lessons.h
-/// Help > Lessons: five short guided experiments. Each loads a scenario as a few runs side
+/// Help > Lessons: seven short guided experiments. Each loads a scenario as a few runs side
 /// by side, sets the charts' time window, and says beside the charts what to change and
 /// what to look for. What each one promises is checked against the simulation
 /// (test_ui_lessons), so the text cannot drift from what a user sees.
@@ -23,7 +23,7 @@ struct Lesson {
     QString text;              ///< what to look for and what to change, rich text
 };
 
-/// The five lessons, in teaching order.
+/// The seven lessons, in teaching order.
 [[nodiscard]] const std::vector<Lesson>& lessons();
 /// The lesson with this key; nullptr when there is none.
 [[nodiscard]] const Lesson* findLesson(const QString& key);

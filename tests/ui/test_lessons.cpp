@@ -45,8 +45,8 @@ class TestLessons : public QObject {
   private slots:
     void initTestCase() { test::useTestPaths(); }
 
-    void fiveLessonsEachWithRunsAndText() {
-        QCOMPARE(ui::lessons().size(), std::size_t(5));
+    void sevenLessonsEachWithRunsAndText() {
+        QCOMPARE(ui::lessons().size(), std::size_t(7));
         for (const Lesson& l : ui::lessons()) {
             QVERIFY2(!l.runs.empty() && l.runs.size() <= 8, qPrintable(l.key));
             QVERIFY2(l.text.contains("Look at") && l.text.contains("Then change"),
@@ -110,12 +110,57 @@ class TestLessons : public QObject {
         }
     }
 
+    // With 1 mrad of encoder noise and differenced rates every law chatters thousands of
+    // times more than with an ideal sensor; the NFTSMC, which tracks like the SMC without
+    // noise, keeps more than twice its late error with it; a 50 Hz velocity filter cuts
+    // the NFTSMC's late error more than five times and its chattering more than twice.
+    void noiseAsTheLessonSays() {
+        const auto m = runLesson("noise");
+        for (int j = 0; j < 2; ++j) {
+            const auto J = std::size_t(j);
+            QVERIFY(m[1][J].chattering > 1000.0 * m[0][J].chattering);
+            QVERIFY(late(m[1], j) > 2.0 * late(m[2], j));
+        }
+        const auto ideal = runLesson("noise", [](Scenario& s) {
+            s.sensor = {};
+            s.control.controller.kind = ControllerKind::Smc;
+        });
+        for (int j = 0; j < 2; ++j) QVERIFY(late(m[0], j) < 1.15 * late(ideal[0], j));
+        const auto filtered = runLesson("noise", [](Scenario& s) {
+            if (s.sensor.noise > 0.0) s.sensor.velocity = VelocitySource::Filtered;
+        });
+        QCOMPARE(ui::lessonScenarios(*ui::findLesson("noise"))[1].sensor.velocityCutoff, 50.0);
+        for (int j = 0; j < 2; ++j) {
+            const auto J = std::size_t(j);
+            QVERIFY(5.0 * late(filtered[1], j) < late(m[1], j));
+            QVERIFY(2.0 * filtered[1][J].chattering < m[1][J].chattering);
+        }
+    }
+
+    // A 30 ms drive lag smooths the sign law's applied torque (chattering index below a
+    // twentieth) and multiplies its late error more than five times; the sat law's late
+    // error moves by less than half again; 50 ms more than doubles the lagged sign's again.
+    void actuatorLagAsTheLessonSays() {
+        const auto m = runLesson("actuator-lag");
+        for (int j = 0; j < 2; ++j) {
+            const auto J = std::size_t(j);
+            QVERIFY(20.0 * m[1][J].chattering < m[0][J].chattering);
+            QVERIFY(late(m[1], j) > 5.0 * late(m[0], j));
+            QVERIFY(late(m[3], j) < 1.5 * late(m[2], j));
+            QVERIFY(late(m[3], j) > late(m[1], j));
+        }
+        const auto slower = runLesson("actuator-lag", [](Scenario& s) {
+            if (s.actuator.timeConstant > 0.0) s.actuator.timeConstant = 0.05;
+        });
+        for (int j = 0; j < 2; ++j) QVERIFY(late(slower[1], j) > 2.0 * late(m[1], j));
+    }
+
     void openingALessonSetsTheWindowUp() {
         QTest::failOnWarning(QRegularExpression(".*"));
         MainWindow w(false);
         auto* menu = w.findChild<QMenu*>("lessonsMenu");
         QVERIFY(menu);
-        QCOMPARE(menu->actions().size(), 5);
+        QCOMPARE(menu->actions().size(), int(ui::lessons().size()));
         menu->actions().at(3)->trigger();  // robustness: four runs
         const std::vector<Scenario> expected = ui::lessonScenarios(ui::lessons()[3]);
         QTRY_COMPARE(w.runs().size(), expected.size());
@@ -133,8 +178,13 @@ class TestLessons : public QObject {
         next->click();
         QTRY_COMPARE(w.runs().size(), std::size_t(2));
         QCOMPARE(w.lessonPanel()->index(), 4);
-        QVERIFY(!next->isEnabled());
+        QVERIFY(next->isEnabled());
         QTRY_VERIFY(w.runs().runs()[0].applied.initial.q1 == 1.2);
+        // The last lesson has no next one.
+        menu->actions().back()->trigger();
+        QTRY_COMPARE(w.runs().size(), ui::lessons().back().runs.size());
+        QCOMPARE(w.lessonPanel()->index(), int(ui::lessons().size()) - 1);
+        QVERIFY(!next->isEnabled());
     }
 };
 
