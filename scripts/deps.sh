@@ -32,6 +32,7 @@ if ((test)); then
   # for window tests under a virtual display, packaging checks and the fuzzer
   packages+=(xvfb xauth desktop-file-utils appstream dpkg-dev file clang libclang-rt-14-dev)
   packages+=(clang-format)  # the style check of every C++ file (tests/architecture)
+  packages+=(python3-scipy)  # the signed-rank test checked against scipy's (tests/core/math)
 fi
 
 if ((list)); then
