@@ -33,6 +33,7 @@ if(SLIDINGARM_BUILD_APP)
   add_subdirectory(io)
   add_subdirectory(ui)
   add_subdirectory(app)
+  add_subdirectory(python)
   add_subdirectory(packaging)
 endif()
 

@@ -27,12 +27,14 @@ packages=(
   libboost-dev  # Boost.Math: the beta quantiles of Clopper-Pearson intervals in sweeps
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev  # FFmpeg: recording clips of the window
   fonts-dejavu-core  # offscreen rendering and exports need a font on a minimal system
+  pybind11-dev python3-dev python3-numpy  # `import slidingarm` (python/)
 )
 if ((test)); then
   # for window tests under a virtual display, packaging checks and the fuzzer
   packages+=(xvfb xauth desktop-file-utils appstream dpkg-dev file clang libclang-rt-14-dev)
   packages+=(clang-format)  # the style check of every C++ file (tests/architecture)
   packages+=(python3-scipy)  # the signed-rank test checked against scipy's (tests/core/math)
+  packages+=(python3-pytest)  # the Python module's tests (tests/python)
 fi
 
 if ((list)); then

@@ -41,7 +41,7 @@ add_test(NAME packaging_icons
 set(prefix ${pkg_work}/prefix)
 add_test(NAME packaging_install
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
-    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DID=${pkg_id}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DID=${pkg_id} -DPYTHON_MODULE=$<TARGET_FILE_NAME:slidingarm_python>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/InstallTest.cmake)
 set_tests_properties(packaging_install PROPERTIES FIXTURES_SETUP slidingarm_installed)
 
@@ -65,6 +65,7 @@ if(SLIDINGARM_DPKG_DEB AND SLIDINGARM_DPKG_SHLIBDEPS AND SLIDINGARM_FILE)
     COMMAND ${CMAKE_COMMAND} -DGENERATOR=DEB -DCPACK=${CMAKE_CPACK_COMMAND}
       -DCONFIG=${PROJECT_BINARY_DIR}/CPackConfig.cmake -DWORK=${pkg_work}/deb
       -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DID=${pkg_id} -DVERSION=${PROJECT_VERSION}
+      -DPYTHON_MODULE=$<TARGET_FILE_NAME:slidingarm_python>
       -DBINARY=$<TARGET_FILE:slidingarm> -DDPKG_DEB=${SLIDINGARM_DPKG_DEB}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageTest.cmake)
   set_tests_properties(packaging_deb PROPERTIES TIMEOUT 300)
@@ -76,6 +77,7 @@ add_test(NAME packaging_tgz
   COMMAND ${CMAKE_COMMAND} -DGENERATOR=TGZ -DCPACK=${CMAKE_CPACK_COMMAND}
     -DCONFIG=${PROJECT_BINARY_DIR}/CPackConfig.cmake -DWORK=${pkg_work}/tgz
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DID=${pkg_id} -DVERSION=${PROJECT_VERSION}
+    -DPYTHON_MODULE=$<TARGET_FILE_NAME:slidingarm_python>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/PackageTest.cmake)
 set_tests_properties(packaging_tgz PROPERTIES TIMEOUT 300)
 

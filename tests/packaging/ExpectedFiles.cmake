@@ -10,7 +10,9 @@ function(slidingarm_expected_files out source_dir id)
     share/icons/hicolor/scalable/apps/${id}.svg
     share/doc/slidingarm/LICENSE
     share/doc/slidingarm/README.md
-    share/slidingarm/cluster/sweep-slurm.sh)
+    share/slidingarm/cluster/sweep-slurm.sh
+    lib/python3/dist-packages/slidingarm/__init__.py
+    lib/python3/dist-packages/slidingarm/${PYTHON_MODULE})
   foreach(size 16 24 32 48 64 128 256)
     list(APPEND files share/icons/hicolor/${size}x${size}/apps/${id}.png)
   endforeach()
