@@ -47,7 +47,8 @@ set_tests_properties(packaging_install PROPERTIES FIXTURES_SETUP slidingarm_inst
 
 add_test(NAME packaging_installed_binary
   COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -DWORK=${pkg_work}/run
-    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/InstalledRunTest.cmake)
+    -DVERSION=${PROJECT_VERSION} -DPYTHON=${SLIDINGARM_PYTHON_INTERPRETER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/InstalledRunTest.cmake)
 set_tests_properties(packaging_installed_binary PROPERTIES
   FIXTURES_REQUIRED slidingarm_installed TIMEOUT 120)
 

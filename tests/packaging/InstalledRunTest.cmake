@@ -125,3 +125,20 @@ if(READELF)
     message(FATAL_ERROR "${bin} has ${CMAKE_MATCH_0}")
   endif()
 endif()
+
+# The installed Python module imports from the prefix alone and runs the same trajectory
+# as the installed program.
+if(PYTHON)
+  execute_process(
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PREFIX}/lib/python3/dist-packages
+      ${PYTHON} -c "import slidingarm, hashlib, csv, sys
+r = slidingarm.run(':paper-sine', loop={'duration': float(sys.argv[3])})
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert slidingarm.__file__.startswith(sys.argv[2]), slidingarm.__file__
+assert r.trajectory['q1'].tolist() == [float(x['q1']) for x in rows]
+print('ok')" ${WORK}/by-name/trajectory.csv ${PREFIX} ${duration}
+    WORKING_DIRECTORY ${WORK} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "ok")
+    message(FATAL_ERROR "the installed module failed (${rc}):\n${out}\n${err}")
+  endif()
+endif()
