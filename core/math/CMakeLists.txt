@@ -1,1 +1,1 @@
-target_sources(slidingarm_core PRIVATE ClopperPearson.cpp ParetoFront.cpp Random.cpp SignedRank.cpp)
+target_sources(slidingarm_core PRIVATE ClopperPearson.cpp ParetoFront.cpp Random.cpp Ranking.cpp SignedRank.cpp)
