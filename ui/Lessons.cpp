@@ -126,7 +126,7 @@ Lesson finiteTime() {
               }};
     l.text = QObject::tr(
         "<h3>Finite-time reaching</h3>"
-        "<p>The NFTSMC and a linear SMC from a large initial error (1 rad on joint 1), both "
+        "<p>The NFTSMC and a linear SMC from a large initial error (1.2 rad on joint 1), both "
         "with the sign function so that each slides exactly on its own surface.</p>"
         "<p><b>Look at</b> the phase plane: the dashed curve is the selected run's surface "
         "S = 0. The SMC's is the line ė = −λe, on which the error only decays "
