@@ -3,9 +3,11 @@
 add_library(slidingarm_cli STATIC
   cli/Application.cpp
   cli/CommandLine.cpp
+  cli/CommandOutputs.cpp
   cli/CompareCommand.cpp
   cli/MetricsJson.cpp
   cli/PresetsCommand.cpp
+  cli/ProgressLine.cpp
   cli/RunCommand.cpp
   cli/SchemaCommand.cpp
   cli/SweepCommand.cpp

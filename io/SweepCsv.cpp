@@ -71,12 +71,16 @@ std::string sweepCsvHeader(const std::vector<std::string>& variedPaths) {
     return h;
 }
 
+const char* sweepStatus(const SweepRun& r) {
+    return !r.refusal.empty()                       ? "refused"
+           : r.result.status == RunStatus::Diverged ? "diverged"
+           : r.result.status == RunStatus::Finished ? "finished"
+                                                    : "partial";
+}
+
 void appendSweepRows(std::string& out, const SweepRun& r) {
     const bool refused = !r.refusal.empty();
-    const char* status = refused                                  ? "refused"
-                         : r.result.status == RunStatus::Diverged ? "diverged"
-                         : r.result.status == RunStatus::Finished ? "finished"
-                                                                  : "partial";
+    const char* status = sweepStatus(r);
     for (int j = 0; j < 2; ++j) {
         out += std::to_string(r.run);
         out += ',';

@@ -21,6 +21,10 @@ namespace sa::io {
 /// The header row (with newline) for the varied fields' paths.
 std::string sweepCsvHeader(const std::vector<std::string>& variedPaths);
 
+/// A run's status as sweep.csv spells it: finished, diverged, partial (cut short) or
+/// refused (a cross-field rule the point broke).
+[[nodiscard]] const char* sweepStatus(const SweepRun& r);
+
 /// Appends the two rows (joints 1 and 2) of one run, numbers in shortest round-trip
 /// form. Status: finished, diverged (with the time of divergence), or refused (a
 /// cross-field rule the point broke; the metrics are empty).

@@ -10,13 +10,12 @@
 #include <vector>
 
 #include "cli/CommandLine.h"
+#include "cli/CommandOutputs.h"
 #include "cli/Commands.h"
 #include "cli/MetricsJson.h"
 #include "io/CsvCell.h"
-#include "io/StagedFiles.h"
 #include "params/Number.h"
 #include "run/ExitCodes.h"
-#include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 
 namespace sa::cli {
@@ -171,7 +170,8 @@ int compareCommand(const QStringList& args) {
         return kExitBadInput;
     }
 
-    installInterruptHandlers();  // before the first line, which tells a caller the runs started
+    CommandOutputs out(spec, outputDirectory(p, spec), p.isSet(QStringLiteral("keep-partial")));
+    out.watchInterrupts();  // before the first line, which tells a caller the runs started
     const Scenario& s = file.scenario;
     std::printf("slidingarm compare %s: plant %s, %g s at %g Hz, %zu controllers\n\n",
                 qPrintable(spec), toString(s.plant.kind).data(), s.loop.duration, s.loop.rate,
@@ -180,28 +180,15 @@ int compareCommand(const QStringList& args) {
         std::printf("note: %s\n\n", note.c_str());
     std::fflush(stdout);
     const std::vector<RunResult> rs = runAll(file.scenario, kinds);
-    holdInterrupts();  // a signal from here on is noted: the table comes out whole
-    const QString dir = outputDirectory(p, spec);
-    const int signal = interruptSignal();
-    if (signal != 0 && !p.isSet(QStringLiteral("keep-partial"))) {
-        printError(QStringLiteral("%1: interrupted by %2; nothing written (--keep-partial keeps "
-                                  "what was computed)")
-                       .arg(spec, QString::fromUtf8(signalName(signal))));
-        return interruptedExitCode(signal);
-    }
-    // A partial table gets names of its own, so it cannot replace or pass for a whole one.
-    const QString stem =
-        signal != 0 ? QStringLiteral("comparison.partial") : QStringLiteral("comparison");
+    out.workDone();
+    if (out.writesNothing())
+        return out.nothingWritten(out.interruption(),
+                                  QStringLiteral(" (--keep-partial keeps what was computed)"));
     QString error;
-    io::StagedFiles table;  // the .csv and the .md replace the old pair together
-    if (!table.stage(QDir(dir).filePath(stem + QStringLiteral(".csv")), comparisonCsv(rs),
-                     &error) ||
-        !table.stage(QDir(dir).filePath(stem + QStringLiteral(".md")), comparisonMarkdown(rs, spec),
-                     &error) ||
-        !table.commit(&error)) {
-        printError(error);
-        return kExitFailure;
-    }
+    if (!out.stage(QStringLiteral("comparison.csv"), comparisonCsv(rs), &error) ||
+        !out.stage(QStringLiteral("comparison.md"), comparisonMarkdown(rs, spec), &error))
+        return out.failed(error);
+    if (!out.commit()) return kExitFailure;
 
     std::printf("%s\n", metricsHeader(10).c_str());
     bool diverged = false;
@@ -218,20 +205,19 @@ int compareCommand(const QStringList& args) {
             std::printf("%10s partial: %s\n", "", r.message.c_str());
         }
     }
-    std::printf("\nwrote %s and %s\n",
-                qPrintable(QDir(dir).filePath(stem + QStringLiteral(".csv"))),
-                qPrintable(QDir(dir).filePath(stem + QStringLiteral(".md"))));
+    std::printf("\nwrote %s and %s\n", qPrintable(out.path(QStringLiteral("comparison.csv"))),
+                qPrintable(out.path(QStringLiteral("comparison.md"))));
     for (const RunResult& r : rs)
         if (r.status == RunStatus::Diverged)
             printError(QStringLiteral("%1: %2 %3")
                            .arg(spec,
                                 QString::fromUtf8(toString(r.scenario.control.controller.kind)),
                                 QString::fromStdString(r.message)));
-    if (signal != 0) {
-        printError(QStringLiteral("%1: interrupted by %2; wrote %3.csv and %3.md")
-                       .arg(spec, QString::fromUtf8(signalName(signal)), stem));
-        return interruptedExitCode(signal);
-    }
+    if (out.partial())
+        return out.wrotePartial(out.interruption(),
+                                QStringLiteral("wrote %1 and %2")
+                                    .arg(out.name(QStringLiteral("comparison.csv")),
+                                         out.name(QStringLiteral("comparison.md"))));
     return diverged ? kExitDiverged : kExitOk;
 }
 

@@ -1,7 +1,6 @@
 // `slidingarm run SCENARIO`: one run, trajectory.csv and metrics.json, a summary.
 #include <QCommandLineParser>
 #include <QDir>
-#include <QFileInfo>
 
 #include <cstdio>
 #include <vector>
@@ -9,14 +8,12 @@
 #include "PlotExport.h"
 #include "PlotSamples.h"
 #include "cli/CommandLine.h"
+#include "cli/CommandOutputs.h"
 #include "cli/Commands.h"
 #include "cli/MetricsJson.h"
 #include "control/ControllerRegistry.h"
-#include "io/AtomicFile.h"
-#include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
 #include "run/ExitCodes.h"
-#include "run/Interrupt.h"
 
 namespace sa::cli {
 
@@ -106,23 +103,12 @@ int runCommand(const QStringList& args) {
     const QString& spec = request.spec;
     const io::ScenarioFile& file = request.file;
 
-    const QString dir = outputDirectory(p, spec);
-    installInterruptHandlers();  // before the CSV's temporary file exists
+    CommandOutputs out(spec, outputDirectory(p, spec), p.isSet(QStringLiteral("keep-partial")));
+    out.watchInterrupts();  // before the CSV's temporary file exists
     QString error;
-    // The folders this run makes; an interrupted run that writes nothing removes them.
-    QStringList made;
-    for (QString d = QDir::cleanPath(QDir(dir).absolutePath()); !QFileInfo::exists(d);
-         d = QFileInfo(d).path())
-        made << d;
-    if (!io::makeDirectory(dir, &error)) {
-        printError(error);
-        return kExitFailure;
-    }
-    io::TrajectoryCsvWriter csv(QDir(dir).filePath(QStringLiteral("trajectory.csv")));
-    if (!csv.open(&error)) {
-        printError(error);
-        return kExitFailure;
-    }
+    if (!out.makeDirectory(&error)) return out.failed(error);
+    io::TrajectoryCsvWriter csv(QDir(out.dir()).filePath(QStringLiteral("trajectory.csv")));
+    if (!csv.open(&error)) return out.failed(error);
     const bool plots = p.isSet(QStringLiteral("plots"));
     std::printf("slidingarm run %s\n", qPrintable(spec));
     std::fflush(stdout);  // a caller sees the run has started (tests send signals then)
@@ -132,48 +118,28 @@ int runCommand(const QStringList& args) {
         csv.add(s);
         if (plots) plotted.add(s);
     });
-    holdInterrupts();  // a signal from here on is noted: the files below come out whole
+    out.workDone(r.interruptedBy);
 
-    const bool interrupted = r.interruptedBy != 0;
-    if (interrupted && !p.isSet(QStringLiteral("keep-partial"))) {
-        // csv's temporary file goes with it; files of an earlier run stay as they were.
-        csv.discard();
-        for (const QString& d : made) QDir().rmdir(d);  // only if empty, deepest first
-        printError(QStringLiteral("%1: %2 (%3 of %4 steps); nothing written "
-                                  "(--keep-partial keeps what was computed)")
-                       .arg(spec, QString::fromStdString(r.message))
-                       .arg(r.steps)
-                       .arg(r.totalSteps));
-        return interruptedExitCode(r.interruptedBy);
+    const QString cut = QStringLiteral("%1 (%2 of %3 steps)")
+                            .arg(QString::fromStdString(r.message))
+                            .arg(r.steps)
+                            .arg(r.totalSteps);
+    if (out.writesNothing()) {
+        csv.discard();  // its temporary file goes; files of an earlier run stay as they were
+        return out.nothingWritten(cut, QStringLiteral(" (--keep-partial keeps what was computed)"));
     }
-    // A partial run gets names of its own: it cannot be taken for a whole one,
-    // nor replace a whole one written before.
-    const QString csvName =
-        interrupted ? QStringLiteral("trajectory.partial.csv") : QStringLiteral("trajectory.csv");
-    const QString metricsName =
-        interrupted ? QStringLiteral("metrics.partial.json") : QStringLiteral("metrics.json");
     // The CSV and the metrics are one result: both replace the old pair, or neither does.
-    io::StagedFiles result;
-    if (!csv.stageAs(result, QDir(dir).filePath(csvName), &error) ||
-        !result.stage(QDir(dir).filePath(metricsName), metricsJson(r, spec, file.description),
-                      &error) ||
-        !result.commit(&error)) {
-        printError(error);
-        return kExitFailure;
-    }
-    printSummary(r, dir, csvName, metricsName);
-    if (interrupted) {
-        printError(QStringLiteral("%1: %2 (%3 of %4 steps); wrote %5 and %6")
-                       .arg(spec, QString::fromStdString(r.message))
-                       .arg(r.steps)
-                       .arg(r.totalSteps)
-                       .arg(csvName, metricsName));
-        return interruptedExitCode(r.interruptedBy);
-    }
-    if (plots && !ui::writePlots(plotted.samples(), p.value(QStringLiteral("plots")), &error)) {
-        printError(QStringLiteral("--plots: ") + error);
-        return kExitFailure;
-    }
+    const QString csvName = out.name(QStringLiteral("trajectory.csv"));
+    const QString metricsName = out.name(QStringLiteral("metrics.json"));
+    if (!csv.stageAs(out.files(), out.path(QStringLiteral("trajectory.csv")), &error) ||
+        !out.stage(QStringLiteral("metrics.json"), metricsJson(r, spec, file.description), &error))
+        return out.failed(error);
+    if (!out.commit()) return kExitFailure;
+    printSummary(r, out.dir(), csvName, metricsName);
+    if (out.partial())
+        return out.wrotePartial(cut, QStringLiteral("wrote %1 and %2").arg(csvName, metricsName));
+    if (plots && !ui::writePlots(plotted.samples(), p.value(QStringLiteral("plots")), &error))
+        return out.failed(QStringLiteral("--plots: ") + error);
     if (r.status == RunStatus::Diverged) {
         printError(QStringLiteral("%1: %2").arg(spec, QString::fromStdString(r.message)));
         return kExitDiverged;

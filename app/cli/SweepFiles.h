@@ -10,8 +10,13 @@
 #include <cstddef>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "io/SweepCsv.h"
+
+namespace sa::io {
+class StreamedFile;
+}
 
 namespace sa::cli {
 
@@ -39,6 +44,19 @@ using StatusTally = std::map<ControllerKind, StatusCount>;
 
 /// sweep.json's "status": per controller, {"finished", "diverged", "refused"}.
 QJsonObject statusJson(const StatusTally& tally);
+
+/// sweep.json of the runs [range.begin, range.end) of plan, `done` of them done in `wall`
+/// seconds, tally their statuses.
+[[nodiscard]] QByteArray sweepJson(const SweepPlan& plan, const QString& spec, RunRange range,
+                                   std::size_t done, double wall, const StatusTally& tally);
+
+/// `--resume DIR`: carries the runs the interrupted sweep in DIR kept over into csv and
+/// tally, every row read and checked as merge checks a shard's. The number of runs carried,
+/// or none after printing why not: a damaged partial sweep is refused whole, since rows
+/// that parse may still have been changed.
+std::optional<std::size_t> carryOver(const QString& dir, const SweepPlan& plan,
+                                     const QString& source, RunRange range, io::StreamedFile& csv,
+                                     StatusTally& tally);
 
 /// `sweep --merge DIR... --out DIR`.
 int sweepMerge(const QCommandLineParser& p);

@@ -3,17 +3,16 @@
 // on scenarios the tuner never saw (docs/cli.md).
 #include <QCommandLineParser>
 
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/CommandLine.h"
+#include "cli/CommandOutputs.h"
 #include "cli/Commands.h"
+#include "cli/ProgressLine.h"
 #include "cli/TuneFiles.h"
 #include "cli/TuneOutput.h"
 #include "run/ExitCodes.h"
@@ -91,33 +90,6 @@ bool readSet(const QCommandLineParser& p, const QString& option, std::string_vie
     }
     return true;
 }
-
-// The progress line: the law, evaluations done, the best so far.
-class Progress {
-  public:
-    Progress(bool show, std::size_t total) : show_(show), total_(total) {}
-    void start(ControllerKind k) { name_ = toString(k); }
-    void update(const PointEvaluation& last, const PointEvaluation& best, const TuneSettings& s) {
-        if (!show_) return;
-        const auto now = std::chrono::steady_clock::now();
-        if (last.index + 1 < total_ && now - shown_ < std::chrono::milliseconds(100)) return;
-        shown_ = now;
-        std::fprintf(stderr, "\rtune %-9s %5zu/%zu evaluations, best %s %.6g%s   ",
-                     std::string(name_).c_str(), last.index + 1, total_,
-                     std::string(toString(s.objective)).c_str(), best.objective,
-                     best.feasible(s.budgets) ? "" : " (budget not met yet)");
-        std::fflush(stderr);
-    }
-    void end() {
-        if (show_) std::fputs("\n", stderr);
-    }
-
-  private:
-    bool show_;
-    std::size_t total_;
-    std::string_view name_;
-    std::chrono::steady_clock::time_point shown_{};
-};
 
 // "1 s each" or "0.5 to 2 s": how long the runs of a set are.
 std::string durations(const std::vector<Scenario>& set) {
@@ -268,17 +240,14 @@ int tuneCommand(const QStringList& args) {
                                    .arg(static_cast<double>(s.loop.stepCount()) / s.loop.rate));
                     return kExitBadInput;
                 }
-    const bool keepPartial = p.isSet(QStringLiteral("keep-partial"));
     // Whatever can stop the writing is looked at before the search, which may take hours.
-    const QString dir = outputDirectory(p, run.spec);
-    TuneOutput output(dir, kinds, keepPartial);
+    CommandOutputs out(run.spec, outputDirectory(p, run.spec),
+                       p.isSet(QStringLiteral("keep-partial")));
+    TuneOutput output(out, kinds);
     QString error;
-    if (!output.prepare(&error)) {
-        printError(error);
-        return kExitFailure;
-    }
+    if (!output.prepare(&error)) return out.failed(error);
 
-    installInterruptHandlers();
+    out.watchInterrupts();
     std::printf(
         "slidingarm tune %s: %zu controllers x %zu evaluations x %zu training scenarios "
         "(%s), %zu validation scenarios (%s), %zu threads\n",
@@ -286,12 +255,10 @@ int tuneCommand(const QStringList& args) {
         durations(training).c_str(), validation.size(), durations(validation).c_str(),
         threadCount(st.jobs, training.size()));
     std::fflush(stdout);
-    Progress progress(::isatty(STDERR_FILENO) && !p.isSet(QStringLiteral("quiet")), st.evaluations);
-    const auto start = std::chrono::steady_clock::now();
+    ProgressLine progress(p);
     std::vector<TunedLaw> laws;
     for (const ControllerKind k : kinds) {
         if (interruptSignal() != 0) break;
-        progress.start(k);
         TunedLaw law;
         Scenario hand = run.base;
         hand.control.controller.kind = k;
@@ -299,7 +266,11 @@ int tuneCommand(const QStringList& args) {
         law.handValidation = figuresOf(validation, hand, k, st);
         law.result =
             tune(k, training, st, [&](const PointEvaluation& last, const PointEvaluation& best) {
-                progress.update(last, best, st);
+                progress.update(last.index + 1 >= st.evaluations,
+                                "tune %-9s %5zu/%zu evaluations, best %s %.6g%s",
+                                std::string(toString(k)).c_str(), last.index + 1, st.evaluations,
+                                std::string(toString(st.objective)).c_str(), best.objective,
+                                best.feasible(st.budgets) ? "" : " (budget not met yet)");
             });
         progress.end();
         law.tuned =
@@ -320,28 +291,20 @@ int tuneCommand(const QStringList& args) {
         laws.push_back(std::move(law));
     }
     run.interruptedBy = interruptSignal();
-    holdInterrupts();  // a signal from here on is noted: the result below comes out whole
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.workDone(run.interruptedBy);
+    const double wall = progress.seconds();
 
     std::size_t evaluated = 0;
     for (const TunedLaw& l : laws) evaluated += l.result.evaluations.size();
-    if (run.interruptedBy != 0 && (!keepPartial || evaluated == 0)) {
-        output.abandon();
-        printError(QStringLiteral("%1: interrupted by %2 %3; nothing written%4")
-                       .arg(run.spec, QString::fromUtf8(signalName(run.interruptedBy)),
-                            evaluated == 0 ? QStringLiteral("before the first evaluation")
-                                           : interruption(laws, kinds),
-                            evaluated == 0 ? QString()
-                                           : QStringLiteral(" (--keep-partial keeps the best "
-                                                            "points so far)")));
-        return interruptedExitCode(run.interruptedBy);
-    }
+    if (out.writesNothing() || (out.partial() && evaluated == 0))
+        return out.nothingWritten(
+            out.interruption() + ' ' +
+                (evaluated == 0 ? QStringLiteral("before the first evaluation")
+                                : interruption(laws, kinds)),
+            evaluated == 0 ? QString()
+                           : QStringLiteral(" (--keep-partial keeps the best points so far)"));
     QStringList written;
-    if (!output.write(laws, run, wall, &written, &error)) {
-        printError(error);
-        return kExitFailure;
-    }
+    if (!output.write(laws, run, wall, &written, &error)) return out.failed(error);
     // What the line names was written: the two main tables and each tuned file.
     QStringList shown = written.filter(QStringLiteral("fair-table")).filter(QStringLiteral(".md"));
     shown << written.filter(QStringLiteral("tuning")) << written.filter(QStringLiteral("/"));
@@ -352,14 +315,13 @@ int tuneCommand(const QStringList& args) {
                     kinds.size(), wall);
     else
         std::printf("%zu controllers tuned in %.1f s; ", finished, wall);
-    std::printf("wrote %s (%s)\n", qPrintable(dir), qPrintable(shown.join(QStringLiteral(", "))));
-    if (run.interruptedBy != 0) {
-        printError(QStringLiteral("%1: interrupted by %2 %3; wrote the best points so far as a "
-                                  "partial result (%4)")
-                       .arg(run.spec, QString::fromUtf8(signalName(run.interruptedBy)),
-                            interruption(laws, kinds), written.back()));
-        return interruptedExitCode(run.interruptedBy);
-    }
+    std::printf("wrote %s (%s)\n", qPrintable(out.dir()),
+                qPrintable(shown.join(QStringLiteral(", "))));
+    if (out.partial())
+        return out.wrotePartial(
+            out.interruption() + ' ' + interruption(laws, kinds),
+            QStringLiteral("wrote the best points so far as a partial result (%1)")
+                .arg(written.back()));
     bool unmet = false;
     for (const TunedLaw& l : laws)
         if (!l.result.budgetMet(st.budgets)) {

@@ -1,5 +1,7 @@
 #include "cli/TuneOutput.h"
 
+#include "cli/CommandOutputs.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -27,7 +29,7 @@ const QStringList kTables{QStringLiteral("tuning.csv"), QStringLiteral("converge
 const QString kRecord = QStringLiteral("tune.json"), kTuned = QStringLiteral("tuned");
 
 QString named(const QString& name, bool partial) {
-    return partial ? TuneOutput::partialName(name) : name;
+    return partial ? CommandOutputs::partialName(name) : name;
 }
 
 QString tunedFile(ControllerKind k, bool partial) {
@@ -121,33 +123,24 @@ QByteArray recordJson(const std::vector<TunedLaw>& laws, const TuneRun& run, dou
 
 }  // namespace
 
-TuneOutput::TuneOutput(QString dir, std::vector<ControllerKind> kinds, bool keepPartial)
-    : dir_(std::move(dir)), kinds_(std::move(kinds)), keepPartial_(keepPartial) {}
-
-QString TuneOutput::partialName(const QString& name) {
-    const qsizetype dot = name.lastIndexOf('.');
-    return dot < 0 ? name + QStringLiteral(".partial")
-                   : name.left(dot) + QStringLiteral(".partial") + name.mid(dot);
-}
+TuneOutput::TuneOutput(CommandOutputs& out, std::vector<ControllerKind> kinds)
+    : out_(out), kinds_(std::move(kinds)) {}
 
 bool TuneOutput::prepare(QString* error) {
-    for (QString d = QDir::cleanPath(QDir(dir_).absolutePath()); !QFileInfo::exists(d);
-         d = QFileInfo(d).path())
-        made_ << d;
-    if (!io::makeDirectory(dir_, error)) {
-        abandon();  // mkpath may have made the first few
+    if (!out_.makeDirectory(error)) {
+        out_.abandon();  // mkpath may have made the first few
         return false;
     }
     const bool ok = check(error);
-    if (!ok) abandon();
+    if (!ok) out_.abandon();
     return ok;
 }
 
 bool TuneOutput::check(QString* error) const {
-    if (!io::checkWritable(dir_, error)) return false;
-    const QDir out(dir_);
+    if (!io::checkWritable(out_.dir(), error)) return false;
+    const QDir out(out_.dir());
     for (const bool partial : {false, true}) {
-        if (partial && !keepPartial_) break;
+        if (partial && !out_.keepsPartial()) break;
         const QFileInfo tuned(out.filePath(named(kTuned, partial)));
         if (tuned.exists() && !tuned.isDir()) {
             if (error) *error = tuned.filePath() + QStringLiteral(": not a directory");
@@ -168,12 +161,8 @@ bool TuneOutput::check(QString* error) const {
     return true;
 }
 
-void TuneOutput::abandon() const {
-    for (const QString& d : made_) QDir().rmdir(d);  // only if empty, deepest first
-}
-
 QStringList TuneOutput::tunedFilesListed(bool partial) const {
-    QFile f(QDir(dir_).filePath(named(kRecord, partial)));
+    QFile f(QDir(out_.dir()).filePath(named(kRecord, partial)));
     if (!f.open(QIODevice::ReadOnly)) return {};
     const QString folder = named(kTuned, partial) + '/';
     QStringList listed;
@@ -189,10 +178,10 @@ QStringList TuneOutput::tunedFilesListed(bool partial) const {
 }
 
 bool TuneOutput::write(const std::vector<TunedLaw>& laws, const TuneRun& run, double seconds,
-                       QStringList* written, QString* error) const {
-    const bool partial = run.interruptedBy != 0;
-    const QDir out(dir_);
-    io::StagedFiles files;  // the whole result replaces the last one of its kind together
+                       QStringList* written, QString* error) {
+    const bool partial = out_.partial();
+    const QDir out(out_.dir());
+    io::StagedFiles& files = out_.files();  // the whole result replaces the last one together
     QStringList names;
     for (const TunedLaw& l : laws) {
         if (!l.result.best) continue;

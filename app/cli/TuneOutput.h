@@ -17,24 +17,22 @@
 
 namespace sa::cli {
 
+class CommandOutputs;
+
 class TuneOutput {
   public:
-    TuneOutput(QString dir, std::vector<ControllerKind> kinds, bool keepPartial);
+    /// Writes through out: its folder, its partial names and its staged files.
+    TuneOutput(CommandOutputs& out, std::vector<ControllerKind> kinds);
 
     /// Before the search: DIR made if missing and writable, tuned/ (and tuned.partial/
     /// when a partial result may be kept) a writable folder where it exists, and no
     /// folder where one of the files goes. False and *error naming the path.
     bool prepare(QString* error);
-    /// Removes the folders prepare() made, when nothing was written in them.
-    void abandon() const;
-    /// Writes laws as one result, partial when run.interruptedBy is set; *written gets
+    /// Writes laws as one result, partial when the work was interrupted; *written gets
     /// the names written, relative to DIR, tuned files first. False and *error when a
     /// file cannot be written, the previous result then left as it was.
     bool write(const std::vector<TunedLaw>& laws, const TuneRun& run, double seconds,
-               QStringList* written, QString* error) const;
-
-    /// name as a partial result has it: "tuning.partial.csv", "tuned.partial".
-    [[nodiscard]] static QString partialName(const QString& name);
+               QStringList* written, QString* error);
 
   private:
     /// prepare()'s checks once DIR is there.
@@ -42,10 +40,8 @@ class TuneOutput {
     /// The tuned files the result of that kind now in DIR lists (from its tune.json).
     [[nodiscard]] QStringList tunedFilesListed(bool partial) const;
 
-    QString dir_;
+    CommandOutputs& out_;
     std::vector<ControllerKind> kinds_;
-    bool keepPartial_;
-    QStringList made_;  ///< the folders prepare() made, deepest first
 };
 
 }  // namespace sa::cli
