@@ -168,6 +168,21 @@ io::ScenarioFile loadWithOverrides(const QString& spec, const QCommandLineParser
     return f;
 }
 
+void addScenarioAndOut(QCommandLineParser& p, const QString& presetHint) {
+    p.addPositionalArgument(QStringLiteral("SCENARIO"),
+                            QStringLiteral("Scenario file, or :preset (%1).").arg(presetHint));
+    p.addOption({QStringLiteral("out"),
+                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
+                 QStringLiteral("DIR")});
+}
+
+void addControllersOption(QCommandLineParser& p) {
+    p.addOption(
+        {QStringLiteral("controllers"),
+         QStringLiteral("Comma-separated controllers, or all (default): %1.").arg(controllerList()),
+         QStringLiteral("a,b,...|all")});
+}
+
 QString outputDirectory(const QCommandLineParser& p, const QString& spec) {
     if (p.isSet(QStringLiteral("out"))) return p.value(QStringLiteral("out"));
     return QDir(QStringLiteral("slidingarm-out")).filePath(io::scenarioName(spec));

@@ -30,6 +30,12 @@ using io::shownValue;
 std::optional<int> parseOrExit(QCommandLineParser& p, const QStringList& args, const char* name,
                                const QStringList& repeatable = {});
 
+/// The positional SCENARIO ("Scenario file, or :preset (presetHint).") and --out DIR.
+void addScenarioAndOut(QCommandLineParser& p, const QString& presetHint);
+
+/// --controllers a,b,...|all, the registry's names in its help.
+void addControllersOption(QCommandLineParser& p);
+
 /// The options --plant, --duration (and --controller when withController).
 void addScenarioOptions(QCommandLineParser& p, bool withController);
 

@@ -139,11 +139,7 @@ int compareCommand(const QStringList& args) {
         "Exit codes: 0 all finished, 1 output not written, 2 bad input, 3 a run diverged "
         "(the table is still written), 130/143 interrupted by SIGINT/SIGTERM (nothing "
         "written unless --keep-partial)."));
-    p.addPositionalArgument(QStringLiteral("SCENARIO"),
-                            QStringLiteral("Scenario file, or :preset (e.g. :paper-table1)."));
-    p.addOption({QStringLiteral("out"),
-                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
-                 QStringLiteral("DIR")});
+    addScenarioAndOut(p, QStringLiteral("e.g. :paper-table1"));
     p.addOption(
         {QStringLiteral("controllers"),
          QStringLiteral("Comma-separated controllers (default: all: %1).").arg(controllerList()),

@@ -67,11 +67,7 @@ std::optional<int> parseRun(const QStringList& args, RunRequest& out) {
         "Exit codes: 0 finished, 1 output not written, 2 bad input, 3 diverged (what was "
         "recorded until then is still written), 130/143 interrupted by SIGINT/SIGTERM "
         "(nothing written unless --keep-partial)."));
-    p.addPositionalArgument(QStringLiteral("SCENARIO"),
-                            QStringLiteral("Scenario file, or :preset (e.g. :paper-sine)."));
-    p.addOption({QStringLiteral("out"),
-                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
-                 QStringLiteral("DIR")});
+    addScenarioAndOut(p, QStringLiteral("e.g. :paper-sine"));
     addScenarioOptions(p, true);
     p.addOption({QStringLiteral("keep-partial"),
                  QStringLiteral("When interrupted (SIGINT, SIGTERM), writes what was computed as "

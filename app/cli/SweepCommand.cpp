@@ -66,15 +66,8 @@ void addOptions(QCommandLineParser& p) {
         QStringLiteral("Runs every listed controller over a grid or random draws of scenario "
                        "fields; writes DIR/sweep.csv (one row per run and joint) and "
                        "DIR/sweep.json."));
-    p.addPositionalArgument(QStringLiteral("SCENARIO"),
-                            QStringLiteral("Scenario file, or :preset (see slidingarm presets)."));
-    p.addOption({QStringLiteral("out"),
-                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
-                 QStringLiteral("DIR")});
-    p.addOption(
-        {QStringLiteral("controllers"),
-         QStringLiteral("Comma-separated controllers, or all (default): %1.").arg(controllerList()),
-         QStringLiteral("a,b,...|all")});
+    addScenarioAndOut(p, QStringLiteral("see slidingarm presets"));
+    addControllersOption(p);
     p.addOption({QStringLiteral("jobs"), QStringLiteral("Threads (default 0: one per core)."),
                  QStringLiteral("J")});
     p.addOption({QStringLiteral("quiet"), QStringLiteral("No progress line on the terminal.")});

@@ -164,15 +164,8 @@ int tuneCommand(const QStringList& args) {
         "Exit codes: 0 every law met the budget, 1 output not written, 2 bad input, 4 some "
         "law met the budget at no evaluated point (its closest point is written), 130/143 "
         "interrupted by SIGINT/SIGTERM (nothing written unless --keep-partial)."));
-    p.addPositionalArgument(QStringLiteral("SCENARIO"),
-                            QStringLiteral("Scenario file, or :preset (e.g. :paper-table1)."));
-    p.addOption({QStringLiteral("out"),
-                 QStringLiteral("Output directory (default: ./slidingarm-out/<scenario name>)."),
-                 QStringLiteral("DIR")});
-    p.addOption(
-        {QStringLiteral("controllers"),
-         QStringLiteral("Comma-separated controllers, or all (default): %1.").arg(controllerList()),
-         QStringLiteral("a,b,...|all")});
+    addScenarioAndOut(p, QStringLiteral("e.g. :paper-table1"));
+    addControllersOption(p);
     p.addOption(
         {kObjective,
          QStringLiteral(
