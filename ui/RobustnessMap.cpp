@@ -31,17 +31,18 @@ QString r0Name(const std::vector<SweepAxis>& g) {
 }
 // A sweep in the window is a small one; larger ones belong to `slidingarm sweep`.
 constexpr std::size_t kMaxWindowRuns = 20'000;
-constexpr std::size_t kJobChunk = 64;  // runs between two looks at the cancel flag
+constexpr std::size_t kJobChunk = 64;  // runs between two progress reports
 }  // namespace
 
 struct RobustnessMap::Job {
     SweepPlan plan;
-    std::atomic<bool> cancel{false}, finished{false};
+    StopToken stop;
+    std::atomic<bool> finished{false};
     std::atomic<std::size_t> done{0};
     std::string rows;  // written by the thread until finished
     std::thread thread;
     ~Job() {
-        cancel = true;
+        stop.request();
         if (thread.joinable()) thread.join();
     }
 };
@@ -297,12 +298,13 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
     job->rows = io::sweepCsvHeader(job->plan.variedPaths());
     Job* j = job.get();
     job->thread = std::thread([j, runs] {
-        for (std::size_t b = 0; b < runs && !j->cancel; b += kJobChunk)
-            runSweep(j->plan, b, std::min(runs, b + kJobChunk), 0,
-                     [j](std::span<const SweepRun> chunk) {
-                         for (const SweepRun& r : chunk) io::appendSweepRows(j->rows, r);
-                         j->done += chunk.size();
-                     });
+        runSweep(
+            j->plan, 0, runs, 0, j->stop,
+            [j](std::span<const SweepRun> chunk) {
+                for (const SweepRun& r : chunk) io::appendSweepRows(j->rows, r);
+                j->done += chunk.size();
+            },
+            kJobChunk);
         j->finished = true;
     });
     job_ = std::move(job);
@@ -318,7 +320,7 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
 void RobustnessMap::cancelSweep() {
     if (!job_) return;
     const std::size_t done = job_->done, runs = job_->plan.runCount();
-    job_.reset();  // sets cancel and joins: at most one chunk of runs per thread
+    job_.reset();  // stops the runs at their next step and joins
     poll_.stop();
     progress_->setVisible(false);
     cancel_->setVisible(false);

@@ -33,14 +33,15 @@ struct TunePanel::Job {
     ControllerKind kind{};
     std::vector<Scenario> training;
     TuneSettings settings;
-    std::atomic<bool> stop{false}, finished{false};
+    StopToken stop;
+    std::atomic<bool> finished{false};
     std::mutex lock;
     std::vector<double> best;  // the best objective after each evaluation (NaN: none ran)
     bool bestFeasible = false;
     TuneResult result;  // written by the thread before `finished`
     std::thread thread;
     ~Job() {
-        stop = true;
+        stop.request();
         if (thread.joinable()) thread.join();
     }
 };
@@ -201,7 +202,7 @@ bool TunePanel::start(QString* error) {
                                       : std::numeric_limits<double>::quiet_NaN());
                 j->bestFeasible = best.feasible(j->settings.budgets);
             },
-            [j] { return j->stop.load(); });
+            j->stop);
         j->finished = true;
     });
     job_ = std::move(job);
@@ -216,7 +217,7 @@ bool TunePanel::start(QString* error) {
 }
 
 void TunePanel::cancel() {
-    if (job_) job_->stop = true;  // the thread ends before its next point; poll() takes it
+    if (job_) job_->stop.request();  // the runs stop at their next step; poll() takes it
 }
 
 bool TunePanel::running() const {

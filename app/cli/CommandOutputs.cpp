@@ -17,6 +17,10 @@ void CommandOutputs::watchInterrupts() const {
     installInterruptHandlers();
 }
 
+const StopToken& CommandOutputs::stop() const {
+    return interruptToken();
+}
+
 bool CommandOutputs::makeDirectory(QString* error) {
     for (QString d = QDir::cleanPath(QDir(dir_).absolutePath()); !QFileInfo::exists(d);
          d = QFileInfo(d).path())
@@ -30,7 +34,7 @@ void CommandOutputs::workDone(int signal) {
 }
 
 void CommandOutputs::workDone() {
-    workDone(interruptSignal());
+    workDone(stop().reason());
 }
 
 QString CommandOutputs::partialName(const QString& name) {

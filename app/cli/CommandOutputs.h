@@ -12,6 +12,7 @@
 #include <QStringList>
 
 #include "io/StagedFiles.h"
+#include "run/StopToken.h"
 
 namespace sa::cli {
 
@@ -20,15 +21,17 @@ class CommandOutputs {
     /// source names the command's input in its messages; dir is where it writes.
     CommandOutputs(QString source, QString dir, bool keepPartial);
 
-    /// Before the work and its first temporary file: a signal from here on stops the work.
+    /// Before the work and its first temporary file: a signal from here on sets stop().
     void watchInterrupts() const;
+    /// The token to hand the work's loops: a SIGINT or SIGTERM sets it.
+    [[nodiscard]] const StopToken& stop() const;
     /// Makes DIR, noting the folders it makes: a command that writes nothing removes them.
     /// False with *error when it cannot.
     bool makeDirectory(QString* error);
     /// The work is over, stopped by `signal` (0 when it ran to its end): a signal from
     /// here on is only noted, so that the files come out whole.
     void workDone(int signal);
-    /// workDone() with the signal caught during the work, if any.
+    /// workDone() with the signal that set stop(), if any.
     void workDone();
 
     /// The signal that stopped the work, or 0.

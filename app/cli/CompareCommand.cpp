@@ -23,10 +23,11 @@ namespace sa::cli {
 namespace {
 
 // One scenario per controller, run on every core (run/ParallelRunner.h).
-std::vector<RunResult> runAll(const Scenario& base, const std::vector<ControllerKind>& kinds) {
+std::vector<RunResult> runAll(const Scenario& base, const std::vector<ControllerKind>& kinds,
+                              const StopToken& stop) {
     std::vector<Scenario> scenarios(kinds.size(), base);
     for (std::size_t i = 0; i < kinds.size(); ++i) scenarios[i].control.controller.kind = kinds[i];
-    return sa::runAll(scenarios);
+    return sa::runAll(scenarios, 0, stop);
 }
 
 // A run an interruption kept from starting.
@@ -175,7 +176,7 @@ int compareCommand(const QStringList& args) {
     if (const std::string note = s.loop.roundingNote(); !note.empty())
         std::printf("note: %s\n\n", note.c_str());
     std::fflush(stdout);
-    const std::vector<RunResult> rs = runAll(file.scenario, kinds);
+    const std::vector<RunResult> rs = runAll(file.scenario, kinds, out.stop());
     out.workDone();
     if (out.writesNothing())
         return out.nothingWritten(out.interruption(),

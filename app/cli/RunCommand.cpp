@@ -110,10 +110,13 @@ int runCommand(const QStringList& args) {
     std::fflush(stdout);  // a caller sees the run has started (tests send signals then)
     // For the charts only what they draw: bounded memory, however long the run.
     ui::PlotSamples plotted(file.scenario.loop.duration);
-    const RunResult r = simulate(file.scenario, [&](const Sample& s) {
-        csv.add(s);
-        if (plots) plotted.add(s);
-    });
+    const RunResult r = simulate(
+        file.scenario,
+        [&](const Sample& s) {
+            csv.add(s);
+            if (plots) plotted.add(s);
+        },
+        out.stop());
     out.workDone(r.interruptedBy);
 
     const QString cut = QStringLiteral("%1 (%2 of %3 steps)")

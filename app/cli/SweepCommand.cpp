@@ -211,13 +211,13 @@ void printStart(const QCommandLineParser& p, const SweepJob& job) {
 // The runs of the job from `begin` into csv and tally, a progress line on the terminal.
 // The runs done, and the wall time.
 std::pair<std::size_t, double> runInto(const QCommandLineParser& p, const SweepJob& job,
-                                       std::size_t begin, io::StreamedFile& csv,
-                                       StatusTally& tally) {
+                                       std::size_t begin, const StopToken& stop,
+                                       io::StreamedFile& csv, StatusTally& tally) {
     ProgressLine progress(p);
     const std::size_t total = job.range.end - begin;
     std::size_t fresh = 0;
     std::string rows;
-    runSweep(job.plan, begin, job.range.end, job.jobs, [&](std::span<const SweepRun> chunk) {
+    runSweep(job.plan, begin, job.range.end, job.jobs, stop, [&](std::span<const SweepRun> chunk) {
         rows.clear();
         for (const SweepRun& r : chunk) {
             io::appendSweepRows(rows, r);
@@ -267,7 +267,7 @@ int sweepCommand(const QStringList& args) {
         resumed = *kept;
         std::printf("resuming after %zu runs done\n", resumed);
     }
-    const auto [fresh, wall] = runInto(p, job, range.begin + resumed, csv, tally);
+    const auto [fresh, wall] = runInto(p, job, range.begin + resumed, out.stop(), csv, tally);
     out.workDone();
     const std::size_t done = resumed + fresh;
 

@@ -16,7 +16,6 @@
 #include "cli/TuneFiles.h"
 #include "cli/TuneOutput.h"
 #include "run/ExitCodes.h"
-#include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 
 namespace sa::cli {
@@ -115,7 +114,8 @@ Scenario withGains(const Scenario& base, const TuneResult& r, const std::vector<
 // fields as each scenario of the set has them, as in the search); none when a signal cut
 // the runs short.
 std::optional<SetFigures> figuresOf(const std::vector<Scenario>& set, const Scenario& gains,
-                                    ControllerKind k, const TuneSettings& st) {
+                                    ControllerKind k, const TuneSettings& st,
+                                    const StopToken& stop) {
     const std::vector<TunedGain> box = searchBox(k);
     std::vector<double> values;
     for (const TunedGain& g : box) values.push_back(g.field.get(gains));
@@ -124,7 +124,7 @@ std::optional<SetFigures> figuresOf(const std::vector<Scenario>& set, const Scen
         s.control.controller.kind = k;
         applyGains(s, box, values);
     }
-    const std::vector<RunResult> results = runAll(runs, st.jobs);
+    const std::vector<RunResult> results = runAll(runs, st.jobs, stop);
     for (const RunResult& r : results)
         if (r.interruptedBy != 0) return std::nullopt;
     return summarize(results, st.objective, st.aggregate);
@@ -251,24 +251,27 @@ int tuneCommand(const QStringList& args) {
     ProgressLine progress(p);
     std::vector<TunedLaw> laws;
     for (const ControllerKind k : kinds) {
-        if (interruptSignal() != 0) break;
+        if (out.stop().requested()) break;
         TunedLaw law;
         Scenario hand = run.base;
         hand.control.controller.kind = k;
-        law.handTraining = figuresOf(training, hand, k, st);
-        law.handValidation = figuresOf(validation, hand, k, st);
-        law.result =
-            tune(k, training, st, [&](const PointEvaluation& last, const PointEvaluation& best) {
+        law.handTraining = figuresOf(training, hand, k, st, out.stop());
+        law.handValidation = figuresOf(validation, hand, k, st, out.stop());
+        law.result = tune(
+            k, training, st,
+            [&](const PointEvaluation& last, const PointEvaluation& best) {
                 progress.update(last.index + 1 >= st.evaluations,
                                 "tune %-9s %5zu/%zu evaluations, best %s %.6g%s",
                                 std::string(toString(k)).c_str(), last.index + 1, st.evaluations,
                                 std::string(toString(st.objective)).c_str(), best.objective,
                                 best.feasible(st.budgets) ? "" : " (budget not met yet)");
-            });
+            },
+            out.stop());
         progress.end();
         law.tuned =
             law.result.best ? withGains(run.base, law.result, law.result.best->gains) : hand;
-        if (law.result.best) law.tunedValidation = figuresOf(validation, law.tuned, k, st);
+        if (law.result.best)
+            law.tunedValidation = figuresOf(validation, law.tuned, k, st, out.stop());
         const TuneResult& r = law.result;
         std::printf("  %-10s %zu evaluations%s, ", std::string(toString(k)).c_str(),
                     r.evaluations.size(), r.interruptedBy != 0 ? " (interrupted)" : "");
@@ -283,7 +286,7 @@ int tuneCommand(const QStringList& args) {
         std::fflush(stdout);
         laws.push_back(std::move(law));
     }
-    run.interruptedBy = interruptSignal();
+    run.interruptedBy = out.stop().reason();
     out.workDone(run.interruptedBy);
     const double wall = progress.seconds();
 

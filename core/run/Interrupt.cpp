@@ -14,9 +14,10 @@
 namespace sa {
 
 namespace {
-// Written by the handler, read by every run's loop: lock-free atomics are
-// async-signal-safe, a mutex would not be.
-std::atomic<int> gSignal{0};
+// Written by the handler, read by the loops given the token: lock-free atomics are
+// async-signal-safe, a mutex would not be. Constant-initialized: nothing to construct
+// when a signal comes first.
+constinit StopToken gInterrupt;
 std::atomic<bool> gHolding{false};
 std::atomic<int> gNoted{0};  // signals that came while holding
 static_assert(std::atomic<int>::is_always_lock_free && std::atomic<bool>::is_always_lock_free);
@@ -37,8 +38,7 @@ extern "C" void onInterrupt(int signal) {
         gNoted.fetch_add(1);  // the write goes on, whole
         return;
     }
-    int none = 0;
-    if (gSignal.compare_exchange_strong(none, signal)) return;  // the run stops at its next step
+    if (gInterrupt.request(signal)) return;  // the loops stop at their next step
     // A later one: the run has not stopped. End now, as the default action would, but
     // without leaving the temporary files behind (unlink is async-signal-safe).
     for (Temporary& t : gTemporaries) {
@@ -68,8 +68,8 @@ void holdInterrupts() {
     gHolding.store(true);
 }
 
-int interruptSignal() {
-    return gSignal.load(std::memory_order_relaxed);
+const StopToken& interruptToken() {
+    return gInterrupt;
 }
 
 int rememberTemporary(const char* path) {

@@ -4,21 +4,24 @@
 /// at its next control step and the command decides what to write (nothing, or
 /// --keep-partial). Once it writes, further signals wait for the write to finish.
 
+#include "run/StopToken.h"
+
 namespace sa {
 
-/// Installs handlers for SIGINT and SIGTERM. The first signal is only recorded (the run
-/// stops at its next step). A later one, before holdInterrupts(), ends the process at once
-/// by the default action, should a run not react, after removing the temporary files named
-/// with rememberTemporary(): it leaves no hidden file behind.
+/// Installs handlers for SIGINT and SIGTERM. The first signal only sets interruptToken()
+/// (the loops given it stop at their next step). A later one, before holdInterrupts(), ends the
+/// process at once by the default action, should a run not react, after removing the temporary
+/// files named with rememberTemporary(): it leaves no hidden file behind.
 void installInterruptHandlers();
 
 /// From here on the command writes (or discards) its result: every further SIGINT or
 /// SIGTERM is only noted, so the files take their names whole, or are removed, and no
-/// temporary file is left behind. interruptSignal() keeps the signal that stopped the run.
+/// temporary file is left behind. interruptToken() keeps the signal that stopped the run.
 void holdInterrupts();
 
-/// The signal that asked the run to stop, or 0.
-[[nodiscard]] int interruptSignal();
+/// The token the signal handlers set, with the signal as its reason: the headless
+/// commands hand it to the loops they run.
+[[nodiscard]] const StopToken& interruptToken();
 
 /// Names a hidden temporary file the process is writing, for the handler to remove should a
 /// signal end the process. Returns a token for forgetTemporary(), or -1 when the path is too

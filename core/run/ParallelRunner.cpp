@@ -37,10 +37,11 @@ void forEachParallel(std::size_t n, std::size_t jobs,
     if (failure) std::rethrow_exception(failure);
 }
 
-std::vector<RunResult> runAll(std::span<const Scenario> scenarios, std::size_t jobs) {
+std::vector<RunResult> runAll(std::span<const Scenario> scenarios, std::size_t jobs,
+                              const StopToken& stop) {
     std::vector<RunResult> results(scenarios.size());
     forEachParallel(scenarios.size(), jobs,
-                    [&](std::size_t i) { results[i] = simulate(scenarios[i]); });
+                    [&](std::size_t i) { results[i] = simulate(scenarios[i], {}, stop); });
     return results;
 }
 

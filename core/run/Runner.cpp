@@ -10,7 +10,8 @@
 
 namespace sa {
 
-RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample) {
+RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample,
+                   const StopToken& stop) {
     // The CLI streams samples itself, so the core's recorder keeps none (cap 0):
     // a long run costs no memory.
     Simulation sim(s, 0);
@@ -36,8 +37,8 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     }
 
     while (!sim.finished()) {
-        if (const int sig = interruptSignal()) {
-            r.interruptedBy = sig;
+        if (const int why = stop.reason()) {
+            r.interruptedBy = why;
             break;
         }
         const long before = sim.stepCount();
@@ -49,8 +50,11 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     r.message = sim.divergenceMessage();
     if (r.interruptedBy != 0) {
         char buf[96];
-        std::snprintf(buf, sizeof buf, "interrupted by %s at t = %g s", signalName(r.interruptedBy),
-                      sim.time());
+        if (r.interruptedBy == StopToken::kCancelled)
+            std::snprintf(buf, sizeof buf, "cancelled at t = %g s", sim.time());
+        else
+            std::snprintf(buf, sizeof buf, "interrupted by %s at t = %g s",
+                          signalName(r.interruptedBy), sim.time());
         r.message = buf;
     }
     r.steps = sim.stepCount();

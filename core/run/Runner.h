@@ -7,6 +7,7 @@
 #include <string>
 
 #include "control/FiniteTimeBound.h"
+#include "run/StopToken.h"
 #include "sim/Metrics.h"
 #include "sim/Simulation.h"
 
@@ -17,8 +18,9 @@ struct RunResult {
     Scenario scenario;
     /// Running when interrupted (interruptedBy != 0): the metrics cover [0, time) only.
     RunStatus status = RunStatus::Running;
-    std::string message;  ///< divergence: time and state; interruption: the signal and time
-    /// The signal (SIGINT, SIGTERM) that stopped the run before its end, or 0.
+    std::string message;  ///< divergence: time and state; interruption: the reason and time
+    /// Why the run stopped before its end (the stop token's reason: the signal, SIGINT or
+    /// SIGTERM, or StopToken::kCancelled), or 0.
     int interruptedBy = 0;
     long steps = 0;       ///< control steps taken (= rows written)
     long totalSteps = 0;  ///< control steps in the scenario's duration
@@ -35,7 +37,8 @@ struct RunResult {
 
 /// Runs s (already validated) to its duration or its divergence, handing every
 /// recorded sample to onSample when given. Deterministic: no clocks, no shared state.
-/// Stops early, with interruptedBy set, once a signal was caught (run/Interrupt.h).
-RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample = {});
+/// Stops early, with interruptedBy set, once `stop` is requested.
+RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample = {},
+                   const StopToken& stop = StopToken::none());
 
 }  // namespace sa

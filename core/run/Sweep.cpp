@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "params/Number.h"
-#include "run/Interrupt.h"
 #include "run/ParallelRunner.h"
 #include "sim/FieldValue.h"
 
@@ -121,6 +120,7 @@ Scenario SweepPlan::scenarioWith(const std::vector<double>& v, ControllerKind k)
 }
 
 std::size_t runSweep(const SweepPlan& plan, std::size_t begin, std::size_t end, std::size_t jobs,
+                     const StopToken& stop,
                      const std::function<void(std::span<const SweepRun>)>& onChunk,
                      std::size_t chunk) {
     std::vector<SweepRun> runs;
@@ -141,11 +141,11 @@ std::size_t runSweep(const SweepPlan& plan, std::size_t begin, std::size_t end, 
                 r.refusal = e.what();
                 return;
             }
-            if (interruptSignal() != 0) return;
-            r.result = simulate(s);
+            if (stop.requested()) return;
+            r.result = simulate(s, {}, stop);
             r.result.scenario = Scenario{};
         });
-        if (interruptSignal() != 0) {
+        if (stop.requested()) {
             // Only whole chunks count: the runs of this one may be cut.
             return done - begin;
         }

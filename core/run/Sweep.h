@@ -14,6 +14,7 @@
 
 #include "control/ControllerRegistry.h"
 #include "run/Runner.h"
+#include "run/StopToken.h"
 #include "sim/FieldPath.h"
 
 namespace sa {
@@ -71,9 +72,11 @@ struct SweepRun {
 };
 
 /// Runs [begin, end) of the plan on `jobs` threads (0: one per core), handing the
-/// results to onChunk in run order, `chunk` runs at a time. Stops after the chunk in
-/// which a signal was caught (run/Interrupt.h); returns the number of runs done.
+/// results to onChunk in run order, `chunk` runs at a time. Once `stop` is requested the
+/// runs stop at their next step and the chunk they were in is dropped: only whole runs
+/// are handed on. Returns the number of runs done.
 std::size_t runSweep(const SweepPlan& plan, std::size_t begin, std::size_t end, std::size_t jobs,
+                     const StopToken& stop,
                      const std::function<void(std::span<const SweepRun>)>& onChunk,
                      std::size_t chunk = 512);
 

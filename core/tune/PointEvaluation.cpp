@@ -34,7 +34,7 @@ bool better(const PointEvaluation& a, const PointEvaluation& b, std::span<const 
 std::optional<PointEvaluation> evaluatePoint(std::span<const Scenario> training,
                                              const std::vector<TunedGain>& box,
                                              const std::vector<double>& gains,
-                                             const TuneSettings& settings) {
+                                             const TuneSettings& settings, const StopToken& stop) {
     PointEvaluation e;
     e.gains = gains;
     std::vector<Scenario> runs(training.begin(), training.end());
@@ -48,7 +48,7 @@ std::optional<PointEvaluation> evaluatePoint(std::span<const Scenario> training,
         e.note = err.what();
         return e;
     }
-    const std::vector<RunResult> results = runAll(runs, settings.jobs);
+    const std::vector<RunResult> results = runAll(runs, settings.jobs, stop);
     for (const RunResult& r : results)
         if (r.interruptedBy != 0) return std::nullopt;
     e.figures = summarize(results, settings.objective, settings.aggregate);

@@ -48,10 +48,10 @@ struct PointEvaluation {
 /// Runs law `base.control.controller.kind` with `gains` on every training scenario (the
 /// gains written into each) on settings.jobs threads, one thread per scenario. A
 /// point whose gains break a cross-field rule is refused without a run. Returns
-/// nullopt when a signal interrupted the runs (run/Interrupt.h): no figure then.
-[[nodiscard]] std::optional<PointEvaluation> evaluatePoint(std::span<const Scenario> training,
-                                                           const std::vector<TunedGain>& box,
-                                                           const std::vector<double>& gains,
-                                                           const TuneSettings& settings);
+/// nullopt when `stop` cut the runs short: no figure then.
+[[nodiscard]] std::optional<PointEvaluation> evaluatePoint(
+    std::span<const Scenario> training, const std::vector<TunedGain>& box,
+    const std::vector<double>& gains, const TuneSettings& settings,
+    const StopToken& stop = StopToken::none());
 
 }  // namespace sa

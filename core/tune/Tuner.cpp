@@ -6,8 +6,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "run/Interrupt.h"
-
 namespace sa {
 
 namespace {
@@ -23,7 +21,7 @@ constexpr double kNoObjective = 13.8;
 class Search {
   public:
     Search(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
-           const TuneProgress& progress, const TuneStop& stop)
+           const TuneProgress& progress, const StopToken& stop)
         : training_(training), settings_(settings), progress_(progress), stop_(stop) {
         result_.controller = k;
         result_.box = searchBox(k);
@@ -98,22 +96,13 @@ class Search {
                               const std::vector<double>* exact = nullptr) {
         if (current_ && x == currentX_) return *current_;
         if (used() >= limit_) throw nlopt::forced_stop();
-        if (const int sig = interruptSignal()) {
-            result_.interruptedBy = sig;
-            throw nlopt::forced_stop();
-        }
-        if (stop_ && stop_()) {
-            result_.stopped = true;
-            throw nlopt::forced_stop();
-        }
+        if (stop_.requested()) stopNow();
         std::vector<double> gains(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) gains[i] = result_.box[i].at(x[i]);
         if (exact) gains = *exact;
-        std::optional<PointEvaluation> e = evaluatePoint(training_, result_.box, gains, settings_);
-        if (!e) {
-            result_.interruptedBy = interruptSignal();
-            throw nlopt::forced_stop();
-        }
+        std::optional<PointEvaluation> e =
+            evaluatePoint(training_, result_.box, gains, settings_, stop_);
+        if (!e) stopNow();
         e->index = used();
         e->local = local_;
         result_.evaluations.push_back(std::move(*e));
@@ -123,6 +112,15 @@ class Search {
         current_ = &last;  // the reserve made in the constructor keeps it in place
         currentX_ = x;
         return last;
+    }
+
+    // The token's reason, kept: a Cancel or the signal.
+    [[noreturn]] void stopNow() {
+        if (stop_.reason() == StopToken::kCancelled)
+            result_.stopped = true;
+        else
+            result_.interruptedBy = stop_.reason();
+        throw nlopt::forced_stop();
     }
 
     static double objective(const std::vector<double>& x, std::vector<double>&, void* data) {
@@ -148,7 +146,7 @@ class Search {
     std::span<const Scenario> training_;
     const TuneSettings& settings_;
     const TuneProgress& progress_;
-    const TuneStop& stop_;
+    const StopToken& stop_;
     TuneResult result_;
     std::size_t limit_ = 0;
     bool local_ = false;
@@ -160,13 +158,31 @@ class Search {
 }  // namespace
 
 TuneResult tune(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
-                const TuneProgress& progress, const TuneStop& stop) {
+                const TuneProgress& progress, const StopToken& stop) {
     if (training.empty()) throw std::invalid_argument("tune: no training scenario");
     if (settings.evaluations < 1) throw std::invalid_argument("tune: evaluations must be >= 1");
     std::vector<Scenario> runs(training.begin(), training.end());
     for (Scenario& s : runs) s.control.controller.kind = k;
     Search search(k, runs, settings, progress, stop);
     return search.run();
+}
+
+TuneResult tune(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
+                const TuneProgress& progress) {
+    return tune(k, training, settings, progress, StopToken::none());
+}
+
+TuneResult tune(ControllerKind k, std::span<const Scenario> training, const TuneSettings& settings,
+                const TuneProgress& progress, const TuneStop& stop) {
+    StopToken token;
+    if (stop && stop()) token.request();
+    return tune(
+        k, training, settings,
+        [&](const PointEvaluation& last, const PointEvaluation& best) {
+            if (progress) progress(last, best);
+            if (stop && stop()) token.request();
+        },
+        token);
 }
 
 }  // namespace sa

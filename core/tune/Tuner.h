@@ -22,7 +22,7 @@ struct TuneResult {
     /// the closest point that ran; nullopt when no point ran at all.
     std::optional<PointEvaluation> best;
     int interruptedBy = 0;  ///< the signal that stopped the search early, or 0
-    bool stopped = false;   ///< the caller's stop() ended the search early
+    bool stopped = false;   ///< the caller's Cancel (StopToken::kCancelled) ended it early
     /// True when the best point meets every budget.
     [[nodiscard]] bool budgetMet(std::span<const Budget> budgets) const {
         return best && best->feasible(budgets);
@@ -31,7 +31,7 @@ struct TuneResult {
 
 /// Called after every evaluation with it and the best point so far.
 using TuneProgress = std::function<void(const PointEvaluation& last, const PointEvaluation& best)>;
-/// Asked before every evaluation; true ends the search as a signal does (the window's Cancel).
+/// Asked after every evaluation; true ends the search before the next one, as a Cancel does.
 using TuneStop = std::function<bool()>;
 
 /// Tunes law k on the training scenarios (validated, each carrying the law's hand-tuned
@@ -44,10 +44,18 @@ using TuneStop = std::function<bool()>;
 /// search may end before settings.evaluations). Each budget b is the constraint value/limit − 1 ≤
 /// 0, and one more constraint is violated by a point that was refused or diverged; the searches see
 /// log(objective). NLopt asks for one point at a time; the point's training scenarios run on
-/// settings.jobs threads, so the result depends on the seed alone, not on the number of threads. A
-/// signal (run/Interrupt.h) or stop() stops the search and keeps what was evaluated.
+/// settings.jobs threads, so the result depends on the seed alone, not on the number of threads.
+/// Once `stop` is requested the runs of the point stop at their next step and the search ends,
+/// keeping what was evaluated: interruptedBy gets a signal as the reason, stopped a Cancel.
 [[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
-                              const TuneSettings& settings, const TuneProgress& progress = {},
-                              const TuneStop& stop = {});
+                              const TuneSettings& settings, const TuneProgress& progress,
+                              const StopToken& stop);
+/// tune() to the end of its evaluations.
+[[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
+                              const TuneSettings& settings, const TuneProgress& progress = {});
+/// tune() that ends, as at a Cancel, once `stop` says so after an evaluation.
+[[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,
+                              const TuneSettings& settings, const TuneProgress& progress,
+                              const TuneStop& stop);
 
 }  // namespace sa
