@@ -113,6 +113,28 @@ void appendSweepRows(std::string& out, const SweepRun& r) {
     }
 }
 
+SweepRow sweepRow(const SweepRun& r, int joint) {
+    SweepRow row;
+    row.run = r.run;
+    row.point = r.point;
+    row.values = r.values;
+    row.controller = r.controller;
+    row.joint = joint;
+    row.status = sweepStatus(r);
+    if (!r.refusal.empty()) {
+        row.message = r.refusal;
+        return row;
+    }
+    row.runStatus = r.result.status;
+    row.time = r.result.time;
+    // Only what sweep.csv holds: the metrics of the table.
+    for (const MetricInfo& metric : metricTable())
+        if (const std::optional<double> v = metric.get(r.result.joints[joint - 1]))
+            metric.set(row.metrics, *v);
+    row.message = r.result.message;
+    return row;
+}
+
 bool SweepCsvReader::start(QIODevice& dev, QString* error) {
     dev_ = &dev;
     line_ = 1;

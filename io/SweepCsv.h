@@ -44,6 +44,10 @@ struct SweepRow {
     std::string message;
 };
 
+/// Joint `joint`'s row of run r as SweepCsvReader reads it back from sweep.csv: the
+/// window's map takes its own sweep's runs so, without the text between.
+[[nodiscard]] SweepRow sweepRow(const SweepRun& r, int joint);
+
 /// Reads a sweep.csv row by row, so memory does not grow with its size.
 class SweepCsvReader {
   public:

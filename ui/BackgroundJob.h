@@ -53,8 +53,7 @@ class BackgroundJob : public QObject {
     void reportProgress();
 
     std::shared_ptr<StopToken> stop_;
-    std::shared_ptr<std::atomic<std::size_t>> done_ =
-        std::make_shared<std::atomic<std::size_t>>(0);
+    std::shared_ptr<std::atomic<std::size_t>> done_ = std::make_shared<std::atomic<std::size_t>>(0);
     std::atomic<bool> progressPending_{false};
     QFuture<void> future_;
     QFutureWatcher<void>* watcher_ = nullptr;

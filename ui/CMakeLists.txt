@@ -5,7 +5,7 @@ set_target_properties(slidingarm_ui PROPERTIES AUTOMOC ON)
 target_include_directories(slidingarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slidingarm_ui
   PUBLIC slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
-  PRIVATE slidingarm_io)
+  PRIVATE slidingarm_io Qt6::Concurrent)
 # FFmpeg's libraries record clips of the window (ClipEncoder); ui/ alone uses them (and
 # tests/ui, which reads the clips back: GLOBAL).
 pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
@@ -13,6 +13,7 @@ target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
   ArmView.cpp ArmView.h
+  BackgroundJob.cpp BackgroundJob.h
   ChangeMarks.cpp ChangeMarks.h
   ChartExport.cpp ChartExport.h
   ChartGrid.cpp ChartGrid.h

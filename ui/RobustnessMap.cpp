@@ -17,8 +17,7 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
-#include <thread>
-
+#include "BackgroundJob.h"
 #include "HeatMapView.h"
 #include "io/ScenarioIo.h"
 #include "io/SweepCsv.h"
@@ -34,17 +33,10 @@ constexpr std::size_t kMaxWindowRuns = 20'000;
 constexpr std::size_t kJobChunk = 64;  // runs between two progress reports
 }  // namespace
 
-struct RobustnessMap::Job {
+// A sweep of the window: its plan, and the figures its runs fill on the job's thread.
+struct RobustnessMap::Swept {
     SweepPlan plan;
-    StopToken stop;
-    std::atomic<bool> finished{false};
-    std::atomic<std::size_t> done{0};
-    std::string rows;  // written by the thread until finished
-    std::thread thread;
-    ~Job() {
-        stop.request();
-        if (thread.joinable()) thread.join();
-    }
+    std::unique_ptr<SweepFigures> figures;
 };
 
 RobustnessMap::RobustnessMap(QWidget* parent)
@@ -54,7 +46,8 @@ RobustnessMap::RobustnessMap(QWidget* parent)
       view_(new HeatMapView),
       status_(new QLabel(tr("Open a sweep folder, or sweep the current scenario."))),
       progress_(new QProgressBar),
-      cancel_(new QPushButton(tr("Cancel"))) {
+      cancel_(new QPushButton(tr("Cancel"))),
+      job_(new BackgroundJob(this)) {
     for (const FigureMetric& m : figureMetrics())
         metric_->addItem(QString::fromUtf8(m.title), QString::fromUtf8(m.name));
     auto* pick = new QHBoxLayout;
@@ -77,8 +70,9 @@ RobustnessMap::RobustnessMap(QWidget* parent)
     connect(controller_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
     connect(metric_, &QComboBox::currentIndexChanged, this, [this] { redraw(); });
     connect(cancel_, &QPushButton::clicked, this, &RobustnessMap::cancelSweep);
-    poll_.setInterval(100);
-    connect(&poll_, &QTimer::timeout, this, &RobustnessMap::pollSweep);
+    connect(job_, &BackgroundJob::progressed, this,
+            [this] { progress_->setValue(static_cast<int>(job_->done())); });
+    connect(job_, &BackgroundJob::finished, this, &RobustnessMap::sweepEnded);
     view_->onClick = [this](std::size_t cell) {
         if (scenarioOfCell(cell)) emit runChosen(static_cast<int>(cell));
     };
@@ -186,26 +180,33 @@ bool RobustnessMap::openDirectory(const QString& dir, QString* error) {
     }
 }
 
+namespace {
+std::vector<std::size_t> countsOf(const std::vector<SweepAxis>& grid) {
+    std::vector<std::size_t> counts;
+    for (const SweepAxis& a : grid) counts.push_back(a.count);
+    return counts;
+}
+}  // namespace
+
+bool RobustnessMap::drawable(const std::vector<SweepAxis>& grid, QString* error) {
+    std::size_t drawn = 0;
+    for (const SweepAxis& a : grid) drawn += a.count > 1;
+    if (drawn == 2) return true;
+    *error = tr("the map needs a grid with two varied fields of more than one value "
+                "(this sweep has %1)")
+                 .arg(drawn);
+    return false;
+}
+
 bool RobustnessMap::showSweep(const QByteArray& csv, const Scenario& base,
                               std::vector<SweepAxis> grid, QString* error) {
-    std::vector<std::size_t> counts;
-    std::size_t drawn = 0;
-    for (const SweepAxis& a : grid) {
-        counts.push_back(a.count);
-        drawn += a.count > 1;
-    }
-    if (drawn != 2) {
-        *error = tr("the map needs a grid with two varied fields of more than one value "
-                    "(this sweep has %1)")
-                     .arg(drawn);
-        return false;
-    }
+    if (!drawable(grid, error)) return false;
     QByteArray bytes = csv;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::ReadOnly);
     io::SweepCsvReader reader;
     if (!reader.start(buffer, error)) return false;
-    auto figures = std::make_unique<SweepFigures>(reader.variedPaths(), counts);
+    auto figures = std::make_unique<SweepFigures>(reader.variedPaths(), countsOf(grid));
     std::vector<ControllerKind> seen;
     io::SweepRow row;
     while (reader.next(row, error)) {
@@ -214,7 +215,15 @@ bool RobustnessMap::showSweep(const QByteArray& csv, const Scenario& base,
             seen.push_back(row.controller);
     }
     if (!error->isEmpty()) return false;
+    showFigures(std::move(figures), seen, base, std::move(grid));
     csv_ = csv;
+    return true;
+}
+
+void RobustnessMap::showFigures(std::unique_ptr<SweepFigures> figures,
+                                const std::vector<ControllerKind>& seen, const Scenario& base,
+                                std::vector<SweepAxis> grid) {
+    csv_.clear();
     base_ = base;
     grid_ = std::move(grid);
     figures_ = std::move(figures);
@@ -224,7 +233,6 @@ bool RobustnessMap::showSweep(const QByteArray& csv, const Scenario& base,
         controller_->addItem(QString::fromUtf8(toString(k).data()), static_cast<int>(k));
     status_->setText(tr("Hover a cell for its values; click one to add it as a run."));
     redraw();
-    return true;
 }
 
 void RobustnessMap::setSelection(ControllerKind k, std::size_t metric) {
@@ -283,11 +291,11 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
         }
         points *= a.count;
     }
-    auto job = std::make_shared<Job>();
-    job->plan.base = base;
-    job->plan.grid = grid;
-    job->plan.controllers.assign(allControllers().begin(), allControllers().end());
-    const std::size_t runs = job->plan.runCount();
+    auto swept = std::make_shared<Swept>();
+    swept->plan.base = base;
+    swept->plan.grid = grid;
+    swept->plan.controllers.assign(allControllers().begin(), allControllers().end());
+    const std::size_t runs = swept->plan.runCount();
     if (runs > kMaxWindowRuns) {
         *error = tr("%1 runs: the window sweeps at most %2; use slidingarm sweep")
                      .arg(runs)
@@ -295,49 +303,50 @@ bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis
         return false;
     }
     cancelSweep();
-    job->rows = io::sweepCsvHeader(job->plan.variedPaths());
-    Job* j = job.get();
-    job->thread = std::thread([j, runs] {
+    swept->figures = std::make_unique<SweepFigures>(swept->plan.variedPaths(), countsOf(grid));
+    swept_ = swept;
+    job_->start([swept, runs](const StopToken& stop, const BackgroundJob::Progress& progress) {
+        std::size_t done = 0;
         runSweep(
-            j->plan, 0, runs, 0, j->stop,
-            [j](std::span<const SweepRun> chunk) {
-                for (const SweepRun& r : chunk) io::appendSweepRows(j->rows, r);
-                j->done += chunk.size();
+            swept->plan, 0, runs, 0, stop,
+            [&](std::span<const SweepRun> chunk) {
+                for (const SweepRun& r : chunk)
+                    for (const int joint : {1, 2}) swept->figures->add(io::sweepRow(r, joint));
+                progress(done += chunk.size());
             },
             kJobChunk);
-        j->finished = true;
     });
-    job_ = std::move(job);
     progress_->setRange(0, static_cast<int>(runs));
     progress_->setValue(0);
     progress_->setVisible(true);
     cancel_->setVisible(true);
     status_->setText(tr("Sweeping %1 runs…").arg(runs));
-    poll_.start();
     return true;
 }
 
+bool RobustnessMap::sweeping() const {
+    return job_->running();
+}
+
 void RobustnessMap::cancelSweep() {
-    if (!job_) return;
-    const std::size_t done = job_->done, runs = job_->plan.runCount();
-    job_.reset();  // stops the runs at their next step and joins
-    poll_.stop();
+    if (!job_->running()) return;
+    const std::size_t done = job_->done(), runs = swept_->plan.runCount();
+    job_->stopAndWait();  // the runs stop at their next step
+    swept_.reset();
     progress_->setVisible(false);
     cancel_->setVisible(false);
     status_->setText(tr("Sweep cancelled after %1 of %2 runs.").arg(done).arg(runs));
 }
 
-void RobustnessMap::pollSweep() {
-    if (!job_) return;
-    progress_->setValue(static_cast<int>(job_->done.load()));
-    if (!job_->finished) return;
-    std::shared_ptr<Job> job = std::move(job_);
-    job->thread.join();
-    poll_.stop();
+void RobustnessMap::sweepEnded() {
+    const std::shared_ptr<Swept> swept = std::move(swept_);
     progress_->setVisible(false);
     cancel_->setVisible(false);
     QString error;
-    if (!showSweep(QByteArray::fromStdString(job->rows), job->plan.base, job->plan.grid, &error))
+    const SweepPlan& plan = swept->plan;
+    if (drawable(plan.grid, &error))
+        showFigures(std::move(swept->figures), plan.controllers, plan.base, plan.grid);
+    else
         status_->setText(error);
     emit sweepFinished();
 }

@@ -6,11 +6,9 @@
 /// one hands its scenario to the window, to add as a run.
 
 #include <QByteArray>
-#include <QTimer>
 #include <QWidget>
 
 #include <array>
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -28,6 +26,7 @@ class QPushButton;
 
 namespace sa::ui {
 
+class BackgroundJob;
 class HeatMapView;
 
 class RobustnessMap : public QWidget {
@@ -46,8 +45,9 @@ class RobustnessMap : public QWidget {
     /// follows when it ends. Refuses (false, *error naming the field) a bad axis.
     bool startSweep(const Scenario& base, const std::vector<SweepAxis>& grid, QString* error);
     void cancelSweep();
-    [[nodiscard]] bool sweeping() const { return job_ != nullptr; }
-    /// The sweep.csv last shown ("" before any).
+    [[nodiscard]] bool sweeping() const;
+    /// The sweep.csv of the folder shown ("" before any, and for a sweep run in the
+    /// window, whose runs are shown from memory).
     [[nodiscard]] const QByteArray& csv() const { return csv_; }
     [[nodiscard]] HeatMapView& view() { return *view_; }
     /// The scenario of a cell of the map shown: the base with the cell's values and the
@@ -67,9 +67,14 @@ class RobustnessMap : public QWidget {
     void sweepFinished();
 
   private:
-    struct Job;
+    struct Swept;
     void redraw();
-    void pollSweep();
+    void sweepEnded();
+    /// False with *error unless the grid has two axes of more than one value.
+    static bool drawable(const std::vector<SweepAxis>& grid, QString* error);
+    /// Shows figures of a sweep of base over grid, with the controllers in `seen`.
+    void showFigures(std::unique_ptr<SweepFigures> figures, const std::vector<ControllerKind>& seen,
+                     const Scenario& base, std::vector<SweepAxis> grid);
 
     struct AxisRow {
         QComboBox* field;
@@ -89,8 +94,8 @@ class RobustnessMap : public QWidget {
     Scenario base_;
     std::vector<SweepAxis> grid_;
     std::unique_ptr<SweepFigures> figures_;
-    std::shared_ptr<Job> job_;
-    QTimer poll_;  ///< progress and the end of a background sweep
+    BackgroundJob* job_;
+    std::shared_ptr<Swept> swept_;  ///< what the sweep running fills
 };
 
 }  // namespace sa::ui

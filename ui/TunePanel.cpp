@@ -9,11 +9,10 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
-#include <atomic>
 #include <cmath>
 #include <mutex>
-#include <thread>
 
+#include "BackgroundJob.h"
 #include "Plot.h"
 #include "control/ControllerRegistry.h"
 #include "params/Param.h"
@@ -26,27 +25,20 @@ namespace {
 // The window's budget when the user gives none of their own: about the effort of the
 // paper's law with its hand-tuned gains on :paper-sine.
 constexpr const char* kDefaultBudget = "chattering<=20,maxTorque<=25";
-constexpr int kPollMs = 100;
 }  // namespace
 
-struct TunePanel::Job {
+// A search of the window: what it tunes, and what the job's thread writes.
+struct TunePanel::Search {
     ControllerKind kind{};
     std::vector<Scenario> training;
     TuneSettings settings;
-    StopToken stop;
-    std::atomic<bool> finished{false};
     std::mutex lock;
     std::vector<double> best;  // the best objective after each evaluation (NaN: none ran)
     bool bestFeasible = false;
-    TuneResult result;  // written by the thread before `finished`
-    std::thread thread;
-    ~Job() {
-        stop.request();
-        if (thread.joinable()) thread.join();
-    }
+    TuneResult result;  // read once the job has finished
 };
 
-TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
+TunePanel::TunePanel(QWidget* parent) : QWidget(parent), job_(new BackgroundJob(this)) {
     title_ = new QLabel;
     title_->setWordWrap(true);
     objective_ = new QComboBox;
@@ -135,8 +127,8 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
         emit applyRequested(*tuned_,
                             QString::fromUtf8(law.data(), qsizetype(law.size())) + tr(", tuned"));
     });
-    poll_.setInterval(kPollMs);
-    connect(&poll_, &QTimer::timeout, this, &TunePanel::poll);
+    connect(job_, &BackgroundJob::progressed, this, &TunePanel::showSearch);
+    connect(job_, &BackgroundJob::finished, this, &TunePanel::showSearch);
 }
 
 TunePanel::~TunePanel() = default;
@@ -165,77 +157,71 @@ bool TunePanel::start(QString* error) {
     };
     showField(budgetError_, {});
     showField(trainingError_, {});
-    auto job = std::make_shared<Job>();
-    job->kind = run_.control.controller.kind;
+    auto search = std::make_shared<Search>();
+    search->kind = run_.control.controller.kind;
     std::string why;
     const auto budgets = parseBudgets(budget_->text().toStdString(), &why);
     if (!budgets) return refuse(budgetError_, tr("Budget: %1").arg(QString::fromStdString(why)));
-    const auto points = parseScenarioSet(training_->text().toStdString(), &why);
-    if (!points)
-        return refuse(trainingError_, tr("Training set: %1").arg(QString::fromStdString(why)));
     Scenario base = run_;
     base.loop.duration = duration_->value();
     if (plant_->currentIndex() == 0) base.plant.kind = PlantKind::Analytic;
-    for (const SetPoint& p : *points) {
-        Scenario s = p.applied(base);
-        try {
-            validate(s);
-        } catch (const ValidationError& e) {
-            return refuse(trainingError_,
-                          tr("Training set, %1: %2")
-                              .arg(QString::fromStdString(p.label()), QString::fromUtf8(e.what())));
-        }
-        job->training.push_back(s);
-    }
-    parseObjective(objective_->currentText().toStdString(), job->settings.objective);
-    job->settings.budgets = *budgets;
-    job->settings.evaluations = std::size_t(evaluations_->value());
-    job->settings.seed = std::uint64_t(seed_->value());
-    Job* j = job.get();
-    j->thread = std::thread([j] {
-        j->result = tune(
-            j->kind, j->training, j->settings,
-            [j](const PointEvaluation&, const PointEvaluation& best) {
-                std::lock_guard<std::mutex> hold(j->lock);
-                j->best.push_back(best.status == PointStatus::Ran
-                                      ? best.objective
-                                      : std::numeric_limits<double>::quiet_NaN());
-                j->bestFeasible = best.feasible(j->settings.budgets);
+    const ControllerKind kinds[] = {search->kind};
+    auto training = readScenarioSet(training_->text().toStdString(), base, kinds, &why);
+    if (!training)
+        return refuse(trainingError_, tr("Training set: %1").arg(QString::fromStdString(why)));
+    search->training = std::move(*training);
+    parseObjective(objective_->currentText().toStdString(), search->settings.objective);
+    search->settings.budgets = *budgets;
+    search->settings.evaluations = std::size_t(evaluations_->value());
+    search->settings.seed = std::uint64_t(seed_->value());
+    search_ = search;
+    job_->start([search](const StopToken& stop, const BackgroundJob::Progress& progress) {
+        Search& s = *search;
+        s.result = tune(
+            s.kind, s.training, s.settings,
+            [&](const PointEvaluation&, const PointEvaluation& best) {
+                std::size_t done = 0;
+                {
+                    std::lock_guard<std::mutex> hold(s.lock);
+                    s.best.push_back(best.status == PointStatus::Ran
+                                         ? best.objective
+                                         : std::numeric_limits<double>::quiet_NaN());
+                    s.bestFeasible = best.feasible(s.settings.budgets);
+                    done = s.best.size();
+                }
+                progress(done);
             },
-            j->stop);
-        j->finished = true;
+            stop);
     });
-    job_ = std::move(job);
     tuned_.reset();
     done_ = 0;
     start_->setEnabled(false);
     cancel_->setEnabled(true);
     apply_->setEnabled(false);
     status_->setText(tr("Tuning: the first point is the run's own gains…"));
-    poll_.start();
     return true;
 }
 
 void TunePanel::cancel() {
-    if (job_) job_->stop.request();  // the runs stop at their next step; poll() takes it
+    job_->requestStop();  // the runs stop at their next step; finished() follows
 }
 
 bool TunePanel::running() const {
-    return job_ != nullptr;
+    return job_->running();
 }
 
 QString TunePanel::status() const {
     return status_->text();
 }
 
-void TunePanel::poll() {
-    if (!job_) return;
+void TunePanel::showSearch() {
+    if (!search_) return;
     std::vector<double> best;
     bool feasible = false;
     {
-        std::lock_guard<std::mutex> hold(job_->lock);
-        best = job_->best;
-        feasible = job_->bestFeasible;
+        std::lock_guard<std::mutex> hold(search_->lock);
+        best = search_->best;
+        feasible = search_->bestFeasible;
     }
     done_ = best.size();
     QList<QPointF> curve;
@@ -250,7 +236,7 @@ void TunePanel::poll() {
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-12, 0.05 * std::abs(hi));
         const std::vector<QList<QPointF>> curves{curve};
         plot_->setFrame(
-            curves, {1.0, std::max(2.0, double(job_->settings.evaluations)), lo - pad, hi + pad},
+            curves, {1.0, std::max(2.0, double(search_->settings.evaluations)), lo - pad, hi + pad},
             true);
     }
     const QString objective = objective_->currentText();
@@ -260,19 +246,17 @@ void TunePanel::poll() {
                                        .arg(objective)
                                        .arg(curve.back().y(), 0, 'g', 4)
                                        .arg(feasible ? tr(", budget met") : tr(", budget not met"));
-    if (!job_->finished) {
+    if (job_->running()) {
         status_->setText(tr("Evaluation %1 of %2; best %3")
                              .arg(done_)
-                             .arg(job_->settings.evaluations)
+                             .arg(search_->settings.evaluations)
                              .arg(bestText));
         return;
     }
-    std::shared_ptr<Job> job = std::move(job_);
-    job->thread.join();
-    poll_.stop();
+    const std::shared_ptr<Search> search = std::move(search_);
     start_->setEnabled(true);
     cancel_->setEnabled(false);
-    const TuneResult& r = job->result;
+    const TuneResult& r = search->result;
     if (r.best) {
         Scenario s = run_;
         applyGains(s, r.box, r.best->gains);

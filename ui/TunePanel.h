@@ -4,7 +4,6 @@
 /// in the background, with its convergence drawn live, Cancel, and Apply, which adds the
 /// tuned gains as a run beside the old one.
 
-#include <QTimer>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -20,6 +19,7 @@ class QDoubleSpinBox;
 
 namespace sa::ui {
 
+class BackgroundJob;
 class Plot;
 
 class TunePanel : public QWidget {
@@ -51,16 +51,17 @@ class TunePanel : public QWidget {
     void finished();
 
   private:
-    struct Job;
-    void poll();
+    struct Search;
+    /// The search's convergence and status so far; its result once it has ended.
+    void showSearch();
     void showField(QLabel* label, const QString& message);
 
     Scenario run_;
     QString runName_;
     std::optional<Scenario> tuned_;
     std::size_t done_ = 0;
-    std::shared_ptr<Job> job_;
-    QTimer poll_;
+    BackgroundJob* job_;
+    std::shared_ptr<Search> search_;  ///< what the search running fills
 
     QLabel* title_ = nullptr;
     QComboBox* objective_ = nullptr;

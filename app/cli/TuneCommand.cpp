@@ -65,28 +65,9 @@ bool readSet(const QCommandLineParser& p, const QString& option, std::string_vie
              std::vector<SetPoint>& points, std::vector<Scenario>& scenarios) {
     text = p.isSet(option) ? p.value(option).toStdString() : std::string(fallback);
     std::string error;
-    auto set = parseScenarioSet(text, &error);
+    auto set = readScenarioSet(text, base, kinds, &error, &points);
     if (!set) return refuse(option, QString::fromStdString(text), QString::fromStdString(error));
-    points = std::move(*set);
-    for (const SetPoint& point : points)
-        for (const auto& [field, value] : point.changes)
-            for (const ControllerKind k : kinds)
-                for (const TunedGain& g : searchBox(k))
-                    if (g.field.path == field.path)
-                        return refuse(option, QString::fromStdString(text),
-                                      QStringLiteral("%1 is a gain the tuning searches for %2; a "
-                                                     "set cannot change it")
-                                          .arg(QString::fromStdString(field.path),
-                                               QString::fromUtf8(toString(k).data())));
-    for (const SetPoint& point : points) {
-        scenarios.push_back(point.applied(base));
-        try {
-            validate(scenarios.back());
-        } catch (const ValidationError& e) {
-            return refuse(option, QString::fromStdString(text),
-                          QString::fromStdString(point.label() + " is refused: " + e.what()));
-        }
-    }
+    scenarios = std::move(*set);
     return true;
 }
 

@@ -2,6 +2,7 @@
 
 #include "params/Number.h"
 #include "sim/FieldValue.h"
+#include "tune/SearchBox.h"
 
 namespace sa {
 
@@ -101,6 +102,35 @@ std::optional<std::vector<SetPoint>> parseScenarioSet(std::string_view text, std
         if (points.size() > kMaxPoints) return fail(text, "more than 10000 scenarios");
     }
     return points;
+}
+
+std::optional<std::vector<Scenario>> readScenarioSet(std::string_view text, const Scenario& base,
+                                                     std::span<const ControllerKind> kinds,
+                                                     std::string* error,
+                                                     std::vector<SetPoint>* points) {
+    std::optional<std::vector<SetPoint>> set = parseScenarioSet(text, error);
+    if (!set) return std::nullopt;
+    for (const SetPoint& point : *set)
+        for (const auto& [field, value] : point.changes)
+            for (const ControllerKind k : kinds)
+                for (const TunedGain& g : searchBox(k))
+                    if (g.field.path == field.path) {
+                        *error = field.path + " is a gain the tuning searches for " +
+                                 std::string(toString(k)) + "; a set cannot change it";
+                        return std::nullopt;
+                    }
+    std::vector<Scenario> scenarios;
+    for (const SetPoint& point : *set) {
+        scenarios.push_back(point.applied(base));
+        try {
+            validate(scenarios.back());
+        } catch (const ValidationError& e) {
+            *error = point.label() + " is refused: " + e.what();
+            return std::nullopt;
+        }
+    }
+    if (points) *points = std::move(*set);
+    return scenarios;
 }
 
 }  // namespace sa

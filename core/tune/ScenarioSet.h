@@ -11,10 +11,12 @@
 /// and "uncertainty.percent=-10,10;disturbance.amplitude=0.5,2" four.
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "control/ControllerRegistry.h"
 #include "sim/FieldPath.h"
 
 namespace sa {
@@ -39,5 +41,15 @@ inline constexpr std::string_view kDefaultValidationSet =
 /// Parses a set; nullopt and *error naming the part that is wrong (an unknown or a
 /// non-numeric field, a value that is no number, an empty part, over 10,000 points).
 std::optional<std::vector<SetPoint>> parseScenarioSet(std::string_view text, std::string* error);
+
+/// The scenarios of the set `text` made from base, to tune the laws `kinds` on; nullopt and
+/// *error when the set does not parse, when it changes a gain the tuning searches for one
+/// of the laws (every point of the search sets it, so the set's value would go unused), or
+/// when one of its scenarios is refused ("LABEL is refused: why"). points, when given, gets
+/// the set's points.
+std::optional<std::vector<Scenario>> readScenarioSet(std::string_view text, const Scenario& base,
+                                                     std::span<const ControllerKind> kinds,
+                                                     std::string* error,
+                                                     std::vector<SetPoint>* points = nullptr);
 
 }  // namespace sa
