@@ -46,6 +46,8 @@ slidingarm_add_test(test_ui_lessons SOURCES test_lessons.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_tune_panel SOURCES test_tune_panel.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_background_job SOURCES test_background_job.cpp
+  LIBS slidingarm_ui LABELS ui)
 # Clips of the window (ClipRecorder, `gui --record`), read back with FFmpeg's libraries.
 slidingarm_add_test(test_ui_clip SOURCES test_clip.cpp
   LIBS slidingarm_ui slidingarm_io PkgConfig::FFMPEG LABELS ui TIMEOUT 600)
