@@ -71,12 +71,16 @@ std::string sweepCsvHeader(const std::vector<std::string>& variedPaths) {
     return h;
 }
 
+const char* sweepStatus(const SweepRun& r) {
+    return !r.refusal.empty()                       ? "refused"
+           : r.result.status == RunStatus::Diverged ? "diverged"
+           : r.result.status == RunStatus::Finished ? "finished"
+                                                    : "partial";
+}
+
 void appendSweepRows(std::string& out, const SweepRun& r) {
     const bool refused = !r.refusal.empty();
-    const char* status = refused                                  ? "refused"
-                         : r.result.status == RunStatus::Diverged ? "diverged"
-                         : r.result.status == RunStatus::Finished ? "finished"
-                                                                  : "partial";
+    const char* status = sweepStatus(r);
     for (int j = 0; j < 2; ++j) {
         out += std::to_string(r.run);
         out += ',';
@@ -107,6 +111,28 @@ void appendSweepRows(std::string& out, const SweepRun& r) {
         }
         out += '\n';
     }
+}
+
+SweepRow sweepRow(const SweepRun& r, int joint) {
+    SweepRow row;
+    row.run = r.run;
+    row.point = r.point;
+    row.values = r.values;
+    row.controller = r.controller;
+    row.joint = joint;
+    row.status = sweepStatus(r);
+    if (!r.refusal.empty()) {
+        row.message = r.refusal;
+        return row;
+    }
+    row.runStatus = r.result.status;
+    row.time = r.result.time;
+    // Only what sweep.csv holds: the metrics of the table.
+    for (const MetricInfo& metric : metricTable())
+        if (const std::optional<double> v = metric.get(r.result.joints[joint - 1]))
+            metric.set(row.metrics, *v);
+    row.message = r.result.message;
+    return row;
 }
 
 bool SweepCsvReader::start(QIODevice& dev, QString* error) {
