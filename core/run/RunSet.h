@@ -17,7 +17,6 @@ namespace sa {
 struct Run {
     int id = 0;  ///< stable for the run's life, never reused within a set: colours follow it
     std::string name;
-    bool visible = true;
     std::unique_ptr<Simulation> sim;
     /// Snapshots every 0.1 s of the run's sim time, for branch(); bounded (SnapshotLog).
     SnapshotLog log;
