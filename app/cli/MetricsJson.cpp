@@ -1,10 +1,26 @@
 #include "cli/MetricsJson.h"
 
+#include <optional>
+#include <string>
+
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
 #include "io/ScenarioJson.h"
 
 namespace sa::cli {
+
+namespace {
+
+constexpr const char* kItaeUnit = "rad·s²";
+
+// Why the run has no value of the figure m, where it says (max |e| late, settling time).
+const std::string* missingNote(const MetricInfo& m, const RunResult& r) {
+    if (m.name == "maxErrorAfter") return &r.lateNote;
+    if (m.name == "settlingTime") return &r.settleNote;
+    return nullptr;
+}
+
+}  // namespace
 
 const char* statusName(RunStatus s) {
     switch (s) {
@@ -48,56 +64,36 @@ QByteArray metricsJson(const RunResult& r, const QString& origin, const QString&
         w.key("durationNote");
         w.value(r.durationNote);
     }
+    // The figures of metricTable(), in its order and with its units, then itae (a
+    // figure of the tuner's objective only).
     w.key("units");
     w.beginObject();
-    for (const auto& [k, u] : {std::pair{"rmsError", "rad"},
-                               {"maxErrorAfter", "rad"},
-                               {"settlingTime", "s"},
-                               {"torqueEnergy", "N^2 m^2 s"},
-                               {"chattering", "N m/s"},
-                               {"maxTorque", "N m"},
-                               {"iae", "rad s"},
-                               {"itae", "rad s^2"},
-                               {"steadyRms", "rad"}}) {
-        w.key(k);
-        w.value(u);
+    for (const MetricInfo& m : metricTable()) {
+        w.key(m.name);
+        w.value(m.unit);
     }
+    w.key("itae");
+    w.value(kItaeUnit);
     w.endObject();
     w.key("joints");
     w.beginArray();
     for (int j = 0; j < 2; ++j) {
-        const JointMetrics& m = r.joints[j];
+        const JointMetrics& joint = r.joints[j];
         w.beginObject();
         w.key("joint");
         w.value(j + 1);
-        w.key("rmsError");
-        w.value(m.rmsError);
-        // null with the reason, never a 0 that would read as perfect tracking
-        w.key("maxErrorAfter");
-        m.maxErrorAfter ? w.value(*m.maxErrorAfter) : w.null();
-        if (!m.maxErrorAfter) {
-            w.key("maxErrorAfterNote");
-            w.value(r.lateNote);
+        for (const MetricInfo& m : metricTable()) {
+            // null with the reason, never a 0 that would read as perfect tracking
+            const std::optional<double> v = m.get(joint);
+            w.key(m.name);
+            v ? w.value(*v) : w.null();
+            if (const std::string* why = v ? nullptr : missingNote(m, r)) {
+                w.key(std::string(m.name) + "Note");
+                w.value(*why);
+            }
         }
-        w.key("settlingTime");
-        m.settlingTime ? w.value(*m.settlingTime) : w.null();
-        if (!m.settlingTime) {
-            w.key("settlingTimeNote");
-            w.value(r.settleNote);
-        }
-        w.key("torqueEnergy");
-        w.value(m.torqueEnergy);
-        w.key("chattering");
-        w.value(m.chattering);
-        w.key("maxTorque");
-        w.value(m.maxTorque);
-        w.key("iae");
-        w.value(m.iae);
         w.key("itae");
-        w.value(m.itae);
-        // After the earlier keys, so that they read as they always did; null as max|e| late.
-        w.key("steadyRms");
-        m.steadyRms ? w.value(*m.steadyRms) : w.null();
+        w.value(joint.itae);
         w.endObject();
     }
     w.endArray();
