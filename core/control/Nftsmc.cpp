@@ -6,7 +6,7 @@ namespace sa {
 
 Nftsmc::Nftsmc(ControllerKind kind, const ControlParams& p,
                std::shared_ptr<const NominalModel> model)
-    : ModelBasedController(kind, p, std::move(model)) {}
+    : SurfaceLaw(kind, p, std::move(model)) {}
 
 double Nftsmc::slidingSurface(const NftsmcParams& p, double e, double de) {
     return e + p.k1 * signedPow(e, p.alpha) + p.k2 * signedPow(de, p.beta);  // eq. (9)
@@ -16,15 +16,6 @@ double Nftsmc::equivalentErrorAcceleration(const NftsmcParams& p, double e, doub
     // Ṡ = 0 in eq. (10) with ė = |ė| sign(ė) divided by βk₂|ė|^(β−1): the bracket of eq. (12).
     const double fast = 1.0 + p.alpha * p.k1 * absPow(std::abs(e), p.alpha - 1.0);
     return -signedPow(de, 2.0 - p.beta) * fast / (p.beta * p.k2);
-}
-
-double Nftsmc::layerWidth(const ControlParams& p) {
-    return slidingSurface(p.nftsmc, p.controller.boundaryLayer, 0.0);
-}
-
-ControlOutput Nftsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    // S of eq. (9), ë_eq of eq. (12), Γs of eq. (18)
-    return perJointSlidingMode<Nftsmc>(params().nftsmc, params(), model(), x, r);
 }
 
 }  // namespace sa

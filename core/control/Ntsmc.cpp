@@ -5,7 +5,7 @@
 namespace sa {
 
 Ntsmc::Ntsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : ModelBasedController(ControllerKind::Ntsmc, p, std::move(model)) {}
+    : SurfaceLaw(ControllerKind::Ntsmc, p, std::move(model)) {}
 
 JointSurface Ntsmc::jointSurface(const NtsmcParams& p, double e, double de) {
     // ṡ = ė + (p/q)/b |ė|^(p/q−1) ë = 0; ė = |ė| sign(ė) leaves |ė|^(2−p/q): no singularity.
@@ -14,22 +14,6 @@ JointSurface Ntsmc::jointSurface(const NtsmcParams& p, double e, double de) {
     const double power = absPow(a, 2.0 - p.pq);
     const double surface = de == 0.0 ? 0.0 : std::copysign(a * a / power, de);
     return {e + surface / p.b, -p.b / p.pq * (de == 0.0 ? 0.0 : std::copysign(power, de))};
-}
-
-double Ntsmc::slidingSurface(const NtsmcParams& p, double e, double de) {
-    return jointSurface(p, e, de).S;
-}
-
-double Ntsmc::equivalentErrorAcceleration(const NtsmcParams& p, double e, double de) {
-    return jointSurface(p, e, de).ddeEq;
-}
-
-double Ntsmc::layerWidth(const ControlParams& p) {
-    return slidingSurface(p.ntsmc, p.controller.boundaryLayer, 0.0);
-}
-
-ControlOutput Ntsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    return perJointSlidingMode<Ntsmc>(params().ntsmc, params(), model(), x, r);
 }
 
 }  // namespace sa

@@ -8,7 +8,7 @@
 namespace sa {
 
 Tsmc::Tsmc(const ControlParams& p, std::shared_ptr<const NominalModel> model)
-    : ModelBasedController(ControllerKind::Tsmc, p, std::move(model)) {}
+    : SurfaceLaw(ControllerKind::Tsmc, p, std::move(model)) {}
 
 JointSurface Tsmc::jointSurface(const TsmcParams& p, double e, double de) {
     // ṡ = ë + b γ |e|^(γ−1) ė. At e = 0, pow gives +inf and the cap takes over; the
@@ -17,22 +17,6 @@ JointSurface Tsmc::jointSurface(const TsmcParams& p, double e, double de) {
     const double power = std::pow(a, p.gamma - 1.0);
     const double terminal = e == 0.0 ? 0.0 : std::copysign(a * power, e);
     return {de + p.b * terminal, -p.b * p.gamma * std::min(power, p.maxSingular) * de};
-}
-
-double Tsmc::slidingSurface(const TsmcParams& p, double e, double de) {
-    return jointSurface(p, e, de).S;
-}
-
-double Tsmc::equivalentErrorAcceleration(const TsmcParams& p, double e, double de) {
-    return jointSurface(p, e, de).ddeEq;
-}
-
-double Tsmc::layerWidth(const ControlParams& p) {
-    return slidingSurface(p.tsmc, p.controller.boundaryLayer, 0.0);
-}
-
-ControlOutput Tsmc::compute(const ArmState& x, const ReferenceSample& r, double) const {
-    return perJointSlidingMode<Tsmc>(params().tsmc, params(), model(), x, r);
 }
 
 }  // namespace sa
