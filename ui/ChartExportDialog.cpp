@@ -12,6 +12,8 @@
 #include <QPushButton>
 #include <QSignalBlocker>
 
+#include "Palette.h"
+
 namespace sa::ui {
 
 namespace {
@@ -181,7 +183,8 @@ void ChartExportDialog::updateSummary() {
                              .arg(o.size.pixels.height() * mm, 0, 'f', 1)
                              .arg(o.size.dpi);
     summary_->setText(why.isEmpty() ? text
-                                    : text + "<br><span style='color:#b00020'>" + why + "</span>");
+                                    : text + "<br><span style='color:" +
+                                          colour::hex(colour::kAlert) + "'>" + why + "</span>");
     ok_->setEnabled(why.isEmpty());
 }
 

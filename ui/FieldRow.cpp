@@ -4,6 +4,8 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "Palette.h"
+
 namespace sa::ui {
 
 FieldRow::FieldRow(const QString& key, QWidget* parent) : QWidget(parent) {
@@ -16,12 +18,12 @@ FieldRow::FieldRow(const QString& key, QWidget* parent) : QWidget(parent) {
     refusal_ = new QLabel(this);
     refusal_->setObjectName(key + "/refusal");
     refusal_->setWordWrap(true);
-    refusal_->setStyleSheet("color: #b00020;");
+    refusal_->setStyleSheet(colour::textIn(colour::kAlert));
     refusal_->hide();
     column->addWidget(refusal_);
     resetNote_ = new QLabel(tr("⟲ applies at the next reset"), this);
     resetNote_->setObjectName(key + "/resetNote");
-    resetNote_->setStyleSheet("color: #8a6d00;");
+    resetNote_->setStyleSheet(colour::textIn(colour::kWaiting));
     resetNote_->hide();
     column->addWidget(resetNote_);
 }

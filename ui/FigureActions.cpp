@@ -19,6 +19,7 @@
 #include "ChartExportDialog.h"
 #include "ClipRecorder.h"
 #include "MainWindow.h"
+#include "Palette.h"
 #include "io/ExportRecord.h"
 
 namespace sa::ui {
@@ -34,7 +35,7 @@ FigureActions::FigureActions(MainWindow& w, QMenu* file) : QObject(&w), w_(w) {
     record_->setObjectName("recordClip");
     indicator_ = new QLabel;
     indicator_->setObjectName("recordingIndicator");
-    indicator_->setStyleSheet("color: #b00020; font-weight: bold;");
+    indicator_->setStyleSheet(colour::textIn(colour::kAlert) + " font-weight: bold;");
     indicator_->hide();
     w_.statusBar()->addPermanentWidget(indicator_);
     connect(recorder_, &ClipRecorder::progressed, this, &FigureActions::showRecording);

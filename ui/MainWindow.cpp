@@ -17,6 +17,7 @@
 #include "ControlPanel.h"
 #include "FuzzyView.h"
 #include "MainActions.h"
+#include "Palette.h"
 #include "Presentation.h"
 #include "RecentRms.h"
 #include "RunsPanel.h"
@@ -160,7 +161,7 @@ void MainWindow::buildPanels() {
     // Messages on the left, in their own room; the readouts on the right (StatusLine).
     auto* line = new StatusLine(*statusBar());
     alertLabel_ = new QLabel;
-    alertLabel_->setStyleSheet("color: #b00020; font-weight: bold;");
+    alertLabel_->setStyleSheet(colour::textIn(colour::kAlert) + " font-weight: bold;");
     alertLabel_->hide();
     line->addLeft(alertLabel_);
     timeLabel_ = new QLabel;

@@ -2,14 +2,16 @@
 
 #include <algorithm>
 
+#include "Palette.h"
+
 namespace sa::ui {
 
 const std::array<QColor, 8>& RunList::palette() {
     // Tableau 10 without its grey (the reference's) and olive.
-    static const std::array<QColor, 8> colours{QColor(0x1f, 0x77, 0xb4), QColor(0xff, 0x7f, 0x0e),
-                                               QColor(0x2c, 0xa0, 0x2c), QColor(0xd6, 0x27, 0x28),
-                                               QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
-                                               QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
+    using namespace colour;
+    static const std::array<QColor, 8> colours{QColor(kBlue), QColor(kOrange), QColor(kGreen),
+                                               QColor(kRed),  QColor(kPurple), QColor(kBrown),
+                                               QColor(kPink), QColor(kCyan)};
     return colours;
 }
 

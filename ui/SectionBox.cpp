@@ -9,6 +9,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "Palette.h"
+
 namespace sa::ui {
 
 SectionBox::SectionBox(const QString& name, const QString& title, QWidget* parent)
@@ -39,7 +41,7 @@ SectionBox::SectionBox(const QString& name, const QString& title, QWidget* paren
     note_ = new QLabel(this);
     note_->setObjectName(name + "/note");
     note_->setWordWrap(true);
-    note_->setStyleSheet("color: #b00020;");
+    note_->setStyleSheet(colour::textIn(colour::kAlert));
     note_->hide();
     column->addWidget(note_);
 

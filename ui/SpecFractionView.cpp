@@ -3,6 +3,7 @@
 #include <QPainter>
 
 #include "NiceTicks.h"
+#include "Palette.h"
 
 namespace sa::ui {
 
@@ -53,11 +54,11 @@ void SpecFractionView::paintEvent(QPaintEvent*) {
         if (r.runs > 0) {
             const double lo = px(r.interval.lower), hi = px(r.interval.upper);
             const double h = std::min(8.0, band / 4);
-            p.setPen(QPen(QColor(0x1f, 0x77, 0xb4), 2));
+            p.setPen(QPen(QColor(colour::kBlue), 2));
             p.drawLine(QPointF(lo, y), QPointF(hi, y));
             p.drawLine(QPointF(lo, y - h), QPointF(lo, y + h));
             p.drawLine(QPointF(hi, y - h), QPointF(hi, y + h));
-            p.setBrush(QColor(0x1f, 0x77, 0xb4));
+            p.setBrush(QColor(colour::kBlue));
             p.drawEllipse(QPointF(px(r.interval.estimate), y), 4.5, 4.5);
         } else {
             count = QStringLiteral("no runs");

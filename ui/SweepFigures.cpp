@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "Export.h"
+#include "Palette.h"
 #include "Plot.h"
 #include "SpecFractionView.h"
 #include "io/AtomicFile.h"
@@ -22,10 +23,9 @@ constexpr int kPanelWidth = 420, kPanelHeight = 320;
 constexpr int kCurveWidth = 960, kCurveHeight = 540;
 
 // One colour per controller on the curves, distinguishable in print.
-const QColor kPalette[] = {QColor(0x1f, 0x77, 0xb4), QColor(0xd6, 0x27, 0x28),
-                           QColor(0x2c, 0xa0, 0x2c), QColor(0xff, 0x7f, 0x0e),
-                           QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
-                           QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf)};
+const QColor kPalette[] = {QColor(colour::kBlue),   QColor(colour::kRed),    QColor(colour::kGreen),
+                           QColor(colour::kOrange), QColor(colour::kPurple), QColor(colour::kBrown),
+                           QColor(colour::kPink),   QColor(colour::kCyan)};
 
 // Draws w offscreen at its size into stem.png and stem.svg.
 bool render(QWidget& w, const QString& stem, QString* error) {

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "Palette.h"
 #include "Plot.h"
 #include "control/ControllerRegistry.h"
 #include "params/Param.h"
@@ -67,7 +68,7 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
            "scenario with these fields changed (docs/cli.md, tune --train)"));
     trainingError_ = new QLabel;
     for (QLabel* l : {budgetError_, trainingError_}) {
-        l->setStyleSheet("color: #b00020;");
+        l->setStyleSheet(colour::textIn(colour::kAlert));
         l->setWordWrap(true);
         l->hide();
     }
@@ -116,7 +117,7 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
 
     plot_ =
         makePlot(tr("Convergence: the best point so far"), tr("evaluation"), tr("objective"), this);
-    plot_->addSeries(tr("best so far"), QColor(0x1f, 0x77, 0xb4));
+    plot_->addSeries(tr("best so far"), QColor(colour::kBlue));
     plot_->setLegendVisible(false);
 
     auto* column = new QVBoxLayout(this);

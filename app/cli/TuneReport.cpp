@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "Palette.h"
 #include "cli/TuneFiles.h"
 #include "params/Number.h"
 #include "run/Interrupt.h"
@@ -139,8 +140,9 @@ QByteArray fairTableMarkdown(const std::vector<TunedLaw>& laws, const TuneRun& r
 
 QByteArray convergenceSvg(const std::vector<TunedLaw>& laws, const TuneRun& run) {
     constexpr double W = 760, H = 460, left = 70, right = 170, top = 40, bottom = 50;
-    constexpr std::array<const char*, 8> colours{"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                                 "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+    using namespace ui::colour;
+    constexpr std::array<QRgb, 8> colours{kBlue,   kRed,   kGreen, kPurple,
+                                          kOrange, kBrown, kPink,  kCyan};
     std::vector<std::vector<double>> series;
     double lo = INFINITY, hi = -INFINITY;
     std::size_t n = 1;
@@ -205,10 +207,10 @@ QByteArray convergenceSvg(const std::vector<TunedLaw>& laws, const TuneRun& run)
             held = v;
         }
         if (std::isfinite(held)) point(double(series[s].size()), held);
-        const char* c = colours[s % colours.size()];
+        const std::string c = hex(colours[s % colours.size()]).toStdString();
         if (!pts.empty())
-            out += "<polyline fill=\"none\" stroke=\"" + std::string(c) +
-                   "\" stroke-width=\"1.8\" points=\"" + pts + "\"/>\n";
+            out += "<polyline fill=\"none\" stroke=\"" + c + "\" stroke-width=\"1.8\" points=\"" +
+                   pts + "\"/>\n";
         const std::string ly = fixed(top + 16 + 20.0 * double(s), 0);
         out += "<line x1=\"" + fixed(W - right + 12, 0) + "\" x2=\"" + fixed(W - right + 36, 0) +
                "\" y1=\"" + ly + "\" y2=\"" + ly + "\" stroke=\"" + c +
