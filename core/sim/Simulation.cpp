@@ -124,16 +124,18 @@ void Simulation::setScenario(const Scenario& s) {
     validate(s);  // throws before anything changes
 
     // What waits for reset() stays as it runs (the plant is built only there).
-    const Scenario next = liveSettings(active_, s);
-
-    const bool armChanged = next.arm != active_.arm;
-    const bool kindChanged = next.control.controller.kind != active_.control.controller.kind;
-    const bool modelChanged = kindChanged || armChanged || next.fuzzy != active_.fuzzy;
-
+    const ArmParams armBefore = active_.arm;
+    const ControllerKind kindBefore = active_.control.controller.kind;
+    const FuzzyModelParams fuzzyBefore = active_.fuzzy;
     pending_ = s;
-    active_ = next;
+    takeLiveSettings(active_, s);
+
+    const bool armChanged = active_.arm != armBefore;
+    const bool kindChanged = active_.control.controller.kind != kindBefore;
+    const bool modelChanged = kindChanged || armChanged || active_.fuzzy != fuzzyBefore;
+
     syncPlantArm();  // a new arm, uncertainty or payload
-    if (next.friction != plantFriction_) {
+    if (active_.friction != plantFriction_) {
         plant_->setFriction(active_.friction);
         plantFriction_ = active_.friction;
     }
