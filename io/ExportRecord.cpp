@@ -34,7 +34,7 @@ void run(JsonWriter& w, const RecordedRun& r) {
     // The gains the law reads (ControllerEntry::sections), as in a scenario file.
     w.key("gains");
     w.beginObject();
-    writeSections(w, r.scenario, law.gainSections());
+    writeSections(w, r.scenario, law.sections);
     w.endObject();
     w.key("scenario");
     w.beginObject();

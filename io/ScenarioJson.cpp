@@ -1,6 +1,6 @@
 #include "io/ScenarioJson.h"
 
-#include <algorithm>
+#include <type_traits>
 
 namespace sa::io {
 
@@ -8,10 +8,11 @@ namespace {
 
 template <class Keep>
 void writeSectionsIf(JsonWriter& w, const Scenario& s, Keep keep) {
-    forEachSection(s, [&w, &keep](std::string_view name, const auto& section) {
-        if (!keep(name)) return;
+    visitSections([&](auto where) {
+        if (!keep(controlSectionOf(where))) return;
+        const auto& section = where.in(s);
         using T = std::remove_cvref_t<decltype(section)>;
-        w.key(name);
+        w.key(where.name);
         w.beginObject();
         for (const auto& c : T::choices()) {
             w.key(c.name);
@@ -31,13 +32,11 @@ void writeSectionsIf(JsonWriter& w, const Scenario& s, Keep keep) {
 }  // namespace
 
 void writeSections(JsonWriter& w, const Scenario& s) {
-    writeSectionsIf(w, s, [](std::string_view) { return true; });
+    writeSectionsIf(w, s, [](ControlSections) { return true; });
 }
 
-void writeSections(JsonWriter& w, const Scenario& s, std::span<const std::string_view> only) {
-    writeSectionsIf(w, s, [only](std::string_view name) {
-        return std::find(only.begin(), only.end(), name) != only.end();
-    });
+void writeSections(JsonWriter& w, const Scenario& s, ControlSections only) {
+    writeSectionsIf(w, s, [only](ControlSections section) { return only.has(section); });
 }
 
 }  // namespace sa::io

@@ -2,9 +2,6 @@
 /// @file ScenarioJson.h
 /// A scenario's sections written into a JsonWriter, for scenario files and metrics.json.
 
-#include <span>
-#include <string_view>
-
 #include "io/JsonWriter.h"
 #include "sim/Scenario.h"
 
@@ -14,7 +11,7 @@ namespace sa::io {
 /// into the object that is open in w.
 void writeSections(JsonWriter& w, const Scenario& s);
 
-/// As writeSections, only the sections named in `only` (in file order).
-void writeSections(JsonWriter& w, const Scenario& s, std::span<const std::string_view> only);
+/// As writeSections, only the sections of ControlParams in `only` (in file order).
+void writeSections(JsonWriter& w, const Scenario& s, ControlSections only);
 
 }  // namespace sa::io

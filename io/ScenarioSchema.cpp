@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "control/ControllerRegistry.h"
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
 
@@ -28,12 +29,14 @@ std::string fieldDescription(const ParamInfo& info) {
 
 // The laws that read a section, when not every law does: a gain section's laws, or for
 // the fuzzy model's section the laws that run on that model.
-template <class T>
-std::vector<std::string_view> readers(std::string_view section) {
+template <class T, class S>
+std::vector<std::string_view> readers(S section) {
     std::vector<std::string_view> names;
     for (const ControllerEntry& law : controllers()) {
-        const bool reads =
-            std::is_same_v<T, FuzzyModelParams> ? law.fuzzyModel : law.reads(section);
+        const ControlSections own = controlSectionOf(section);
+        const bool reads = std::is_same_v<T, FuzzyModelParams>
+                               ? law.fuzzyModel
+                               : !isGainSection(own) || law.reads(own);
         if (reads) names.push_back(law.name);
     }
     if (names.size() == controllers().size()) names.clear();
@@ -58,7 +61,7 @@ void writeSectionSchema(JsonWriter& w, const S& section, const T& defaults) {
     w.beginObject();
     w.key("title");
     w.value(section.title);
-    if (const auto names = readers<T>(section.name); !names.empty()) {
+    if (const auto names = readers<T>(section); !names.empty()) {
         w.key("description");
         w.value("read only by " + joinOptions(names));
     }

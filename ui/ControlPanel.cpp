@@ -48,7 +48,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     layout->addLayout(sectionsLayout_);
     layout->addStretch(1);
     visitSections([this](auto section) { addSection(section); });
-    for (Section& s : sections_) s.box->setCollapsed(rank(s.name) > 3);
+    for (Section& s : sections_) s.box->setCollapsed(rank(s.name, s.control) > 3);
     arrange();
     fitSpinWidths();
     refresh();
@@ -154,7 +154,8 @@ void ControlPanel::addSection(S section) {
     }
     connect(box, &SectionBox::defaultsRequested, this,
             [this, sectionName] { restoreSectionDefaults(sectionName); });
-    sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,
+    sections_.push_back({section.name, controlSectionOf(section),
+                         std::is_same_v<T, FuzzyModelParams>, box,
                          [](Scenario& s) { S::in(s) = S::in(defaults); }});
 }
 
@@ -195,8 +196,8 @@ void ControlPanel::refresh() {
     const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
     for (const Section& s : sections_) {
         // Presentation mode keeps the controller and the running law's gains only.
-        const bool gains = s.name == "controller" || (isGainSection(s.name) && !s.fuzzyModel);
-        s.box->setVisible(relevant(law, s.name, s.fuzzyModel) && (gains || !gainsOnly_));
+        const bool gains = !s.control.empty() && !s.fuzzyModel;
+        s.box->setVisible(relevant(law, s.control, s.fuzzyModel) && (gains || !gainsOnly_));
     }
     for (auto& r : rows_) {
         r->display(scenario_);
@@ -216,11 +217,9 @@ void ControlPanel::setGainsOnly(bool on) {
 
 void ControlPanel::arrange() {
     const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
+    // The law's sections come in file order, which stable_sort keeps.
     auto order = [&](const Section& s) {
-        const auto gains = law.gainSections();
-        const auto at = std::find(gains.begin(), gains.end(), s.name);
-        return std::pair(rank(s.name),
-                         at == gains.end() ? int(gains.size()) : int(at - gains.begin()));
+        return std::pair(rank(s.name, s.control), law.reads(s.control) ? 0 : 1);
     };
     std::vector<const Section*> sorted;
     for (const Section& s : sections_) sorted.push_back(&s);

@@ -71,6 +71,7 @@ class ControlPanel : public QWidget {
     };
     struct Section {
         std::string_view name;
+        ControlSections control;  // its bit of ControlParams, empty outside it
         bool fuzzyModel = false;
         SectionBox* box = nullptr;
         std::function<void(Scenario&)> restoreDefaults;

@@ -11,14 +11,14 @@ QString str(std::string_view s) {
 }
 }  // namespace
 
-bool relevant(const ControllerEntry& law, std::string_view section, bool fuzzyModelSection) {
+bool relevant(const ControllerEntry& law, ControlSections control, bool fuzzyModelSection) {
     if (fuzzyModelSection) return law.fuzzyModel;
-    return !isGainSection(section) || law.reads(section);
+    return !isGainSection(control) || law.reads(control);
 }
 
-int rank(std::string_view section) {
-    if (section == "controller") return 0;
-    if (isGainSection(section)) return 1;
+int rank(std::string_view section, ControlSections control) {
+    if (control == sectionsOf<&ControlParams::controller>()) return 0;
+    if (isGainSection(control)) return 1;
     if (section == "disturbance") return 2;
     if (section == "uncertainty") return 3;
     return 4;

@@ -20,9 +20,10 @@ QString tipText(std::string_view title, std::string_view unit, std::string_view 
                 const std::string& range, bool needsReset);
 /// True when the section shows for the law: its gain sections while it runs, the fuzzy
 /// model's while it runs on that model, every other section always.
-bool relevant(const ControllerEntry& law, std::string_view section, bool fuzzyModelSection);
+/// `control` is the section's bit of ControlParams (empty outside ControlParams).
+bool relevant(const ControllerEntry& law, ControlSections control, bool fuzzyModelSection);
 /// Where a section goes: 0 the law, 1 its gains, 2 the disturbance, 3 the uncertainty,
 /// 4 the rest (folded at first).
-int rank(std::string_view section);
+int rank(std::string_view section, ControlSections control);
 
 }  // namespace sa::ui

@@ -40,12 +40,13 @@ void printSummary(const RunResult& r, const QString& dir, const QString& csvName
     std::printf("\n  max|e| late: for t >= %g s; settle: last time |e| > %g rad\n",
                 s.loop.settleWindow, s.loop.settleTolerance);
     const ControllerKind law = s.control.controller.kind;
-    if (!controllerEntry(law).reads("nftsmc"))
+    if (!controllerEntry(law).reads(sectionsOf<&ControlParams::nftsmc>()))
         std::printf(
             "  finite-time bound (eqs. 21-23): none for %s, which does not use the "
             "nftsmc surface\n",
             std::string(toString(law)).c_str());
-    for (int j = 0; j < 2 && controllerEntry(law).reads("nftsmc"); ++j) {
+    for (int j = 0; j < 2 && controllerEntry(law).reads(sectionsOf<&ControlParams::nftsmc>());
+         ++j) {
         const FiniteTimeBound& b = r.bounds[j];
         if (b.finite)
             std::printf("  finite-time bound of the nftsmc surface, joint %d: tc <= %.4g s\n",

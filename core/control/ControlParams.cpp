@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "control/ControllerRegistry.h"
 #include "control/SuperTwisting.h"
 #include "params/Number.h"
 
@@ -43,7 +44,7 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
 
 bool ControllerChoice::uses(std::string_view name) const {
     if (name == "switching" || name == "boundaryLayer")
-        return controllerEntry(kind).reads("reaching");
+        return controllerEntry(kind).reads(sectionsOf<&ControlParams::reaching>());
     return true;
 }
 

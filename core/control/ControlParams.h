@@ -4,14 +4,28 @@
 /// share a term share its values, so a comparison is fair by construction.
 
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <string_view>
+#include <type_traits>
 
-#include "control/ControllerRegistry.h"
 #include "control/SwitchingFunction.h"
 #include "params/Param.h"
 
 namespace sa {
+
+/// The controllers on offer, in the order of the registry's table (ControllerRegistry.cpp,
+/// checked when it compiles).
+enum class ControllerKind {
+    NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
+    Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
+    Fsmc,      ///< "fsmc": adaptive model-free fuzzy SMC (Hamzaoui et al. 2004, paper's ref. [2])
+    Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
+    Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
+    Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
+    Ctc,       ///< "ctc": computed-torque PD
+    Sta,       ///< "sta": super-twisting algorithm on a linear surface (Levant 1993)
+};
 
 /// Which controller runs, and the switching function every sliding-mode law uses.
 struct ControllerChoice {
@@ -173,5 +187,89 @@ struct ControlParams {
 
     bool operator==(const ControlParams&) const = default;
 };
+
+/// One section of ControlParams: its member, its key in the files and a title for people.
+template <auto Member>
+struct ControlSection {
+    static constexpr auto member = Member;
+    std::string_view name;
+    std::string_view title;
+};
+
+/// Calls fn(section) with the ControlSection of every member of ControlParams, in file
+/// order: the control part of visitSections (sim/Scenario.h), so a law's new section is
+/// one line here, beside its member.
+template <class Fn>
+constexpr void visitControlSections(Fn&& fn) {
+    using C = ControlParams;
+    fn(ControlSection<&C::controller>{"controller", "Controller"});
+    fn(ControlSection<&C::reaching>{"reaching", "Reaching law (eq. 18)"});
+    fn(ControlSection<&C::nftsmc>{"nftsmc", "NFTSMC surface (eq. 9)"});
+    fn(ControlSection<&C::linear>{"linear", "Linear surface"});
+    fn(ControlSection<&C::tsmc>{"tsmc", "Terminal surface (TSMC)"});
+    fn(ControlSection<&C::ntsmc>{"ntsmc", "Nonsingular terminal surface (NTSMC)"});
+    fn(ControlSection<&C::ctc>{"ctc", "Computed torque"});
+    fn(ControlSection<&C::sta>{"sta", "Super-twisting (STA)"});
+    fn(ControlSection<&C::fsmc>{"fsmc", "Adaptive fuzzy SMC (model-free)"});
+}
+
+/// A set of sections of ControlParams, one bit per section in visitControlSections'
+/// order: which gains a law reads, held by member, not by name.
+struct ControlSections {
+    std::uint32_t bits = 0;
+
+    /// True when every section of s is in the set (and s is not empty).
+    [[nodiscard]] constexpr bool has(ControlSections s) const {
+        return s.bits != 0 && (bits & s.bits) == s.bits;
+    }
+    [[nodiscard]] constexpr bool empty() const { return bits == 0; }
+    constexpr ControlSections operator|(ControlSections o) const { return {bits | o.bits}; }
+    bool operator==(const ControlSections&) const = default;
+};
+
+namespace detail {
+template <auto A, auto B>
+constexpr bool sameMember() {
+    if constexpr (std::is_same_v<std::remove_cv_t<decltype(A)>, std::remove_cv_t<decltype(B)>>)
+        return A == B;
+    else
+        return false;
+}
+}  // namespace detail
+
+/// The set of the sections whose members are Members..., e.g.
+/// sectionsOf<&ControlParams::reaching, &ControlParams::nftsmc>().
+template <auto... Members>
+constexpr ControlSections sectionsOf() {
+    ControlSections out;
+    std::uint32_t bit = 1;
+    visitControlSections([&](auto section) {
+        if ((detail::sameMember<decltype(section)::member, Members>() || ...)) out.bits |= bit;
+        bit <<= 1;
+    });
+    return out;
+}
+
+/// One gain of ControlParams by member: its section's bit and the field's member, which
+/// its table row carries (Field::member). What `slidingarm tune` searches.
+struct ControlGain {
+    ControlSections section{};
+    const void* member = nullptr;  ///< &memberTag<FieldMember>
+};
+
+/// The gain FieldMember (e.g. &NftsmcParams::k1) in the section of ControlParams that
+/// holds its struct.
+template <auto FieldMember>
+constexpr ControlGain gainOf() {
+    using T = typename detail::MemberOf<decltype(FieldMember)>::Struct;
+    ControlGain out{.section = {}, .member = &memberTag<FieldMember>};
+    std::uint32_t bit = 1;
+    visitControlSections([&](auto section) {
+        using Member = std::remove_cv_t<decltype(decltype(section)::member)>;
+        if (std::is_same_v<typename detail::MemberOf<Member>::Type, T>) out.section.bits |= bit;
+        bit <<= 1;
+    });
+    return out;
+}
 
 }  // namespace sa

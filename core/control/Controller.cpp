@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "control/ControllerRegistry.h"
+
 namespace sa {
 
 void Controller::expectStateSize(std::span<const double> state, std::size_t n) const {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "control/ControlParams.h"
+#include "control/ControllerRegistry.h"
 #include "dynamics/NominalModel.h"
 #include "dynamics/Types.h"
 

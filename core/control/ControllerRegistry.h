@@ -2,31 +2,20 @@
 /// @file ControllerRegistry.h
 /// The controllers on offer, as one table (ControllerRegistry.cpp). The factory, the
 /// scenario files, the command line, the schema and the window all read it: a new law
-/// is its own files, an enumerator here and one entry there.
+/// is its own files, its enumerator, gains and section in ControlParams.h and one entry
+/// in the table.
 
 #include <array>
 #include <memory>
 #include <span>
 #include <string_view>
 
+#include "control/ControlParams.h"
+
 namespace sa {
 
 class Controller;
 class NominalModel;
-struct ControlParams;
-
-/// The controllers on offer, in the order of the registry's table (checked when it
-/// compiles).
-enum class ControllerKind {
-    NftsmcT2,  ///< "nftsmc-t2": the paper's, eqs. (9), (12), (18) on the type-2 fuzzy nominal model
-    Nftsmc,    ///< "nftsmc": the same law on the exact nominal model
-    Fsmc,      ///< "fsmc": adaptive model-free fuzzy SMC (Hamzaoui et al. 2004, paper's ref. [2])
-    Tsmc,      ///< "tsmc": terminal SMC, s = ė + b|e|^γ sign(e)
-    Ntsmc,     ///< "ntsmc": nonsingular TSMC (Feng, Yu, Man 2002)
-    Smc,       ///< "smc": classic SMC with a boundary layer (Slotine & Li)
-    Ctc,       ///< "ctc": computed-torque PD
-    Sta,       ///< "sta": super-twisting algorithm on a linear surface (Levant 1993)
-};
 
 /// One control law as everything outside its own files sees it.
 struct ControllerEntry {
@@ -49,36 +38,26 @@ struct ControllerEntry {
     /// The law's sliding variable S(e, ė) of one joint (increasing in ė), or null for a
     /// law without a surface (ctc): what the phase plane draws as S = 0.
     double (*surface)(const ControlParams&, double e, double de) = nullptr;
-    /// The sections of ControlParams whose gains the law reads, e.g. {"reaching", "tsmc"};
-    /// the slots after the last one stay empty.
-    std::array<std::string_view, 4> sections{};
-    /// The gains `slidingarm tune` searches, as "section.name" scenario paths: the law's
-    /// own surface and law gains, and of the shared reaching law (eq. 18) k₀₁, k₀₂ and the
-    /// boundary layer φ where the law reads them. The bound a₀ + a₁‖q‖ + a₂‖q̇‖² of eq. (8)
-    /// is a statement about the plant, not a gain, and caps and projection bounds
-    /// (tsmc.maxSingular, fsmc's fMax, gMin, gMax, g0, kMax) are safeguards: neither is
-    /// tuned. The slots after the last one stay empty.
-    std::array<std::string_view, 8> tunable{};
+    /// The sections of ControlParams whose gains the law reads, e.g.
+    /// sectionsOf<&ControlParams::reaching, &ControlParams::tsmc>().
+    ControlSections sections{};
+    /// The gains `slidingarm tune` searches: the law's own surface and law gains, and of
+    /// the shared reaching law (eq. 18) k₀₁, k₀₂ and the boundary layer φ where the law
+    /// reads them. The bound a₀ + a₁‖q‖ + a₂‖q̇‖² of eq. (8) is a statement about the
+    /// plant, not a gain, and caps and projection bounds (tsmc.maxSingular, fsmc's fMax,
+    /// gMin, gMax, g0, kMax) are safeguards: neither is tuned. The slots after the last
+    /// one stay empty.
+    std::array<ControlGain, 8> tunable{};
     Factory make = nullptr;
 
-    /// The names in `sections`, without the empty slots.
-    [[nodiscard]] constexpr std::span<const std::string_view> gainSections() const {
+    /// The gains in `tunable`, without the empty slots.
+    [[nodiscard]] constexpr std::span<const ControlGain> tunableGains() const {
         std::size_t n = 0;
-        while (n < sections.size() && !sections[n].empty()) ++n;
-        return {sections.data(), n};
-    }
-    /// The paths in `tunable`, without the empty slots.
-    [[nodiscard]] constexpr std::span<const std::string_view> tunableGains() const {
-        std::size_t n = 0;
-        while (n < tunable.size() && !tunable[n].empty()) ++n;
+        while (n < tunable.size() && tunable[n].member) ++n;
         return {tunable.data(), n};
     }
-    /// True when the law reads the gain section `section`.
-    [[nodiscard]] constexpr bool reads(std::string_view section) const {
-        for (std::string_view s : gainSections())
-            if (s == section) return true;
-        return false;
-    }
+    /// True when the law reads every section of `s` (and s is not empty).
+    [[nodiscard]] constexpr bool reads(ControlSections s) const { return sections.has(s); }
 };
 
 /// Every law, in the order the comparison table lists them.
@@ -87,9 +66,9 @@ std::span<const ControllerEntry> controllers();
 const ControllerEntry& controllerEntry(ControllerKind k);
 /// The entry called `name`, or nullptr.
 const ControllerEntry* findController(std::string_view name);
-/// True when some law reads the gain section `section`; such a section matters only
-/// while one of its laws runs.
-bool isGainSection(std::string_view section);
+/// True when some law reads the section `s` of ControlParams; such a section matters
+/// only while one of its laws runs.
+bool isGainSection(ControlSections s);
 
 /// The names of controllers(), in its order: the options of controller.kind.
 std::span<const std::string_view> controllerNames();

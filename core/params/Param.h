@@ -50,12 +50,18 @@ class ValidationError : public std::invalid_argument {
 
 /// A row of a struct's table: the info plus how to read and write the member.
 /// Build rows with sa::field<&T::member>(info).
+/// The identity of a member (a field of a parameter struct): its address stands for
+/// it, so a caller names a field by its member rather than by its name.
+template <auto Member>
+inline constexpr char memberTag = 0;
+
 template <class T>
 struct Field {
     ParamInfo info;
     double (*getter)(const T&) = nullptr;
     void (*setter)(T&, double) = nullptr;
-    bool flag = false;  ///< a yes/no switch (stored as bool; 0 or 1 in tables)
+    bool flag = false;             ///< a yes/no switch (stored as bool; 0 or 1 in tables)
+    const void* member = nullptr;  ///< &memberTag of the member the row reads and writes
 
     [[nodiscard]] double get(const T& s) const { return getter(s); }
     /// Stores v without checking it; validate() checks.
@@ -91,7 +97,7 @@ constexpr Field<typename detail::MemberOf<decltype(Member)>::Struct> field(Param
                         else
                             s.*Member = static_cast<M>(v);
                     },
-                    std::is_same_v<M, bool>};
+                    std::is_same_v<M, bool>, &memberTag<Member>};
 }
 
 /// A parameter that takes one of a few named values (an enum).

@@ -25,7 +25,7 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
     // slide on it (ctc, smc, ...) has no such bound, whatever the nftsmc gains say.
     const ControllerKind law = s.control.controller.kind;
     for (int j = 0; j < 2; ++j) {
-        if (controllerEntry(law).reads("nftsmc")) {
+        if (controllerEntry(law).reads(sectionsOf<&ControlParams::nftsmc>())) {
             r.bounds[j] = finiteTimeBound(s.control.nftsmc, s.control.reaching, q0[j] - ref0.q[j],
                                           dq0[j] - ref0.dq[j]);
         } else {

@@ -31,6 +31,10 @@ enum class FieldLookup { Numeric, Choice, Unknown };
 /// the path names a choice (an enum, not a number) or nothing at all.
 std::optional<ScenarioField> findScenarioField(std::string_view path, FieldLookup* kind = nullptr);
 
+/// The field of the gain g (a registry's tunable), found by its member; nullopt when no
+/// table row reads that member.
+std::optional<ScenarioField> scenarioField(const ControlGain& g);
+
 /// Every numeric field's path, in file order (for messages and help).
 std::vector<std::string> scenarioFieldPaths();
 

@@ -15,25 +15,40 @@ void keepResetOnly(const T& from, T& to) {
         if (c.needsReset) c.set(to, c.get(from));
 }
 
-// keepResetOnly over every section, matched by name (the tables decide what waits).
-void keepResetOnly(const Scenario& from, Scenario& to) {
-    forEachSection(to, [&](std::string_view name, auto& toSection) {
-        using T = std::remove_cvref_t<decltype(toSection)>;
-        forEachSection(from, [&](std::string_view fromName, const auto& fromSection) {
-            if constexpr (std::is_same_v<T, std::remove_cvref_t<decltype(fromSection)>>) {
-                if (fromName == name) keepResetOnly(fromSection, toSection);
-            }
-        });
-    });
+// True when some field or choice of T waits for the next reset.
+template <class T>
+bool waitsForReset() {
+    for (const auto& f : T::fields())
+        if (f.info.needsReset) return true;
+    for (const auto& c : T::choices())
+        if (c.needsReset) return true;
+    return false;
 }
 
 }  // namespace
 
+void takeLiveSettings(Scenario& running, const Scenario& posted) {
+    // Section by section, each held by its member path (the tables decide what waits);
+    // the plant and the initial state are built only at a reset.
+    visitSections([&](auto section) {
+        auto& to = section.in(running);
+        const auto& from = section.in(posted);
+        using T = std::remove_cvref_t<decltype(to)>;
+        if constexpr (!std::is_same_v<T, PlantParams> && !std::is_same_v<T, InitialState>) {
+            if (!waitsForReset<T>()) {
+                to = from;
+                return;
+            }
+            T next = from;
+            keepResetOnly(to, next);
+            to = next;
+        }
+    });
+}
+
 Scenario liveSettings(const Scenario& running, const Scenario& posted) {
-    Scenario next = posted;
-    keepResetOnly(running, next);
-    next.plant = running.plant;
-    next.initial = running.initial;
+    Scenario next = running;
+    takeLiveSettings(next, posted);
     return next;
 }
 

@@ -13,6 +13,10 @@ namespace sa {
 /// exactly these.
 [[nodiscard]] Scenario liveSettings(const Scenario& running, const Scenario& posted);
 
+/// liveSettings in place: `running` takes the settings of `posted` that act at once,
+/// section by section, without a copy of the whole scenario.
+void takeLiveSettings(Scenario& running, const Scenario& posted);
+
 /// Whether a new value of the field reaches a run while it runs (liveSettings keeps
 /// it); false for what acts only from a run's start: a needsReset field, the plant's,
 /// the initial state's.

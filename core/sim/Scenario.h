@@ -4,8 +4,10 @@
 
 #include <span>
 #include <string_view>
+#include <type_traits>
 
 #include "control/ControlParams.h"
+#include "control/ControllerRegistry.h"
 #include "dynamics/ArmParams.h"
 #include "dynamics/Friction.h"
 #include "dynamics/Plant.h"
@@ -123,7 +125,6 @@ struct Section {
 template <class Fn>
 constexpr void visitSections(Fn&& fn) {
     using S = Scenario;
-    using C = ControlParams;
     fn(Section<&S::arm>{"arm", "Nominal arm (the controller's model)"});
     fn(Section<&S::uncertainty>{"uncertainty", "Uncertainty"});
     fn(Section<&S::plant>{"plant", "Plant"});
@@ -136,15 +137,21 @@ constexpr void visitSections(Fn&& fn) {
     fn(Section<&S::event>{"event", "Payload event (unknown to the controller)"});
     fn(Section<&S::loop>{"loop", "Loop"});
     fn(Section<&S::fuzzy>{"fuzzy", "Type-2 fuzzy nominal model"});
-    fn(Section<&S::control, &C::controller>{"controller", "Controller"});
-    fn(Section<&S::control, &C::reaching>{"reaching", "Reaching law (eq. 18)"});
-    fn(Section<&S::control, &C::nftsmc>{"nftsmc", "NFTSMC surface (eq. 9)"});
-    fn(Section<&S::control, &C::linear>{"linear", "Linear surface"});
-    fn(Section<&S::control, &C::tsmc>{"tsmc", "Terminal surface (TSMC)"});
-    fn(Section<&S::control, &C::ntsmc>{"ntsmc", "Nonsingular terminal surface (NTSMC)"});
-    fn(Section<&S::control, &C::ctc>{"ctc", "Computed torque"});
-    fn(Section<&S::control, &C::sta>{"sta", "Super-twisting (STA)"});
-    fn(Section<&S::control, &C::fsmc>{"fsmc", "Adaptive fuzzy SMC (model-free)"});
+    // The control part, one section per member of ControlParams (visitControlSections).
+    visitControlSections([&](auto section) {
+        fn(Section<&S::control, decltype(section)::member>{section.name, section.title});
+    });
+}
+
+/// The section of ControlParams that `section` is, as a set of one; empty for a section
+/// outside the control part (arm, loop, fuzzy, ...).
+template <auto First, auto... Rest>
+constexpr ControlSections controlSectionOf(Section<First, Rest...>) {
+    if constexpr (sizeof...(Rest) == 1 &&
+                  std::is_same_v<decltype(First), decltype(&Scenario::control)>)
+        return sectionsOf<Rest...>();
+    else
+        return {};
 }
 
 /// Applies fn(sectionName, sectionStruct&) to every parameter struct of a scenario,

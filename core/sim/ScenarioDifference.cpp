@@ -24,22 +24,27 @@ bool usesField(const T& s, std::string_view name) {
         return true;
 }
 
-// Sections that hold the law's own settings: named without their section.
-bool isControlSection(std::string_view section) {
-    return section == "controller" || isGainSection(section);
+// Sections that hold the law's own settings (those of ControlParams): named without their
+// section.
+template <class S>
+bool isControlSection(S section) {
+    return !controlSectionOf(section).empty();
 }
 
 // True when the section has an effect on the law.
-bool matters(const ControllerEntry& law, std::string_view section) {
-    if (section == "fuzzy") return law.fuzzyModel;
-    return !isGainSection(section) || law.reads(section);
+template <class S>
+bool matters(const ControllerEntry& law, S section) {
+    using T = std::remove_cvref_t<decltype(S::in(std::declval<const Scenario&>()))>;
+    if constexpr (std::is_same_v<T, FuzzyModelParams>) return law.fuzzyModel;
+    const ControlSections own = controlSectionOf(section);
+    return !isGainSection(own) || law.reads(own);
 }
 
 // Appends ", label = value" for every field of the section that differs.
-template <class T>
-void appendChanges(std::string& out, std::string_view section, const T& base, const T& run) {
+template <class S, class T>
+void appendChanges(std::string& out, S section, const T& base, const T& run) {
     const auto label = [&](std::string_view name) {
-        return isControlSection(section) ? std::string(name) : qualified(section, name);
+        return isControlSection(section) ? std::string(name) : qualified(section.name, name);
     };
     for (const Field<T>& f : T::fields()) {
         const double a = f.get(base), b = f.get(run);
@@ -48,7 +53,8 @@ void appendChanges(std::string& out, std::string_view section, const T& base, co
         out += f.isFlag() ? (b != 0.0 ? "on" : "off") : number(b);
     }
     for (const ChoiceField<T>& c : T::choices()) {
-        if (section == "controller" && c.name == "kind") continue;  // named first
+        if constexpr (std::is_same_v<T, ControllerChoice>)
+            if (c.name == "kind") continue;  // named first
         const std::string_view a = c.get(base), b = c.get(run);
         if (a == b || !usesField(run, c.name)) continue;
         out += ", " + label(c.name) + " = " + std::string(b);
@@ -62,9 +68,8 @@ std::string describeDifference(const Scenario& base, const Scenario& run) {
     std::string out(law.name);
     for (const bool controlPass : {true, false}) {
         visitSections([&](auto section) {
-            if (isControlSection(section.name) != controlPass || !matters(law, section.name))
-                return;
-            appendChanges(out, section.name, section.in(base), section.in(run));
+            if (isControlSection(section) != controlPass || !matters(law, section)) return;
+            appendChanges(out, section, section.in(base), section.in(run));
         });
     }
     return out;

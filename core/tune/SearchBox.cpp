@@ -28,11 +28,12 @@ double TunedGain::unitOf(double x) const {
 std::vector<TunedGain> searchBox(ControllerKind k) {
     std::vector<TunedGain> box;
     const Scenario defaults{};
-    for (std::string_view path : controllerEntry(k).tunableGains()) {
-        auto field = findScenarioField(path);
+    for (const ControlGain& gain : controllerEntry(k).tunableGains()) {
+        auto field = scenarioField(gain);
         if (!field)
-            throw std::logic_error("the registry lists " + std::string(path) +
-                                   ", which is no scenario field");
+            throw std::logic_error("the registry lists a gain of " +
+                                   std::string(controllerEntry(k).name) +
+                                   " that is no scenario field");
         const Range& r = field->info.range;
         TunedGain g{.field = *field};
         const bool narrow = r.min > 0.0 && r.max < 100.0 * r.min;

@@ -121,8 +121,8 @@ class TestControlPanel : public QObject {
                 bool shown = true;
                 if constexpr (std::is_same_v<T, FuzzyModelParams>)
                     shown = law.fuzzyModel;
-                else if (isGainSection(section.name))
-                    shown = law.reads(section.name);
+                else if (isGainSection(controlSectionOf(section)))
+                    shown = law.reads(controlSectionOf(section));
                 QVERIFY2(box->isVisibleTo(&panel) == shown,
                          qPrintable(QString::fromUtf8(law.name.data()) + " / " + name));
             });
@@ -180,16 +180,20 @@ class TestControlPanel : public QObject {
                 return box ? top(panel, box) : -1;
             };
             int last = y("controller");
-            for (std::string_view gains : law.gainSections()) {
-                QVERIFY2(y(gains) > last, qPrintable(str(law.name) + " / " + str(gains)));
-                last = y(gains);
-            }
+            visitSections([&](auto section) {
+                if (!isGainSection(controlSectionOf(section)) ||
+                    !law.reads(controlSectionOf(section)))
+                    return;
+                QVERIFY2(y(section.name) > last,
+                         qPrintable(str(law.name) + " / " + str(section.name)));
+                last = y(section.name);
+            });
             QVERIFY2(y("disturbance") > last, qPrintable(str(law.name)));
             QVERIFY(y("uncertainty") > y("disturbance"));
             visitSections([&](auto section) {
                 const QString name = str(section.name);
-                if (section.name == "controller" || isGainSection(section.name) ||
-                    section.name == "disturbance" || section.name == "uncertainty")
+                if (!controlSectionOf(section).empty() || section.name == "disturbance" ||
+                    section.name == "uncertainty")
                     return;
                 auto* box = panel.findChild<QGroupBox*>(name);
                 QVERIFY(box);

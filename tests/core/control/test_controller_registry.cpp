@@ -2,6 +2,7 @@
 // flag and the listed sections agree with the rest of the program.
 #include <QTest>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <set>
@@ -13,6 +14,7 @@
 #include "control/Controller.h"
 #include "control/ControllerRegistry.h"
 #include "fuzzy/FuzzyNominalModel.h"
+#include "sim/FieldPath.h"
 #include "sim/Scenario.h"
 
 namespace {
@@ -118,25 +120,47 @@ class TestControllerRegistry : public QObject {
         const std::set<std::string_view> control = controlSections();
         QVERIFY(control.count("controller") && control.count("reaching"));
         QVERIFY(!control.count("arm") && !control.count("fuzzy"));
+        // One bit per section of ControlParams, and none outside it.
+        std::uint32_t all = 0;
+        sa::visitSections([&](auto section) {
+            const sa::ControlSections bit = sa::controlSectionOf(section);
+            const std::string what(section.name);
+            QVERIFY2(bit.empty() != bool(control.count(section.name)), what.c_str());
+            QVERIFY2((bit.bits & (bit.bits - 1)) == 0, what.c_str());  // one bit at most
+            QVERIFY2((all & bit.bits) == 0, what.c_str());
+            all |= bit.bits;
+        });
+        const sa::ControlSections controller = sa::sectionsOf<&sa::ControlParams::controller>();
         for (const sa::ControllerEntry& e : sa::controllers()) {
-            QVERIFY2(!e.gainSections().empty(), e.name.data());
-            std::set<std::string_view> seen;
-            for (std::string_view s : e.gainSections()) {
-                const std::string what = std::string(e.name) + " reads " + std::string(s);
-                QVERIFY2(control.count(s), what.c_str());   // a section of ControlParams
-                QVERIFY2(s != "controller", what.c_str());  // every law reads that one
-                QVERIFY2(seen.insert(s).second, what.c_str());
-                QVERIFY(e.reads(s) && sa::isGainSection(s));
-            }
-            // Nothing after the first empty slot: gainSections() would not see it.
-            for (std::size_t i = e.gainSections().size(); i < e.sections.size(); ++i)
-                QVERIFY2(e.sections[i].empty(), e.name.data());
+            QVERIFY2(!e.sections.empty(), e.name.data());
+            QVERIFY2((e.sections.bits & ~all) == 0, e.name.data());  // sections of ControlParams
+            QVERIFY2(!e.reads(controller), e.name.data());           // every law reads that one
+            QVERIFY(sa::isGainSection(e.sections));
         }
         // Every gain section of ControlParams is read by some law.
-        for (std::string_view s : control)
-            if (s != "controller") QVERIFY2(sa::isGainSection(s), std::string(s).c_str());
-        QVERIFY(!sa::isGainSection("controller"));
-        QVERIFY(!sa::isGainSection("fuzzy"));
+        sa::visitSections([&](auto section) {
+            const sa::ControlSections bit = sa::controlSectionOf(section);
+            if (!bit.empty() && bit != controller)
+                QVERIFY2(sa::isGainSection(bit), section.name.data());
+        });
+        QVERIFY(!sa::isGainSection(controller));
+        QVERIFY(!sa::isGainSection({}));
+    }
+    void everyTunableGainIsAFieldOfASectionTheLawReads() {
+        for (const sa::ControllerEntry& e : sa::controllers()) {
+            QVERIFY2(!e.tunableGains().empty(), e.name.data());
+            for (const sa::ControlGain& g : e.tunableGains()) {
+                QVERIFY2(e.reads(g.section) ||
+                             g.section == sa::sectionsOf<&sa::ControlParams::controller>(),
+                         e.name.data());
+                QVERIFY2(sa::scenarioField(g).has_value(), e.name.data());
+            }
+            // Nothing after the first empty slot: tunableGains() would not see it.
+            for (std::size_t i = e.tunableGains().size(); i < e.tunable.size(); ++i)
+                QVERIFY2(!e.tunable[i].member, e.name.data());
+        }
+        const sa::ControlGain k1 = sa::gainOf<&sa::NftsmcParams::k1>();
+        QCOMPARE(QString::fromStdString(sa::scenarioField(k1)->path), QString("nftsmc.k1"));
     }
     void thePapersLawsKeepTheirNames() {
         // Scenario files name these; more laws may follow them, none may move.

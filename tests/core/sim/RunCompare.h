@@ -58,9 +58,9 @@ inline void runTo(Simulation& sim, long n) {
 /// A gain the law reads, as a path: what a branch changes.
 inline std::string gainOf(ControllerKind law) {
     const ControllerEntry& e = controllerEntry(law);
-    if (e.reads("reaching")) return "reaching.k01";
-    if (e.reads("ctc")) return "ctc.kp";
-    if (e.reads("sta")) return "sta.L";
+    if (e.reads(sectionsOf<&ControlParams::reaching>())) return "reaching.k01";
+    if (e.reads(sectionsOf<&ControlParams::ctc>())) return "ctc.kp";
+    if (e.reads(sectionsOf<&ControlParams::sta>())) return "sta.L";
     return {};
 }
 

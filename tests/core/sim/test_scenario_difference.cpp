@@ -113,8 +113,9 @@ class TestScenarioDifference : public QObject {
         for (const sa::ControllerEntry& law : sa::controllers()) {
             std::multiset<std::string> names;
             sa::visitSections([&](auto section) {
+                const sa::ControlSections control = sa::controlSectionOf(section);
                 const bool own = section.name == "controller" ||
-                                 (sa::isGainSection(section.name) && law.reads(section.name));
+                                 (sa::isGainSection(control) && law.reads(control));
                 if (!own) return;
                 using T = std::remove_cvref_t<decltype(section.in(std::declval<sa::Scenario&>()))>;
                 for (const auto& f : T::fields()) names.insert(std::string(f.info.name));

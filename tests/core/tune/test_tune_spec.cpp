@@ -144,7 +144,11 @@ class TestTuneSpec : public QObject {
                 const std::string what = std::string(e.name) + " " + g.field.path;
                 // Each searched gain is one the law reads.
                 const std::string section = g.field.path.substr(0, g.field.path.find('.'));
-                QVERIFY2(section == "controller" || e.reads(section), what.c_str());
+                bool read = section == "controller";
+                sa::visitSections([&](auto s) {
+                    if (s.name == section && e.reads(sa::controlSectionOf(s))) read = true;
+                });
+                QVERIFY2(read, what.c_str());
                 QVERIFY2(g.field.info.range.contains(g.lo), what.c_str());
                 QVERIFY2(g.field.info.range.contains(g.hi), what.c_str());
                 QVERIFY2(g.lo < g.hi, what.c_str());
