@@ -141,11 +141,19 @@ void ControlPanel::addSection(S section) {
         row->applies = [&f](const Scenario& s) { return appliesIn(S::in(s), f.info.name); };
         Row* r = row.get();
         connect(w, &ParamRow::edited, this, [this, r, &f, sectionName](double v) {
-            Scenario candidate = scenario_;
-            f.set(S::in(candidate), v);
+            // In place, without a copy of the scenario: the old value comes back if refused.
+            const double old = f.get(S::in(scenario_));
+            f.set(S::in(scenario_), v);
             // The value itself first, by a file's rule: an int member would hold 1.5 as 1.
             const auto value = [&f, sectionName, v] { checkRange(sectionName, f.info, v); };
-            if (!accept(candidate, r, nullptr, value)) refresh();
+            if (!admits(scenario_, r, nullptr, value)) {
+                f.set(S::in(scenario_), old);
+                refresh();
+                return;
+            }
+            if (r->needsReset && f.get(S::in(scenario_)) != old) r->widget->setPendingReset(true);
+            refresh();
+            emit scenarioChanged(scenario_);
         });
         const ParamInfo& in = f.info;
         add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
@@ -161,7 +169,7 @@ void ControlPanel::addSection(S section) {
 
 // Validates the whole scenario, so cross-field rules (α > β) are checked too; a refused
 // value is named under its field (or its section) and the previous one comes back.
-bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box,
+bool ControlPanel::admits(const Scenario& candidate, Row* origin, SectionBox* box,
                           const std::function<void()>& checkValue) {
     try {
         if (checkValue) checkValue();
@@ -177,6 +185,11 @@ bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* bo
     refusal_.clear();
     if (origin) origin->widget->accepted();
     if (box) box->setNote({});
+    return true;
+}
+
+bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box) {
+    if (!admits(candidate, origin, box)) return false;
     for (auto& r : rows_) {
         if (!r->differs(scenario_, candidate)) continue;
         r->widget->accepted();

@@ -79,9 +79,12 @@ class ControlPanel : public QWidget {
 
     template <class S>
     void addSection(S section);
+    /// Validates candidate; a refusal shows under origin's field (or box's section).
     /// checkValue, when given, checks the edited value itself before the scenario's rules.
-    bool accept(const Scenario& candidate, Row* origin, SectionBox* box,
+    bool admits(const Scenario& candidate, Row* origin, SectionBox* box,
                 const std::function<void()>& checkValue = {});
+    /// admits(candidate), then makes it the scenario and emits scenarioChanged.
+    bool accept(const Scenario& candidate, Row* origin, SectionBox* box);
     void refresh();
     void arrange();
 
