@@ -31,9 +31,7 @@ long residentKiB() {
 
 // Exact-model NFTSMC on the RK4 plant, for a day: it never finishes during a test.
 Scenario endless() {
-    Scenario s;
-    s.control.controller.kind = ControllerKind::Nftsmc;
-    s.plant.kind = PlantKind::Analytic;
+    Scenario s = test::quickScenario();
     s.loop.duration = 86'400.0;
     s.loop.rate = 1000.0;
     return s;
