@@ -3,6 +3,7 @@
 
 #include "Tolerance.h"
 #include "control/ControlParams.h"
+#include "control/ControllerRegistry.h"
 #include "control/SwitchingFunction.h"
 #include "params/Param.h"
 
