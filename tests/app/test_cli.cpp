@@ -20,6 +20,7 @@
 #include "ScenarioCompare.h"
 #include "Tolerance.h"
 #include "io/ScenarioIo.h"
+#include "sim/Metrics.h"
 
 namespace {
 
@@ -194,6 +195,15 @@ class TestCli : public QObject {
             SA_COMPARE_NEAR(jm["iae"].toDouble(), iae, 1e-12);
             QVERIFY(maxLate > 0 && maxTau > 0 && tv > 0);
         }
+        // Every figure of the metric table, with its unit as the table spells it.
+        const QJsonObject units = m["units"].toObject();
+        for (const sa::MetricInfo& info : sa::metricTable()) {
+            const QString name = QString::fromUtf8(info.name.data(), qsizetype(info.name.size()));
+            QCOMPARE(units[name].toString(),
+                     QString::fromUtf8(info.unit.data(), qsizetype(info.unit.size())));
+            QVERIFY2(m["joints"].toArray()[0].toObject().contains(name), qPrintable(name));
+        }
+        QCOMPARE(units["itae"].toString(), QString("rad·s²"));
     }
 
     void compareListsEveryControllerAndMatchesSingleRuns() {
