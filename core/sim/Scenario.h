@@ -121,7 +121,8 @@ struct Section {
 
 /// Calls fn(section) with the Section of every parameter struct of a scenario, in file
 /// order. This is the one list of sections: the scenario reader and writer, the schema,
-/// the validation and the window's panels follow it, so a new section is one line here.
+/// the validation and the window's panels follow it, so a new section is one line here
+/// (a law's gains: one line of visitControlSections, control/ControlParams.h).
 template <class Fn>
 constexpr void visitSections(Fn&& fn) {
     using S = Scenario;
