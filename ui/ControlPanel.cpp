@@ -48,7 +48,7 @@ ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
     layout->addLayout(sectionsLayout_);
     layout->addStretch(1);
     visitSections([this](auto section) { addSection(section); });
-    for (Section& s : sections_) s.box->setCollapsed(rank(s.name) > 3);
+    for (Section& s : sections_) s.box->setCollapsed(rank(s.name, s.control) > 3);
     arrange();
     fitSpinWidths();
     refresh();
@@ -141,11 +141,19 @@ void ControlPanel::addSection(S section) {
         row->applies = [&f](const Scenario& s) { return appliesIn(S::in(s), f.info.name); };
         Row* r = row.get();
         connect(w, &ParamRow::edited, this, [this, r, &f, sectionName](double v) {
-            Scenario candidate = scenario_;
-            f.set(S::in(candidate), v);
+            // In place, without a copy of the scenario: the old value comes back if refused.
+            const double old = f.get(S::in(scenario_));
+            f.set(S::in(scenario_), v);
             // The value itself first, by a file's rule: an int member would hold 1.5 as 1.
             const auto value = [&f, sectionName, v] { checkRange(sectionName, f.info, v); };
-            if (!accept(candidate, r, nullptr, value)) refresh();
+            if (!admits(scenario_, r, nullptr, value)) {
+                f.set(S::in(scenario_), old);
+                refresh();
+                return;
+            }
+            if (r->needsReset && f.get(S::in(scenario_)) != old) r->widget->setPendingReset(true);
+            refresh();
+            emit scenarioChanged(scenario_);
         });
         const ParamInfo& in = f.info;
         add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
@@ -154,13 +162,14 @@ void ControlPanel::addSection(S section) {
     }
     connect(box, &SectionBox::defaultsRequested, this,
             [this, sectionName] { restoreSectionDefaults(sectionName); });
-    sections_.push_back({section.name, std::is_same_v<T, FuzzyModelParams>, box,
+    sections_.push_back({section.name, controlSectionOf(section),
+                         std::is_same_v<T, FuzzyModelParams>, box,
                          [](Scenario& s) { S::in(s) = S::in(defaults); }});
 }
 
 // Validates the whole scenario, so cross-field rules (α > β) are checked too; a refused
 // value is named under its field (or its section) and the previous one comes back.
-bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box,
+bool ControlPanel::admits(const Scenario& candidate, Row* origin, SectionBox* box,
                           const std::function<void()>& checkValue) {
     try {
         if (checkValue) checkValue();
@@ -176,6 +185,11 @@ bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* bo
     refusal_.clear();
     if (origin) origin->widget->accepted();
     if (box) box->setNote({});
+    return true;
+}
+
+bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* box) {
+    if (!admits(candidate, origin, box)) return false;
     for (auto& r : rows_) {
         if (!r->differs(scenario_, candidate)) continue;
         r->widget->accepted();
@@ -195,8 +209,8 @@ void ControlPanel::refresh() {
     const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
     for (const Section& s : sections_) {
         // Presentation mode keeps the controller and the running law's gains only.
-        const bool gains = s.name == "controller" || (isGainSection(s.name) && !s.fuzzyModel);
-        s.box->setVisible(relevant(law, s.name, s.fuzzyModel) && (gains || !gainsOnly_));
+        const bool gains = !s.control.empty() && !s.fuzzyModel;
+        s.box->setVisible(relevant(law, s.control, s.fuzzyModel) && (gains || !gainsOnly_));
     }
     for (auto& r : rows_) {
         r->display(scenario_);
@@ -216,11 +230,9 @@ void ControlPanel::setGainsOnly(bool on) {
 
 void ControlPanel::arrange() {
     const ControllerEntry& law = controllerEntry(scenario_.control.controller.kind);
+    // The law's sections come in file order, which stable_sort keeps.
     auto order = [&](const Section& s) {
-        const auto gains = law.gainSections();
-        const auto at = std::find(gains.begin(), gains.end(), s.name);
-        return std::pair(rank(s.name),
-                         at == gains.end() ? int(gains.size()) : int(at - gains.begin()));
+        return std::pair(rank(s.name, s.control), law.reads(s.control) ? 0 : 1);
     };
     std::vector<const Section*> sorted;
     for (const Section& s : sections_) sorted.push_back(&s);
