@@ -5,10 +5,10 @@
 #include <string_view>
 #include <vector>
 
-#include "GuiMain.h"
 #include "cli/Commands.h"
 #include "io/OptionText.h"
 #include "run/ExitCodes.h"
+#include "window/GuiMain.h"
 
 int main(int argc, char** argv) {
     if (const std::string bad = sa::io::nonUtf8Argument(argc, argv); !bad.empty()) {

@@ -12,68 +12,44 @@ pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat 
 target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
 target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
 target_sources(slidingarm_ui PRIVATE
-  ArmView.cpp ArmView.h
-  ChangeMarks.cpp ChangeMarks.h
-  ChartExport.cpp ChartExport.h
-  ChartGrid.cpp ChartGrid.h
-  ChartExportDialog.cpp ChartExportDialog.h
-  ChartOverlay.cpp ChartPanel.cpp ChartPanel.h
-  ChoiceRow.cpp ChoiceRow.h
-  ClipEncoder.cpp ClipEncoder.h
-  ClipRecorder.cpp ClipRecorder.h
-  ControlPanel.cpp ControlPanel.h
-  Decimate.cpp Decimate.h
-  DecimationCache.cpp DecimationCache.h
-  Export.cpp Export.h
-  FieldRow.cpp FieldRow.h
-  FieldText.cpp FieldText.h
-  FigureActions.cpp FigureActions.h
-  FigureOptions.cpp FigureOptions.h
-  FlowRow.cpp FlowRow.h
-  FuzzyView.cpp FuzzyView.h
-  GuiMain.cpp GuiMain.h
-  GuiOptions.cpp GuiOptions.h
-  HeatMapView.cpp HeatMapView.h
-  HelpPages.cpp HelpPages.h
-  LessonPanel.cpp LessonPanel.h
-  Lessons.cpp Lessons.h
-  MainActions.cpp MainActions.h
-  MainRuns.cpp MainTimeline.cpp
-  MainWindow.cpp MainWindow.h
-  MarkItems.cpp MarkItems.h
-  MainLessons.cpp MainRobustness.cpp MainTune.cpp
-  NiceTicks.cpp NiceTicks.h
-  NumberFormat.cpp NumberFormat.h
-  ParamRow.cpp ParamRow.h
-  PlotExport.cpp PlotExport.h
-  PlotSamples.cpp PlotSamples.h
-  Plot.h PlotCurves.cpp PlotCurves.h QtChartsPlot.cpp
-  Presentation.cpp Presentation.h
-  Profiling.cpp Profiling.h
-  RecentRms.cpp RecentRms.h
-  RobustnessMap.cpp RobustnessMap.h
-  RunHistory.cpp RunHistory.h
-  RunList.cpp RunList.h
-  RunRecord.cpp RunRecord.h
-  RunsPanel.cpp RunsPanel.h
-  RunsTable.cpp RunsTable.h
-  SavedSettings.cpp SavedSettings.h
-  ScriptPlan.cpp ScriptPlan.h
-  SampleBatch.h
-  ScreenFit.cpp ScreenFit.h
-  SectionBox.cpp SectionBox.h
-  SliderScale.cpp SliderScale.h
-  SpecFractionView.cpp SpecFractionView.h
-  StatusLine.cpp StatusLine.h
-  SteadyWidth.cpp SteadyWidth.h
-  SweepFigures.cpp SweepFigures.h
-  Timeline.cpp Timeline.h
-  TunePanel.cpp TunePanel.h
-  SimulationThread.cpp SimulationThread.h
-  SimulationWorker.cpp SimulationWorker.h
-  SettingsMailbox.cpp SettingsMailbox.h
-  BatchPublisher.cpp BatchPublisher.h
-  CatchUpWatch.cpp CatchUpWatch.h)
+  plot/ChartGrid.cpp plot/ChartGrid.h plot/ChartOverlay.cpp
+  plot/ChartPanel.cpp plot/ChartPanel.h plot/Decimate.cpp plot/Decimate.h
+  plot/DecimationCache.cpp plot/DecimationCache.h plot/FigureImage.cpp plot/FigureImage.h
+  plot/HeatMapView.cpp plot/HeatMapView.h plot/MarkItems.cpp plot/MarkItems.h
+  plot/NiceTicks.cpp plot/NiceTicks.h plot/Plot.h plot/PlotCurves.cpp plot/PlotCurves.h
+  plot/PlotExport.cpp plot/PlotExport.h plot/PlotSamples.cpp plot/PlotSamples.h
+  plot/QtChartsPlot.cpp plot/SpecFractionView.cpp plot/SpecFractionView.h
+  plot/SweepFigures.cpp plot/SweepFigures.h
+  worker/BatchPublisher.cpp worker/BatchPublisher.h
+  worker/CatchUpWatch.cpp worker/CatchUpWatch.h worker/SampleBatch.h
+  worker/SettingsMailbox.cpp worker/SettingsMailbox.h
+  worker/SimulationThread.cpp worker/SimulationThread.h
+  worker/SimulationWorker.cpp worker/SimulationWorker.h
+  settings/ChoiceRow.cpp settings/ChoiceRow.h settings/ControlPanel.cpp settings/ControlPanel.h
+  settings/FieldRow.cpp settings/FieldRow.h settings/FieldText.cpp settings/FieldText.h
+  settings/NumberFormat.cpp settings/NumberFormat.h settings/ParamRow.cpp settings/ParamRow.h
+  settings/SectionBox.cpp settings/SectionBox.h settings/SliderScale.cpp settings/SliderScale.h
+  runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h
+  runs/RecentRms.cpp runs/RecentRms.h runs/RunHistory.cpp runs/RunHistory.h
+  runs/RunList.cpp runs/RunList.h runs/RunRecord.cpp runs/RunRecord.h
+  runs/RunsPanel.cpp runs/RunsPanel.h runs/RunsTable.cpp runs/RunsTable.h
+  runs/Timeline.cpp runs/Timeline.h
+  views/ArmView.cpp views/ArmView.h views/FuzzyView.cpp views/FuzzyView.h
+  export/ChartExport.cpp export/ChartExport.h
+  export/ChartExportDialog.cpp export/ChartExportDialog.h
+  export/ClipEncoder.cpp export/ClipEncoder.h export/ClipRecorder.cpp export/ClipRecorder.h
+  export/FigureActions.cpp export/FigureActions.h
+  export/FigureOptions.cpp export/FigureOptions.h
+  tools/HelpPages.cpp tools/HelpPages.h tools/LessonPanel.cpp tools/LessonPanel.h
+  tools/Lessons.cpp tools/Lessons.h tools/RobustnessMap.cpp tools/RobustnessMap.h
+  tools/TunePanel.cpp tools/TunePanel.h
+  window/GuiMain.cpp window/GuiMain.h window/GuiOptions.cpp window/GuiOptions.h
+  window/MainActions.cpp window/MainActions.h window/MainLessons.cpp window/MainRobustness.cpp
+  window/MainRuns.cpp window/MainTimeline.cpp window/MainTune.cpp
+  window/MainWindow.cpp window/MainWindow.h window/Presentation.cpp window/Presentation.h
+  window/Profiling.cpp window/Profiling.h window/SavedSettings.cpp window/SavedSettings.h
+  window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h
+  window/StatusLine.cpp window/StatusLine.h window/SteadyWidth.cpp window/SteadyWidth.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.
 qt_add_resources(slidingarm_ui "ui_icons"

@@ -6,8 +6,6 @@
 #include <cstdio>
 #include <vector>
 
-#include "PlotExport.h"
-#include "PlotSamples.h"
 #include "cli/CommandLine.h"
 #include "cli/Commands.h"
 #include "cli/MetricsJson.h"
@@ -15,6 +13,8 @@
 #include "io/AtomicFile.h"
 #include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
+#include "plot/PlotExport.h"
+#include "plot/PlotSamples.h"
 #include "run/ExitCodes.h"
 #include "run/Interrupt.h"
 

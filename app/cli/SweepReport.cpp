@@ -10,13 +10,13 @@
 #include <map>
 #include <string>
 
-#include "SweepFigures.h"
 #include "cli/CommandLine.h"
 #include "cli/SweepFiles.h"
 #include "io/StagedFiles.h"
 #include "io/SweepCsv.h"
 #include "math/ClopperPearson.h"
 #include "params/Number.h"
+#include "plot/SweepFigures.h"
 #include "run/ExitCodes.h"
 
 namespace sa::cli {

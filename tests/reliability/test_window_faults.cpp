@@ -15,14 +15,14 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "ControlPanel.h"
-#include "Export.h"
-#include "MainWindow.h"
 #include "OutOfRange.h"
 #include "WindowTest.h"
 #include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
+#include "plot/FigureImage.h"
+#include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 

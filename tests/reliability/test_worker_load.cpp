@@ -9,12 +9,12 @@
 
 #include <algorithm>
 
-#include "ChartPanel.h"
-#include "MainWindow.h"
-#include "Plot.h"
-#include "RunHistory.h"
-#include "SimulationThread.h"
 #include "WindowTest.h"
+#include "plot/ChartPanel.h"
+#include "plot/Plot.h"
+#include "runs/RunHistory.h"
+#include "window/MainWindow.h"
+#include "worker/SimulationThread.h"
 
 using namespace sa;
 

@@ -15,12 +15,12 @@
 #include <functional>
 #include <vector>
 
-#include "Export.h"
 #include "TinyDisk.h"
 #include "io/AtomicFile.h"
 #include "io/ScenarioIo.h"
 #include "io/StagedFiles.h"
 #include "io/TrajectoryCsv.h"
+#include "plot/FigureImage.h"
 
 namespace {
 

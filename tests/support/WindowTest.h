@@ -6,10 +6,10 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "MainWindow.h"
-#include "SimulationWorker.h"
 #include "control/ControllerRegistry.h"
 #include "sim/Scenario.h"
+#include "window/MainWindow.h"
+#include "worker/SimulationWorker.h"
 
 namespace sa::test {
 

@@ -5,8 +5,8 @@
 #include <QTest>
 #include <numbers>
 
-#include "ArmView.h"
 #include "WindowTest.h"
+#include "views/ArmView.h"
 
 using namespace sa;
 

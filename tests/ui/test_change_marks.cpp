@@ -5,11 +5,11 @@
 #include <QTest>
 #include <charconv>
 
-#include "ChangeMarks.h"
-#include "ChartPanel.h"
-#include "ControlPanel.h"
-#include "MainWindow.h"
 #include "WindowTest.h"
+#include "plot/ChartPanel.h"
+#include "runs/ChangeMarks.h"
+#include "settings/ControlPanel.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using sa::ui::ChangeMarks;

@@ -13,13 +13,13 @@
 #include <QTest>
 #include <QXmlStreamReader>
 
-#include "ChartExport.h"
-#include "ChartExportDialog.h"
-#include "Export.h"
-#include "MainWindow.h"
-#include "RunRecord.h"
 #include "WindowTest.h"
+#include "export/ChartExport.h"
+#include "export/ChartExportDialog.h"
 #include "io/ScenarioIo.h"
+#include "plot/FigureImage.h"
+#include "runs/RunRecord.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using ui::ChartPanel;

@@ -1,7 +1,7 @@
 // The charts' grid: which charts show and where, against cells worked out by hand.
 #include <QTest>
 
-#include "ChartGrid.h"
+#include "plot/ChartGrid.h"
 
 using sa::ui::ChartPlace;
 using sa::ui::placeCharts;

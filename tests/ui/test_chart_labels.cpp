@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "AxisLabels.h"
-#include "ChartPanel.h"
 #include "io/ScenarioIo.h"
+#include "plot/ChartPanel.h"
 #include "sim/Simulation.h"
 
 using sa::Sample;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
-#include "ChartPanel.h"
-#include "Decimate.h"
+#include "plot/ChartPanel.h"
+#include "plot/Decimate.h"
 
 using sa::Sample;
 using sa::ui::ChartPanel;

@@ -10,12 +10,12 @@
 #include <cmath>
 #include <cstring>
 
-#include "ClipEncoder.h"
-#include "ClipRecorder.h"
-#include "MainWindow.h"
 #include "RunProgram.h"
 #include "WindowTest.h"
 #include "control/ControllerRegistry.h"
+#include "export/ClipEncoder.h"
+#include "export/ClipRecorder.h"
+#include "window/MainWindow.h"
 
 extern "C" {
 #include <libavcodec/avcodec.h>

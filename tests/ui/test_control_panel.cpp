@@ -30,12 +30,12 @@
 #include <type_traits>
 #include <utility>
 
-#include "ControlPanel.h"
-#include "MainWindow.h"
-#include "ParamRow.h"
 #include "WindowTest.h"
 #include "control/ControllerRegistry.h"
+#include "settings/ControlPanel.h"
+#include "settings/ParamRow.h"
 #include "sim/Scenario.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 

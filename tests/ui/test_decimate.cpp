@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "Decimate.h"
-#include "DecimationCache.h"
+#include "plot/Decimate.h"
+#include "plot/DecimationCache.h"
 
 using sa::Sample;
 using sa::ui::SampleValue;

@@ -3,8 +3,8 @@
 // with one line in the OPTION = VALUE: RULE form; what is accepted reads back.
 #include <QTest>
 
-#include "GuiOptions.h"
-#include "ScriptPlan.h"
+#include "window/GuiOptions.h"
+#include "window/ScriptPlan.h"
 
 using sa::ui::GuiOptions;
 using sa::ui::parseGuiOptions;

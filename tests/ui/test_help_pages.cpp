@@ -9,8 +9,8 @@
 #include <functional>
 #include <map>
 
-#include "HelpPages.h"
-#include "MainWindow.h"
+#include "tools/HelpPages.h"
+#include "window/MainWindow.h"
 
 using namespace sa::ui;
 

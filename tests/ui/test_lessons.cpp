@@ -7,11 +7,11 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "LessonPanel.h"
-#include "Lessons.h"
-#include "MainWindow.h"
 #include "WindowTest.h"
 #include "sim/Simulation.h"
+#include "tools/LessonPanel.h"
+#include "tools/Lessons.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using sa::ui::Lesson;

@@ -3,7 +3,7 @@
 #include <QTest>
 #include <vector>
 
-#include "NiceTicks.h"
+#include "plot/NiceTicks.h"
 
 using sa::ui::niceStep;
 using sa::ui::niceTicks;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <vector>
 
-#include "Decimate.h"
-#include "PlotSamples.h"
+#include "plot/Decimate.h"
+#include "plot/PlotSamples.h"
 
 using sa::Sample;
 

@@ -13,13 +13,13 @@
 #include <QTest>
 #include <QToolBar>
 
-#include "ArmView.h"
 #include "AxisLabels.h"
-#include "ChartPanel.h"
-#include "ControlPanel.h"
-#include "MainWindow.h"
 #include "OffscreenScreen.h"
-#include "Presentation.h"
+#include "plot/ChartPanel.h"
+#include "settings/ControlPanel.h"
+#include "views/ArmView.h"
+#include "window/MainWindow.h"
+#include "window/Presentation.h"
 
 using namespace sa;
 using sa::ui::MainWindow;

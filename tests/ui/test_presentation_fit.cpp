@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "AxisLabels.h"
-#include "ChartPanel.h"
-#include "ControlPanel.h"
-#include "MainWindow.h"
 #include "OffscreenScreen.h"
-#include "Presentation.h"
 #include "io/ScenarioIo.h"
+#include "plot/ChartPanel.h"
+#include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
+#include "window/MainWindow.h"
+#include "window/Presentation.h"
 
 using namespace sa;
 using sa::ui::ChartPanel;

@@ -2,7 +2,7 @@
 #include <QTest>
 #include <vector>
 
-#include "RecentRms.h"
+#include "runs/RecentRms.h"
 
 using sa::Sample;
 using sa::ui::recentRms;

@@ -7,10 +7,10 @@
 
 #include <cmath>
 
-#include "HeatMapView.h"
-#include "RobustnessMap.h"
 #include "io/ScenarioIo.h"
+#include "plot/HeatMapView.h"
 #include "run/Runner.h"
+#include "tools/RobustnessMap.h"
 
 using namespace sa;
 using namespace sa::ui;

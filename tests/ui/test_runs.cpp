@@ -15,19 +15,19 @@
 #include <cmath>
 #include <cstring>
 
-#include "ArmView.h"
-#include "ChartPanel.h"
-#include "ControlPanel.h"
-#include "Decimate.h"
-#include "Export.h"
-#include "MainWindow.h"
-#include "RunList.h"
-#include "RunsPanel.h"
-#include "RunsTable.h"
-#include "Timeline.h"
 #include "WindowTest.h"
 #include "io/TrajectoryCsv.h"
+#include "plot/ChartPanel.h"
+#include "plot/Decimate.h"
+#include "plot/FigureImage.h"
+#include "runs/RunList.h"
+#include "runs/RunsPanel.h"
+#include "runs/RunsTable.h"
+#include "runs/Timeline.h"
+#include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
+#include "views/ArmView.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using sa::ui::MainWindow;

@@ -7,8 +7,8 @@
 #include <string>
 #include <type_traits>
 
-#include "NumberFormat.h"
-#include "SliderScale.h"
+#include "settings/NumberFormat.h"
+#include "settings/SliderScale.h"
 #include "sim/Scenario.h"
 
 using namespace sa;

@@ -5,8 +5,8 @@
 #include <QApplication>
 #include <QTest>
 
-#include "HeatMapView.h"
-#include "SweepFigures.h"
+#include "plot/HeatMapView.h"
+#include "plot/SweepFigures.h"
 
 using namespace sa;
 using namespace sa::ui;

@@ -10,13 +10,13 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "MainWindow.h"
-#include "Plot.h"
-#include "TunePanel.h"
 #include "WindowTest.h"
+#include "plot/Plot.h"
 #include "sim/ScenarioDifference.h"
+#include "tools/TunePanel.h"
 #include "tune/ScenarioSet.h"
 #include "tune/Tuner.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using sa::ui::TunePanel;

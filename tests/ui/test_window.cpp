@@ -14,19 +14,19 @@
 #include <algorithm>
 #include <limits>
 
-#include "ArmView.h"
-#include "ChartPanel.h"
-#include "ControlPanel.h"
-#include "Export.h"
-#include "FuzzyView.h"
-#include "MainWindow.h"
-#include "PlotExport.h"
 #include "Tolerance.h"
 #include "WindowTest.h"
 #include "control/Controller.h"
 #include "control/ControllerRegistry.h"
+#include "plot/ChartPanel.h"
+#include "plot/FigureImage.h"
+#include "plot/PlotExport.h"
+#include "settings/ControlPanel.h"
 #include "sim/Reference.h"
 #include "sim/Simulation.h"
+#include "views/ArmView.h"
+#include "views/FuzzyView.h"
+#include "window/MainWindow.h"
 
 using namespace sa;
 using sa::ui::MainWindow;

@@ -17,18 +17,18 @@
 #include <cstring>
 #include <vector>
 
-#include "ArmView.h"
 #include "AxisLabels.h"
-#include "ChartPanel.h"
-#include "FuzzyView.h"
-#include "MainWindow.h"
 #include "OffscreenScreen.h"
-#include "Presentation.h"
-#include "ScreenFit.h"
-#include "Timeline.h"
 #include "WindowTest.h"
 #include "io/ScenarioIo.h"
+#include "plot/ChartPanel.h"
+#include "runs/Timeline.h"
 #include "sim/Simulation.h"
+#include "views/ArmView.h"
+#include "views/FuzzyView.h"
+#include "window/MainWindow.h"
+#include "window/Presentation.h"
+#include "window/ScreenFit.h"
 
 using namespace sa;
 using sa::ui::MainWindow;

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "SimulationThread.h"
 #include "WindowTest.h"
+#include "worker/SimulationThread.h"
 
 using namespace sa;
 

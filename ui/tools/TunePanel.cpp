@@ -1,0 +1,289 @@
+#include "tools/TunePanel.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+#include "control/ControllerRegistry.h"
+#include "params/Param.h"
+#include "plot/Plot.h"
+#include "tune/ScenarioSet.h"
+#include "tune/Tuner.h"
+
+namespace sa::ui {
+
+namespace {
+// The window's budget when the user gives none of their own: about the effort of the
+// paper's law with its hand-tuned gains on :paper-sine.
+constexpr const char* kDefaultBudget = "chattering<=20,maxTorque<=25";
+constexpr int kPollMs = 100;
+}  // namespace
+
+struct TunePanel::Job {
+    ControllerKind kind{};
+    std::vector<Scenario> training;
+    TuneSettings settings;
+    std::atomic<bool> stop{false}, finished{false};
+    std::mutex lock;
+    std::vector<double> best;  // the best objective after each evaluation (NaN: none ran)
+    bool bestFeasible = false;
+    TuneResult result;  // written by the thread before `finished`
+    std::thread thread;
+    ~Job() {
+        stop = true;
+        if (thread.joinable()) thread.join();
+    }
+};
+
+TunePanel::TunePanel(QWidget* parent) : QWidget(parent) {
+    title_ = new QLabel;
+    title_->setWordWrap(true);
+    objective_ = new QComboBox;
+    for (std::string_view o : objectiveNames())
+        objective_->addItem(QString::fromUtf8(o.data(), qsizetype(o.size())));
+    objective_->setObjectName("tuneObjective");
+    budget_ = new QLineEdit(QString::fromLatin1(kDefaultBudget));
+    budget_->setObjectName("tuneBudget");
+    budget_->setToolTip(
+        tr("metric<=limit, comma-separated; metrics: chattering, maxTorque, "
+           "torqueEnergy; each must hold on every joint of every training "
+           "scenario"));
+    budgetError_ = new QLabel;
+    training_ = new QLineEdit(
+        QString::fromUtf8(kDefaultTrainingSet.data(), qsizetype(kDefaultTrainingSet.size())));
+    training_->setObjectName("tuneTraining");
+    training_->setToolTip(
+        tr("The scenarios the objective is the mean over: the run's "
+           "scenario with these fields changed (docs/cli.md, tune --train)"));
+    trainingError_ = new QLabel;
+    for (QLabel* l : {budgetError_, trainingError_}) {
+        l->setStyleSheet("color: #b00020;");
+        l->setWordWrap(true);
+        l->hide();
+    }
+    plant_ = new QComboBox;
+    plant_->addItems({tr("analytic (fast)"), tr("the run's own")});
+    plant_->setObjectName("tunePlant");
+    duration_ = new QDoubleSpinBox;
+    duration_->setRange(0.5, 60.0);
+    duration_->setValue(10.0);
+    duration_->setSuffix(tr(" s"));
+    duration_->setObjectName("tuneDuration");
+    evaluations_ = new QSpinBox;
+    evaluations_->setRange(1, 5000);
+    evaluations_->setValue(200);
+    evaluations_->setObjectName("tuneEvaluations");
+    seed_ = new QSpinBox;
+    seed_->setRange(1, 1000000);
+    seed_->setValue(1);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Objective"), objective_);
+    form->addRow(tr("Budget"), budget_);
+    form->addRow(QString(), budgetError_);
+    form->addRow(tr("Training set"), training_);
+    form->addRow(QString(), trainingError_);
+    form->addRow(tr("Plant"), plant_);
+    form->addRow(tr("Each run"), duration_);
+    form->addRow(tr("Evaluations"), evaluations_);
+    form->addRow(tr("Seed"), seed_);
+
+    start_ = new QPushButton(tr("Start"));
+    start_->setObjectName("tuneStart");
+    cancel_ = new QPushButton(tr("Cancel"));
+    cancel_->setObjectName("tuneCancel");
+    cancel_->setEnabled(false);
+    apply_ = new QPushButton(tr("Apply as a new run"));
+    apply_->setObjectName("tuneApply");
+    apply_->setEnabled(false);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(start_);
+    buttons->addWidget(cancel_);
+    buttons->addStretch();
+    buttons->addWidget(apply_);
+    status_ = new QLabel;
+    status_->setWordWrap(true);
+
+    plot_ =
+        makePlot(tr("Convergence: the best point so far"), tr("evaluation"), tr("objective"), this);
+    plot_->addSeries(tr("best so far"), QColor(0x1f, 0x77, 0xb4));
+    plot_->setLegendVisible(false);
+
+    auto* column = new QVBoxLayout(this);
+    column->addWidget(title_);
+    column->addLayout(form);
+    column->addLayout(buttons);
+    column->addWidget(status_);
+    column->addWidget(plot_->widget(), 1);
+
+    connect(start_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancel_, &QPushButton::clicked, this, &TunePanel::cancel);
+    connect(apply_, &QPushButton::clicked, this, [this] {
+        if (!tuned_) return;
+        const std::string_view law = controllerEntry(tuned_->control.controller.kind).name;
+        emit applyRequested(*tuned_,
+                            QString::fromUtf8(law.data(), qsizetype(law.size())) + tr(", tuned"));
+    });
+    poll_.setInterval(kPollMs);
+    connect(&poll_, &QTimer::timeout, this, &TunePanel::poll);
+}
+
+TunePanel::~TunePanel() = default;
+
+void TunePanel::setRun(const Scenario& s, const QString& name) {
+    if (running()) return;  // a search keeps its run
+    run_ = s;
+    runName_ = name;
+    const std::string_view law = controllerEntry(s.control.controller.kind).name;
+    title_->setText(tr("Tunes the gains of <b>%1</b> (run “%2”) for the objective over the "
+                       "training set, under the budget.")
+                        .arg(QString::fromUtf8(law.data(), qsizetype(law.size())), name));
+}
+
+void TunePanel::showField(QLabel* label, const QString& message) {
+    label->setText(message);
+    label->setVisible(!message.isEmpty());
+}
+
+bool TunePanel::start(QString* error) {
+    if (running()) return false;
+    const auto refuse = [&](QLabel* at, const QString& m) {
+        showField(at, m);
+        if (error) *error = m;
+        return false;
+    };
+    showField(budgetError_, {});
+    showField(trainingError_, {});
+    auto job = std::make_shared<Job>();
+    job->kind = run_.control.controller.kind;
+    std::string why;
+    const auto budgets = parseBudgets(budget_->text().toStdString(), &why);
+    if (!budgets) return refuse(budgetError_, tr("Budget: %1").arg(QString::fromStdString(why)));
+    const auto points = parseScenarioSet(training_->text().toStdString(), &why);
+    if (!points)
+        return refuse(trainingError_, tr("Training set: %1").arg(QString::fromStdString(why)));
+    Scenario base = run_;
+    base.loop.duration = duration_->value();
+    if (plant_->currentIndex() == 0) base.plant.kind = PlantKind::Analytic;
+    for (const SetPoint& p : *points) {
+        Scenario s = p.applied(base);
+        try {
+            validate(s);
+        } catch (const ValidationError& e) {
+            return refuse(trainingError_,
+                          tr("Training set, %1: %2")
+                              .arg(QString::fromStdString(p.label()), QString::fromUtf8(e.what())));
+        }
+        job->training.push_back(s);
+    }
+    parseObjective(objective_->currentText().toStdString(), job->settings.objective);
+    job->settings.budgets = *budgets;
+    job->settings.evaluations = std::size_t(evaluations_->value());
+    job->settings.seed = std::uint64_t(seed_->value());
+    Job* j = job.get();
+    j->thread = std::thread([j] {
+        j->result = tune(
+            j->kind, j->training, j->settings,
+            [j](const PointEvaluation&, const PointEvaluation& best) {
+                std::lock_guard<std::mutex> hold(j->lock);
+                j->best.push_back(best.status == PointStatus::Ran
+                                      ? best.objective
+                                      : std::numeric_limits<double>::quiet_NaN());
+                j->bestFeasible = best.feasible(j->settings.budgets);
+            },
+            [j] { return j->stop.load(); });
+        j->finished = true;
+    });
+    job_ = std::move(job);
+    tuned_.reset();
+    done_ = 0;
+    start_->setEnabled(false);
+    cancel_->setEnabled(true);
+    apply_->setEnabled(false);
+    status_->setText(tr("Tuning: the first point is the run's own gains…"));
+    poll_.start();
+    return true;
+}
+
+void TunePanel::cancel() {
+    if (job_) job_->stop = true;  // the thread ends before its next point; poll() takes it
+}
+
+bool TunePanel::running() const {
+    return job_ != nullptr;
+}
+
+QString TunePanel::status() const {
+    return status_->text();
+}
+
+void TunePanel::poll() {
+    if (!job_) return;
+    std::vector<double> best;
+    bool feasible = false;
+    {
+        std::lock_guard<std::mutex> hold(job_->lock);
+        best = job_->best;
+        feasible = job_->bestFeasible;
+    }
+    done_ = best.size();
+    QList<QPointF> curve;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t i = 0; i < best.size(); ++i) {
+        if (!std::isfinite(best[i])) continue;
+        curve.append(QPointF(double(i + 1), best[i]));
+        lo = std::min(lo, best[i]);
+        hi = std::max(hi, best[i]);
+    }
+    if (!curve.isEmpty()) {
+        const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-12, 0.05 * std::abs(hi));
+        const std::vector<QList<QPointF>> curves{curve};
+        plot_->setFrame(
+            curves, {1.0, std::max(2.0, double(job_->settings.evaluations)), lo - pad, hi + pad},
+            true);
+    }
+    const QString objective = objective_->currentText();
+    const QString bestText = curve.isEmpty()
+                                 ? tr("none ran yet")
+                                 : tr("%1 = %2%3")
+                                       .arg(objective)
+                                       .arg(curve.back().y(), 0, 'g', 4)
+                                       .arg(feasible ? tr(", budget met") : tr(", budget not met"));
+    if (!job_->finished) {
+        status_->setText(tr("Evaluation %1 of %2; best %3")
+                             .arg(done_)
+                             .arg(job_->settings.evaluations)
+                             .arg(bestText));
+        return;
+    }
+    std::shared_ptr<Job> job = std::move(job_);
+    job->thread.join();
+    poll_.stop();
+    start_->setEnabled(true);
+    cancel_->setEnabled(false);
+    const TuneResult& r = job->result;
+    if (r.best) {
+        Scenario s = run_;
+        applyGains(s, r.box, r.best->gains);
+        tuned_ = s;
+    }
+    apply_->setEnabled(tuned_.has_value());
+    status_->setText((r.stopped ? tr("Cancelled after %1 evaluations; best %2.")
+                                : tr("Done: %1 evaluations; best %2."))
+                         .arg(r.evaluations.size())
+                         .arg(bestText) +
+                     (tuned_ ? tr(" Apply adds it as a run beside the others.") : QString()));
+    emit finished();
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,147 @@
+#include "window/Presentation.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDockWidget>
+#include <QMenu>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSignalBlocker>
+#include <QStatusBar>
+#include <QToolBar>
+#include <algorithm>
+
+#include "plot/ChartPanel.h"
+#include "settings/ControlPanel.h"
+#include "views/ArmView.h"
+#include "window/MainWindow.h"
+
+namespace sa::ui {
+
+Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
+    menu_ = new QMenu(tr("&View"), &w);
+    present_ = menu_->addAction(tr("&Presentation mode"));
+    present_->setObjectName("presentation");
+    present_->setCheckable(true);
+    present_->setShortcut(Qt::Key_F11);
+    present_->setStatusTip(tr("Full screen, larger text and lines, only the running law's gains"));
+    connect(present_, &QAction::toggled, this, &Presentation::setPresenting);
+    menu_->addSeparator();
+    QAction* larger =
+        menu_->addAction(tr("&Larger text"), this, [this] { setTextScale(scale_ * kTextStep); });
+    larger->setObjectName("largerText");
+    // Ctrl+= is Ctrl++ without Shift on most keyboards.
+    larger->setShortcuts({QKeySequence(Qt::CTRL | Qt::Key_Equal), QKeySequence::ZoomIn});
+    QAction* smaller =
+        menu_->addAction(tr("&Smaller text"), this, [this] { setTextScale(scale_ / kTextStep); });
+    smaller->setObjectName("smallerText");
+    smaller->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Minus));  // also QKeySequence::ZoomOut
+    QAction* normal =
+        menu_->addAction(tr("&Normal text size"), this, [this] { setTextScale(1.0); });
+    normal->setObjectName("normalText");
+    normal->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
+    // Shortcuts of a menu's actions work while the menu is closed only if the window has them.
+    w.addActions({present_, larger, smaller, normal});
+
+    menu_->addSeparator();
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) menu_->addAction(d->toggleViewAction());
+    for (QToolBar* t : w.findChildren<QToolBar*>()) menu_->addAction(t->toggleViewAction());
+    QMenu* charts = menu_->addMenu(tr("&Charts"));
+    ChartPanel* panel = &w.charts();
+    for (int c = 0; c < ChartPanel::State; ++c) {  // State follows the law, not a menu
+        const auto chart = ChartPanel::Chart(c);
+        QAction* a = charts->addAction(panel->plot(chart).title());
+        a->setObjectName(QString("chart.") + ChartPanel::stem(chart));
+        a->setCheckable(true);
+        a->setChecked(true);
+        connect(a, &QAction::triggered, panel,
+                [panel, chart](bool on) { panel->setWanted(chart, on); });
+        chartActions_.push_back(a);
+    }
+    connect(panel, &ChartPanel::shownChanged, this, &Presentation::showCharts);
+    apply();
+}
+
+// The menu shows what the grid shows; a chart it had no room for is named once.
+void Presentation::showCharts() {
+    ChartPanel& panel = w_.charts();
+    for (int c = 0; c < int(chartActions_.size()); ++c) {
+        const QSignalBlocker block(chartActions_[c]);
+        chartActions_[c]->setChecked(panel.shown(ChartPanel::Chart(c)));
+    }
+    QStringList out;
+    for (ChartPanel::Chart c : panel.crowdedOut())
+        if (c != ChartPanel::State) out << panel.plot(c).title();
+    const QString said = out.join(", ");
+    if (said == crowdedSaid_) return;
+    crowdedSaid_ = said;
+    // What was said of the charts before is no longer true: it goes (another message stays).
+    if (w_.statusBar()->currentMessage() == crowdedMessage_) w_.statusBar()->clearMessage();
+    crowdedMessage_.clear();
+    if (said.isEmpty()) return;
+    crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
+                         "the chart chosen longest ago")
+                          .arg(said);
+    w_.statusBar()->showMessage(crowdedMessage_, 15000);
+}
+
+void Presentation::setPresenting(bool on) {
+    if (on == presenting_) return;
+    presenting_ = on;
+    {
+        const QSignalBlocker block(present_);
+        present_->setChecked(on);
+    }
+    if (on) {
+        wasMaximized_ = w_.isMaximized();
+        w_.showFullScreen();
+    } else if (wasMaximized_) {
+        w_.showMaximized();
+    } else {
+        w_.showNormal();
+    }
+    apply();
+}
+
+void Presentation::setTextScale(double k) {
+    scale_ = std::clamp(k, kMinTextScale, kMaxTextScale);
+    if (std::abs(scale_ - 1.0) < 1e-3) scale_ = 1.0;  // Ctrl+= then Ctrl+- is normal again
+    apply();
+}
+
+void Presentation::apply() {
+    const double k = scale_ * (presenting_ ? kPresentationScale : 1.0);
+    const QFont desktop = QApplication::font();
+    QFont f = desktop;
+    if (desktop.pointSizeF() > 0)
+        f.setPointSizeF(desktop.pointSizeF() * k);
+    else
+        f.setPixelSize(std::max(1, qRound(desktop.pixelSize() * k)));
+    w_.setFont(f);
+    chartPixels_ = QFontInfo(desktop).pixelSize() * k;
+    if (presenting_) chartPixels_ = std::max(chartPixels_, kPresentationChartPixels * scale_);
+    w_.charts().setStyle(chartPixels_, presenting_ ? kPresentationPen : 1.0);
+    w_.arm().setLineScale(presenting_ ? kPresentationArmLines : 1.0);
+    w_.controls().setGainsOnly(presenting_);
+    // The settings' rows grew with the text: the dock is never narrower than they are
+    // (they wrap their fields under their labels first), so no unit is cut.
+    // Queued: after the rows have fitted their boxes to the new text (ControlPanel).
+    QMetaObject::invokeMethod(this, &Presentation::fitSettings, Qt::QueuedConnection);
+    // Full screen ignores the window's least height, and larger text would raise it past a
+    // small screen: the charts that fit, not all squeezed (the others wait in View → Charts).
+    w_.charts().setFitRows(presenting_ || scale_ > 1.0);
+}
+
+void Presentation::fitSettings() {
+    auto* settings = w_.findChild<QDockWidget*>("settingsDock");
+    auto* scroll = settings ? qobject_cast<QScrollArea*>(settings->widget()) : nullptr;
+    if (!scroll) return;
+    const int need = w_.controls().minimumSizeHint().width() +
+                     scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
+    scroll->setMinimumWidth(presenting_ ? std::max(MainWindow::kSettingsWidth, need)
+                                        : MainWindow::kSettingsWidth);
+    // The text's new size laid out (and the dock widened): the window stays on its screen.
+    QMetaObject::invokeMethod(&w_, &MainWindow::keepOnScreen, Qt::QueuedConnection);
+}
+
+}  // namespace sa::ui
