@@ -24,9 +24,11 @@ add_library(slidingarm_cli STATIC
   bench/Sampler.cpp)
 slidingarm_target_settings(slidingarm_cli)
 target_include_directories(slidingarm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slidingarm_cli PUBLIC slidingarm_io slidingarm_ui Qt6::Widgets)
+# The charts of `run --plots` and `sweep --plots` come from the plot library; the
+# commands link no part of the window.
+target_link_libraries(slidingarm_cli PUBLIC slidingarm_io slidingarm_plot Qt6::Widgets)
 target_compile_definitions(slidingarm_cli PUBLIC SLIDINGARM_VERSION="${PROJECT_VERSION}")
 
 add_executable(slidingarm main.cpp)
 slidingarm_target_settings(slidingarm)
-target_link_libraries(slidingarm PRIVATE slidingarm_cli)
+target_link_libraries(slidingarm PRIVATE slidingarm_cli slidingarm_ui)

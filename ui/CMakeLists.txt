@@ -1,17 +1,18 @@
-# The Qt Widgets window: panels, charts, the simulation worker.
-add_library(slidingarm_ui STATIC)
-slidingarm_target_settings(slidingarm_ui)
-set_target_properties(slidingarm_ui PROPERTIES AUTOMOC ON)
-target_include_directories(slidingarm_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(slidingarm_ui
+# ui/ is the include root of its rooms: a file names a header by its room, as
+# "plot/ChartPanel.h". The rooms, from the ground up (tests/architecture checks the order;
+# docs/architecture.md draws it): plot, worker < settings, runs, views < export, tools < window.
+
+# The charts and figures: Qt Charts, decimation, the image writers. The headless commands
+# (`run --plots`, `sweep --plots`) link this library alone, not the window.
+add_library(slidingarm_plot STATIC)
+slidingarm_target_settings(slidingarm_plot)
+set_target_properties(slidingarm_plot PROPERTIES AUTOMOC ON)
+target_include_directories(slidingarm_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(slidingarm_plot
   PUBLIC slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
   PRIVATE slidingarm_io)
-# FFmpeg's libraries record clips of the window (ClipEncoder); ui/ alone uses them (and
-# tests/ui, which reads the clips back: GLOBAL).
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
-target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
-target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
-target_sources(slidingarm_ui PRIVATE
+target_compile_definitions(slidingarm_plot PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
+target_sources(slidingarm_plot PRIVATE
   plot/ChartGrid.cpp plot/ChartGrid.h plot/ChartOverlay.cpp
   plot/ChartPanel.cpp plot/ChartPanel.h plot/Decimate.cpp plot/Decimate.h
   plot/DecimationCache.cpp plot/DecimationCache.h plot/FigureImage.cpp plot/FigureImage.h
@@ -19,7 +20,22 @@ target_sources(slidingarm_ui PRIVATE
   plot/NiceTicks.cpp plot/NiceTicks.h plot/Plot.h plot/PlotCurves.cpp plot/PlotCurves.h
   plot/PlotExport.cpp plot/PlotExport.h plot/PlotSamples.cpp plot/PlotSamples.h
   plot/QtChartsPlot.cpp plot/SpecFractionView.cpp plot/SpecFractionView.h
-  plot/SweepFigures.cpp plot/SweepFigures.h
+  plot/SweepFigures.cpp plot/SweepFigures.h)
+
+# The Qt Widgets window in its rooms: the simulation worker, the settings, the runs, the
+# arm's views, figures and clips, the tools (map, tuner, lessons, help), the window itself.
+add_library(slidingarm_ui STATIC)
+slidingarm_target_settings(slidingarm_ui)
+set_target_properties(slidingarm_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(slidingarm_ui
+  PUBLIC slidingarm_plot slidingarm::core Qt6::Widgets Qt6::Charts Qt6::Svg
+  PRIVATE slidingarm_io)
+# FFmpeg's libraries record clips of the window (export/ClipEncoder); the window alone
+# uses them (and tests/ui, which reads the clips back: GLOBAL).
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET GLOBAL libavcodec libavformat libswscale libavutil)
+target_link_libraries(slidingarm_ui PRIVATE PkgConfig::FFMPEG)
+target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_VERSION}")
+target_sources(slidingarm_ui PRIVATE
   worker/BatchPublisher.cpp worker/BatchPublisher.h
   worker/CatchUpWatch.cpp worker/CatchUpWatch.h worker/SampleBatch.h
   worker/SettingsMailbox.cpp worker/SettingsMailbox.h
@@ -39,7 +55,7 @@ target_sources(slidingarm_ui PRIVATE
   export/ChartExportDialog.cpp export/ChartExportDialog.h
   export/ClipEncoder.cpp export/ClipEncoder.h export/ClipRecorder.cpp export/ClipRecorder.h
   export/FigureActions.cpp export/FigureActions.h
-  export/FigureOptions.cpp export/FigureOptions.h
+  export/FigureOptions.cpp export/FigureOptions.h export/RunCsv.cpp export/RunCsv.h
   tools/HelpPages.cpp tools/HelpPages.h tools/LessonPanel.cpp tools/LessonPanel.h
   tools/Lessons.cpp tools/Lessons.h tools/RobustnessMap.cpp tools/RobustnessMap.h
   tools/TunePanel.cpp tools/TunePanel.h

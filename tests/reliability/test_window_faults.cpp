@@ -17,9 +17,9 @@
 
 #include "OutOfRange.h"
 #include "WindowTest.h"
+#include "export/RunCsv.h"
 #include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
-#include "plot/FigureImage.h"
 #include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
 #include "window/MainWindow.h"

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "TinyDisk.h"
+#include "export/RunCsv.h"
 #include "io/AtomicFile.h"
 #include "io/ScenarioIo.h"
 #include "io/StagedFiles.h"

@@ -16,8 +16,8 @@
 #include "WindowTest.h"
 #include "export/ChartExport.h"
 #include "export/ChartExportDialog.h"
+#include "export/RunCsv.h"
 #include "io/ScenarioIo.h"
-#include "plot/FigureImage.h"
 #include "runs/RunRecord.h"
 #include "window/MainWindow.h"
 
@@ -88,7 +88,7 @@ class TestChartExport : public QObject {
         o.size = {QSize(1800, 1200), 300.0};
         o.svg = true;
         QString error;
-        const std::optional<QStringList> files = ui::exportCharts(w, o, &error);
+        const std::optional<QStringList> files = ui::exportCharts(w.charts(), w.runs(), o, &error);
         QVERIFY2(files, qPrintable(error));
         // smc has no state of its own: the five charts, PNG and SVG each, then charts.json.
         QCOMPARE(files->size(), 11);
@@ -144,7 +144,7 @@ class TestChartExport : public QObject {
         o.wholeRun = true;
         o.pdf = true;
         QString error;
-        const std::optional<QStringList> files = ui::exportCharts(w, o, &error);
+        const std::optional<QStringList> files = ui::exportCharts(w.charts(), w.runs(), o, &error);
         QVERIFY2(files, qPrintable(error));
         QCOMPARE(*files, (QStringList{dir.filePath("phase.png"), dir.filePath("phase.pdf"),
                                       dir.filePath("charts.json")}));
@@ -167,11 +167,11 @@ class TestChartExport : public QObject {
         o.dir = dir.filePath("none");
         o.size = {QSize(600, 400), 300};
         QString error;
-        QVERIFY(!ui::exportCharts(w, o, &error));
+        QVERIFY(!ui::exportCharts(w.charts(), w.runs(), o, &error));
         QVERIFY(error.contains("too small"));
         o.size = {QSize(1800, 1200), 300};
         o.png = false;
-        QVERIFY(!ui::exportCharts(w, o, &error));
+        QVERIFY(!ui::exportCharts(w.charts(), w.runs(), o, &error));
         QVERIFY(error.contains("no format"));
         QVERIFY(!QDir(o.dir).exists());  // nothing written
     }

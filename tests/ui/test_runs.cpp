@@ -16,6 +16,7 @@
 #include <cstring>
 
 #include "WindowTest.h"
+#include "export/RunCsv.h"
 #include "io/TrajectoryCsv.h"
 #include "plot/ChartPanel.h"
 #include "plot/Decimate.h"

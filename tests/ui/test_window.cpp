@@ -18,6 +18,7 @@
 #include "WindowTest.h"
 #include "control/Controller.h"
 #include "control/ControllerRegistry.h"
+#include "export/RunCsv.h"
 #include "plot/ChartPanel.h"
 #include "plot/FigureImage.h"
 #include "plot/PlotExport.h"

@@ -10,8 +10,8 @@
 #include "io/AtomicFile.h"
 #include "io/ExportRecord.h"
 #include "io/StagedFiles.h"
+#include "runs/RunList.h"
 #include "runs/RunRecord.h"
-#include "window/MainWindow.h"
 
 namespace sa::ui {
 
@@ -50,15 +50,15 @@ std::optional<ChartPanel::Chart> chartByStem(const QString& stem) {
 namespace {
 
 // The time range of the export: the window's as its charts show it, or the whole history.
-std::pair<double, double> timeRange(const MainWindow& w, bool wholeRun) {
+std::pair<double, double> timeRange(const ChartPanel& shown, const RunList& runs, bool wholeRun) {
     if (!wholeRun) {
-        const AxisRanges r = w.charts().plot(ChartPanel::Positions).ranges();
+        const AxisRanges r = shown.plot(ChartPanel::Positions).ranges();
         return {r.x0, r.x1};
     }
     double t0 = 0.0, t1 = 0.0;
     bool any = false;
-    for (const RunView& r : w.runs().runs()) {
-        if (!exported(w.runs(), r) || r.history.empty()) continue;
+    for (const RunView& r : runs.runs()) {
+        if (!exported(runs, r) || r.history.empty()) continue;
         const double a = r.history.samples().front().t, b = r.history.samples().back().t;
         t0 = any ? std::min(t0, a) : a;
         t1 = any ? std::max(t1, b) : b;
@@ -69,8 +69,8 @@ std::pair<double, double> timeRange(const MainWindow& w, bool wholeRun) {
 
 }  // namespace
 
-std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOptions& o,
-                                        QString* error) {
+std::optional<QStringList> exportCharts(const ChartPanel& shown, const RunList& runs,
+                                        const ChartExportOptions& o, QString* error) {
     if (const QString why = figureSizeProblem(o.size); !why.isEmpty()) {
         *error = why;
         return std::nullopt;
@@ -79,8 +79,8 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
         *error = QStringLiteral("no format chosen (PNG, SVG, PDF)");
         return std::nullopt;
     }
-    const auto [t0, t1] = timeRange(w, o.wholeRun);
-    const RunView* sel = w.runs().selected();
+    const auto [t0, t1] = timeRange(shown, runs, o.wholeRun);
+    const RunView* sel = runs.selected();
     const std::string_view state =
         sel ? controllerEntry(sel->applied.control.controller.kind).stateName : "";
 
@@ -104,8 +104,8 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
     }
     QCoreApplication::processEvents();
     std::vector<RunCurves> curves;
-    for (const RunView& r : w.runs().runs())
-        if (exported(w.runs(), r)) curves.push_back({r.history.since(t0), r.colour, r.name});
+    for (const RunView& r : runs.runs())
+        if (exported(runs, r)) curves.push_back({r.history.since(t0), r.colour, r.name});
     panel.showRuns(curves, t0, t1);
     if (o.wholeRun)  // a figure of a whole run: tick-friendly ends (0, 5, 10 s)
         for (int c = 0; c < ChartPanel::ChartCount; ++c)
@@ -114,7 +114,7 @@ std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOp
     QCoreApplication::processEvents();
     panel.flushChanges();
 
-    io::ExportRecord record = recordRuns(w.runs(), "charts", t0, t1);
+    io::ExportRecord record = recordRuns(runs, "charts", t0, t1);
     const QDir dir(o.dir);
     QStringList paths;
     for (ChartPanel::Chart c : charts)

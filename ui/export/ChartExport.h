@@ -13,7 +13,7 @@
 
 namespace sa::ui {
 
-class MainWindow;
+class RunList;
 
 /// What File > Export charts… and `gui --export-charts` ask for.
 struct ChartExportOptions {
@@ -37,10 +37,11 @@ QString figureSizeProblem(const FigureSize& size);
 /// The chart named by its file stem ("positions", "errors", …); nullopt for none.
 std::optional<ChartPanel::Chart> chartByStem(const QString& stem);
 
-/// Draws the window's shown runs afresh into charts of the asked size and writes them with
+/// Draws the shown runs of `runs` afresh into charts of the asked size, over the time window
+/// that `shown` (the window's charts) shows or the whole run, and writes them with
 /// charts.json, all taking their names together (io/StagedFiles.h). Returns the files
 /// written (charts.json last), or nullopt and *error.
-std::optional<QStringList> exportCharts(const MainWindow& w, const ChartExportOptions& o,
-                                        QString* error);
+std::optional<QStringList> exportCharts(const ChartPanel& shown, const RunList& runs,
+                                        const ChartExportOptions& o, QString* error);
 
 }  // namespace sa::ui

@@ -9,11 +9,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "export/FigureScene.h"
 #include "io/ExportRecord.h"
 #include "io/StagedFiles.h"
 #include "plot/ChartPanel.h"
 #include "runs/RunRecord.h"
-#include "window/MainWindow.h"
 
 namespace sa::ui {
 
@@ -27,15 +27,15 @@ long framesDue(double clipTime, int fps) {
 }
 }  // namespace
 
-ClipRecorder::ClipRecorder(MainWindow& w) : QObject(&w), w_(w) {
-    connect(&w_, &MainWindow::batchTaken, this, [this](double t, quint64) { take(t); });
+ClipRecorder::ClipRecorder(FigureScene& scene) : QObject(&scene.sceneWidget()), scene_(scene) {
+    scene_.onBatchTaken(this, [this](double t) { take(t); });
 }
 
 ClipRecorder::~ClipRecorder() = default;
 
 QWidget& ClipRecorder::area() const {
-    QWidget* view = w_.centralWidget();
-    return area_ == Area::View && view ? *view : static_cast<QWidget&>(w_);
+    QWidget* view = scene_.sceneView();
+    return area_ == Area::View && view ? *view : scene_.sceneWidget();
 }
 
 QString ClipRecorder::recordProblem(const QString& path) {
@@ -60,30 +60,33 @@ bool ClipRecorder::start(const QString& path, Area area, QString* error) {
     area_ = area;
     // A shown window painted into a raster backing store is recorded as it paints; else
     // (hidden, or another kind of surface) each frame is the area rendered anew.
-    QBackingStore* store = w_.backingStore();
-    fromPaint_ = w_.isVisible() && store && store->paintDevice() &&
+    QWidget& window = scene_.sceneWidget();
+    QBackingStore* store = window.backingStore();
+    fromPaint_ = window.isVisible() && store && store->paintDevice() &&
                  store->paintDevice()->devType() == QInternal::Image;
     paintNow();
     const QImage first = capture();
-    const io::ExportRecord record = recordRuns(w_.runs(), "clip", w_.simTime(), w_.simTime());
+    const io::ExportRecord record =
+        recordRuns(scene_.runs(), "clip", scene_.simTime(), scene_.simTime());
     if (!encoder_.open(path, first.size(), kVideoRate,
                        QString::fromStdString(io::exportCaption(record)),
                        io::exportRecordJson(record), error))
         return false;
-    startTime_ = lastTime_ = w_.simTime();
+    startTime_ = lastTime_ = scene_.simTime();
     clipTime_ = 0.0;
-    if (fromPaint_) w_.installEventFilter(this);
+    if (fromPaint_) window.installEventFilter(this);
     return true;
 }
 
 QImage ClipRecorder::capture() {
     if (fromPaint_) {
-        const auto* image = static_cast<const QImage*>(w_.backingStore()->paintDevice());
+        const auto* image =
+            static_cast<const QImage*>(scene_.sceneWidget().backingStore()->paintDevice());
         const qreal dpr = image->devicePixelRatio();
-        const QRect r(area().mapTo(&w_, QPoint(0, 0)) * dpr, area().size() * dpr);
+        const QRect r(area().mapTo(&scene_.sceneWidget(), QPoint(0, 0)) * dpr, area().size() * dpr);
         return image->copy(r);
     }
-    w_.refreshFrame();
+    scene_.refreshFrame();
     const QImage frame = area().grab().toImage();
     // Rendering the charts' views into the grab takes the region they had still to paint
     // on screen: the whole area is painted again at the next update.
@@ -92,7 +95,8 @@ QImage ClipRecorder::capture() {
 }
 
 bool ClipRecorder::eventFilter(QObject* watched, QEvent* e) {
-    if (watched != &w_ || e->type() != QEvent::UpdateRequest || painting_) return false;
+    if (watched != &scene_.sceneWidget() || e->type() != QEvent::UpdateRequest || painting_)
+        return false;
     if (framesDue(clipTime_, encoder_.fps()) <= encoder_.frames()) return false;
     // Frames are due: this paint draws the latest batch (what the frame timer would do a
     // moment later), then they take it.
@@ -129,13 +133,13 @@ bool ClipRecorder::addDue(long due, QString* error) {
 
 // The window brought up to date and painted now, as a frame of its own would be.
 void ClipRecorder::paintNow() {
-    w_.refreshFrame();
+    scene_.refreshFrame();
     if (!fromPaint_) return;  // capture() renders it anew
     QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
-    w_.charts().flushChanges();
+    scene_.charts().flushChanges();
     painting_ = true;
     QEvent update(QEvent::UpdateRequest);
-    QCoreApplication::sendEvent(&w_, &update);
+    QCoreApplication::sendEvent(&scene_.sceneWidget(), &update);
     painting_ = false;
 }
 
@@ -147,14 +151,14 @@ bool ClipRecorder::stop(QString* error) {
         abandon();
         return false;
     }
-    w_.removeEventFilter(this);
-    io::ExportRecord record = recordRuns(w_.runs(), "clip", startTime_, lastTime_);
+    scene_.sceneWidget().removeEventFilter(this);
+    io::ExportRecord record = recordRuns(scene_.runs(), "clip", startTime_, lastTime_);
     record.files.push_back(QFileInfo(encoder_.path()).fileName().toStdString());
     return encoder_.finish(error, io::recordPathFor(encoder_.path()), io::exportRecordJson(record));
 }
 
 void ClipRecorder::abandon() {
-    w_.removeEventFilter(this);
+    scene_.sceneWidget().removeEventFilter(this);
     encoder_.abandon();
 }
 

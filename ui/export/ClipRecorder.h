@@ -15,7 +15,7 @@ class QWidget;
 
 namespace sa::ui {
 
-class MainWindow;
+class FigureScene;
 
 class ClipRecorder : public QObject {
     Q_OBJECT
@@ -26,7 +26,8 @@ class ClipRecorder : public QObject {
     /// draws at most 62.5 per second.
     static constexpr int kVideoRate = 60;
 
-    explicit ClipRecorder(MainWindow& w);
+    /// Films scene (a child of its widget).
+    explicit ClipRecorder(FigureScene& scene);
     ~ClipRecorder() override;
 
     /// Why the record of a clip at path could not be written beside it, or an empty
@@ -66,7 +67,7 @@ class ClipRecorder : public QObject {
     void paintNow();
     [[nodiscard]] QWidget& area() const;
 
-    MainWindow& w_;
+    FigureScene& scene_;
     ClipEncoder encoder_;
     Area area_ = Area::Window;
     bool fromPaint_ = false;  ///< frames from the window's backing store, taken as it paints

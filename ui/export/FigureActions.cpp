@@ -18,13 +18,14 @@
 
 #include "export/ChartExportDialog.h"
 #include "export/ClipRecorder.h"
+#include "export/FigureScene.h"
 #include "io/ExportRecord.h"
-#include "window/MainWindow.h"
 
 namespace sa::ui {
 
-FigureActions::FigureActions(MainWindow& w, QMenu* file) : QObject(&w), w_(w) {
-    recorder_ = new ClipRecorder(w);
+FigureActions::FigureActions(FigureScene& scene, QMenu* file)
+    : QObject(&scene.sceneWidget()), scene_(scene) {
+    recorder_ = new ClipRecorder(scene);
     QAction* charts =
         file->addAction(tr("Export c&harts (PNG, SVG, PDF)…"), QKeySequence(tr("Ctrl+Shift+E")),
                         this, &FigureActions::exportCharts);
@@ -36,29 +37,31 @@ FigureActions::FigureActions(MainWindow& w, QMenu* file) : QObject(&w), w_(w) {
     indicator_->setObjectName("recordingIndicator");
     indicator_->setStyleSheet("color: #b00020; font-weight: bold;");
     indicator_->hide();
-    w_.statusBar()->addPermanentWidget(indicator_);
+    scene_.sceneStatus()->addPermanentWidget(indicator_);
     connect(recorder_, &ClipRecorder::progressed, this, &FigureActions::showRecording);
     connect(recorder_, &ClipRecorder::failed, this, [this](const QString& m) {
         showRecording();
-        QMessageBox::warning(&w_, tr("Record clip"), tr("Recording stopped: %1").arg(m));
+        QMessageBox::warning(&scene_.sceneWidget(), tr("Record clip"),
+                             tr("Recording stopped: %1").arg(m));
     });
 }
 
 void FigureActions::exportCharts() {
-    ChartExportDialog dialog(&w_);
+    ChartExportDialog dialog(&scene_.sceneWidget());
     dialog.setOptions(last_);
     if (dialog.exec() != QDialog::Accepted) return;
     last_ = dialog.options();
-    w_.refreshFrame();
+    scene_.refreshFrame();
     QString error;
-    const std::optional<QStringList> files = ui::exportCharts(w_, last_, &error);
+    const std::optional<QStringList> files =
+        ui::exportCharts(scene_.charts(), scene_.runs(), last_, &error);
     if (!files) {
-        QMessageBox::warning(&w_, tr("Export charts"), error);
+        QMessageBox::warning(&scene_.sceneWidget(), tr("Export charts"), error);
         return;
     }
     QStringList names;
     for (const QString& f : *files) names << QFileInfo(f).fileName();
-    QMessageBox::information(&w_, tr("Export charts"),
+    QMessageBox::information(&scene_.sceneWidget(), tr("Export charts"),
                              tr("%1 files written to %2:\n\n%3")
                                  .arg(files->size())
                                  .arg(QDir::toNativeSeparators(last_.dir), names.join('\n')));
@@ -71,18 +74,19 @@ void FigureActions::toggleRecording() {
         const long frames = recorder_->frames();
         const double seconds = frames / double(recorder_->fps());
         if (!recorder_->stop(&error))
-            QMessageBox::warning(&w_, tr("Record clip"), error);
+            QMessageBox::warning(&scene_.sceneWidget(), tr("Record clip"), error);
         else
-            w_.statusBar()->showMessage(tr("Clip written: %1 (%2 frames, %3 s) and its record %4")
-                                            .arg(path)
-                                            .arg(frames)
-                                            .arg(seconds, 0, 'f', 2)
-                                            .arg(QFileInfo(io::recordPathFor(path)).fileName()),
-                                        10000);
+            scene_.sceneStatus()->showMessage(
+                tr("Clip written: %1 (%2 frames, %3 s) and its record %4")
+                    .arg(path)
+                    .arg(frames)
+                    .arg(seconds, 0, 'f', 2)
+                    .arg(QFileInfo(io::recordPathFor(path)).fileName()),
+                10000);
         showRecording();
         return;
     }
-    QDialog ask(&w_);
+    QDialog ask(&scene_.sceneWidget());
     ask.setWindowTitle(tr("Record clip"));
     auto* form = new QFormLayout(&ask);
     auto* file = new QLineEdit(QDir::current().filePath("clip.webm"));
@@ -114,7 +118,7 @@ void FigureActions::toggleRecording() {
     const auto which =
         area->currentIndex() == 1 ? ClipRecorder::Area::View : ClipRecorder::Area::Window;
     if (!recorder_->start(file->text(), which, &error))
-        QMessageBox::warning(&w_, tr("Record clip"), error);
+        QMessageBox::warning(&scene_.sceneWidget(), tr("Record clip"), error);
     showRecording();
 }
 

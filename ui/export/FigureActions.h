@@ -14,13 +14,14 @@ class QMenu;
 namespace sa::ui {
 
 class ClipRecorder;
-class MainWindow;
+class FigureScene;
 
 class FigureActions : public QObject {
     Q_OBJECT
   public:
     /// Adds its actions to the File menu.
-    FigureActions(MainWindow& w, QMenu* file);
+    /// Adds Export charts and Record clip to file, acting on scene (a child of its widget).
+    FigureActions(FigureScene& scene, QMenu* file);
 
     [[nodiscard]] ClipRecorder& recorder() const { return *recorder_; }
 
@@ -32,7 +33,7 @@ class FigureActions : public QObject {
   private:
     void showRecording();
 
-    MainWindow& w_;
+    FigureScene& scene_;
     ClipRecorder* recorder_ = nullptr;
     QAction* record_ = nullptr;
     QLabel* indicator_ = nullptr;

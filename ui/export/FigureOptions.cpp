@@ -36,7 +36,7 @@ QList<QCommandLineOption> figureOptions() {
     };
 }
 
-bool readScreenshotOption(const QCommandLineParser& p, GuiOptions& o, QString* error) {
+bool readScreenshotOption(const QCommandLineParser& p, FigureRequest& o, QString* error) {
     if (!p.isSet("screenshot")) return true;
     const QString path = p.value("screenshot");
     const QString suffix = QFileInfo(path).suffix().toLower();  // as writeWidgetImage reads it
@@ -53,7 +53,8 @@ bool readScreenshotOption(const QCommandLineParser& p, GuiOptions& o, QString* e
 
 // --record FILE: a kind of clip this FFmpeg can write, into a folder that exists, over
 // the run of --run-for, with room beside it for its record.
-bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* error) {
+bool readRecordOptions(const QCommandLineParser& p, double runFor, FigureRequest& o,
+                       QString* error) {
     if (p.isSet("record-area") && !p.isSet("record")) {
         *error =
             io::optionError("--record-area", p.value("record-area"), "goes with --record FILE");
@@ -66,7 +67,7 @@ bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
     if (ClipEncoder::kindFor(path, &kind, &why)) {
         why = io::fileOutputProblem(path, false);
         if (why.isEmpty()) why = ClipRecorder::recordProblem(path);
-        if (why.isEmpty() && !(o.runFor > 0.0))
+        if (why.isEmpty() && !(runFor > 0.0))
             why = QStringLiteral("needs --run-for, how long to record");
     }
     if (!why.isEmpty()) {
@@ -84,7 +85,7 @@ bool readRecordOptions(const QCommandLineParser& p, GuiOptions& o, QString* erro
 }
 
 // --export-charts DIR with its size, resolution, chart, formats and time range.
-bool readExportOptions(const QCommandLineParser& p, GuiOptions& o, QString* error) {
+bool readExportOptions(const QCommandLineParser& p, FigureRequest& o, QString* error) {
     if (!p.isSet("export-charts")) {
         for (const char* name :
              {"export-size", "export-dpi", "export-chart", "export-format", "export-range"})

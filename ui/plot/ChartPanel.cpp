@@ -8,7 +8,6 @@
 #include "control/ControllerRegistry.h"
 #include "control/SurfaceCurve.h"
 #include "plot/Decimate.h"
-#include "runs/RunHistory.h"
 
 namespace sa::ui {
 
@@ -101,15 +100,15 @@ void ChartPanel::showSamples(std::span<const Sample> samples, double t0, double 
 std::vector<QList<QPointF>> ChartPanel::minMax(const RunCurves& run, int key,
                                                std::span<const SampleValue> values, double t0,
                                                double t1, int columns) {
-    if (!run.history) return decimateMinMax(run.samples, values, t0, t1, columns);
+    if (run.generation == 0) return decimateMinMax(run.samples, values, t0, t1, columns);
     auto [it, added] = caches_.try_emplace({run.id, key}, values);
-    return it->second.decimate(run.history->samples(), run.history->generation(), t0, t1, columns);
+    return it->second.decimate(run.whole, run.generation, t0, t1, columns);
 }
 
 void ChartPanel::keepCaches(std::span<const RunCurves> runs) {
     for (auto it = caches_.begin(); it != caches_.end();) {
         const bool drawn = std::any_of(runs.begin(), runs.end(), [&](const RunCurves& r) {
-            return r.history && r.id == it->first.first;
+            return r.generation != 0 && r.id == it->first.first;
         });
         it = drawn ? std::next(it) : caches_.erase(it);
     }

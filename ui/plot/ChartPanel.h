@@ -5,6 +5,7 @@
 
 #include <QStringList>
 #include <QWidget>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -20,17 +21,16 @@
 
 namespace sa::ui {
 
-class RunHistory;
-
 /// One run's samples for an overlay frame, in its colour, named in the legend.
 struct RunCurves {
     std::span<const Sample> samples;  ///< those of the time window and after
     QColor colour;
     QString name;
-    /// The run's whole history and its id, when the window draws it: the charts then keep
-    /// its decimated columns from frame to frame (DecimationCache) instead of reading the
-    /// window's samples again.
-    const RunHistory* history = nullptr;
+    /// The run's whole record, its generation (DecimationCache::decimate; 0 for none) and its
+    /// id, when the window draws it: the charts then keep its decimated columns from frame to
+    /// frame instead of reading the window's samples again.
+    std::span<const Sample> whole = {};
+    std::uint64_t generation = 0;
     int id = 0;
 };
 

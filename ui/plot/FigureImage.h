@@ -1,33 +1,15 @@
 #pragma once
-/// @file Export.h
-/// The run and the charts written to files, atomically (QSaveFile).
+/// @file FigureImage.h
+/// A widget (a chart, the charts, the window) drawn into a PNG, SVG or PDF file, atomically.
 
 #include <QByteArray>
 #include <QSize>
 #include <QString>
 #include <optional>
-#include <span>
-
-#include "sim/Sample.h"
 
 class QWidget;
 
 namespace sa::ui {
-
-class ChartPanel;
-
-/// The samples as the CLI's trajectory.csv: a header row, then one row per sample. With a
-/// record (io/ExportRecord.h), its JSON goes beside, as <name>.csv.json (io::recordPathFor);
-/// both files take their names together (io/StagedFiles.h) or neither does.
-bool writeRunCsv(std::span<const Sample> samples, const QString& path, QString* error,
-                 const QByteArray& record = {});
-
-class RunList;
-
-/// Every run's history in one long table: the trajectory.csv columns after a `run`
-/// column with the run's name, the runs one after another in the list's order.
-bool writeRunsCsv(const RunList& runs, const QString& path, QString* error,
-                  const QByteArray& record = {});
 
 /// A figure's size: `pixels` at `dpi`. The widget is laid out at the size a 96-dpi screen
 /// gives that physical size (layout()), then drawn at dpi/96 device pixels per pixel, so

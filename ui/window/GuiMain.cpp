@@ -62,7 +62,8 @@ bool writeFigures(const MainWindow& window, const GuiOptions& o, ClipRecorder* c
     e.svg = o.exportSvg;
     e.pdf = o.exportPdf;
     e.wholeRun = o.exportWholeRun;
-    const std::optional<QStringList> files = exportCharts(window, e, &error);
+    const std::optional<QStringList> files =
+        exportCharts(window.charts(), window.runs(), e, &error);
     if (!files) {
         fail(error);
         return false;

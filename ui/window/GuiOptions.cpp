@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "export/FigureOptions.h"
 #include "io/OptionText.h"
 #include "params/Number.h"
 #include "params/Param.h"
@@ -294,7 +293,7 @@ std::optional<GuiOptions> parseGuiOptions(const QStringList& args, QString* erro
         }
         o.lesson = int(l - lessons().data());
     }
-    if (!readScreenshotOption(p, o, error) || !readRecordOptions(p, o, error) ||
+    if (!readScreenshotOption(p, o, error) || !readRecordOptions(p, o.runFor, o, error) ||
         !readExportOptions(p, o, error))
         return std::nullopt;
     bool ok = false;

@@ -14,13 +14,14 @@
 #include <vector>
 
 #include "control/ControllerRegistry.h"
+#include "export/FigureOptions.h"
 
 namespace sa::ui {
 
-/// What `slidingarm gui` was asked to do.
-struct GuiOptions {
+/// What `slidingarm gui` was asked to do; the figures and clips to write are its
+/// FigureRequest (export/FigureOptions.h).
+struct GuiOptions : FigureRequest {
     QString scenario;     ///< file or :preset; empty for the default
-    QString screenshot;   ///< PNG to write after --run-for (or at once)
     double runFor = 0.0;  ///< sim time to run to, then pause; 0 when not asked
     double speed = 1.0;   ///< sim time per wall time; 0 for as fast as possible
     double profileSeconds = 0.0;
@@ -39,16 +40,6 @@ struct GuiOptions {
     int lesson = -1;
     /// --branch-at: sim time to branch the first run at (before --run-for); < 0 for none.
     double branchAt = -1.0;
-    /// --record FILE: a clip (.webm, .mp4, .gif) from the start to --run-for, of
-    /// --record-area (the whole window, or the arm and charts: recordView).
-    QString record;
-    bool recordView = false;
-    /// --export-charts DIR and its --export-* options: the charts as figures at the end.
-    QString exportCharts;
-    QSize exportPixels{1800, 1200};
-    double exportDpi = 300.0;
-    QString exportChart;  ///< one chart by its file stem; empty for every chart shown
-    bool exportPng = true, exportSvg = false, exportPdf = false, exportWholeRun = false;
     /// --set FIELD=VALUE, in order: the branch's changed settings, each in its field's range.
     std::vector<std::pair<std::string, double>> sets;
 

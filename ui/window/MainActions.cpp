@@ -18,10 +18,10 @@
 #include <algorithm>
 
 #include "export/FigureActions.h"
+#include "export/RunCsv.h"
 #include "io/ExportRecord.h"
 #include "io/ScenarioIo.h"
 #include "plot/ChartPanel.h"
-#include "plot/FigureImage.h"
 #include "runs/RunRecord.h"
 #include "settings/ControlPanel.h"
 #include "tools/HelpPages.h"
@@ -36,14 +36,15 @@
 
 namespace sa::ui {
 
-bool MainActions::offersSpeed(double factor) {
-    return std::find(kSpeeds.begin(), kSpeeds.end(), factor) != kSpeeds.end();
+WindowMenus* addMenus(MainWindow& w) {
+    return new MainActions(w);
 }
 
 MainActions::MainActions(MainWindow& w) : QObject(&w), w_(w) {
     buildMenus();
     buildToolbar();
-    presentation_ = new Presentation(w);
+    presentation_ = new Presentation({w, w.charts(), w.arm(), w.controls(),
+                                      MainWindow::kSettingsWidth, [&w] { w.keepOnScreen(); }});
     w_.menuBar()->insertMenu(help_->menuAction(), presentation_->menu());
     // A number field takes every plain key it is offered, Space included, ahead of
     // the window's shortcuts; this filter sees the keys first.

@@ -109,7 +109,8 @@ void MainWindow::showRuns() {
     for (const RunView& r : runs_.runs()) {
         if (!r.visible && runs_.size() > 1 && &r != sel) continue;
         if (r.visible || runs_.size() == 1)
-            curves.push_back({r.history.since(t0), r.colour, r.name, &r.history, r.id});
+            curves.push_back({r.history.since(t0), r.colour, r.name, r.history.samples(),
+                              r.history.generation(), r.id});
         Sample s = r.current;
         if (scrubbing) {
             // A run that started (branched) after the cursor has no pose there.

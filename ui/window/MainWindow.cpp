@@ -20,11 +20,11 @@
 #include "settings/ControlPanel.h"
 #include "views/ArmView.h"
 #include "views/FuzzyView.h"
-#include "window/MainActions.h"
 #include "window/Presentation.h"
 #include "window/SavedSettings.h"
 #include "window/ScreenFit.h"
 #include "window/StatusLine.h"
+#include "window/WindowMenus.h"
 
 namespace sa::ui {
 
@@ -49,7 +49,7 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
         statusBar()->showMessage(tr("Settings refused by the loop: %1").arg(m), 8000);
     });
     buildPanels();
-    actions_ = new MainActions(*this);
+    actions_ = addMenus(*this);
     controls_->setScenario(start);
     arm_->setArm(start.arm);
     fuzzy_->setModel(start.arm, start.fuzzy);
@@ -321,6 +321,11 @@ void MainWindow::updateStatus() {
     rmsLabel_->setText(rms);
 }
 
+void MainWindow::onBatchTaken(QObject* receiver, std::function<void(double)> take) {
+    connect(this, &MainWindow::batchTaken, receiver,
+            [take = std::move(take)](double t, quint64) { take(t); });
+}
+
 Presentation& MainWindow::presentation() const {
     return actions_->presentation();
 }
@@ -340,7 +345,7 @@ void MainWindow::restore() {
     setTimeWindow(s.value("view/windowSeconds", kDefaultWindowSeconds).toDouble());
     bool ok = false;
     const double speed = s.value("view/speed").toDouble(&ok);
-    if (ok && MainActions::offersSpeed(speed)) setSpeed(speed);
+    if (ok && WindowMenus::offersSpeed(speed)) setSpeed(speed);
     presentation().setTextScale(s.value("view/textScale", 1.0).toDouble());
 }
 

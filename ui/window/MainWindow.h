@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "control/ControllerRegistry.h"
-
+#include "export/FigureScene.h"
 #include "runs/RunList.h"
 #include "worker/SampleBatch.h"
 #include "worker/SimulationThread.h"
@@ -27,14 +27,14 @@ class ChartPanel;
 class ControlPanel;
 class FuzzyView;
 class LessonPanel;
-class MainActions;
 class Presentation;
 class RobustnessMap;
 class RunsPanel;
 class Timeline;
 class TunePanel;
+class WindowMenus;
 
-class MainWindow : public QMainWindow {
+class MainWindow : public QMainWindow, public FigureScene {
     Q_OBJECT
   public:
     /// Shortest interval between two repaints of the charts and views: they follow
@@ -69,7 +69,7 @@ class MainWindow : public QMainWindow {
     void setTimeWindow(double seconds);
     /// Brings the charts and views up to date now (also done by the frame timer);
     /// false when nothing had changed since the last frame.
-    bool refreshFrame();
+    bool refreshFrame() override;
     /// The Runs dock under everything for a window at least kCompactHeight high, else a
     /// tab beside the settings (done for the screen on opening; --size asks again).
     void placeRunsDock(int height);
@@ -85,7 +85,7 @@ class MainWindow : public QMainWindow {
     /// The selected run's history (an empty one when there is no run).
     [[nodiscard]] const RunHistory& history() const;
     /// Every run as the window knows it, and which one the settings panel edits.
-    [[nodiscard]] const RunList& runs() const { return runs_; }
+    [[nodiscard]] const RunList& runs() const override { return runs_; }
     [[nodiscard]] RunsPanel& runsPanel() const { return *runsPanel_; }
     /// The scenario last loaded: run names say what differs from it.
     [[nodiscard]] const Scenario& base() const { return base_; }
@@ -133,14 +133,19 @@ class MainWindow : public QMainWindow {
     /// The open lesson's panel; nullptr before the first.
     [[nodiscard]] LessonPanel* lessonPanel() const { return lessonPanel_; }
     [[nodiscard]] Timeline& timeline() const { return *timeline_; }
-    [[nodiscard]] ChartPanel& charts() const { return *charts_; }
+    [[nodiscard]] ChartPanel& charts() const override { return *charts_; }
     [[nodiscard]] ControlPanel& controls() const { return *controls_; }
     [[nodiscard]] ArmView& arm() const { return *arm_; }
     /// The View menu's state: presentation mode and text size.
     [[nodiscard]] Presentation& presentation() const;
     /// The settings the loop reported with its latest batch.
     [[nodiscard]] const Scenario& applied() const { return applied_; }
-    [[nodiscard]] double simTime() const { return simTime_; }
+    [[nodiscard]] double simTime() const override { return simTime_; }
+    // The rest of what figures and clips take of the window (FigureScene).
+    [[nodiscard]] QWidget& sceneWidget() override { return *this; }
+    [[nodiscard]] QWidget* sceneView() const override { return centralWidget(); }
+    [[nodiscard]] QStatusBar* sceneStatus() const override { return statusBar(); }
+    void onBatchTaken(QObject* receiver, std::function<void(double)> take) override;
     /// Finished at loop.duration, diverged, or neither, as of the latest batch.
     [[nodiscard]] RunStatus runStatus() const { return status_; }
     [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
@@ -206,7 +211,7 @@ class MainWindow : public QMainWindow {
     FuzzyView* fuzzy_ = nullptr;
     RunsPanel* runsPanel_ = nullptr;
     Timeline* timeline_ = nullptr;
-    MainActions* actions_ = nullptr;
+    WindowMenus* actions_ = nullptr;
     QTimer frameTimer_;
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QMainWindow>
 #include <QMenu>
 #include <QScrollArea>
 #include <QScrollBar>
@@ -10,16 +11,16 @@
 #include <QStatusBar>
 #include <QToolBar>
 #include <algorithm>
+#include <utility>
 
 #include "plot/ChartPanel.h"
 #include "settings/ControlPanel.h"
 #include "views/ArmView.h"
-#include "window/MainWindow.h"
 
 namespace sa::ui {
 
-Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
-    menu_ = new QMenu(tr("&View"), &w);
+Presentation::Presentation(PresentedWindow w) : QObject(&w.window), w_(std::move(w)) {
+    menu_ = new QMenu(tr("&View"), &w_.window);
     present_ = menu_->addAction(tr("&Presentation mode"));
     present_->setObjectName("presentation");
     present_->setCheckable(true);
@@ -41,13 +42,14 @@ Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
     normal->setObjectName("normalText");
     normal->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_0));
     // Shortcuts of a menu's actions work while the menu is closed only if the window has them.
-    w.addActions({present_, larger, smaller, normal});
+    w_.window.addActions({present_, larger, smaller, normal});
 
     menu_->addSeparator();
-    for (QDockWidget* d : w.findChildren<QDockWidget*>()) menu_->addAction(d->toggleViewAction());
-    for (QToolBar* t : w.findChildren<QToolBar*>()) menu_->addAction(t->toggleViewAction());
+    for (QDockWidget* d : w_.window.findChildren<QDockWidget*>())
+        menu_->addAction(d->toggleViewAction());
+    for (QToolBar* t : w_.window.findChildren<QToolBar*>()) menu_->addAction(t->toggleViewAction());
     QMenu* charts = menu_->addMenu(tr("&Charts"));
-    ChartPanel* panel = &w.charts();
+    ChartPanel* panel = &w_.charts;
     for (int c = 0; c < ChartPanel::State; ++c) {  // State follows the law, not a menu
         const auto chart = ChartPanel::Chart(c);
         QAction* a = charts->addAction(panel->plot(chart).title());
@@ -64,7 +66,7 @@ Presentation::Presentation(MainWindow& w) : QObject(&w), w_(w) {
 
 // The menu shows what the grid shows; a chart it had no room for is named once.
 void Presentation::showCharts() {
-    ChartPanel& panel = w_.charts();
+    ChartPanel& panel = w_.charts;
     for (int c = 0; c < int(chartActions_.size()); ++c) {
         const QSignalBlocker block(chartActions_[c]);
         chartActions_[c]->setChecked(panel.shown(ChartPanel::Chart(c)));
@@ -76,13 +78,14 @@ void Presentation::showCharts() {
     if (said == crowdedSaid_) return;
     crowdedSaid_ = said;
     // What was said of the charts before is no longer true: it goes (another message stays).
-    if (w_.statusBar()->currentMessage() == crowdedMessage_) w_.statusBar()->clearMessage();
+    if (w_.window.statusBar()->currentMessage() == crowdedMessage_)
+        w_.window.statusBar()->clearMessage();
     crowdedMessage_.clear();
     if (said.isEmpty()) return;
     crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
                          "the chart chosen longest ago")
                           .arg(said);
-    w_.statusBar()->showMessage(crowdedMessage_, 15000);
+    w_.window.statusBar()->showMessage(crowdedMessage_, 15000);
 }
 
 void Presentation::setPresenting(bool on) {
@@ -93,12 +96,12 @@ void Presentation::setPresenting(bool on) {
         present_->setChecked(on);
     }
     if (on) {
-        wasMaximized_ = w_.isMaximized();
-        w_.showFullScreen();
+        wasMaximized_ = w_.window.isMaximized();
+        w_.window.showFullScreen();
     } else if (wasMaximized_) {
-        w_.showMaximized();
+        w_.window.showMaximized();
     } else {
-        w_.showNormal();
+        w_.window.showNormal();
     }
     apply();
 }
@@ -117,31 +120,30 @@ void Presentation::apply() {
         f.setPointSizeF(desktop.pointSizeF() * k);
     else
         f.setPixelSize(std::max(1, qRound(desktop.pixelSize() * k)));
-    w_.setFont(f);
+    w_.window.setFont(f);
     chartPixels_ = QFontInfo(desktop).pixelSize() * k;
     if (presenting_) chartPixels_ = std::max(chartPixels_, kPresentationChartPixels * scale_);
-    w_.charts().setStyle(chartPixels_, presenting_ ? kPresentationPen : 1.0);
-    w_.arm().setLineScale(presenting_ ? kPresentationArmLines : 1.0);
-    w_.controls().setGainsOnly(presenting_);
+    w_.charts.setStyle(chartPixels_, presenting_ ? kPresentationPen : 1.0);
+    w_.arm.setLineScale(presenting_ ? kPresentationArmLines : 1.0);
+    w_.controls.setGainsOnly(presenting_);
     // The settings' rows grew with the text: the dock is never narrower than they are
     // (they wrap their fields under their labels first), so no unit is cut.
     // Queued: after the rows have fitted their boxes to the new text (ControlPanel).
     QMetaObject::invokeMethod(this, &Presentation::fitSettings, Qt::QueuedConnection);
     // Full screen ignores the window's least height, and larger text would raise it past a
     // small screen: the charts that fit, not all squeezed (the others wait in View → Charts).
-    w_.charts().setFitRows(presenting_ || scale_ > 1.0);
+    w_.charts.setFitRows(presenting_ || scale_ > 1.0);
 }
 
 void Presentation::fitSettings() {
-    auto* settings = w_.findChild<QDockWidget*>("settingsDock");
+    auto* settings = w_.window.findChild<QDockWidget*>("settingsDock");
     auto* scroll = settings ? qobject_cast<QScrollArea*>(settings->widget()) : nullptr;
     if (!scroll) return;
-    const int need = w_.controls().minimumSizeHint().width() +
+    const int need = w_.controls.minimumSizeHint().width() +
                      scroll->verticalScrollBar()->sizeHint().width() + 2 * scroll->frameWidth();
-    scroll->setMinimumWidth(presenting_ ? std::max(MainWindow::kSettingsWidth, need)
-                                        : MainWindow::kSettingsWidth);
+    scroll->setMinimumWidth(presenting_ ? std::max(w_.settingsWidth, need) : w_.settingsWidth);
     // The text's new size laid out (and the dock widened): the window stays on its screen.
-    QMetaObject::invokeMethod(&w_, &MainWindow::keepOnScreen, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(&w_.window, w_.keepOnScreen, Qt::QueuedConnection);
 }
 
 }  // namespace sa::ui

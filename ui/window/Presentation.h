@@ -7,14 +7,28 @@
 
 #include <QObject>
 #include <QString>
+#include <functional>
 #include <vector>
 
 class QAction;
+class QMainWindow;
 class QMenu;
 
 namespace sa::ui {
 
-class MainWindow;
+class ArmView;
+class ChartPanel;
+class ControlPanel;
+
+/// What the View menu restyles: the window and three of its panels.
+struct PresentedWindow {
+    QMainWindow& window;
+    ChartPanel& charts;
+    ArmView& arm;
+    ControlPanel& controls;
+    int settingsWidth;                   ///< the settings dock's least width, px
+    std::function<void()> keepOnScreen;  ///< the window back inside its screen (run queued)
+};
 
 class Presentation : public QObject {
     Q_OBJECT
@@ -30,7 +44,7 @@ class Presentation : public QObject {
     static constexpr double kPresentationPen = 2.5, kPresentationArmLines = 1.8;
 
     /// Builds the View menu; the docks and the toolbar must exist.
-    explicit Presentation(MainWindow& w);
+    explicit Presentation(PresentedWindow w);
 
     [[nodiscard]] QMenu* menu() const { return menu_; }
     [[nodiscard]] bool presenting() const { return presenting_; }
@@ -47,7 +61,7 @@ class Presentation : public QObject {
     // The settings dock no narrower than its rows in presentation mode.
     void fitSettings();
 
-    MainWindow& w_;
+    PresentedWindow w_;
     QMenu* menu_ = nullptr;
     QAction* present_ = nullptr;
     bool presenting_ = false;
