@@ -11,7 +11,10 @@ namespace sa::cli {
 
 std::unique_ptr<QCoreApplication> makeApplication(int& argc, char** argv) {
     bool plots = false;
-    // `run --plots` and `sweep --plots` draw with Qt Charts and QPainter.
+    // `run --plots` and `sweep --plots` draw with Qt Charts and QPainter, which need a
+    // QApplication; every other command starts without widgets or a display. A process has
+    // one application object, made before the command parses its options (its parser reads
+    // the application's arguments), so the kind is chosen here by a look at argv.
     if (argc > 1 && (std::strcmp(argv[1], "run") == 0 || std::strcmp(argv[1], "sweep") == 0))
         for (int i = 2; i < argc; ++i)
             plots = plots || std::strcmp(argv[i], "--plots") == 0 ||
