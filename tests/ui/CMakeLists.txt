@@ -1,14 +1,15 @@
-# tests of ui/ (offscreen; every Qt warning fails a test)
+# tests of ui/ (offscreen; every Qt warning fails a test). The plot room's tests link the
+# plot library alone, as the headless commands do: it stands without the window.
 slidingarm_add_test(test_ui_window SOURCES test_window.cpp
   LIBS slidingarm_ui slidingarm_io Qt6::Svg LABELS ui)
 slidingarm_add_test(test_ui_decimate SOURCES test_decimate.cpp
-  LIBS slidingarm_ui LABELS ui)
+  LIBS slidingarm_plot LABELS ui)
 slidingarm_add_test(test_ui_chart_grid SOURCES test_chart_grid.cpp
-  LIBS slidingarm_ui LABELS ui)
+  LIBS slidingarm_plot LABELS ui)
 slidingarm_add_test(test_ui_charts SOURCES test_charts.cpp
-  LIBS slidingarm_ui LABELS ui)
+  LIBS slidingarm_plot LABELS ui)
 slidingarm_add_test(test_ui_plot_samples SOURCES test_plot_samples.cpp
-  LIBS slidingarm_ui LABELS ui)
+  LIBS slidingarm_plot LABELS ui)
 slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
@@ -16,9 +17,9 @@ slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
 slidingarm_add_test(test_ui_gui_options SOURCES test_gui_options.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_chart_labels SOURCES test_chart_labels.cpp AxisLabels.h
-  LIBS slidingarm_ui slidingarm_io LABELS ui)
+  LIBS slidingarm_plot slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_nice_ticks SOURCES test_nice_ticks.cpp
-  LIBS slidingarm_ui LABELS ui)
+  LIBS slidingarm_plot LABELS ui)
 # The window on a 1280 × 720 screen, and on 1920 × 1080 at scale 1.5 (the same logical size).
 slidingarm_add_test(test_ui_window_fit SOURCES test_window_fit.cpp AxisLabels.h OffscreenScreen.h
   LIBS slidingarm_ui slidingarm_io LABELS ui)
@@ -34,7 +35,7 @@ slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
 # Several runs side by side: the Runs table, the overlay, removing and adding runs.
 slidingarm_add_test(test_ui_runs SOURCES test_runs.cpp LIBS slidingarm_ui slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_sweep_figures SOURCES test_sweep_figures.cpp
-  LIBS slidingarm_ui slidingarm_io LABELS ui)
+  LIBS slidingarm_plot slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp
   LIBS slidingarm_ui slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_help_pages SOURCES test_help_pages.cpp
