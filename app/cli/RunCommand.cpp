@@ -5,14 +5,14 @@
 #include <cstdio>
 #include <vector>
 
-#include "PlotExport.h"
-#include "PlotSamples.h"
 #include "cli/CommandLine.h"
 #include "cli/CommandOutputs.h"
 #include "cli/Commands.h"
 #include "cli/MetricsJson.h"
 #include "control/ControllerRegistry.h"
 #include "io/TrajectoryCsv.h"
+#include "plot/PlotExport.h"
+#include "plot/PlotSamples.h"
 #include "run/ExitCodes.h"
 
 namespace sa::cli {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "Palette.h"
 #include "cli/TuneFiles.h"
 #include "params/Number.h"
+#include "plot/Palette.h"
 #include "run/Interrupt.h"
 
 namespace sa::cli {

@@ -10,7 +10,7 @@
 #include <chrono>
 #include <thread>
 
-#include "BackgroundJob.h"
+#include "tools/BackgroundJob.h"
 
 using namespace sa;
 using namespace sa::ui;
