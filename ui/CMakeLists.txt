@@ -71,7 +71,7 @@ target_sources(slidingarm_ui PRIVATE
   TunePanel.cpp TunePanel.h
   SimulationThread.cpp SimulationThread.h
   SimulationWorker.cpp SimulationWorker.h
-  SettingsMailbox.cpp SettingsMailbox.h
+  WorkerCommands.cpp WorkerCommands.h
   BatchPublisher.cpp BatchPublisher.h
   CatchUpWatch.cpp CatchUpWatch.h)
 

@@ -178,7 +178,8 @@ void MainWindow::buildPanels() {
 
 void MainWindow::post(const Scenario& s) {
     if (!sim_) return;
-    posted_ = worker().submit(runs_.selectedId(), s);
+    const RunView* edited = runs_.selected();  // none before the first batch: the first run
+    posted_ = edited ? worker().submit(edited->id, s) : worker().submit(s);
     arm_->setArm(s.arm);
     fuzzy_->setModel(s.arm, s.fuzzy);
 }
@@ -191,7 +192,7 @@ void MainWindow::useScenario(const Scenario& s) {
         worker().replaceRuns({{s, nameOf(s)}});
         // Also posted to the new run (the first), so that a batch of this generation or a
         // later one is known to run s.
-        posted_ = worker().submit(0, s);
+        posted_ = worker().submit(s);
     }
     arm_->setArm(s.arm);
     fuzzy_->setModel(s.arm, s.fuzzy);

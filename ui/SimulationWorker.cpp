@@ -9,16 +9,16 @@ namespace sa::ui {
 
 namespace {
 // The worker wakes this often while running or catching up: the loop then steps every
-// control period that wall time × speed says is due. Paused, it sleeps until a request
-// (settings, Step, Reset, Run) wakes it.
+// control period that wall time × speed says is due. Paused, it sleeps until a command
+// wakes it.
 constexpr int kRunningTickMs = 1;
 // "As fast as possible" steps for this long, then returns to the event loop so
-// quit(), the mailbox and publishing stay responsive. Catching up while paused does
+// quit(), the commands and publishing stay responsive. Catching up while paused does
 // the same.
 constexpr auto kFastSlice = std::chrono::milliseconds(8);
 // A paced tick never steps for longer than this; the stall rule does the rest.
 constexpr auto kPacedBudget = std::chrono::milliseconds(20);
-// Steps taken between two looks at the clock (and, catching up, at the mailbox).
+// Steps taken between two looks at the clock (and, catching up, at the queue).
 constexpr long kStepsPerClockRead = 64;
 
 double seconds(SampleBatch::Clock::time_point t) {
@@ -37,67 +37,61 @@ SimulationWorker::SimulationWorker(const Scenario& s, const std::string& name) :
 SimulationWorker::~SimulationWorker() = default;
 
 quint64 SimulationWorker::submit(int run, const Scenario& s) {
-    const quint64 gen = mailbox_.post(run, s);
-    wake();
-    return gen;
+    const WorkerCommands::Posted p = commands_.post(run, s);
+    if (p.wake) wake();
+    return p.generation;
 }
 
 quint64 SimulationWorker::submit(const Scenario& s) {
-    return submit(0, s);
-}
-
-void SimulationWorker::change(SetChange c) {
-    mailbox_.queue(std::move(c));
-    wake();
+    const WorkerCommands::Posted p = commands_.post(std::nullopt, s);
+    if (p.wake) wake();
+    return p.generation;
 }
 
 void SimulationWorker::addRun(const Scenario& s, const std::string& name) {
-    change([s, name](RunSet& set) { set.add(s, name); });
+    push(command::AddRun{s, name});
 }
 
 void SimulationWorker::removeRun(int id) {
-    change([id](RunSet& set) { set.remove(id); });
+    push(command::RemoveRun{id});
 }
 
 void SimulationWorker::branchRun(int id, long step, const Scenario& changed,
                                  const std::string& name) {
-    change([this, id, step, changed, name](RunSet& set) {
-        const int b = set.branch(id, step, changed, name);
-        set.hold(b, !running_.load());
-    });
+    push(command::BranchRun{id, step, changed, name});
 }
 
 void SimulationWorker::replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs) {
-    change([runs](RunSet& set) {
-        for (const auto& [s, name] : runs) validate(s);  // all or nothing
-        set.clear();
-        for (const auto& [s, name] : runs) set.add(s, name);
-    });
+    push(command::ReplaceRuns{runs});
 }
 
 void SimulationWorker::setRunning(bool on) {
-    running_.store(on);
-    wake();
+    push(command::SetRunning{on});
 }
 
 void SimulationWorker::setSpeed(double factor) {
-    speed_.store(factor);
+    push(command::SetSpeed{factor});
 }
 
 void SimulationWorker::requestStep() {
-    stepsRequested_.fetch_add(1);
-    wake();
+    push(command::Step{});
 }
 
 void SimulationWorker::requestReset() {
-    resetRequested_.store(true);
-    wake();
+    push(command::Reset{});
 }
 
-// At most one queued tick waits, however many requests arrive (a burst of setting
-// changes queues one, not one each); tick() clears the flag before it reads them.
+void SimulationWorker::setStopTime(double t) {
+    push(command::SetStopTime{t});
+}
+
+void SimulationWorker::push(WorkerCommand c) {
+    if (commands_.push(std::move(c))) wake();
+}
+
+// One queued tick per time the queue fills from empty: a burst of commands wakes the
+// worker once, and that tick takes them all.
 void SimulationWorker::wake() {
-    if (wakePosted_.exchange(true)) return;
     QMetaObject::invokeMethod(
         this, [this] { tick(); }, Qt::QueuedConnection);
 }
@@ -111,26 +105,46 @@ void SimulationWorker::start() {
     tick();         // and whatever was asked before the thread ran
 }
 
-void SimulationWorker::applyMailbox() {
-    SettingsMailbox::Contents in = mailbox_.take();
-    for (SetChange& c : in.changes) {
-        std::vector<int> before;
-        for (const Run& r : runs_.runs()) before.push_back(r.id);
-        try {
-            c(runs_);
-        } catch (const std::exception& e) {  // ValidationError, a full set
-            emit settingsRefused(QString::fromUtf8(e.what()));
-        }
-        for (const Run& r : runs_.runs())
-            if (std::find(before.begin(), before.end(), r.id) == before.end())
-                batches_.restart(r.id);  // a new run: the window starts its history
-        setChanged_ = true;
-        batches_.setChanged();
-    }
-    batches_.forgetRemoved(runs_);
-    for (const auto& [id, s] : in.settings) {
-        Run* r = id == 0 ? (runs_.size() > 0 ? runs_.find(runs_.runs().front().id) : nullptr)
-                         : runs_.find(id);
+bool SimulationWorker::drain() {
+    bool changed = false;
+    for (const WorkerCommand& c : commands_.take())
+        changed = std::visit([this](const auto& command) { return run(command); }, c) || changed;
+    return changed;
+}
+
+bool SimulationWorker::run(const command::SetRunning& c) {
+    if (c.on && !running_) pacer_.restart();  // the pace starts again from here
+    running_ = c.on;
+    return false;
+}
+
+bool SimulationWorker::run(const command::Step&) {
+    if (!running_) stepOnce();
+    return false;
+}
+
+bool SimulationWorker::run(const command::Reset&) {
+    runs_.reset();
+    reported_.clear();
+    batches_.restartAll(runs_);
+    pacer_.restart();
+    return true;
+}
+
+bool SimulationWorker::run(const command::SetSpeed& c) {
+    speed_ = c.factor;
+    return false;
+}
+
+bool SimulationWorker::run(const command::SetStopTime& c) {
+    stopAt_ = c.t;
+    return false;
+}
+
+bool SimulationWorker::run(const command::ApplySettings& c) {
+    for (const auto& [id, s] : c.runs) {
+        Run* r = id ? runs_.find(*id)
+                    : (runs_.size() > 0 ? runs_.find(runs_.runs().front().id) : nullptr);
         if (!r) continue;  // removed meanwhile
         try {
             r->sim->setScenario(s);
@@ -138,19 +152,58 @@ void SimulationWorker::applyMailbox() {
             emit settingsRefused(QString::fromUtf8(e.what()));
         }
     }
-    if (!in.settings.empty()) {
-        generation_ = in.generation;
-        appliedAt_ = Clock::now();  // paused, this is when they took effect
-        stampStep_ = true;          // running, the end of the first step under them
-    }
-    if (!in.changes.empty()) reportCaughtUp();  // a late run's clock starts here
+    generation_ = c.generation;
+    appliedAt_ = Clock::now();  // paused, this is when they took effect
+    stampStep_ = true;          // running, the end of the first step under them
+    return false;
 }
 
-bool SimulationWorker::canStep() {
-    // Settings posted since the last step act from the next one; a longer
-    // loop.duration among them lets a finished run go on.
-    if (mailbox_.full()) applyMailbox();
-    return runs_.running();
+// A change to the set: refused whole when it throws; the runs it made start their
+// histories in the window, and a late run's catch-up clock starts here.
+template <class Change>
+bool SimulationWorker::changeSet(Change change) {
+    std::vector<int> before;
+    for (const Run& r : runs_.runs()) before.push_back(r.id);
+    try {
+        change();
+    } catch (const std::exception& e) {  // ValidationError, a full set
+        emit settingsRefused(QString::fromUtf8(e.what()));
+    }
+    for (const Run& r : runs_.runs())
+        if (std::find(before.begin(), before.end(), r.id) == before.end())
+            batches_.restart(r.id);  // a new run: the window starts its history
+    batches_.setChanged();
+    batches_.forgetRemoved(runs_);
+    reportCaughtUp();
+    return true;
+}
+
+bool SimulationWorker::run(const command::AddRun& c) {
+    return changeSet([&] { runs_.add(c.scenario, c.name); });
+}
+
+bool SimulationWorker::run(const command::RemoveRun& c) {
+    return changeSet([&] { runs_.remove(c.id); });
+}
+
+bool SimulationWorker::run(const command::BranchRun& c) {
+    return changeSet([&] {
+        const int b = runs_.branch(c.id, c.step, c.changed, c.name);
+        runs_.hold(b, !running_);
+    });
+}
+
+bool SimulationWorker::run(const command::ReplaceRuns& c) {
+    return changeSet([&] {
+        for (const auto& [s, name] : c.runs) validate(s);  // all or nothing
+        runs_.clear();
+        for (const auto& [s, name] : c.runs) runs_.add(s, name);
+    });
+}
+
+void SimulationWorker::stop() {
+    running_ = false;
+    commands_.stopped();
 }
 
 // Each run that diverged since the last look says so once.
@@ -159,7 +212,7 @@ void SimulationWorker::checkDivergence() {
         const RunStatus now = r.sim->status();
         RunStatus& was = reported_[r.id];
         if (now == RunStatus::Diverged && was != RunStatus::Diverged) {
-            if (!runs_.running()) running_.store(false);
+            if (!runs_.running()) stop();
             const std::string who = runs_.size() > 1 ? r.name + ": " : std::string();
             emit diverged(QString::fromStdString(who + r.sim->divergenceMessage()));
         }
@@ -174,8 +227,8 @@ void SimulationWorker::reportCaughtUp() {
 
 void SimulationWorker::stepOnce() {
     // As the headless run: no step past loop.duration, and none after a divergence.
-    if (!canStep()) {
-        running_.store(false);
+    if (!runs_.running()) {
+        stop();
         return;
     }
     runs_.step([this](int id, const Sample& s) { batches_.collect(id, s); });
@@ -184,24 +237,17 @@ void SimulationWorker::stepOnce() {
         appliedAt_ = Clock::now();
         stampStep_ = false;
     }
-    const double stop = stopAt_.load();
-    if (!runs_.running() || reachedStop(runs_.time(), stop, runs_.dt())) running_.store(false);
+    if (!runs_.running() || reachedStop(runs_.time(), stopAt_, runs_.dt())) stop();
     checkDivergence();
 }
 
-// What the window asks (settings, a change to the set, a step, a reset, pause or run)
-// goes before catching up, which would otherwise hold it back by a whole slice.
-bool SimulationWorker::asked() const {
-    return mailbox_.full() || resetRequested_.load() || stepsRequested_.load() > 0 ||
-           wakePosted_.load();
-}
-
 void SimulationWorker::catchUp(Clock::time_point until) {
-    // At least one chunk, so that a stream of requests cannot starve it.
+    // At least one chunk, so that a stream of commands cannot starve it; a command waiting
+    // goes before the rest, which would otherwise hold it back by a whole slice.
     do {
         runs_.catchUp(kStepsPerClockRead * 4,
                       [this](int id, const Sample& s) { batches_.collect(id, s); });
-    } while (runs_.catchingUp() && Clock::now() < until && !asked());
+    } while (runs_.catchingUp() && Clock::now() < until && !commands_.pending());
     checkDivergence();
     reportCaughtUp();
 }
@@ -211,49 +257,23 @@ void SimulationWorker::publish(bool force) {
     if (!force && (!batches_.hasNews() || !batches_.due(now))) return;
     emit batchReady(batches_.make(runs_, generation_, appliedAt_, now));
     publishedGen_ = generation_;
-    setChanged_ = false;
 }
 
 void SimulationWorker::tick() {
-    wakePosted_.store(false);
     if (!timer_) return;  // not started: start() ticks once it is
-    bool changed = resetIfAsked();
-    if (mailbox_.full()) {
-        applyMailbox();
-        changed = changed || setChanged_;
+    bool changed = drain();
+    // A finished or diverged set does not go on; the batch tells the window so.
+    if (running_ && !runs_.running()) {
+        stop();
+        changed = true;
     }
-    if (running_.load()) {
-        // A reset asked just before Run may have come after the look above. Looked at
-        // again now that Run has been seen, it cannot be missed: the window asks for the
-        // reset first, so it is there before Run is. (Step likewise, in tickPaused.)
-        changed = resetIfAsked() || changed;
-        // A finished or diverged set does not go on; the batch tells the window so.
-        if (!canStep()) {
-            running_.store(false);
-            changed = true;
-        }
-    }
-    if (running_.load())
+    if (running_)
         tickRunning(changed);
     else
         tickPaused(changed);
 }
 
-bool SimulationWorker::resetIfAsked() {
-    if (!resetRequested_.exchange(false)) return false;
-    if (mailbox_.full()) applyMailbox();  // a reset applies the latest settings
-    runs_.reset();
-    reported_.clear();
-    batches_.restartAll(runs_);
-    pacer_.restart();
-    return true;
-}
-
 void SimulationWorker::tickPaused(bool changed) {
-    wasRunning_ = false;
-    const int steps = stepsRequested_.exchange(0);
-    if (steps > 0) changed = resetIfAsked() || changed;  // Reset, then Step: in that order
-    for (int n = steps; n > 0; --n) stepOnce();
     // A run added while paused comes up to the others' time all the same.
     if (runs_.catchingUp()) catchUp(Clock::now() + kFastSlice);
     if (runs_.catchingUp()) {
@@ -261,7 +281,6 @@ void SimulationWorker::tickPaused(bool changed) {
     } else {
         timer_->stop();
     }
-    if (mailbox_.full()) applyMailbox();  // so a paused window sees its settings applied
     // Paused, a batch goes out for what changed only; catching up, at ≤ 60 Hz.
     if (runs_.catchingUp())
         publish(false);
@@ -272,17 +291,18 @@ void SimulationWorker::tickPaused(bool changed) {
 void SimulationWorker::tickRunning(bool changed) {
     if (!timer_->isActive()) timer_->start();
     runs_.releaseHolds();  // a branch waited for its settings while paused: it goes on now
-    stepsRequested_.store(0);
-    if (!wasRunning_) pacer_.restart();
-    wasRunning_ = true;
 
-    const double speed = speed_.load();
     const auto start = Clock::now();
-    const auto budget = speed == kAsFastAsPossible ? kFastSlice : kPacedBudget;
-    const long due = pacer_.due(seconds(start), runs_.time(), runs_.dt(), speed);
-    for (long done = 0; done < due && running_.load();) {
+    const auto budget = speed_ == kAsFastAsPossible ? kFastSlice : kPacedBudget;
+    const long due = pacer_.due(seconds(start), runs_.time(), runs_.dt(), speed_);
+    for (long done = 0; done < due && running_;) {
         const long chunk = std::min(due - done, kStepsPerClockRead);
-        for (long i = 0; i < chunk && running_.load(); ++i) stepOnce();
+        for (long i = 0; i < chunk && running_; ++i) {
+            // The step boundary: what the window asked meanwhile comes first, in order
+            // (settings act from this step; a longer loop.duration lets a finished run go on).
+            if (commands_.pending()) changed = drain() || changed;
+            if (running_) stepOnce();
+        }
         done += chunk;
         if (Clock::now() - start >= budget) break;
     }
@@ -292,7 +312,7 @@ void SimulationWorker::tickRunning(bool changed) {
     if (runs_.catchingUp())
         catchUp(std::max(start + Clock::duration(kFastSlice),
                          Clock::now() + Clock::duration(std::chrono::milliseconds(2))));
-    publish(changed || !running_.load());
+    publish(changed || !running_);
 }
 
 }  // namespace sa::ui

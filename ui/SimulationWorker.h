@@ -1,13 +1,13 @@
 #pragma once
 /// @file SimulationWorker.h
-/// A thin QObject adapter that steps a sa::RunSet on its own thread.
+/// The simulation thread's worker: it steps the runs, paced against wall time, and runs
+/// the window's commands in the order the window gave them.
 
 #include <QObject>
 #include <QString>
 #include <QTimer>
-#include <atomic>
-#include <chrono>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -15,22 +15,22 @@
 #include "BatchPublisher.h"
 #include "CatchUpWatch.h"
 #include "SampleBatch.h"
-#include "SettingsMailbox.h"
+#include "WorkerCommands.h"
 #include "run/Pacer.h"
 #include "run/RunSet.h"
 
 namespace sa::ui {
 
-/// Owns the runs (each a Simulation: plant and controller) and paces their lockstep
-/// against wall time (sa::Pacer). The UI never touches a Simulation: it writes settings
-/// into a mailbox (latest wins per run, applied at the start of the next control step),
-/// queues changes to the set (add, remove), sets atomic flags, and receives SampleBatch
-/// snapshots over queued signals at ≤ 60 Hz. A run added late catches up as fast as the
-/// machine allows, running or paused, then joins the lockstep. Paused with nothing to
-/// catch up, the worker sleeps: each request wakes it for one tick, so an idle window
-/// costs no CPU. Lives in the worker's thread after moveToThread(); see SimulationThread.
-/// Its parts: the mailbox (SettingsMailbox), the batches (BatchPublisher), the pace
-/// (sa::Pacer); this class drives the set with them, tick by tick.
+/// Owns the runs (a sa::RunSet of Simulations: plant and controller) and steps them in
+/// lockstep against wall time × speed (sa::Pacer). The window never touches a
+/// Simulation: each call below pushes one command onto one ordered queue
+/// (WorkerCommands: settings, Run, Pause, Step, Reset, speed, stop time, add, remove,
+/// branch, replace), and the worker takes the queue at each step boundary and runs its
+/// commands in that order. What it stepped goes back as SampleBatch values over a queued
+/// signal, at ≤ 60 Hz (BatchPublisher). A run added late catches up as fast as the
+/// machine allows, running or paused, then joins the lockstep (CatchUpWatch times it).
+/// Paused with nothing to catch up, the worker sleeps: a command wakes it, so an idle
+/// window costs no CPU. Lives in its thread after moveToThread(); see SimulationThread.
 class SimulationWorker : public QObject {
     Q_OBJECT
   public:
@@ -38,21 +38,19 @@ class SimulationWorker : public QObject {
     static constexpr double kAsFastAsPossible = Pacer::kAsFastAsPossible;
     /// Shortest interval between two published batches (60 Hz).
     static constexpr double kPublishSeconds = BatchPublisher::kPublishSeconds;
-    /// A change to the set, run in the worker's thread between two steps.
-    using SetChange = SettingsMailbox::SetChange;
 
     /// One run of s, named name.
     explicit SimulationWorker(const Scenario& s, const std::string& name = {});
     ~SimulationWorker() override;
 
-    // Thread-safe, called from the UI thread; none of them waits for a step.
-    /// Posts new settings for the run `run`; the latest posted for a run wins. Returns
-    /// its generation number (one count over all runs).
+    // Thread-safe, called from the window's thread: each queues a command and returns at
+    // once. The worker runs them in this order at its next step boundary.
+    /// New settings for the run `run` (from its next control step); the latest posted for
+    /// a run wins. Returns their generation (one count over all runs), which the batches
+    /// that follow report.
     quint64 submit(int run, const Scenario& s);
-    /// The same for the first run of the set (a window with one run).
+    /// The same for the set's first run (a window with one run, or a set just replaced).
     quint64 submit(const Scenario& s);
-    /// Queues a change to the set (add, remove, branch); changes run in their order.
-    void change(SetChange c);
     /// Adds a run of s at t = 0 (it catches up); refused with settingsRefused when the
     /// set is full or s is invalid.
     void addRun(const Scenario& s, const std::string& name);
@@ -64,16 +62,16 @@ class SimulationWorker : public QObject {
     void replaceRuns(const std::vector<std::pair<Scenario, std::string>>& runs);
     /// Runs or pauses; a finished or diverged set pauses again at once (its batch says why).
     void setRunning(bool on);
-    [[nodiscard]] bool running() const { return running_.load(); }
+    /// Whether the set runs, or will once the worker has taken what was asked.
+    [[nodiscard]] bool running() const { return commands_.running(); }
     /// Sim time per wall time, 0.1 … 10, or kAsFastAsPossible.
     void setSpeed(double factor);
-    [[nodiscard]] double speed() const { return speed_.load(); }
     /// Advances exactly one control period while paused.
     void requestStep();
     /// Back to t = 0, applying the settings that need a reset.
     void requestReset();
     /// Pauses by itself once sim time reaches t (scripted runs); t < 0 for never.
-    void setStopTime(double t) { stopAt_.store(t); }
+    void setStopTime(double t);
     /// Whether runs at time t have reached the stop time `stop`, their period being dt:
     /// the step nearest it. The one rule of the pause and of whoever waits for it.
     [[nodiscard]] static constexpr bool reachedStop(double t, double stop, double dt) {
@@ -98,42 +96,50 @@ class SimulationWorker : public QObject {
   private:
     using Clock = SampleBatch::Clock;
 
+    void push(WorkerCommand c);
     void wake();
     void tick();
-    // The paused worker: requested steps, a late run catching up, what changed.
-    bool resetIfAsked();  // true if it reset
+    // Runs the queued commands in order; true when the window must hear of it at once
+    // (a reset, a change to the set).
+    bool drain();
+    bool run(const command::SetRunning& c);
+    bool run(const command::Step& c);
+    bool run(const command::Reset& c);
+    bool run(const command::SetSpeed& c);
+    bool run(const command::SetStopTime& c);
+    bool run(const command::ApplySettings& c);
+    bool run(const command::AddRun& c);
+    bool run(const command::RemoveRun& c);
+    bool run(const command::BranchRun& c);
+    bool run(const command::ReplaceRuns& c);
+    template <class Change>
+    bool changeSet(Change change);
+    // Pauses by itself: the stop time, the runs' end, a divergence.
+    void stop();
+    // Paused: a late run catching up, and a batch of what changed.
     void tickPaused(bool changed);
-    // The running worker: the steps wall time says are due, then the late runs.
+    // Running: the steps wall time says are due, then the late runs.
     void tickRunning(bool changed);
-    void applyMailbox();
-    bool canStep();
     void stepOnce();
     // Steps the late runs until `until` or until the window asks something.
     void catchUp(Clock::time_point until);
-    [[nodiscard]] bool asked() const;
     void publish(bool force);
     void checkDivergence();
     void reportCaughtUp();
 
     RunSet runs_;
     QTimer* timer_ = nullptr;
-    SettingsMailbox mailbox_;
+    WorkerCommands commands_;
 
-    std::atomic<bool> running_{false};
-    std::atomic<double> speed_{1.0};
-    std::atomic<double> stopAt_{-1.0};
-    std::atomic<int> stepsRequested_{0};
-    std::atomic<bool> resetRequested_{false};
-    std::atomic<bool> wakePosted_{false};
-
-    // Worker-thread state only.
-    quint64 generation_ = 0;    // applied to the loop
+    // Worker-thread state only: what the commands set, and what the batches said.
+    bool running_ = false;
+    double speed_ = 1.0;
+    double stopAt_ = -1.0;
+    quint64 generation_ = 0;    // of the settings applied
     quint64 publishedGen_ = 0;  // reported by the last batch
     Clock::time_point appliedAt_;
     bool stampStep_ = false;  // the next step is the first under generation_
     Pacer pacer_;
-    bool wasRunning_ = false;
-    bool setChanged_ = false;  // runs added or removed since the last batch
     BatchPublisher batches_;
     CatchUpWatch catchUps_;
     std::map<int, RunStatus> reported_;  // each run's status as last checked
