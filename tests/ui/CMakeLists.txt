@@ -13,6 +13,8 @@ slidingarm_add_test(test_ui_control_panel SOURCES test_control_panel.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_worker SOURCES test_worker.cpp
   LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_worker_commands SOURCES test_worker_commands.cpp
+  LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_gui_options SOURCES test_gui_options.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_chart_labels SOURCES test_chart_labels.cpp AxisLabels.h
