@@ -60,7 +60,7 @@ struct SampleBatch {
     /// Running while some run in the lockstep can step; otherwise finished, or
     /// diverged when every run that stopped did so by diverging.
     RunStatus status = RunStatus::Running;
-    quint64 generation = 0;  ///< the last mailbox generation applied
+    quint64 generation = 0;  ///< of the last settings applied
     /// Wall time at which that generation reached the torque: the end of the first control
     /// step under it (paused, until a step: the time it was applied).
     Clock::time_point appliedAt;
