@@ -89,11 +89,10 @@ void SimulationWorker::push(WorkerCommand c) {
     if (commands_.push(std::move(c))) wake();
 }
 
-// One queued tick per time the queue fills from empty: a burst of commands wakes the
-// worker once, and that tick takes them all.
+// At most one queued tick waits, however many commands arrive (a burst of setting
+// changes queues one, not one each); tick() says it came before it takes them.
 void SimulationWorker::wake() {
-    QMetaObject::invokeMethod(
-        this, [this] { tick(); }, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, "tick", Qt::QueuedConnection);
 }
 
 void SimulationWorker::start() {
@@ -260,6 +259,7 @@ void SimulationWorker::publish(bool force) {
 }
 
 void SimulationWorker::tick() {
+    commands_.woken();
     if (!timer_) return;  // not started: start() ticks once it is
     bool changed = drain();
     // A finished or diverged set does not go on; the batch tells the window so.

@@ -82,6 +82,10 @@ class SimulationWorker : public QObject {
     /// Starts the pacing timer; call in the worker's thread (connect to QThread::started).
     void start();
 
+  private slots:
+    // What is due: the commands, then the steps; the pacing timer's and each wake's.
+    void tick();
+
   signals:
     void batchReady(sa::ui::SampleBatch batch);
     /// A run stopped on a non-finite or exploding state (it steps no more; the others
@@ -98,7 +102,6 @@ class SimulationWorker : public QObject {
 
     void push(WorkerCommand c);
     void wake();
-    void tick();
     // Runs the queued commands in order; true when the window must hear of it at once
     // (a reset, a change to the set).
     bool drain();

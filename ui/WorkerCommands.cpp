@@ -1,20 +1,20 @@
 #include "WorkerCommands.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace sa::ui {
 
 bool WorkerCommands::push(WorkerCommand c) {
     std::lock_guard lock(mutex_);
     if (const auto* r = std::get_if<command::SetRunning>(&c)) running_ = r->on;
-    const bool wasEmpty = queue_.empty();
     queue_.push_back(std::move(c));
-    return wasEmpty;
+    return !std::exchange(wakeOnItsWay_, true);
 }
 
 WorkerCommands::Posted WorkerCommands::post(std::optional<int> run, const Scenario& s) {
     std::lock_guard lock(mutex_);
-    const Posted out{++generation_, queue_.empty()};
+    const Posted out{++generation_, !std::exchange(wakeOnItsWay_, true)};
     auto* last = queue_.empty() ? nullptr : std::get_if<command::ApplySettings>(&queue_.back());
     if (!last)
         last = &std::get<command::ApplySettings>(queue_.emplace_back(command::ApplySettings{}));
@@ -25,6 +25,11 @@ WorkerCommands::Posted WorkerCommands::post(std::optional<int> run, const Scenar
     last->runs.push_back({run, s});
     last->generation = out.generation;
     return out;
+}
+
+void WorkerCommands::woken() {
+    std::lock_guard lock(mutex_);
+    wakeOnItsWay_ = false;
 }
 
 std::vector<WorkerCommand> WorkerCommands::take() {

@@ -75,8 +75,8 @@ using WorkerCommand =
 /// keeps them apart. The mutex guards the queue only and is never held while stepping.
 class WorkerCommands {
   public:
-    /// Queues c. True when the queue was empty: the worker must be woken (once, however
-    /// many commands follow before it takes them).
+    /// Queues c. True when the worker must be woken: no wake is on its way yet (one wake,
+    /// however many commands follow before it comes).
     bool push(WorkerCommand c);
 
     struct Posted {
@@ -86,6 +86,8 @@ class WorkerCommands {
     /// Posts settings for run `run` (none: the set's first run when the worker gets them).
     Posted post(std::optional<int> run, const Scenario& s);
 
+    /// The worker's tick has come: a command pushed from now on wakes it again.
+    void woken();
     /// Everything queued, in order; the queue is then empty.
     std::vector<WorkerCommand> take();
     [[nodiscard]] bool pending() const;
@@ -102,6 +104,7 @@ class WorkerCommands {
     std::vector<WorkerCommand> queue_;
     quint64 generation_ = 0;
     bool running_ = false;
+    bool wakeOnItsWay_ = false;
 };
 
 }  // namespace sa::ui

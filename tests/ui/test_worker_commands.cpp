@@ -125,8 +125,9 @@ class TestWorkerCommands : public QObject {
         QCOMPARE(settingsOf(got[0]), (RunK1{{1, 2.0}, {std::nullopt, 3.0}}));
     }
 
-    // The worker is woken by the command that fills an empty queue, not by each.
-    void onlyTheFirstCommandWakes() {
+    // One wake on its way at a time: the first command wakes the worker, the next ones
+    // not until its tick has come, whatever was taken meanwhile (at a step boundary).
+    void oneWakeAtATime() {
         WorkerCommands q;
         QVERIFY(q.push(command::Step{}));
         QVERIFY(!q.push(command::Step{}));
@@ -134,7 +135,9 @@ class TestWorkerCommands : public QObject {
         QVERIFY(q.pending());
         q.take();
         QVERIFY(!q.pending());
-        QVERIFY(q.post(1, withK1(1.0)).wake);
+        QVERIFY(!q.post(1, withK1(1.0)).wake);
+        q.woken();
+        QVERIFY(q.post(1, withK1(2.0)).wake);
         QVERIFY(!q.push(command::Reset{}));
     }
 
