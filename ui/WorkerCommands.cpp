@@ -20,9 +20,13 @@ WorkerCommands::Posted WorkerCommands::post(std::optional<int> run, const Scenar
         last = &std::get<command::ApplySettings>(queue_.emplace_back(command::ApplySettings{}));
     // The run's earlier settings give way; the latest goes last, so that it also wins over
     // settings addressed to the same run the other way (by id, or as the first run).
-    std::erase_if(last->runs,
-                  [&](const command::ApplySettings::ForRun& f) { return f.run == run; });
-    last->runs.push_back({run, s});
+    if (!last->runs.empty() && last->runs.back().run == run) {
+        last->runs.back().settings = s;  // the same run again: in place, nothing allocated
+    } else {
+        std::erase_if(last->runs,
+                      [&](const command::ApplySettings::ForRun& f) { return f.run == run; });
+        last->runs.push_back({run, s});
+    }
     last->generation = out.generation;
     return out;
 }
