@@ -38,9 +38,9 @@ target_compile_definitions(slidingarm_ui PRIVATE SLIDINGARM_VERSION="${PROJECT_V
 target_sources(slidingarm_ui PRIVATE
   worker/BatchPublisher.cpp worker/BatchPublisher.h
   worker/CatchUpWatch.cpp worker/CatchUpWatch.h worker/SampleBatch.h
-  worker/SettingsMailbox.cpp worker/SettingsMailbox.h
   worker/SimulationThread.cpp worker/SimulationThread.h
   worker/SimulationWorker.cpp worker/SimulationWorker.h
+  worker/WorkerCommands.cpp worker/WorkerCommands.h
   settings/ChoiceRow.cpp settings/ChoiceRow.h settings/ControlPanel.cpp settings/ControlPanel.h
   settings/FieldRow.cpp settings/FieldRow.h settings/FieldText.cpp settings/FieldText.h
   settings/NumberFormat.cpp settings/NumberFormat.h settings/ParamRow.cpp settings/ParamRow.h
