@@ -9,6 +9,7 @@
 #include <QTest>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "RunProgram.h"
 #include "WindowTest.h"
@@ -246,7 +247,17 @@ class TestClip : public QObject {
         w.setSpeed(0.0);
         w.resize(1200, 800);
         w.useScenario(quickScenario());
-        QTest::qWait(100);
+        // A clip keeps the size its area had at the start: show the window and let its
+        // layout settle first (a hidden window lays out only when grabbed, and on a busy
+        // machine queued resizes come late).
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSize settled;
+        QTRY_VERIFY([&] {
+            QTest::qWait(50);
+            const QSize now = w.centralWidget()->size();
+            return std::exchange(settled, now) == now;
+        }());
         ClipRecorder clip(w);
         QString error;
         QVERIFY2(clip.start(dir.filePath("v.webm"), ClipRecorder::Area::View, &error),
@@ -254,8 +265,9 @@ class TestClip : public QObject {
         runTo(w, 0.1);
         QVERIFY2(clip.stop(&error), qPrintable(error));
         const ClipInfo info = readClip(dir.filePath("v.webm"));
-        QCOMPARE(info.width, w.centralWidget()->width() & ~1);
-        QCOMPARE(info.height, w.centralWidget()->height() & ~1);
+        QCOMPARE(info.width, settled.width() & ~1);
+        QCOMPARE(info.height, settled.height() & ~1);
+        QCOMPARE(w.centralWidget()->size(), settled);
         QCOMPARE(info.frames, 6L);
     }
 
