@@ -17,6 +17,7 @@
 #include "params/Number.h"
 #include "run/ExitCodes.h"
 #include "run/ParallelRunner.h"
+#include "run/RunReport.h"
 
 namespace sa::cli {
 
@@ -33,13 +34,6 @@ std::vector<RunResult> runAll(const Scenario& base, const std::vector<Controller
 // A run an interruption kept from starting.
 bool notRun(const RunResult& r) {
     return r.interruptedBy != 0 && r.steps == 0;
-}
-
-// Why a run lacks figures: the late-error and settling notes, joined.
-std::string runNote(const RunResult& r) {
-    if (r.settleNote.empty() || r.settleNote == r.lateNote) return r.lateNote;
-    if (r.lateNote.empty()) return r.settleNote;
-    return r.lateNote + "; " + r.settleNote;
 }
 
 std::string csvField(const std::string& text) {

@@ -6,6 +6,7 @@
 #include "io/JsonWriter.h"
 #include "io/ScenarioIo.h"
 #include "io/ScenarioJson.h"
+#include "run/RunReport.h"
 
 namespace sa::cli {
 
@@ -21,23 +22,6 @@ const std::string* missingNote(const MetricInfo& m, const RunResult& r) {
 }
 
 }  // namespace
-
-const char* statusName(RunStatus s) {
-    switch (s) {
-        case RunStatus::Finished:
-            return "finished";
-        case RunStatus::Diverged:
-            return "diverged";
-        case RunStatus::Running:
-            break;
-    }
-    return "running";
-}
-
-const char* statusName(const RunResult& r) {
-    return r.interruptedBy != 0 && r.status == RunStatus::Running ? "partial"
-                                                                  : statusName(r.status);
-}
 
 QByteArray metricsJson(const RunResult& r, const QString& origin, const QString& description) {
     io::JsonWriter w;

@@ -10,11 +10,6 @@
 
 namespace sa::cli {
 
-/// "finished", "diverged" or "running".
-const char* statusName(RunStatus s);
-/// statusName(r.status), or "partial" for a run stopped by a signal before its end.
-const char* statusName(const RunResult& r);
-
 QByteArray metricsJson(const RunResult& r, const QString& origin, const QString& description);
 
 }  // namespace sa::cli

@@ -14,6 +14,7 @@
 #include "plot/PlotExport.h"
 #include "plot/PlotSamples.h"
 #include "run/ExitCodes.h"
+#include "run/RunReport.h"
 
 namespace sa::cli {
 

@@ -13,25 +13,13 @@
 #include "PyScenario.h"
 #include "io/ScenarioIo.h"
 #include "run/ParallelRunner.h"
+#include "run/RunReport.h"
 
 namespace py = pybind11;
 
 namespace {
 
 using sa::py::RunOutput;
-
-const char* statusWord(const sa::RunResult& r) {
-    if (r.interruptedBy != 0) return "partial";
-    switch (r.status) {
-        case sa::RunStatus::Finished:
-            return "finished";
-        case sa::RunStatus::Diverged:
-            return "diverged";
-        case sa::RunStatus::Running:
-            break;
-    }
-    return "running";
-}
 
 // Every figure of one joint by the name metricTable() gives it (as sweep.csv and --budget
 // name them), itae beside; a missing figure is None.
@@ -48,7 +36,7 @@ py::dict jointMetrics(const sa::JointMetrics& m) {
 py::dict report(const sa::RunResult& r) {
     py::dict d;
     d["controller"] = std::string(toString(r.scenario.control.controller.kind));
-    d["status"] = statusWord(r);
+    d["status"] = sa::statusName(r);
     d["message"] = r.message;
     d["steps"] = r.steps;
     d["total_steps"] = r.totalSteps;
@@ -56,8 +44,7 @@ py::dict report(const sa::RunResult& r) {
     py::list joints;
     for (const sa::JointMetrics& m : r.joints) joints.append(jointMetrics(m));
     d["metrics"] = joints;
-    d["late_note"] = r.lateNote;
-    d["settle_note"] = r.settleNote;
+    d["note"] = sa::runNote(r);  // why a figure is missing, as comparison.csv's note
     d["duration_note"] = r.durationNote;
     return d;
 }

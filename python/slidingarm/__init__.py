@@ -112,9 +112,7 @@ def compare(spec, controllers="all", jobs=0, **overrides):
         texts.append(json.dumps(one))
     records = []
     for r in _core.run_all(texts, origin, jobs):
-        note = r["late_note"]
-        if r["settle_note"] and r["settle_note"] != note:
-            note = f"{note}; {r['settle_note']}" if note else r["settle_note"]
+        note = r["note"]
         for j, m in enumerate(r["metrics"], start=1):
             rec = {"controller": r["controller"], "joint": j, "status": r["status"]}
             for f in _BEFORE_NOTE:

@@ -1,0 +1,23 @@
+#include "run/RunReport.h"
+
+namespace sa {
+
+const char* statusName(const RunResult& r) {
+    switch (r.status) {
+        case RunStatus::Finished:
+            return "finished";
+        case RunStatus::Diverged:
+            return "diverged";
+        case RunStatus::Running:
+            break;
+    }
+    return r.interruptedBy != 0 ? "partial" : "running";
+}
+
+std::string runNote(const RunResult& r) {
+    if (r.settleNote.empty() || r.settleNote == r.lateNote) return r.lateNote;
+    if (r.lateNote.empty()) return r.settleNote;
+    return r.lateNote + "; " + r.settleNote;
+}
+
+}  // namespace sa
