@@ -11,6 +11,7 @@
 
 #include "PyRun.h"
 #include "PyScenario.h"
+#include "control/ControllerRegistry.h"
 #include "io/ScenarioIo.h"
 #include "run/ParallelRunner.h"
 #include "run/RunReport.h"
@@ -125,6 +126,14 @@ PYBIND11_MODULE(_core, m) {
         },
         py::arg("json"), py::arg("origin"),
         "The scenario (JSON text) checked and written out whole, as a file would hold it.");
+    m.def(
+        "controllers",
+        [] {
+            std::vector<std::string> out;
+            for (std::string_view n : sa::controllerNames()) out.emplace_back(n);
+            return out;
+        },
+        "The built-in laws' names, in the registry's order (the command line's `all`).");
     m.def(
         "presets",
         [] {

@@ -19,8 +19,8 @@ from . import _core
 
 __all__ = ["run", "compare", "presets", "scenario", "Run", "CONTROLLERS"]
 
-#: The built-in laws, in the command line's `all` order.
-CONTROLLERS = ("nftsmc-t2", "nftsmc", "fsmc", "tsmc", "ntsmc", "smc", "ctc", "sta")
+#: The built-in laws, in the command line's `all` order (the core's registry).
+CONTROLLERS = tuple(_core.controllers())
 
 
 def presets():

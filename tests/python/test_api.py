@@ -125,3 +125,4 @@ def test_unknown_inputs_are_refused():
     with pytest.raises(TypeError):
         slidingarm.run(42)
     assert ":paper-table1" in slidingarm.presets()
+    assert slidingarm.CONTROLLERS[0] == "nftsmc-t2" and "sta" in slidingarm.CONTROLLERS
