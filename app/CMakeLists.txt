@@ -15,6 +15,10 @@ add_library(slidingarm_cli STATIC
   cli/SweepMerge.cpp
   cli/SweepPlanOptions.cpp
   cli/SweepReport.cpp
+  cli/StudyCommand.cpp
+  cli/StudyFigure.cpp
+  cli/StudyFiles.cpp
+  cli/StudyReport.cpp
   cli/TuneCommand.cpp
   cli/TuneFiles.cpp
   cli/TuneOutput.cpp

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return sa::cli::compareCommand(args);
     if (command == "sweep") return sa::cli::sweepCommand(args);
     if (command == "tune") return sa::cli::tuneCommand(args);
+    if (command == "study") return sa::cli::studyCommand(args);
     if (command == "presets") return sa::cli::presetsCommand(args);
     if (command == "schema") return sa::cli::schemaCommand(args);
     if (command == "bench") return sa::cli::benchCommand(args);

@@ -22,7 +22,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/scenarios/
   FILES_MATCHING PATTERN "*.json")
 # The Slurm job-array script for sharded sweeps (docs/cli.md, sweep): data, not a
 # command of its own, so beside the presets rather than on the PATH.
-install(PROGRAMS cluster/sweep-slurm.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/slidingarm/cluster)
+install(PROGRAMS cluster/sweep-slurm.sh cluster/study-slurm.sh DESTINATION ${CMAKE_INSTALL_DATADIR}/slidingarm/cluster)
 install(FILES ${PROJECT_SOURCE_DIR}/LICENSE ${PROJECT_SOURCE_DIR}/README.md
   DESTINATION ${CMAKE_INSTALL_DOCDIR})
 

@@ -29,6 +29,7 @@ std::optional<int> parseRun(const QStringList& args, RunRequest& out);
 int compareCommand(const QStringList& args);
 int sweepCommand(const QStringList& args);
 int tuneCommand(const QStringList& args);
+int studyCommand(const QStringList& args);
 int presetsCommand(const QStringList& args);
 int schemaCommand(const QStringList& args);
 int benchCommand(const QStringList& args);

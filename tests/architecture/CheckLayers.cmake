@@ -7,7 +7,7 @@
 #   cmake -DSOURCE_DIR=<repo> -P CheckLayers.cmake
 # Each folder's rank, from the ground up; folders of one rank may not include each other.
 foreach(entry "core/params=0" "core/math=0" "core/dynamics=1" "core/fuzzy=2" "core/control=3"
-              "core/sim=4" "core/run=5" "core/tune=6" "io=7"
+              "core/sim=4" "core/run=5" "core/tune=6" "core/study=7" "io=7"
               "ui/plot=8" "ui/worker=8" "ui/settings=9" "ui/runs=9" "ui/views=9"
               "ui/export=10" "ui/tools=10" "ui/window=11"
               "app/bench=12" "app/cli=13" "app=14")
@@ -19,7 +19,7 @@ endforeach()
 
 function(folder_of path out)  # the layer folder of a repository-relative path
   foreach(f core/params core/math core/dynamics core/fuzzy core/control core/sim core/run
-            core/tune app/bench app/cli io ui/plot ui/worker ui/settings ui/runs ui/views
+            core/tune core/study app/bench app/cli io ui/plot ui/worker ui/settings ui/runs ui/views
             ui/export ui/tools ui/window ui app)
     string(LENGTH "${f}/" n)
     string(SUBSTRING "${path}" 0 ${n} head)

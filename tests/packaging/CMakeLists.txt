@@ -91,3 +91,9 @@ add_test(NAME packaging_sweep_shards
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep-shards.sh $<TARGET_FILE:slidingarm>
           ${PROJECT_SOURCE_DIR}/packaging/cluster/sweep-slurm.sh)
 set_tests_properties(packaging_sweep_shards PROPERTIES LABELS "packaging;app" TIMEOUT 300)
+
+# The same for a study: three array tasks merged equal the whole study (docs/study.md).
+add_test(NAME packaging_study_shards
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study-shards.sh $<TARGET_FILE:slidingarm>
+          ${PROJECT_SOURCE_DIR}/packaging/cluster/study-slurm.sh)
+set_tests_properties(packaging_study_shards PROPERTIES LABELS "packaging;app" TIMEOUT 300)

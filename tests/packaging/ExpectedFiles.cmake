@@ -11,6 +11,7 @@ function(slidingarm_expected_files out source_dir id)
     share/doc/slidingarm/LICENSE
     share/doc/slidingarm/README.md
     share/slidingarm/cluster/sweep-slurm.sh
+    share/slidingarm/cluster/study-slurm.sh
     lib/python3/dist-packages/slidingarm/__init__.py
     lib/python3/dist-packages/slidingarm/${PYTHON_MODULE})
   foreach(size 16 24 32 48 64 128 256)

@@ -1,0 +1,210 @@
+#include "study/StudyVerdict.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+namespace sa {
+
+namespace {
+
+std::string fig(double v, int digits = 3) {
+    if (std::isnan(v)) return "–";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
+
+std::string percent(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * v);
+    return buf;
+}
+
+std::string name(ControllerKind k) { return std::string(toString(k)); }
+
+const PairComparison* pairOf(const Ranking& r, std::size_t i, std::size_t j) {
+    for (const PairComparison& p : r.pairs)
+        if ((p.a == i && p.b == j) || (p.a == j && p.b == i)) return &p;
+    return nullptr;
+}
+
+/// True when law i's values are the lower ones in the pair.
+bool lower(const PairComparison& p, std::size_t i) { return p.a == i ? p.aLower : !p.aLower; }
+
+std::string objectiveWords(TuneObjective o) {
+    switch (o) {
+        case TuneObjective::SteadyRms:
+            return "steady RMS error (after loop.settleWindow)";
+        case TuneObjective::Rms:
+            return "RMS error over the whole run";
+        case TuneObjective::Iae:
+            return "IAE";
+        case TuneObjective::Itae:
+            return "ITAE";
+    }
+    return "objective";
+}
+
+/// "1 fsmc; 2 sta, smc; 4 ...": the places of one ranking.
+std::string places(const StudySummary& s, bool stress) {
+    std::vector<std::size_t> order(s.laws.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto placeOf = [&](std::size_t i) {
+        return stress ? s.laws[i].stressPlace : s.laws[i].place;
+    };
+    const auto objectiveOf = [&](std::size_t i) {
+        return stress ? s.laws[i].stress.medianObjective : s.laws[i].validation.medianObjective;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        if (placeOf(a) != placeOf(b)) return placeOf(a) < placeOf(b);
+        return objectiveOf(a) < objectiveOf(b);
+    });
+    std::string out;
+    std::size_t last = 0;
+    for (const std::size_t i : order) {
+        if (placeOf(i) != last) {
+            if (!out.empty()) out += "; ";
+            out += std::to_string(placeOf(i)) + ". ";
+            last = placeOf(i);
+        } else {
+            out += ", ";
+        }
+        out += name(s.laws[i].law);
+    }
+    return out;
+}
+
+std::vector<ControllerKind> atPlace(const StudySummary& s, std::size_t place, bool stress) {
+    std::vector<ControllerKind> out;
+    for (const LawSummary& l : s.laws)
+        if ((stress ? l.stressPlace : l.place) == place) out.push_back(l.law);
+    return out;
+}
+
+std::string paperClaim(const StudySummary& s) {
+    const auto index = [&](ControllerKind k) -> std::optional<std::size_t> {
+        for (std::size_t i = 0; i < s.laws.size(); ++i)
+            if (s.laws[i].law == k) return i;
+        return std::nullopt;
+    };
+    const auto p = index(ControllerKind::NftsmcT2);
+    const auto t = index(ControllerKind::Tsmc), f = index(ControllerKind::Fsmc);
+    if (!p || (!t && !f)) return {};
+    const Ranking& r = s.validationRanking;
+    std::string out = "**The paper's ranking** (nftsmc-t2 ahead of tsmc and fsmc): ";
+    bool first = true;
+    for (const auto& other : {t, f}) {
+        if (!other) continue;
+        const PairComparison* c = pairOf(r, *p, *other);
+        if (!c) continue;
+        out += first ? "" : "; ";
+        first = false;
+        out += "against " + name(s.laws[*other].law) + ", nftsmc-t2 is ";
+        if (!c->significant)
+            out += "not separated from it (Holm-adjusted p = " + fig(c->adjustedP, 2) + ")";
+        else if (lower(*c, *p))
+            out += "better (adjusted p = " + fig(c->adjustedP, 2) + "): the claim holds";
+        else
+            out += "worse (adjusted p = " + fig(c->adjustedP, 2) + "): the claim is reversed";
+    }
+    if (t && f) {
+        if (const PairComparison* c = pairOf(r, *t, *f)) {
+            out += "; tsmc against fsmc: ";
+            out += !c->significant ? "not separated"
+                   : lower(*c, *t) ? "tsmc better, as the paper has it"
+                                   : "fsmc better, against the paper";
+        }
+    }
+    return out + ".";
+}
+
+}  // namespace
+
+std::string joinedNames(const std::vector<ControllerKind>& laws) {
+    std::string out;
+    for (std::size_t i = 0; i < laws.size(); ++i) {
+        if (i > 0) out += i + 1 == laws.size() ? " and " : ", ";
+        out += name(laws[i]);
+    }
+    return out;
+}
+
+std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings& st) {
+    std::vector<std::string> out;
+    const std::vector<ControllerKind> best = atPlace(s, 1, false);
+    const std::size_t runs = s.laws.empty() ? 0 : s.laws.front().validation.runs;
+    std::string first = "**Best on validation** (" + std::to_string(runs) +
+                        " runs per law: " + std::to_string(st.validationCount) +
+                        " scenarios drawn inside the envelope × " + std::to_string(st.seeds) +
+                        " seeds; " + objectiveWords(st.objective) + "): " + joinedNames(best);
+    if (best.size() > 1)
+        first += ", which no paired test separates at the " + percent(st.level) +
+                 " level (Wilcoxon signed-rank, Holm-corrected)";
+    else if (s.laws.size() > 1)
+        first += ", ahead of every other law at the " + percent(st.level) +
+                 " level (Wilcoxon signed-rank, Holm-corrected)";
+    out.push_back(first + ". Places: " + places(s, false) +
+                  " (laws that share a place are not separated).");
+    if (std::string claim = paperClaim(s); !claim.empty()) out.push_back(claim);
+
+    std::vector<ControllerKind> held, broke;
+    std::string broken;
+    for (const LawSummary& l : s.laws) {
+        if (l.validation.held == l.validation.runs) {
+            held.push_back(l.law);
+        } else {
+            broke.push_back(l.law);
+            broken += (broken.empty() ? "" : ", ") + name(l.law) + " " +
+                      std::to_string(l.validation.held) + " of " +
+                      std::to_string(l.validation.runs);
+        }
+    }
+    std::string budget = "**The budget** (" + st.budgetText + ", enforced on every training " +
+                         "scenario) held on every validation run for ";
+    budget += held.empty() ? std::string("no law") : joinedNames(held);
+    if (!broke.empty()) budget += "; it held on fewer for " + broken;
+    out.push_back(budget + ".");
+
+    double spread = 0.0;
+    ControllerKind widest{};
+    for (const LawSummary& l : s.laws)
+        if (l.meanObjective > 0.0 && l.worstObjective - l.bestObjective > spread * l.meanObjective) {
+            spread = (l.worstObjective - l.bestObjective) / l.meanObjective;
+            widest = l.law;
+        }
+    std::vector<double> medians;
+    for (const LawSummary& l : s.laws) medians.push_back(l.validation.medianObjective);
+    std::sort(medians.begin(), medians.end());
+    std::string seeds = "**Seeds**: the tuned training objective moved by at most " +
+                        percent(spread) + " of its mean between seeds (" + name(widest) + ")";
+    if (medians.size() > 1 && medians[0] > 0.0)
+        seeds += "; the two lowest validation medians differ by " +
+                 percent(medians[1] / medians[0] - 1.0);
+    out.push_back(seeds + ".");
+
+    if (!s.laws.empty() && s.laws.front().stress.runs > 0)
+        out.push_back("**Outside the envelope** (" + std::to_string(st.stressCount) +
+                      " stress scenarios × " + std::to_string(st.seeds) +
+                      " seeds): best " + joinedNames(atPlace(s, 1, true)) + ". Places: " +
+                      places(s, true) + ".");
+
+    std::vector<const FrontPoint*> common;
+    for (const FrontPoint& p : s.fronts)
+        if (p.onCommonFront) common.push_back(&p);
+    if (!common.empty()) {
+        std::string front = "**Tracking against chattering**: the common front (no point of "
+                            "any law better in both) is ";
+        for (std::size_t i = 0; i < common.size(); ++i) {
+            front += i == 0 ? "" : ", then ";
+            front += name(common[i]->law) + " at " + fig(common[i]->chattering) + " N·m/s (" +
+                     fig(common[i]->steadyRms) + " rad)";
+        }
+        front += ", in rising chattering: which law is best depends on the chattering allowed.";
+        out.push_back(front);
+    }
+    return out;
+}
+
+}  // namespace sa
