@@ -4,6 +4,7 @@
 #include <QCommandLineParser>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -25,12 +26,36 @@ namespace {
 const QString kObjective = QStringLiteral("objective"), kBudget = QStringLiteral("budget"),
               kTrain = QStringLiteral("train"), kValidate = QStringLiteral("validate"),
               kEvals = QStringLiteral("evals"), kSeed = QStringLiteral("seed"),
-              kJobs = QStringLiteral("jobs"), kAggregate = QStringLiteral("aggregate");
+              kJobs = QStringLiteral("jobs"), kAggregate = QStringLiteral("aggregate"),
+              kConverge = QStringLiteral("converge"), kFullRuns = QStringLiteral("full-runs");
 
 // A refusal of option `name`, printed; always false.
 bool refuse(const QString& name, const QString& value, const QString& why) {
     printError(QStringLiteral("command line: ") + optionError("--" + name, value, why));
     return false;
+}
+
+// --converge W[,TOL]: a window of W ≥ 1 evaluations, a relative tolerance TOL ≥ 0.
+bool readConvergence(const QCommandLineParser& p, TuneSettings& s) {
+    if (!p.isSet(kConverge)) return true;
+    const QString text = p.value(kConverge);
+    const QStringList parts = text.split(',');
+    bool ok = parts.size() <= 2;
+    const qulonglong window = ok ? parts[0].trimmed().toULongLong(&ok) : 0;
+    if (!ok || window < 1 || window > 1000000)
+        return refuse(kConverge, text,
+                      QStringLiteral("must be W[,TOL]: W a whole number of evaluations in [1, "
+                                     "1000000], TOL a relative tolerance >= 0"));
+    double tolerance = s.convergenceTolerance;
+    if (parts.size() == 2) {
+        tolerance = parts[1].trimmed().toDouble(&ok);
+        if (!ok || !(tolerance >= 0.0) || !std::isfinite(tolerance))
+            return refuse(kConverge, text,
+                          QStringLiteral("the tolerance TOL must be a finite number >= 0"));
+    }
+    s.convergenceWindow = window;
+    s.convergenceTolerance = tolerance;
+    return true;
 }
 
 bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& budgetText) {
@@ -53,7 +78,8 @@ bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& bud
         return false;
     s.evaluations = evals;
     s.seed = seed;
-    return true;
+    s.stopOverBudget = !p.isSet(kFullRuns);
+    return readConvergence(p, s);
 }
 
 // The scenarios of a set made from base; false after printing which one is refused. A
@@ -172,6 +198,14 @@ int tuneCommand(const QStringList& args) {
     p.addOption({kJobs, QStringLiteral("Threads (default 0: one per core)."), QStringLiteral("J")});
     p.addOption({kAggregate, QStringLiteral("mean (default) or max over the training scenarios."),
                  QStringLiteral("A")});
+    p.addOption({kConverge,
+                 QStringLiteral("Each phase of the search ends once the best objective meeting "
+                                "the budget improved by no more than TOL (relative, default "
+                                "0.001) over the last W evaluations; see docs/cli.md."),
+                 QStringLiteral("W[,TOL]")});
+    p.addOption(
+        {kFullRuns, QStringLiteral("Every run of the search to its end; by default a run stops at "
+                                   "the step its efforts prove a budget broken.")});
     p.addOption({QStringLiteral("quiet"), QStringLiteral("No progress line on the terminal.")});
     p.addOption({QStringLiteral("keep-partial"),
                  QStringLiteral("When interrupted (SIGINT, SIGTERM), writes the best points so "
@@ -244,7 +278,8 @@ int tuneCommand(const QStringList& args) {
                 progress.update(last.index + 1 >= st.evaluations,
                                 "tune %-9s %5zu/%zu evaluations, best %s %.6g%s",
                                 std::string(toString(k)).c_str(), last.index + 1, st.evaluations,
-                                std::string(toString(st.objective)).c_str(), best.objective,
+                                std::string(toString(st.objective)).c_str(),
+                                best.status == PointStatus::Ran ? best.objective : NAN,
                                 best.feasible(st.budgets) ? "" : " (budget not met yet)");
             },
             out.stop());
@@ -255,7 +290,10 @@ int tuneCommand(const QStringList& args) {
             law.tunedValidation = figuresOf(validation, law.tuned, k, st, out.stop());
         const TuneResult& r = law.result;
         std::printf("  %-10s %zu evaluations%s, ", std::string(toString(k)).c_str(),
-                    r.evaluations.size(), r.interruptedBy != 0 ? " (interrupted)" : "");
+                    r.evaluations.size(),
+                    r.interruptedBy != 0 ? " (interrupted)"
+                    : r.converged        ? " (converged)"
+                                         : "");
         if (!r.best)
             std::printf("%s\n",
                         r.evaluations.empty() ? "no point evaluated" : "no point ran to its end");

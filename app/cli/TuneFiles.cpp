@@ -24,6 +24,8 @@ std::string_view statusName(PointStatus s) {
             return "refused";
         case PointStatus::Diverged:
             return "diverged";
+        case PointStatus::OverBudget:
+            return "overBudget";
     }
     return "?";
 }
@@ -94,10 +96,10 @@ QByteArray tuningCsv(const std::vector<TunedLaw>& laws, const TuneRun& run) {
             out += std::string(toString(l.result.controller)) + ',' + std::to_string(e.index) +
                    ',' + (e.local ? "local" : "global") + ',' + std::string(statusName(e.status)) +
                    ',';
-            const bool ran = e.status == PointStatus::Ran;
-            if (ran) out += num(e.objective);
+            if (e.status == PointStatus::Ran) out += num(e.objective);
+            // An over-budget point's values are lower bounds, the broken one above its limit.
             for (std::size_t i = 0; i < run.settings.budgets.size(); ++i)
-                out += ',' + (ran ? num(e.budgetValues[i]) : std::string());
+                out += ',' + (e.measured() ? num(e.budgetValues[i]) : std::string());
             out += std::string(",") + (e.feasible(run.settings.budgets) ? "1" : "0") + ',';
             if (!std::isnan(best[e.index])) out += num(best[e.index]);
             for (const std::string& c : cols) {

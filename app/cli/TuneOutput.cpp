@@ -81,6 +81,14 @@ QByteArray recordJson(const std::vector<TunedLaw>& laws, const TuneRun& run, dou
     w.value(static_cast<double>(st.evaluations));
     w.key("seed");
     w.value(std::to_string(st.seed));  // a string: 64 bits do not fit a double
+    w.key("fullRuns");
+    w.value(!st.stopOverBudget);
+    if (st.convergenceWindow > 0) {
+        w.key("convergenceWindow");
+        w.value(static_cast<double>(st.convergenceWindow));
+        w.key("convergenceTolerance");
+        w.value(st.convergenceTolerance);
+    }
     w.key("train");
     w.value(run.trainText);
     w.key("validate");
@@ -100,6 +108,8 @@ QByteArray recordJson(const std::vector<TunedLaw>& laws, const TuneRun& run, dou
         if (l != laws.end()) {
             w.key("evaluations");
             w.value(static_cast<double>(l->result.evaluations.size()));
+            w.key("converged");
+            w.value(l->result.converged);
             w.key("budgetMet");
             w.value(l->result.budgetMet(st.budgets));
             w.key("tuned");

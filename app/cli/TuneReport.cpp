@@ -81,6 +81,15 @@ QByteArray fairTableMarkdown(const std::vector<TunedLaw>& laws, const TuneRun& r
            "** on every joint of every training scenario. Every law: NLopt GN_ISRES then "
            "LN_COBYLA, at most " +
            std::to_string(st.evaluations) + " evaluations, seed " + std::to_string(st.seed) +
+           (st.convergenceWindow > 0
+                ? std::string("; each phase ends once the best objective improved by no more than ")
+                      .append(general(st.convergenceTolerance))
+                      .append(" (relative) over ")
+                      .append(std::to_string(st.convergenceWindow))
+                      .append(" evaluations")
+                : std::string()) +
+           (st.stopOverBudget ? "; a run stops at the step its efforts break the budget"
+                              : "; every run to its end") +
            ".\n\n";
     if (run.interruptedBy != 0) {
         out += "**Interrupted** by " + std::string(signalName(run.interruptedBy)) +
@@ -125,7 +134,7 @@ QByteArray fairTableMarkdown(const std::vector<TunedLaw>& laws, const TuneRun& r
     for (const TunedLaw& l : laws) {
         const TuneResult& r = l.result;
         out += "| " + std::string(toString(r.controller)) + " | " +
-               std::to_string(r.evaluations.size()) + " | " +
+               std::to_string(r.evaluations.size()) + (r.converged ? " (converged)" : "") + " | " +
                (r.best ? std::to_string(r.best->index) : std::string("–")) + " | " +
                (r.budgetMet(st.budgets) ? "yes" : "**no**") + " | " +
                (r.best ? gainsText(l, l.tuned, false) : std::string("–")) + " |\n";

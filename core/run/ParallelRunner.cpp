@@ -38,10 +38,10 @@ void forEachParallel(std::size_t n, std::size_t jobs,
 }
 
 std::vector<RunResult> runAll(std::span<const Scenario> scenarios, std::size_t jobs,
-                              const StopToken& stop) {
+                              const StopToken& stop, const RunLimits& limits) {
     std::vector<RunResult> results(scenarios.size());
     forEachParallel(scenarios.size(), jobs,
-                    [&](std::size_t i) { results[i] = simulate(scenarios[i], {}, stop); });
+                    [&](std::size_t i) { results[i] = simulate(scenarios[i], {}, stop, limits); });
     return results;
 }
 

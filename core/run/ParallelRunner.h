@@ -20,10 +20,11 @@ namespace sa {
 /// rethrown here once every thread has finished.
 void forEachParallel(std::size_t n, std::size_t jobs, const std::function<void(std::size_t)>& task);
 
-/// Runs every scenario to its end, or until `stop` is requested (metrics only, no
-/// samples kept), in parallel.
+/// Runs every scenario to its end, or until `stop` is requested, or each until its efforts
+/// break one of `limits` (metrics only, no samples kept), in parallel.
 [[nodiscard]] std::vector<RunResult> runAll(std::span<const Scenario> scenarios,
                                             std::size_t jobs = 0,
-                                            const StopToken& stop = StopToken::none());
+                                            const StopToken& stop = StopToken::none(),
+                                            const RunLimits& limits = RunLimits::none());
 
 }  // namespace sa

@@ -11,7 +11,8 @@ const char* statusName(const RunResult& r) {
         case RunStatus::Running:
             break;
     }
-    return r.interruptedBy != 0 ? "partial" : "running";
+    if (r.interruptedBy != 0) return "partial";
+    return r.overLimit ? "stopped" : "running";
 }
 
 std::string runNote(const RunResult& r) {

@@ -9,7 +9,8 @@
 
 namespace sa {
 
-/// "finished", "diverged", "partial" (stopped by a signal before its end) or "running".
+/// "finished", "diverged", "partial" (stopped by a signal before its end), "stopped" (at one
+/// of its RunLimits) or "running".
 [[nodiscard]] const char* statusName(const RunResult& r);
 
 /// Why the run lacks a figure: its late-error and settling notes, joined ("" when none).

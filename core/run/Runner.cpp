@@ -11,7 +11,7 @@
 namespace sa {
 
 RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& onSample,
-                   const StopToken& stop) {
+                   const StopToken& stop, const RunLimits& limits) {
     // The CLI streams samples itself, so the core's recorder keeps none (cap 0):
     // a long run costs no memory.
     Simulation sim(s, 0);
@@ -36,6 +36,9 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
         }
     }
 
+    const std::optional<LimitWatch> watch =
+        limits.any() ? std::optional<LimitWatch>(std::in_place, limits, sim.totalSteps(), sim.dt())
+                     : std::nullopt;
     while (!sim.finished()) {
         if (const int why = stop.reason()) {
             r.interruptedBy = why;
@@ -45,6 +48,11 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
         const Sample& sample = sim.step();
         if (onSample && sim.stepCount() > before) onSample(sample);
         if (sim.status() == RunStatus::Diverged || sim.stepCount() == before) break;
+        // The last step's figures are the whole run's: nothing is left to save.
+        if (watch && !sim.finished()) {
+            r.overLimit = watch->check(sim.metrics(), sim.time());
+            if (r.overLimit) break;
+        }
     }
     r.status = sim.status();
     r.message = sim.divergenceMessage();
@@ -55,6 +63,12 @@ RunResult simulate(const Scenario& s, const std::function<void(const Sample&)>& 
         else
             std::snprintf(buf, sizeof buf, "interrupted by %s at t = %g s",
                           signalName(r.interruptedBy), sim.time());
+        r.message = buf;
+    } else if (r.overLimit) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "stopped at t = %g s: %s of joint %d is at least %g > %g",
+                      r.overLimit->time, std::string(r.overLimit->metric).c_str(),
+                      r.overLimit->joint + 1, r.overLimit->lowerBound, r.overLimit->limit);
         r.message = buf;
     }
     r.steps = sim.stepCount();

@@ -65,6 +65,11 @@ class Metrics {
     [[nodiscard]] long samples() const { return n_; }
     [[nodiscard]] double settleWindow() const { return window_; }
     [[nodiscard]] double tolerance() const { return tol_; }
+    /// Per joint, the efforts so far, which never decrease over a run: Σ|Δτ| (the
+    /// chattering before it is divided by the duration), max |τ| and ∫τ² dt.
+    [[nodiscard]] const std::array<double, 2>& torqueVariation() const { return tv_; }
+    [[nodiscard]] const std::array<double, 2>& maxTorque() const { return maxTau_; }
+    [[nodiscard]] const std::array<double, 2>& torqueEnergy() const { return energy_; }
 
   private:
     double window_, tol_;

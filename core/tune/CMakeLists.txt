@@ -1,1 +1,1 @@
-target_sources(slidingarm_core PRIVATE PointEvaluation.cpp ScenarioSet.cpp SearchBox.cpp SetFigures.cpp TuneSpec.cpp Tuner.cpp)
+target_sources(slidingarm_core PRIVATE Convergence.cpp PointEvaluation.cpp ScenarioSet.cpp SearchBox.cpp SetFigures.cpp TuneSpec.cpp Tuner.cpp)

@@ -6,6 +6,10 @@
 
 namespace sa {
 
+bool PointEvaluation::measured() const {
+    return status == PointStatus::Ran || status == PointStatus::OverBudget;
+}
+
 bool PointEvaluation::feasible(std::span<const Budget> budgets) const {
     return status == PointStatus::Ran && violation(budgets) == 0.0;
 }
@@ -18,7 +22,8 @@ double PointEvaluation::violation(std::span<const Budget> budgets) const {
 }
 
 bool better(const PointEvaluation& a, const PointEvaluation& b, std::span<const Budget> budgets) {
-    const bool ranA = a.status == PointStatus::Ran, ranB = b.status == PointStatus::Ran;
+    // An OverBudget point's violation is above 0: it ranks after every feasible point.
+    const bool ranA = a.measured(), ranB = b.measured();
     if (ranA != ranB) return ranA;
     if (!ranA) return a.index < b.index;
     const double va = a.violation(budgets), vb = b.violation(budgets);
@@ -48,7 +53,9 @@ std::optional<PointEvaluation> evaluatePoint(std::span<const Scenario> training,
         e.note = err.what();
         return e;
     }
-    const std::vector<RunResult> results = runAll(runs, settings.jobs, stop);
+    const std::vector<RunResult> results =
+        runAll(runs, settings.jobs, stop,
+               settings.stopOverBudget ? limitsOf(settings.budgets) : RunLimits{});
     for (const RunResult& r : results)
         if (r.interruptedBy != 0) return std::nullopt;
     e.figures = summarize(results, settings.objective, settings.aggregate);
@@ -57,8 +64,28 @@ std::optional<PointEvaluation> evaluatePoint(std::span<const Scenario> training,
         e.note = e.figures.divergence;
         return e;
     }
-    e.objective = e.figures.objective;
-    for (const Budget& b : settings.budgets) e.budgetValues.push_back(e.figures.worst(b.metric));
+    const auto stopped = std::find_if(results.begin(), results.end(),
+                                      [](const RunResult& r) { return r.overLimit.has_value(); });
+    if (stopped == results.end()) {
+        e.objective = e.figures.objective;
+        for (const Budget& b : settings.budgets)
+            e.budgetValues.push_back(e.figures.worst(b.metric));
+        return e;
+    }
+    // Each run's whole efforts are at least what it reached: exact for a run that ended,
+    // a lower bound for one stopped at a limit.
+    e.status = PointStatus::OverBudget;
+    e.note = "training scenario " + std::to_string(stopped - results.begin() + 1) + " " +
+             stopped->message;
+    for (const Budget& b : settings.budgets) {
+        double worst = 0.0;
+        for (const RunResult& r : results)
+            for (std::size_t j = 0; j < 2; ++j)
+                worst =
+                    std::max(worst, r.overLimit ? budgetValueOf(b.metric, r.overLimit->bounds[j])
+                                                : budgetValueOf(b.metric, r.joints[j]));
+        e.budgetValues.push_back(worst);
+    }
     return e;
 }
 

@@ -119,4 +119,34 @@ double budgetValueOf(BudgetMetric b, const JointMetrics& m) {
     return findMetric(toString(b))->get(m).value_or(0.0);
 }
 
+RunLimits limitsOf(std::span<const Budget> budgets) {
+    RunLimits out;
+    for (const Budget& b : budgets) {
+        switch (b.metric) {
+            case BudgetMetric::Chattering:
+                out.chattering = b.limit;
+                break;
+            case BudgetMetric::MaxTorque:
+                out.maxTorque = b.limit;
+                break;
+            case BudgetMetric::TorqueEnergy:
+                out.torqueEnergy = b.limit;
+                break;
+        }
+    }
+    return out;
+}
+
+double budgetValueOf(BudgetMetric b, const EffortBounds& m) {
+    switch (b) {
+        case BudgetMetric::Chattering:
+            return m.chattering;
+        case BudgetMetric::MaxTorque:
+            return m.maxTorque;
+        case BudgetMetric::TorqueEnergy:
+            return m.torqueEnergy;
+    }
+    return m.maxTorque;
+}
+
 }  // namespace sa

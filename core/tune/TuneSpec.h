@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "run/RunLimits.h"
 #include "sim/Metrics.h"
 
 namespace sa {
@@ -52,6 +53,14 @@ struct TuneSettings {
     std::size_t evaluations = 2000;  ///< at most this many points are evaluated
     std::uint64_t seed = 1;
     std::size_t jobs = 0;  ///< threads for one point's training scenarios; 0: one per core
+    /// A run stops at the step its efforts so far prove a budget broken, and its point is
+    /// OverBudget (PointEvaluation.h); false: every run goes to its end.
+    bool stopOverBudget = true;
+    /// The search ends once the best feasible objective has not improved by more than
+    /// convergenceTolerance (relative) over this many evaluations (Tuner.h); 0: off, the
+    /// search runs to its cap.
+    std::size_t convergenceWindow = 0;
+    double convergenceTolerance = 1e-3;
 };
 
 [[nodiscard]] std::string_view toString(TuneObjective o);
@@ -68,9 +77,14 @@ bool parseBudgetMetric(std::string_view s, BudgetMetric& out);
 /// part that is wrong.
 std::optional<std::vector<Budget>> parseBudgets(std::string_view text, std::string* error);
 
+/// The limits a run stops at for these budgets (RunLimits.h): each budget's limit.
+[[nodiscard]] RunLimits limitsOf(std::span<const Budget> budgets);
+
 /// The objective's figure of one joint.
 [[nodiscard]] double objectiveOf(TuneObjective o, const JointMetrics& m);
 /// The budget metric's figure of one joint.
 [[nodiscard]] double budgetValueOf(BudgetMetric b, const JointMetrics& m);
+/// The budget metric's lower bound of one joint, from a run stopped at a limit.
+[[nodiscard]] double budgetValueOf(BudgetMetric b, const EffortBounds& m);
 
 }  // namespace sa

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+
+#include "tune/Convergence.h"
 
 namespace sa {
 
@@ -47,9 +50,12 @@ class Search {
         }
         optimize(nlopt::GN_ISRES, start);
         limit_ = settings_.evaluations;
+        phaseStart_ = used();
+        converged_ = false;
         // The local search again from the best point while it improves on it and
         // evaluations remain: a fresh trust region after one has shrunk.
-        while (result_.best && result_.interruptedBy == 0 && !result_.stopped && used() < limit_) {
+        while (result_.best && result_.interruptedBy == 0 && !result_.stopped && !converged_ &&
+               used() < limit_) {
             const std::size_t bestBefore = result_.best->index;
             std::vector<double> from(n);
             for (std::size_t i = 0; i < n; ++i)
@@ -57,11 +63,35 @@ class Search {
             optimize(nlopt::LN_COBYLA, from);
             if (result_.best->index == bestBefore) break;
         }
+        result_.converged = converged_;
+        if (result_.best && result_.best->status == PointStatus::OverBudget) wholeBest();
         return std::move(result_);
     }
 
   private:
     [[nodiscard]] std::size_t used() const { return result_.evaluations.size(); }
+
+    // The best point, stopped over budget, run again to its end: whole figures for the
+    // closest point when none met the budgets. Kept as it was when a stop cuts the runs.
+    void wholeBest() {
+        TuneSettings whole = settings_;
+        whole.stopOverBudget = false;
+        std::optional<PointEvaluation> e =
+            evaluatePoint(training_, result_.box, result_.best->gains, whole, stop_);
+        if (!e) return;
+        e->index = result_.best->index;
+        e->local = result_.best->local;
+        result_.best = std::move(*e);
+    }
+
+    // True once the phase's best feasible objective stopped improving (convergenceWindow).
+    [[nodiscard]] bool phaseConverged() const {
+        const std::size_t window = settings_.convergenceWindow;
+        if (window == 0) return false;
+        const std::span<const double> phase =
+            std::span<const double>(bestFeasible_).subspan(phaseStart_);
+        return hasConverged(phase, window, settings_.convergenceTolerance);
+    }
 
     void optimize(nlopt::algorithm algorithm, std::vector<double> x) {
         local_ = algorithm == nlopt::LN_COBYLA;
@@ -96,6 +126,10 @@ class Search {
                               const std::vector<double>* exact = nullptr) {
         if (current_ && x == currentX_) return *current_;
         if (used() >= limit_) throw nlopt::forced_stop();
+        if (phaseConverged()) {
+            converged_ = true;
+            throw nlopt::forced_stop();
+        }
         if (stop_.requested()) stopNow();
         std::vector<double> gains(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) gains[i] = result_.box[i].at(x[i]);
@@ -108,6 +142,11 @@ class Search {
         result_.evaluations.push_back(std::move(*e));
         const PointEvaluation& last = result_.evaluations.back();
         if (!result_.best || better(last, *result_.best, settings_.budgets)) result_.best = last;
+        const double before =
+            bestFeasible_.empty() ? std::numeric_limits<double>::quiet_NaN() : bestFeasible_.back();
+        bestFeasible_.push_back(last.feasible(settings_.budgets) && !(last.objective >= before)
+                                    ? last.objective
+                                    : before);
         if (progress_) progress_(last, *result_.best);
         current_ = &last;  // the reserve made in the constructor keeps it in place
         currentX_ = x;
@@ -138,8 +177,10 @@ class Search {
         const auto* c = static_cast<Constraint*>(data);
         const PointEvaluation& e = c->search->at(x);
         const auto& budgets = c->search->settings_.budgets;
-        if (c->budget == budgets.size()) return e.status == PointStatus::Ran ? -1.0 : 1.0;
-        if (e.status != PointStatus::Ran) return 1.0;
+        // A point stopped over budget was neither refused nor diverged: its budgets say how far
+        // it is at least.
+        if (c->budget == budgets.size()) return e.measured() ? -1.0 : 1.0;
+        if (!e.measured()) return 1.0;
         return e.budgetValues[c->budget] / budgets[c->budget].limit - 1.0;
     }
 
@@ -150,6 +191,9 @@ class Search {
     TuneResult result_;
     std::size_t limit_ = 0;
     bool local_ = false;
+    std::vector<double> bestFeasible_;  ///< the best feasible objective after each evaluation
+    std::size_t phaseStart_ = 0;        ///< the first evaluation of the phase running
+    bool converged_ = false;            ///< the phase running has converged
     std::vector<Constraint> constraints_;
     const PointEvaluation* current_ = nullptr;
     std::vector<double> currentX_;

@@ -19,10 +19,13 @@ struct TuneResult {
     /// Every point evaluated, in order; the first is the scenario's own gains.
     std::vector<PointEvaluation> evaluations;
     /// The best of them (better()): feasible when any point met the budgets, else
-    /// the closest point that ran; nullopt when no point ran at all.
+    /// the closest point measured; nullopt when no point was measured at all. When that
+    /// closest point stopped over budget it is run again to its end, so its figures are the
+    /// whole runs' (its status then Ran, or Diverged).
     std::optional<PointEvaluation> best;
-    int interruptedBy = 0;  ///< the signal that stopped the search early, or 0
-    bool stopped = false;   ///< the caller's Cancel (StopToken::kCancelled) ended it early
+    int interruptedBy = 0;   ///< the signal that stopped the search early, or 0
+    bool stopped = false;    ///< the caller's Cancel (StopToken::kCancelled) ended it early
+    bool converged = false;  ///< the convergence window ended the local search (Tuner.h)
     /// True when the best point meets every budget.
     [[nodiscard]] bool budgetMet(std::span<const Budget> budgets) const {
         return best && best->feasible(budgets);
@@ -43,8 +46,18 @@ using TuneStop = std::function<bool()>;
 /// its trust region shrinks below 10⁻⁶ as long as the last pass improved on it (so a
 /// search may end before settings.evaluations). Each budget b is the constraint value/limit − 1 ≤
 /// 0, and one more constraint is violated by a point that was refused or diverged; the searches see
-/// log(objective). NLopt asks for one point at a time; the point's training scenarios run on
-/// settings.jobs threads, so the result depends on the seed alone, not on the number of threads.
+/// log(objective). A point stopped over budget (settings.stopOverBudget) has no objective, which
+/// the searches see as one worse than any run gives, as for a refused or diverged point, and its
+/// budgets' lower bounds as their constraint values: above 0 for the one broken, so the search
+/// learns by how much at least. NLopt asks for one point at a time; the point's training
+/// scenarios run on settings.jobs threads, so the result depends on the seed alone, not on the
+/// number of threads.
+///
+/// Convergence (settings.convergenceWindow > 0): each phase ends once hasConverged() holds on
+/// the best feasible objective over that phase's evaluations (the window counted from the
+/// phase's first evaluation or its first feasible point, whichever is later). In the global
+/// phase it hands over to the local search early; in the local phase it ends the search, and
+/// converged is set. A phase without a feasible point runs to its share of the cap.
 /// Once `stop` is requested the runs of the point stop at their next step and the search ends,
 /// keeping what was evaluated: interruptedBy gets a signal as the reason, stopped a Cancel.
 [[nodiscard]] TuneResult tune(ControllerKind k, std::span<const Scenario> training,

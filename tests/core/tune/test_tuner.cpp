@@ -8,6 +8,7 @@
 
 #include "Tolerance.h"
 #include "run/Runner.h"
+#include "tune/Convergence.h"
 #include "tune/Tuner.h"
 
 namespace {
@@ -251,6 +252,194 @@ class TestTuner : public QObject {
         for (const sa::PointEvaluation& e : r.evaluations)
             if (e.status == sa::PointStatus::Ran)
                 QVERIFY(e.violation(settings.budgets) >= r.best->violation(settings.budgets));
+    }
+
+    // A point whose runs break the budget is stopped at that step: its budget values are
+    // lower bounds of the whole runs' (never above them, above the limit for the one
+    // broken), and it ranks after any feasible point.
+    void anOverBudgetPointIsStoppedWithLowerBounds() {
+        const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Smc);
+        const auto box = sa::searchBox(sa::ControllerKind::Smc);
+        std::vector<double> gains;
+        for (const sa::TunedGain& g : box) gains.push_back(g.field.get(training[0]));
+        sa::TuneSettings full;
+        full.budgets = {{sa::BudgetMetric::Chattering, 1e6}, {sa::BudgetMetric::MaxTorque, 1e6}};
+        full.stopOverBudget = false;
+        const auto whole = sa::evaluatePoint(training, box, gains, full);
+        QVERIFY(whole && whole->status == sa::PointStatus::Ran);
+        // Half the hand-tuned gains' max |τ|: broken early in each run.
+        sa::TuneSettings settings = full;
+        settings.budgets[1].limit = 0.5 * whole->budgetValues[1];
+        full.budgets = settings.budgets;
+        const auto exact = sa::evaluatePoint(training, box, gains, full);
+        settings.stopOverBudget = true;
+        const auto cut = sa::evaluatePoint(training, box, gains, settings);
+        QVERIFY(exact && cut);
+        QVERIFY(exact->status == sa::PointStatus::Ran);
+        QVERIFY(cut->status == sa::PointStatus::OverBudget);
+        QVERIFY2(cut->note.find("maxTorque") != std::string::npos, cut->note.c_str());
+        QVERIFY(cut->measured() && !cut->feasible(settings.budgets));
+        QCOMPARE(cut->budgetValues.size(), std::size_t{2});
+        QVERIFY(cut->budgetValues[1] > settings.budgets[1].limit);
+        for (std::size_t i = 0; i < 2; ++i) QVERIFY(cut->budgetValues[i] <= exact->budgetValues[i]);
+        QVERIFY(cut->violation(settings.budgets) > 0.0);
+        QVERIFY(cut->violation(settings.budgets) <= exact->violation(settings.budgets));
+        // Ranked after a feasible point, before a refused one, by violation among the rest.
+        sa::PointEvaluation feasible = *whole;
+        feasible.index = 5;
+        sa::PointEvaluation refused;
+        refused.status = sa::PointStatus::Refused;
+        QVERIFY(sa::better(feasible, *cut, settings.budgets));
+        QVERIFY(!sa::better(*cut, feasible, settings.budgets));
+        QVERIFY(sa::better(*cut, refused, settings.budgets));
+        sa::PointEvaluation farther = *exact;
+        farther.index = 1;
+        farther.budgetValues[1] = 10.0 * settings.budgets[1].limit;
+        QVERIFY(sa::better(*cut, farther, settings.budgets));
+    }
+
+    // A point that meets the budget runs every scenario to its end either way.
+    void aFeasiblePointIsTheSameStoppedOrNot() {
+        const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Nftsmc);
+        const auto box = sa::searchBox(sa::ControllerKind::Nftsmc);
+        std::vector<double> gains;
+        for (const sa::TunedGain& g : box) gains.push_back(g.field.get(training[0]));
+        sa::TuneSettings settings;
+        settings.budgets = {{sa::BudgetMetric::MaxTorque, 500.0},
+                            {sa::BudgetMetric::Chattering, 1e5},
+                            {sa::BudgetMetric::TorqueEnergy, 1e6}};
+        settings.stopOverBudget = true;
+        const auto a = sa::evaluatePoint(training, box, gains, settings);
+        settings.stopOverBudget = false;
+        const auto b = sa::evaluatePoint(training, box, gains, settings);
+        QVERIFY(a && b);
+        QVERIFY(a->status == sa::PointStatus::Ran && a->feasible(settings.budgets));
+        QVERIFY(b->status == sa::PointStatus::Ran);
+        QCOMPARE(a->objective, b->objective);
+        QVERIFY(a->budgetValues == b->budgetValues);
+        QCOMPARE(a->figures.rms[0], b->figures.rms[0]);
+        QCOMPARE(a->figures.rms[1], b->figures.rms[1]);
+        QCOMPARE(a->figures.chattering, b->figures.chattering);
+        QCOMPARE(a->figures.maxTorque, b->figures.maxTorque);
+        QCOMPARE(a->figures.torqueEnergy, b->figures.torqueEnergy);
+        QVERIFY(a->figures.maxErrorLate == b->figures.maxErrorLate);
+        QCOMPARE(a->note, b->note);
+    }
+
+    // A divergence before any budget breaks is a divergence, stopped or not.
+    void aDivergingPointStillDiverges() {
+        std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Ctc);
+        for (sa::Scenario& s : training) {
+            s.loop.duration = 5.0;
+            s.loop.torqueLimit = 1e-9;  // the arm falls
+            s.loop.divergeLimit = 2.0;
+        }
+        const auto box = sa::searchBox(sa::ControllerKind::Ctc);
+        const std::vector<double> gains{box[0].field.get(training[0]),
+                                        box[1].field.get(training[0])};
+        sa::TuneSettings settings;
+        settings.budgets = {{sa::BudgetMetric::MaxTorque, 25.0},
+                            {sa::BudgetMetric::Chattering, 20.0}};
+        const auto e = sa::evaluatePoint(training, box, gains, settings);
+        QVERIFY(e);
+        QVERIFY(e->status == sa::PointStatus::Diverged);
+        QVERIFY2(e->note.rfind("diverged at t = ", 0) == 0, e->note.c_str());
+        QVERIFY(!e->measured());
+    }
+
+    // With stopping on, a tuning that meets the budget returns the figures of whole runs.
+    void aStoppedSearchReturnsWholeFigures() {
+        const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Smc);
+        sa::TuneSettings settings;
+        settings.budgets = {{sa::BudgetMetric::MaxTorque, 60.0},
+                            {sa::BudgetMetric::Chattering, 40.0}};
+        settings.evaluations = 60;
+        const sa::TuneResult r = sa::tune(sa::ControllerKind::Smc, training, settings);
+        std::size_t stopped = 0;
+        for (const sa::PointEvaluation& e : r.evaluations)
+            if (e.status == sa::PointStatus::OverBudget) ++stopped;
+        QVERIFY(stopped > 0);  // the budget is tight: some points break it
+        QVERIFY(r.best && r.budgetMet(settings.budgets));
+        settings.stopOverBudget = false;
+        const auto again = sa::evaluatePoint(training, r.box, r.best->gains, settings);
+        QVERIFY(again);
+        QCOMPARE(again->objective, r.best->objective);
+        QVERIFY(again->budgetValues == r.best->budgetValues);
+    }
+
+    // When no point meets the budget, the closest one is run again to its end.
+    void anUnmetBudgetGivesTheClosestPointWhole() {
+        const std::vector<sa::Scenario> training = shortRuns(sa::ControllerKind::Smc);
+        sa::TuneSettings settings;
+        settings.budgets = {{sa::BudgetMetric::MaxTorque, 1e-3}};
+        settings.evaluations = 20;
+        const sa::TuneResult r = sa::tune(sa::ControllerKind::Smc, training, settings);
+        QVERIFY(r.best);
+        QVERIFY(r.best->status == sa::PointStatus::Ran);
+        const sa::PointEvaluation& asSeen = r.evaluations[r.best->index];
+        QVERIFY(asSeen.status == sa::PointStatus::OverBudget);
+        QVERIFY(asSeen.budgetValues[0] <= r.best->budgetValues[0]);
+        QVERIFY(asSeen.gains == r.best->gains);
+    }
+
+    void theConvergenceRule() {
+        const double nan = std::nan("");
+        const std::vector<double> flat{nan, nan, 2.0, 1.0, 1.0, 1.0, 1.0};
+        QVERIFY(!sa::hasConverged(flat, 0, 1e-3));  // off
+        QVERIFY(sa::hasConverged(flat, 3, 1e-3));   // 1.0 over the last three
+        QVERIFY(!sa::hasConverged(flat, 4, 1e-3));  // 2.0 → 1.0 within four
+        QVERIFY(sa::hasConverged(flat, 4, 0.5));    // a halving is within 50 %
+        QVERIFY(!sa::hasConverged(flat, 5, 10.0));  // the window reaches before a feasible point
+        QVERIFY(!sa::hasConverged(flat, 7, 10.0));  // fewer evaluations than the window
+        const std::vector<double> slow{1.0, 0.9995, 0.999, 0.9985};
+        QVERIFY(sa::hasConverged(slow, 3, 2e-3));
+        QVERIFY(!sa::hasConverged(slow, 3, 1e-3));
+        const std::vector<double> none{nan, nan, nan, nan};
+        QVERIFY(!sa::hasConverged(none, 2, 1.0));
+    }
+
+    // computedTorqueOnTheBudget's problem: its objective stops improving long before 3000
+    // evaluations, and the window ends the search; the same window on a cap it does not
+    // reach leaves converged false.
+    void theWindowEndsASearchThatStopsImproving() {
+        sa::TuneSettings settings;
+        settings.budgets = {{sa::BudgetMetric::MaxTorque, 40.0}};
+        settings.evaluations = 3000;
+        settings.jobs = 1;
+        settings.convergenceWindow = 50;
+        settings.convergenceTolerance = 1e-6;
+        const sa::Scenario s = ctcNominal();
+        const sa::TuneResult r = sa::tune(sa::ControllerKind::Ctc, {&s, 1}, settings);
+        QVERIFY(r.converged);
+        QVERIFY(r.evaluations.size() < settings.evaluations);
+        QVERIFY(r.budgetMet(settings.budgets));
+        std::printf("converged after %zu of %zu evaluations, rms %.8g\n", r.evaluations.size(),
+                    settings.evaluations, r.best->objective);
+        // The search ended in the local phase, its best feasible objective flat over the window.
+        QVERIFY(r.evaluations.back().local);
+        std::vector<double> best;
+        double held = std::nan("");
+        std::size_t localStart = 0;
+        for (const sa::PointEvaluation& e : r.evaluations) {
+            if (e.feasible(settings.budgets) && !(e.objective >= held)) held = e.objective;
+            best.push_back(held);
+            if (!e.local) localStart = best.size();
+        }
+        QVERIFY(sa::hasConverged(std::span<const double>(best).subspan(localStart),
+                                 settings.convergenceWindow, settings.convergenceTolerance));
+        // The global phase converged before its share too, and handed over early.
+        QVERIFY(localStart < 2100);
+        // A window wider than the cap: the cap ends the search, not converged.
+        settings.evaluations = 40;
+        settings.convergenceWindow = 100;
+        const sa::TuneResult capped = sa::tune(sa::ControllerKind::Ctc, {&s, 1}, settings);
+        QVERIFY(!capped.converged);
+        settings.convergenceWindow = 0;
+        const sa::TuneResult off = sa::tune(sa::ControllerKind::Ctc, {&s, 1}, settings);
+        QVERIFY(!off.converged);
+        QCOMPARE(capped.evaluations.size(), off.evaluations.size());
+        for (std::size_t i = 0; i < off.evaluations.size(); ++i)
+            QVERIFY(capped.evaluations[i].gains == off.evaluations[i].gains);
     }
 };
 
