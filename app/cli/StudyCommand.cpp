@@ -5,6 +5,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -22,6 +23,7 @@
 #include "run/ParallelRunner.h"
 #include "run/Sweep.h"
 #include "study/StudyVerdict.h"
+#include "tune/SearchBox.h"
 
 namespace sa::cli {
 

@@ -43,6 +43,24 @@ struct LogAxis {
     [[nodiscard]] double unit(double v) const { return (std::log10(v) - d0) / (d1 - d0); }
 };
 
+std::string objectiveLabel(TuneObjective o) {
+    switch (o) {
+        case TuneObjective::SteadyRms:
+            return "Steady RMS error";
+        case TuneObjective::Rms:
+            return "RMS error";
+        case TuneObjective::Iae:
+            return "IAE";
+        case TuneObjective::Itae:
+            return "ITAE";
+    }
+    return "Objective";
+}
+
+std::string objectiveUnit(TuneObjective o) {
+    return o == TuneObjective::Iae ? "rad·s" : o == TuneObjective::Itae ? "rad·s²" : "rad";
+}
+
 }  // namespace
 
 QByteArray frontSvg(const StudySummary& s, const StudyInputs& in) {
@@ -51,10 +69,10 @@ QByteArray frontSvg(const StudySummary& s, const StudyInputs& in) {
                                           kOrange, kBrown, kPink, kCyan};
     double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
     for (const FrontPoint& p : s.fronts)
-        if (std::isfinite(p.chattering) && std::isfinite(p.steadyRms) && p.chattering > 0 &&
-            p.steadyRms > 0) {
+        if (std::isfinite(p.chattering) && std::isfinite(p.tracking) && p.chattering > 0 &&
+            p.tracking > 0) {
             xlo = std::min(xlo, p.chattering), xhi = std::max(xhi, p.chattering);
-            ylo = std::min(ylo, p.steadyRms), yhi = std::max(yhi, p.steadyRms);
+            ylo = std::min(ylo, p.tracking), yhi = std::max(yhi, p.tracking);
         }
     const LogAxis ax(xlo, xhi), ay(ylo, yhi);
     const auto x = [&](double v) { return kLeft + (kW - kLeft - kRight) * ax.unit(v); };
@@ -65,8 +83,9 @@ QByteArray frontSvg(const StudySummary& s, const StudyInputs& in) {
         "<title>Tracking against chattering: " +
         in.spec.toStdString() +
         "</title>\n<rect width=\"820\" height=\"520\" fill=\"white\"/>\n"
-        "<text x=\"80\" y=\"28\" font-size=\"14\">Steady RMS error against chattering on "
-        "validation, one point per chattering limit</text>\n";
+        "<text x=\"80\" y=\"28\" font-size=\"14\">" +
+        objectiveLabel(in.settings.objective) +
+        " against chattering on validation, one point per chattering limit</text>\n";
     const auto grid = [&](const LogAxis& a, bool vertical) {
         for (double d = a.d0; d <= a.d1; ++d)
             for (const int m : {1, 2, 5}) {
@@ -94,14 +113,15 @@ QByteArray frontSvg(const StudySummary& s, const StudyInputs& in) {
            "\" text-anchor=\"middle\">chattering of the applied torque, worse joint (N·m/s)"
            "</text>\n<text transform=\"translate(20 " +
            f1((kTop + kH - kBottom) / 2) +
-           ") rotate(-90)\" text-anchor=\"middle\">steady RMS error (rad)</text>\n";
+           ") rotate(-90)\" text-anchor=\"middle\">" + objectiveLabel(in.settings.objective) +
+           " (" + objectiveUnit(in.settings.objective) + ")</text>\n";
     for (std::size_t li = 0; li < s.laws.size(); ++li) {
         const ControllerKind k = s.laws[li].law;
         const std::string colour = hex(colours[li % colours.size()]).toStdString();
         std::string line;
         for (const FrontPoint& p : s.fronts) {
-            if (p.law != k || !(p.chattering > 0 && p.steadyRms > 0)) continue;
-            const std::string cx = f1(x(p.chattering)), cy = f1(y(p.steadyRms));
+            if (p.law != k || !(p.chattering > 0 && p.tracking > 0)) continue;
+            const std::string cx = f1(x(p.chattering)), cy = f1(y(p.tracking));
             if (p.onFront) line += (line.empty() ? "" : " ") + cx + "," + cy;
             out += "<circle cx=\"" + cx + "\" cy=\"" + cy + "\" r=\"" +
                    (p.onCommonFront ? "6" : "4") + "\" stroke=\"" + colour + "\" fill=\"" +

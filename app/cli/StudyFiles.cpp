@@ -199,10 +199,10 @@ QByteArray pairsCsv(const StudySummary& s, const StudySettings& st) {
 
 QByteArray frontCsv(const StudySummary& s) {
     std::string out =
-        "controller,chatteringLimit,budgetMet,chattering,steadyRms,onFront,onCommonFront\n";
+        "controller,chatteringLimit,budgetMet,chattering,objective,onFront,onCommonFront\n";
     for (const FrontPoint& p : s.fronts)
         out += std::string(toString(p.law)) + ',' + num(p.limit) + ',' +
-               (p.budgetMet ? "yes" : "no") + ',' + num(p.chattering) + ',' + num(p.steadyRms) +
+               (p.budgetMet ? "yes" : "no") + ',' + num(p.chattering) + ',' + num(p.tracking) +
                ',' + (p.onFront ? "yes" : "no") + ',' + (p.onCommonFront ? "yes" : "no") + '\n';
     return bytes(out);
 }

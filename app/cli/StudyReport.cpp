@@ -126,12 +126,12 @@ QByteArray studyReport(const StudyInputs& in, const StudyRecords& records,
     if (!summary.fronts.empty()) {
         out += "\n## Tracking against chattering\n\n![fronts](front.svg)\n\n"
                "| law | chattering limit | budget met | validation chattering (N·m/s) | "
-               "steady RMS (rad) | on its front | on the common front |\n"
+               "objective | on its front | on the common front |\n"
                "|---|---:|---:|---:|---:|---:|---:|\n";
         for (const FrontPoint& p : summary.fronts)
             out += "| " + law(p.law) + " | " + fig(p.limit, 3) + " | " +
                    (p.budgetMet ? "yes" : "no") + " | " + fig(p.chattering, 3) + " | " +
-                   fig(p.steadyRms) + " | " + (p.onFront ? "yes" : "") + " | " +
+                   fig(p.tracking) + " | " + (p.onFront ? "yes" : "") + " | " +
                    (p.onCommonFront ? "yes" : "") + " |\n";
     }
     out += "\n## Files\n\n"

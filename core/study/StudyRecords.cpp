@@ -63,7 +63,7 @@ class Reader {
     }
     std::string_view text() { return next(); }
     void fail(std::string_view cell, std::string_view why) {
-        if (error_.empty()) error_ = "'" + std::string(cell) + "' " + std::string(why);
+        if (error_.empty()) error_ = std::string("'").append(cell).append("' ").append(why);
     }
     [[nodiscard]] const std::string& error() const { return error_; }
 
@@ -89,11 +89,12 @@ std::optional<std::vector<Row>> parseRows(std::string_view text, std::string_vie
         text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
         ++lineNo;
         const auto fail = [&](const std::string& why) {
-            if (error) *error = "line " + std::to_string(lineNo) + ": " + why;
+            if (error) *error = std::string("line ").append(std::to_string(lineNo)).append(": ").append(why);
             return std::nullopt;
         };
         if (lineNo == 1) {
-            if (line != header) return fail("the header is not '" + std::string(header) + "'");
+            if (line != header)
+                return fail(std::string("the header is not '").append(header).append("'"));
             continue;
         }
         std::vector<std::string_view> c = cells(line, ',');

@@ -175,7 +175,7 @@ StudySummary summarizeStudy(const StudyRecords& records, const std::vector<Contr
             p.limit = s->chatteringLimit;
             p.budgetMet = s->budgetMet;
             p.chattering = v.diverged > 0 || v.runs == 0 ? kNaN : v.meanChattering;
-            p.steadyRms = v.diverged > 0 || v.runs == 0 ? kNaN : v.meanSteadyRms;
+            p.tracking = v.diverged > 0 || v.runs == 0 ? kNaN : v.meanObjective;
             out.fronts.push_back(p);
         }
     }
@@ -183,7 +183,7 @@ StudySummary summarizeStudy(const StudyRecords& records, const std::vector<Contr
     place(out, stress, level, true);
 
     std::vector<ParetoPoint> all;
-    for (const FrontPoint& p : out.fronts) all.push_back({p.chattering, p.steadyRms});
+    for (const FrontPoint& p : out.fronts) all.push_back({p.chattering, p.tracking});
     for (const std::size_t i : paretoFront(all)) out.fronts[i].onCommonFront = true;
     for (const ControllerKind k : laws) {
         std::vector<std::size_t> mine;

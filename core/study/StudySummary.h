@@ -48,7 +48,8 @@ struct FrontPoint {
     ControllerKind law{};
     double limit = 0.0;          ///< N·m/s, the chattering limit searched under
     double chattering = 0.0;     ///< N·m/s, mean over validation of the worse joint
-    double steadyRms = 0.0;      ///< rad, mean over validation and both joints
+    /// The study's objective (by default the steady RMS, rad), mean over validation
+    double tracking = 0.0;
     bool budgetMet = false;      ///< the search met its budget on training
     bool onFront = false;        ///< non-dominated among the law's points
     bool onCommonFront = false;  ///< non-dominated among every law's points

@@ -145,6 +145,11 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
     else if (s.laws.size() > 1)
         first += ", ahead of every other law at the " + percent(st.level) +
                  " level (Wilcoxon signed-rank, Holm-corrected)";
+    for (const LawSummary& l : s.laws)
+        if (l.place == 1 && l.validation.held < l.validation.runs)
+            first += "; but " + name(l.law) + " broke the budget on " +
+                     std::to_string(l.validation.runs - l.validation.held) + " of its " +
+                     std::to_string(l.validation.runs) + " validation runs";
     out.push_back(first + ". Places: " + places(s, false) +
                   " (laws that share a place are not separated).");
     if (std::string claim = paperClaim(s); !claim.empty()) out.push_back(claim);
@@ -199,7 +204,7 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
         for (std::size_t i = 0; i < common.size(); ++i) {
             front += i == 0 ? "" : ", then ";
             front += name(common[i]->law) + " at " + fig(common[i]->chattering) + " N·m/s (" +
-                     fig(common[i]->steadyRms) + " rad)";
+                     fig(common[i]->tracking) + " rad)";
         }
         front += ", in rising chattering: which law is best depends on the chattering allowed.";
         out.push_back(front);

@@ -54,10 +54,10 @@ class TestStudyRecords : public QObject {
         QCOMPARE(a.gains.size(), rows[0].gains.size());
         for (std::size_t i = 0; i < a.gains.size(); ++i)
             QVERIFY(sameBits(a.gains[i], rows[0].gains[i]));
-        QCOMPARE(a.law, sa::ControllerKind::Smc);
+        QVERIFY(a.law == sa::ControllerKind::Smc);
         QVERIFY(a.budgetMet && a.converged);
         QCOMPARE(a.overBudget, std::size_t{40});
-        QCOMPARE((*back)[1].kind, sa::SearchKind::Front);
+        QVERIFY((*back)[1].kind == sa::SearchKind::Front);
         QVERIFY(std::isnan((*back)[1].objective));
         QVERIFY((*back)[1].gains.empty());
         // Written again, the text is the same.
@@ -79,7 +79,7 @@ class TestStudyRecords : public QObject {
         const auto back = sa::parseScenariosCsv(sa::scenariosCsv({r}), &error);
         QVERIFY2(back, error.c_str());
         const sa::ScenarioRecord& b = back->front();
-        QCOMPARE(b.set, sa::StudySet::Stress);
+        QVERIFY(b.set == sa::StudySet::Stress);
         QVERIFY(sameBits(b.objective, r.objective));
         QVERIFY(sameBits(b.chattering, r.chattering));
         QVERIFY(std::isnan(b.steadyRms[1]) && std::isnan(b.settling[1]));
