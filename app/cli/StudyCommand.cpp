@@ -151,16 +151,17 @@ bool readShard(const QCommandLineParser& p, std::size_t tasks, RunRange& range) 
     const qulonglong k = kn.size() == 2 ? kn[0].toULongLong(&okK) : 0;
     const qulonglong n = kn.size() == 2 ? kn[1].toULongLong(&okN) : 0;
     if (!okK || !okN || k < 1 || k > n || n > tasks)
-        return refuse(kShard, text,
-                      QStringLiteral("must be K/N with 1 <= K <= N <= %1 (the study's tasks)")
-                          .arg(tasks));
+        return refuse(
+            kShard, text,
+            QStringLiteral("must be K/N with 1 <= K <= N <= %1 (the study's tasks)").arg(tasks));
     range = shardRange(tasks, k, n);
     return true;
 }
 
 int writeWhole(CommandOutputs& out, const StudyInputs& in, const StudyRecords& records,
                double seconds) {
-    const StudySummary summary = summarizeStudy(records, in.settings.controllers, in.settings.level);
+    const StudySummary summary =
+        summarizeStudy(records, in.settings.controllers, in.settings.level);
     QString error;
     if (!out.makeDirectory(&error)) return out.failed(error);
     const QDir dir(out.dir());
@@ -188,7 +189,8 @@ int writeWhole(CommandOutputs& out, const StudyInputs& in, const StudyRecords& r
     const QByteArray svg = frontSvg(summary, in);
     const std::optional<QByteArray> png = frontPng(svg, &error);
     if (!png) return out.failed(error);
-    if (!stage(QStringLiteral("searches.csv"), QByteArray::fromStdString(searchesCsv(records.searches))) ||
+    if (!stage(QStringLiteral("searches.csv"),
+               QByteArray::fromStdString(searchesCsv(records.searches))) ||
         !stage(QStringLiteral("scenarios.csv"),
                QByteArray::fromStdString(scenariosCsv(records.scenarios))) ||
         !stage(QStringLiteral("laws.csv"), lawsCsv(summary)) ||
@@ -230,13 +232,14 @@ int writeShard(CommandOutputs& out, const StudyInputs& in, const StudyRecords& r
                            QByteArray::fromStdString(searchesCsv(records.searches)), &error) ||
         !out.files().stage(dir.filePath(names[1]),
                            QByteArray::fromStdString(scenariosCsv(records.scenarios)), &error) ||
-        !out.files().stage(dir.filePath(names[2]),
-                           studyRecord(in, range.begin, range.end, names), &error) ||
+        !out.files().stage(dir.filePath(names[2]), studyRecord(in, range.begin, range.end, names),
+                           &error) ||
         !out.files().commit(&error))
         return out.failed(error);
-    std::printf("study of %s: tasks %zu to %zu of %zu; wrote %s (merge the shards with "
-                "--merge)\n",
-                qPrintable(in.spec), range.begin, range.end, in.tasks, qPrintable(out.dir()));
+    std::printf(
+        "study of %s: tasks %zu to %zu of %zu; wrote %s (merge the shards with "
+        "--merge)\n",
+        qPrintable(in.spec), range.begin, range.end, in.tasks, qPrintable(out.dir()));
     return kExitOk;
 }
 
@@ -271,7 +274,8 @@ int merge(CommandOutputs& out, const StudyInputs& in, const QStringList& dirs) {
                              shards[i].records.scenarios.end());
     }
     if (next != in.tasks) {
-        printError(QStringLiteral("study --merge: no shard holds tasks %1 to %2").arg(next).arg(in.tasks));
+        printError(
+            QStringLiteral("study --merge: no shard holds tasks %1 to %2").arg(next).arg(in.tasks));
         return kExitBadInput;
     }
     return writeWhole(out, in, all, 0.0);
@@ -294,10 +298,10 @@ int studyCommand(const QStringList& args) {
         "none of its searches, 130/143 interrupted (nothing written)."));
     addScenarioAndOut(p, QStringLiteral("e.g. :paper-table1"));
     addControllersOption(p);
-    p.addOption({kSeeds, QStringLiteral("Searches per law (default 5; --quick 2)."),
-                 QStringLiteral("N")});
-    p.addOption({kFirstSeed, QStringLiteral("Seed of the first search (default 1)."),
-                 QStringLiteral("S")});
+    p.addOption(
+        {kSeeds, QStringLiteral("Searches per law (default 5; --quick 2)."), QStringLiteral("N")});
+    p.addOption(
+        {kFirstSeed, QStringLiteral("Seed of the first search (default 1)."), QStringLiteral("S")});
     p.addOption({kBudget,
                  QStringLiteral("Limits on every joint of every training scenario (default "
                                 "'%1').")
@@ -307,8 +311,7 @@ int studyCommand(const QStringList& args) {
                  QStringLiteral("steadyRms (default: the RMS error after loop.settleWindow), "
                                 "rms, iae or itae."),
                  QStringLiteral("O")});
-    p.addOption({kAggregate,
-                 QStringLiteral("max (default: the worst training scenario) or mean."),
+    p.addOption({kAggregate, QStringLiteral("max (default: the worst training scenario) or mean."),
                  QStringLiteral("A")});
     p.addOption({kEnvelope,
                  QStringLiteral("The envelope, FIELD=LO..HI[&FIELD=LO..HI][;...] (default: "
@@ -321,8 +324,8 @@ int studyCommand(const QStringList& args) {
     p.addOption({kStress,
                  QStringLiteral("Scenarios drawn outside the envelope (default 8; --quick 4)."),
                  QStringLiteral("N")});
-    p.addOption({kDrawSeed, QStringLiteral("Seed of those draws (default 1)."),
-                 QStringLiteral("S")});
+    p.addOption(
+        {kDrawSeed, QStringLiteral("Seed of those draws (default 1)."), QStringLiteral("S")});
     p.addOption({kPerGain,
                  QStringLiteral("The search's cap per tuned gain (default 60; --quick 25)."),
                  QStringLiteral("N")});
@@ -343,8 +346,8 @@ int studyCommand(const QStringList& args) {
                  QStringLiteral("Runs the K-th of N contiguous parts of the searches and writes "
                                 "its rows only."),
                  QStringLiteral("K/N")});
-    p.addOption({kMerge,
-                 QStringLiteral("Joins shard folders (the arguments after SCENARIO), given "
+    p.addOption(
+        {kMerge, QStringLiteral("Joins shard folders (the arguments after SCENARIO), given "
                                 "with the same options as the shards, into the whole study.")});
     p.addOption({QStringLiteral("quiet"), QStringLiteral("No progress line on the terminal.")});
     addScenarioOptions(p, false);
@@ -392,33 +395,33 @@ int studyCommand(const QStringList& args) {
 
     out.watchInterrupts();
     const StudySettings& st = in.settings;
-    std::printf("slidingarm study %s: %zu laws x %zu seeds, %zu training, %zu validation and "
-                "%zu stress scenarios, %zu front limits; tasks %zu to %zu of %zu on %zu "
-                "threads\n",
-                qPrintable(in.spec), st.controllers.size(), st.seeds, in.sets.training.size(),
-                in.sets.validation.size(), in.sets.stress.size(), st.frontLimits.size(),
-                range.begin, range.end, in.tasks, threadCount(st.jobs, range.end - range.begin));
+    std::printf(
+        "slidingarm study %s: %zu laws x %zu seeds, %zu training, %zu validation and "
+        "%zu stress scenarios, %zu front limits; tasks %zu to %zu of %zu on %zu "
+        "threads\n",
+        qPrintable(in.spec), st.controllers.size(), st.seeds, in.sets.training.size(),
+        in.sets.validation.size(), in.sets.stress.size(), st.frontLimits.size(), range.begin,
+        range.end, in.tasks, threadCount(st.jobs, range.end - range.begin));
     std::fflush(stdout);
     ProgressLine progress(p);
     const StudyPart part = runStudyTasks(
         in.sets, st, range.begin, range.end,
         [&](std::size_t finished, const SearchRecord& last) {
-            progress.update(finished == range.end - range.begin,
-                            "study %4zu/%zu searches; last %s seed %llu: %s %.4g in %zu "
-                            "evaluations",
-                            finished, range.end - range.begin,
-                            std::string(toString(last.law)).c_str(),
-                            static_cast<unsigned long long>(last.seed),
-                            std::string(toString(st.objective)).c_str(), last.objective,
-                            last.evaluations);
+            progress.update(
+                finished == range.end - range.begin,
+                "study %4zu/%zu searches; last %s seed %llu: %s %.4g in %zu "
+                "evaluations",
+                finished, range.end - range.begin, std::string(toString(last.law)).c_str(),
+                static_cast<unsigned long long>(last.seed),
+                std::string(toString(st.objective)).c_str(), last.objective, last.evaluations);
         },
         out.stop());
     progress.end();
     out.workDone();
     if (!part.complete || out.partial())
         return out.nothingWritten(out.interruption() + QStringLiteral(" after %1 of %2 searches")
-                                                          .arg(part.records.searches.size())
-                                                          .arg(range.end - range.begin),
+                                                           .arg(part.records.searches.size())
+                                                           .arg(range.end - range.begin),
                                   QString());
     if (p.isSet(kShard)) return writeShard(out, in, part.records, range);
     return writeWhole(out, in, part.records, progress.seconds());

@@ -16,9 +16,13 @@ namespace sa::cli {
 
 namespace {
 
-std::string num(double v) { return number(v, NumberForm::Shortest); }
+std::string num(double v) {
+    return number(v, NumberForm::Shortest);
+}
 
-QByteArray bytes(const std::string& s) { return QByteArray::fromStdString(s); }
+QByteArray bytes(const std::string& s) {
+    return QByteArray::fromStdString(s);
+}
 
 /// A CSV cell: quoted when it holds a comma or a quote.
 std::string cell(const std::string& s) {
@@ -42,8 +46,8 @@ std::string studyPlan(const Scenario& base, const StudySettings& s) {
     for (const Budget& b : s.budgets)
         plan += ' ' + std::string(toString(b.metric)) + "<=" + num(b.limit);
     plan += "\nevaluations per gain " + std::to_string(s.evaluationsPerGain);
-    plan += "\nconvergence " + std::to_string(s.convergenceWindow) + ' ' +
-            num(s.convergenceTolerance);
+    plan +=
+        "\nconvergence " + std::to_string(s.convergenceWindow) + ' ' + num(s.convergenceTolerance);
     plan += "\nenvelope " + s.envelope.text();
     plan += "\nvalidation " + std::to_string(s.validationCount) + " stress " +
             std::to_string(s.stressCount) + " draw seed " + std::to_string(s.drawSeed);
@@ -104,8 +108,9 @@ std::optional<ShardRows> readShard(const QString& dir, const StudyInputs& in, QS
     const QJsonObject o = QJsonDocument::fromJson(record).object();
     const QString where = d.filePath(QStringLiteral("study.json")) + QStringLiteral(": ");
     if (o[QStringLiteral("plan")].toString().toStdString() != in.plan) {
-        *error = where + QStringLiteral("another plan (scenario, options or version) than this "
-                                        "merge's; give --merge the shards' options");
+        *error = where + QStringLiteral(
+                             "another plan (scenario, options or version) than this "
+                             "merge's; give --merge the shards' options");
         return std::nullopt;
     }
     const QJsonArray tasks = o[QStringLiteral("tasks")].toArray();
@@ -159,9 +164,9 @@ QByteArray lawsCsv(const StudySummary& s) {
         "evaluationsMax,cap,stoppedOverBudget,objectiveMean,objectiveSd,objectiveBest,"
         "objectiveWorst";
     for (const char* set : {"validation", "stress"})
-        for (const char* col : {"Runs", "BudgetHeld", "Diverged", "ObjectiveMedian",
-                                "ObjectiveMean", "SteadyRms", "Rms", "Settling", "Chattering",
-                                "MaxTorque"})
+        for (const char* col :
+             {"Runs", "BudgetHeld", "Diverged", "ObjectiveMedian", "ObjectiveMean", "SteadyRms",
+              "Rms", "Settling", "Chattering", "MaxTorque"})
             out += std::string(",") + set + col;
     out += '\n';
     for (const LawSummary& l : s.laws) {
@@ -170,8 +175,8 @@ QByteArray lawsCsv(const StudySummary& s) {
                std::to_string(l.searchesMet) + ',' + std::to_string(l.converged) + ',' +
                std::to_string(l.evaluationsMin) + ',' + std::to_string(l.evaluationsMax) + ',' +
                std::to_string(l.cap) + ',' + std::to_string(l.overBudget) + ',' +
-               num(l.meanObjective) + ',' + num(l.sdObjective) + ',' + num(l.bestObjective) +
-               ',' + num(l.worstObjective);
+               num(l.meanObjective) + ',' + num(l.sdObjective) + ',' + num(l.bestObjective) + ',' +
+               num(l.worstObjective);
         for (const SetSummary* v : {&l.validation, &l.stress})
             out += ',' + std::to_string(v->runs) + ',' + std::to_string(v->held) + ',' +
                    std::to_string(v->diverged) + ',' + num(v->medianObjective) + ',' +
@@ -211,8 +216,8 @@ QByteArray setsCsv(const StudySets& sets) {
     std::string out = "set,scenario,changes\n";
     const auto rows = [&](const char* name, const std::vector<SetPoint>& points) {
         for (std::size_t i = 0; i < points.size(); ++i)
-            out += std::string(name) + ',' + std::to_string(i) + ',' + cell(points[i].label()) +
-                   '\n';
+            out +=
+                std::string(name) + ',' + std::to_string(i) + ',' + cell(points[i].label()) + '\n';
     };
     rows("training", sets.trainingPoints);
     rows("validation", sets.validationPoints);

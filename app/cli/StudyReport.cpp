@@ -18,7 +18,9 @@ std::string fig(double v, int digits = 4) {
     return buf;
 }
 
-std::string law(ControllerKind k) { return std::string(toString(k)); }
+std::string law(ControllerKind k) {
+    return std::string(toString(k));
+}
 
 const SearchRecord* searchOf(const StudyRecords& r, std::size_t task) {
     for (const SearchRecord& s : r.searches)
@@ -85,10 +87,11 @@ QByteArray studyReport(const StudyInputs& in, const StudyRecords& records,
            "by " +
            fig(st.convergenceTolerance, 2) + " (relative) over " +
            std::to_string(st.convergenceWindow) + " evaluations.\n";
-    out += "- Paired comparisons: every two laws over the same validation scenarios × seeds, "
-           "Wilcoxon's signed-rank test (two-sided), p-values adjusted by Holm's method; laws "
-           "share a place when no adjusted p is below " +
-           fig(st.level, 2) + ". A diverged run counts as worse than any finished one.\n";
+    out +=
+        "- Paired comparisons: every two laws over the same validation scenarios × seeds, "
+        "Wilcoxon's signed-rank test (two-sided), p-values adjusted by Holm's method; laws "
+        "share a place when no adjusted p is below " +
+        fig(st.level, 2) + ". A diverged run counts as worse than any finished one.\n";
     if (!st.frontLimits.empty()) {
         out += "- Fronts: each law searched again (seed " + std::to_string(st.firstSeed) +
                ") with the chattering limit at";
@@ -96,10 +99,11 @@ QByteArray studyReport(const StudyInputs& in, const StudyRecords& records,
         out += " N·m/s, run on the validation set.\n";
     }
 
-    out += "\n## Searches (training envelope)\n\n"
-           "| law | tuned gains (best seed) | cap | evaluations | converged | stopped over "
-           "budget | seeds meeting the budget | objective mean | sd | best | worst |\n"
-           "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    out +=
+        "\n## Searches (training envelope)\n\n"
+        "| law | tuned gains (best seed) | cap | evaluations | converged | stopped over "
+        "budget | seeds meeting the budget | objective mean | sd | best | worst |\n"
+        "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const LawSummary& l : summary.laws) {
         const SearchRecord* best = searchOf(records, l.bestTask);
         out += "| " + law(l.law) + " | " + (best ? gainsText(l.law, best->gains) : "") + " | " +
@@ -115,8 +119,9 @@ QByteArray studyReport(const StudyInputs& in, const StudyRecords& records,
     if (st.stressCount > 0)
         out += "\n## Stress (outside the envelope)\n\n" + setTable(summary, true);
 
-    out += "\n## Paired comparisons (validation)\n\n"
-           "| law a | law b | median a − b | p | Holm p | lower |\n|---|---|---:|---:|---:|---|\n";
+    out +=
+        "\n## Paired comparisons (validation)\n\n"
+        "| law a | law b | median a − b | p | Holm p | lower |\n|---|---|---:|---:|---:|---|\n";
     for (const PairComparison& p : summary.validationRanking.pairs) {
         const std::string a = law(summary.laws[p.a].law), b = law(summary.laws[p.b].law);
         out += "| " + a + " | " + b + " | " + fig(p.medianDifference, 3) + " | " +
@@ -124,22 +129,24 @@ QByteArray studyReport(const StudyInputs& in, const StudyRecords& records,
                (p.significant ? (p.aLower ? a : b) : std::string("not separated")) + " |\n";
     }
     if (!summary.fronts.empty()) {
-        out += "\n## Tracking against chattering\n\n![fronts](front.svg)\n\n"
-               "| law | chattering limit | budget met | validation chattering (N·m/s) | "
-               "objective | on its front | on the common front |\n"
-               "|---|---:|---:|---:|---:|---:|---:|\n";
+        out +=
+            "\n## Tracking against chattering\n\n![fronts](front.svg)\n\n"
+            "| law | chattering limit | budget met | validation chattering (N·m/s) | "
+            "objective | on its front | on the common front |\n"
+            "|---|---:|---:|---:|---:|---:|---:|\n";
         for (const FrontPoint& p : summary.fronts)
             out += "| " + law(p.law) + " | " + fig(p.limit, 3) + " | " +
                    (p.budgetMet ? "yes" : "no") + " | " + fig(p.chattering, 3) + " | " +
                    fig(p.tracking) + " | " + (p.onFront ? "yes" : "") + " | " +
                    (p.onCommonFront ? "yes" : "") + " |\n";
     }
-    out += "\n## Files\n\n"
-           "laws.csv (this report's figures per law), pairs.csv (every paired test, validation "
-           "and stress), front.csv, front.svg and front.png, searches.csv (every search), "
-           "scenarios.csv (every run of a searched law on a validation or stress scenario), "
-           "sets.csv (the scenarios), tuned/NAME.json (each law at its best seed's gains), "
-           "study.json (the plan).\n";
+    out +=
+        "\n## Files\n\n"
+        "laws.csv (this report's figures per law), pairs.csv (every paired test, validation "
+        "and stress), front.csv, front.svg and front.png, searches.csv (every search), "
+        "scenarios.csv (every run of a searched law on a validation or stress scenario), "
+        "sets.csv (the scenarios), tuned/NAME.json (each law at its best seed's gains), "
+        "study.json (the plan).\n";
     return QByteArray::fromStdString(out);
 }
 

@@ -93,14 +93,15 @@ std::optional<Envelope> parseEnvelope(std::string_view text, std::string* error)
             FieldLookup kind{};
             const std::optional<ScenarioField> field = findScenarioField(path, &kind);
             if (!field || field->flag)
-                return fail(part, std::string(field || kind == FieldLookup::Choice
-                                                  ? "not a numeric field"
-                                                  : "unknown field ")
-                                      .append(field || kind == FieldLookup::Choice ? "" : path));
+                return fail(part,
+                            std::string(field || kind == FieldLookup::Choice ? "not a numeric field"
+                                                                             : "unknown field ")
+                                .append(field || kind == FieldLookup::Choice ? "" : path));
             if (!named.add(field->path)) return fail(part, field->path + " is named twice");
             FieldSegment s{.field = *field, .lo = 0.0, .hi = 0.0};
             std::string why;
-            const auto lo = parseFieldValue(*field, trimmed(part.substr(eq + 1, dots - eq - 1)), &why);
+            const auto lo =
+                parseFieldValue(*field, trimmed(part.substr(eq + 1, dots - eq - 1)), &why);
             if (!lo) return fail(part, why);
             const auto hi = parseFieldValue(*field, trimmed(part.substr(dots + 2)), &why);
             if (!hi) return fail(part, why);

@@ -36,8 +36,8 @@ bool makeSet(const Scenario& base, const std::vector<SetPoint>& points, std::str
         try {
             validate(out.back());
         } catch (const ValidationError& e) {
-            *error = std::string(name).append(" scenario ").append(p.label()).append(
-                " is refused: ");
+            *error =
+                std::string(name).append(" scenario ").append(p.label()).append(" is refused: ");
             error->append(e.what());
             return false;
         }
@@ -65,9 +65,8 @@ ScenarioRecord figuresOf(const RunResult& r, const StudySettings& s,
 }
 
 /// One task's rows, or nullopt when `stop` cut it short.
-std::optional<StudyRecords> runTask(std::size_t index, const StudyTask& task,
-                                    const StudySets& sets, const StudySettings& s,
-                                    const StopToken& stop) {
+std::optional<StudyRecords> runTask(std::size_t index, const StudyTask& task, const StudySets& sets,
+                                    const StudySettings& s, const StopToken& stop) {
     TuneSettings ts = s.tuneSettings(task.law, task.seed, task.chatteringLimit);
     ts.jobs = 1;  // the tasks are the parallel work
     const TuneResult r = tune(task.law, sets.training, ts, {}, stop);
@@ -78,8 +77,8 @@ std::optional<StudyRecords> runTask(std::size_t index, const StudyTask& task,
     search.kind = task.kind;
     search.law = task.law;
     search.seed = task.seed;
-    search.chatteringLimit = std::isnan(task.chatteringLimit) ? s.budgetChattering()
-                                                              : task.chatteringLimit;
+    search.chatteringLimit =
+        std::isnan(task.chatteringLimit) ? s.budgetChattering() : task.chatteringLimit;
     search.cap = ts.evaluations;
     search.evaluations = r.evaluations.size();
     search.converged = r.converged;
@@ -145,10 +144,10 @@ std::optional<StudySets> makeStudySets(const Scenario& base, const StudySettings
             for (const Scenario& sc : *set) {
                 const double end = static_cast<double>(sc.loop.stepCount()) / sc.loop.rate;
                 if (end <= sc.loop.settleWindow) {
-                    *error = "the objective steadyRms needs every run to last past "
-                             "loop.settleWindow = " +
-                             number(sc.loop.settleWindow) + " s; the runs end at " +
-                             number(end) + " s";
+                    *error =
+                        "the objective steadyRms needs every run to last past "
+                        "loop.settleWindow = " +
+                        number(sc.loop.settleWindow) + " s; the runs end at " + number(end) + " s";
                     return std::nullopt;
                 }
             }

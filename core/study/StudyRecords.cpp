@@ -16,10 +16,18 @@ constexpr std::string_view kScenarioHeader =
     "task,set,scenario,diverged,objective,steadyRms1,steadyRms2,rms1,rms2,settling1,settling2,"
     "chattering,maxTorque,budgetHeld";
 
-void put(std::string& out, double v) { appendNumber(out, v, NumberForm::Shortest); }
-void put(std::string& out, std::size_t v) { out += std::to_string(v); }
-void put(std::string& out, bool v) { out += v ? "yes" : "no"; }
-void put(std::string& out, std::string_view v) { out += v; }
+void put(std::string& out, double v) {
+    appendNumber(out, v, NumberForm::Shortest);
+}
+void put(std::string& out, std::size_t v) {
+    out += std::to_string(v);
+}
+void put(std::string& out, bool v) {
+    out += v ? "yes" : "no";
+}
+void put(std::string& out, std::string_view v) {
+    out += v;
+}
 
 template <class... T>
 void row(std::string& out, const T&... cells) {
@@ -89,7 +97,9 @@ std::optional<std::vector<Row>> parseRows(std::string_view text, std::string_vie
         text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
         ++lineNo;
         const auto fail = [&](const std::string& why) {
-            if (error) *error = std::string("line ").append(std::to_string(lineNo)).append(": ").append(why);
+            if (error)
+                *error =
+                    std::string("line ").append(std::to_string(lineNo)).append(": ").append(why);
             return std::nullopt;
         };
         if (lineNo == 1) {
@@ -115,7 +125,9 @@ std::optional<std::vector<Row>> parseRows(std::string_view text, std::string_vie
 
 }  // namespace
 
-std::string_view toString(SearchKind k) { return k == SearchKind::Seed ? "seed" : "front"; }
+std::string_view toString(SearchKind k) {
+    return k == SearchKind::Seed ? "seed" : "front";
+}
 std::string_view toString(StudySet s) {
     return s == StudySet::Validation ? "validation" : "stress";
 }

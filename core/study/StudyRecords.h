@@ -31,11 +31,11 @@ struct SearchRecord {
     double chatteringLimit = 0.0;  ///< N·m/s, the limit searched under (NaN: none)
     /// The best point's aggregated training objective; NaN when no point ran to its end.
     double objective = 0.0;
-    bool budgetMet = false;     ///< the best point met every budget on every training scenario
+    bool budgetMet = false;  ///< the best point met every budget on every training scenario
     std::size_t evaluations = 0;
     std::size_t cap = 0;
-    bool converged = false;     ///< the convergence window ended it before the cap
-    std::size_t overBudget = 0; ///< points stopped once a budget broke
+    bool converged = false;      ///< the convergence window ended it before the cap
+    std::size_t overBudget = 0;  ///< points stopped once a budget broke
     std::size_t refused = 0, diverged = 0;
     std::vector<double> gains;  ///< the best point's, in the search box's order
 };
@@ -46,7 +46,7 @@ struct ScenarioRecord {
     StudySet set = StudySet::Validation;
     std::size_t scenario = 0;  ///< index in its set
     bool diverged = false;
-    double objective = 0.0;            ///< the study's objective, the mean over both joints
+    double objective = 0.0;             ///< the study's objective, the mean over both joints
     std::array<double, 2> steadyRms{};  ///< rad (NaN when missing)
     std::array<double, 2> rms{};        ///< rad, over the whole run
     std::array<double, 2> settling{};   ///< s (NaN when missing)

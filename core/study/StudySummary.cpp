@@ -146,15 +146,13 @@ StudySummary summarizeStudy(const StudyRecords& records, const std::vector<Contr
         l.meanObjective = mean(objectives);
         double ss = 0.0;
         for (const double o : objectives) ss += (o - l.meanObjective) * (o - l.meanObjective);
-        l.sdObjective =
-            objectives.size() > 1 ? std::sqrt(ss / static_cast<double>(objectives.size() - 1))
-                                  : 0.0;
-        l.bestObjective = objectives.empty() ? kNaN
-                                             : *std::min_element(objectives.begin(),
-                                                                 objectives.end());
-        l.worstObjective = objectives.empty() ? kNaN
-                                              : *std::max_element(objectives.begin(),
-                                                                  objectives.end());
+        l.sdObjective = objectives.size() > 1
+                            ? std::sqrt(ss / static_cast<double>(objectives.size() - 1))
+                            : 0.0;
+        l.bestObjective =
+            objectives.empty() ? kNaN : *std::min_element(objectives.begin(), objectives.end());
+        l.worstObjective =
+            objectives.empty() ? kNaN : *std::max_element(objectives.begin(), objectives.end());
         l.validation = summarizeSet(rowsOf(seeds, rows, StudySet::Validation));
         l.stress = summarizeSet(rowsOf(seeds, rows, StudySet::Stress));
         validation.push_back(observations(seeds, rows, StudySet::Validation));

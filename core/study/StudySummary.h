@@ -15,16 +15,16 @@ namespace sa {
 
 /// A searched law's figures over one set, across its seeds and the set's scenarios.
 struct SetSummary {
-    std::size_t runs = 0;       ///< scenarios × seeds
-    std::size_t held = 0;       ///< runs on which every budget held
+    std::size_t runs = 0;  ///< scenarios × seeds
+    std::size_t held = 0;  ///< runs on which every budget held
     std::size_t diverged = 0;
     double meanObjective = 0.0;  ///< over the runs that finished (NaN when none did)
     double medianObjective = 0.0;
-    double meanSteadyRms = 0.0;  ///< rad, both joints
-    double meanRms = 0.0;        ///< rad, both joints, the whole run
-    double meanSettling = 0.0;   ///< s, the later joint (NaN when a run has none)
-    double meanChattering = 0.0; ///< N·m/s, the worse joint
-    double maxTorque = 0.0;      ///< N·m, the worst run's worse joint
+    double meanSteadyRms = 0.0;   ///< rad, both joints
+    double meanRms = 0.0;         ///< rad, both joints, the whole run
+    double meanSettling = 0.0;    ///< s, the later joint (NaN when a run has none)
+    double meanChattering = 0.0;  ///< N·m/s, the worse joint
+    double maxTorque = 0.0;       ///< N·m, the worst run's worse joint
 };
 
 /// One law over its seeds.
@@ -46,8 +46,8 @@ struct LawSummary {
 /// One point of a law's front: its validation figures at one chattering limit.
 struct FrontPoint {
     ControllerKind law{};
-    double limit = 0.0;          ///< N·m/s, the chattering limit searched under
-    double chattering = 0.0;     ///< N·m/s, mean over validation of the worse joint
+    double limit = 0.0;       ///< N·m/s, the chattering limit searched under
+    double chattering = 0.0;  ///< N·m/s, mean over validation of the worse joint
     /// The study's objective (by default the steady RMS, rad), mean over validation
     double tracking = 0.0;
     bool budgetMet = false;      ///< the search met its budget on training

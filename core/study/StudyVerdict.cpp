@@ -22,7 +22,9 @@ std::string percent(double v) {
     return buf;
 }
 
-std::string name(ControllerKind k) { return std::string(toString(k)); }
+std::string name(ControllerKind k) {
+    return std::string(toString(k));
+}
 
 const PairComparison* pairOf(const Ranking& r, std::size_t i, std::size_t j) {
     for (const PairComparison& p : r.pairs)
@@ -31,7 +33,9 @@ const PairComparison* pairOf(const Ranking& r, std::size_t i, std::size_t j) {
 }
 
 /// True when law i's values are the lower ones in the pair.
-bool lower(const PairComparison& p, std::size_t i) { return p.a == i ? p.aLower : !p.aLower; }
+bool lower(const PairComparison& p, std::size_t i) {
+    return p.a == i ? p.aLower : !p.aLower;
+}
 
 std::string objectiveWords(TuneObjective o) {
     switch (o) {
@@ -175,7 +179,8 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
     double spread = 0.0;
     ControllerKind widest{};
     for (const LawSummary& l : s.laws)
-        if (l.meanObjective > 0.0 && l.worstObjective - l.bestObjective > spread * l.meanObjective) {
+        if (l.meanObjective > 0.0 &&
+            l.worstObjective - l.bestObjective > spread * l.meanObjective) {
             spread = (l.worstObjective - l.bestObjective) / l.meanObjective;
             widest = l.law;
         }
@@ -191,22 +196,30 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
 
     if (!s.laws.empty() && s.laws.front().stress.runs > 0)
         out.push_back("**Outside the envelope** (" + std::to_string(st.stressCount) +
-                      " stress scenarios × " + std::to_string(st.seeds) +
-                      " seeds): best " + joinedNames(atPlace(s, 1, true)) + ". Places: " +
-                      places(s, true) + ".");
+                      " stress scenarios × " + std::to_string(st.seeds) + " seeds): best " +
+                      joinedNames(atPlace(s, 1, true)) + ". Places: " + places(s, true) + ".");
 
     std::vector<const FrontPoint*> common;
     for (const FrontPoint& p : s.fronts)
         if (p.onCommonFront) common.push_back(&p);
     if (!common.empty()) {
-        std::string front = "**Tracking against chattering**: the common front (no point of "
-                            "any law better in both) is ";
-        for (std::size_t i = 0; i < common.size(); ++i) {
+        std::stable_sort(
+            common.begin(), common.end(),
+            [](const FrontPoint* a, const FrontPoint* b) { return a->chattering < b->chattering; });
+        std::string front =
+            "**Tracking against chattering**: on the common front (no point of "
+            "any law better in both), in rising chattering, ";
+        for (std::size_t i = 0; i < common.size();) {
+            std::size_t j = i;
+            while (j + 1 < common.size() && common[j + 1]->law == common[i]->law) ++j;
             front += i == 0 ? "" : ", then ";
-            front += name(common[i]->law) + " at " + fig(common[i]->chattering) + " N·m/s (" +
-                     fig(common[i]->tracking) + " rad)";
+            front +=
+                name(common[i]->law) + (i == j ? " at " : " from ") + fig(common[i]->chattering) +
+                (i == j ? "" : " to " + fig(common[j]->chattering)) + " N·m/s (objective " +
+                fig(common[i]->tracking) + (i == j ? "" : " to " + fig(common[j]->tracking)) + ")";
+            i = j + 1;
         }
-        front += ", in rising chattering: which law is best depends on the chattering allowed.";
+        front += ": which law is best depends on the chattering allowed.";
         out.push_back(front);
     }
     return out;

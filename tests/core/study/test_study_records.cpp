@@ -10,7 +10,9 @@
 
 namespace {
 
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 std::vector<sa::SearchRecord> searches() {
     sa::SearchRecord a;

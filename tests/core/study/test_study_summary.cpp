@@ -76,17 +76,17 @@ sa::StudyRecords rows() {
             sta.push_back(base[i] + s + 0.01 + 0.001 * static_cast<double>(i) +
                           0.0003 * static_cast<double>(seed));
         }
-        addSearch(r, sa::SearchKind::Seed, ControllerKind::Smc, seed, 30, 0.02 + 0.002 * s,
-                  smc, 25);
-        addSearch(r, sa::SearchKind::Seed, ControllerKind::Ctc, seed, 30,
-                  seed == 1 ? 0.020 : 0.030, ctc, 20, seed == 1);
+        addSearch(r, sa::SearchKind::Seed, ControllerKind::Smc, seed, 30, 0.02 + 0.002 * s, smc,
+                  25);
+        addSearch(r, sa::SearchKind::Seed, ControllerKind::Ctc, seed, 30, seed == 1 ? 0.020 : 0.030,
+                  ctc, 20, seed == 1);
         addSearch(r, sa::SearchKind::Seed, ControllerKind::Sta, seed, 30, 0.05, sta, 60);
     }
     // smc's front: at 10 N·m/s worse tracking, at 60 no better than at 30 (dominated).
-    addSearch(r, sa::SearchKind::Front, ControllerKind::Smc, 1, 10, 0.03,
-              {0.03, 0.03, 0.03, 0.03}, 9);
-    addSearch(r, sa::SearchKind::Front, ControllerKind::Smc, 1, 60, 0.03,
-              {0.03, 0.03, 0.03, 0.03}, 50);
+    addSearch(r, sa::SearchKind::Front, ControllerKind::Smc, 1, 10, 0.03, {0.03, 0.03, 0.03, 0.03},
+              9);
+    addSearch(r, sa::SearchKind::Front, ControllerKind::Smc, 1, 60, 0.03, {0.03, 0.03, 0.03, 0.03},
+              50);
     return r;
 }
 
