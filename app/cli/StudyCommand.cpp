@@ -336,7 +336,7 @@ int studyCommand(const QStringList& args) {
                  QStringLiteral("W[,TOL]")});
     p.addOption({kFronts,
                  QStringLiteral("Chattering limits of the fronts, N·m/s (default the "
-                                "budget's times 0.25, 0.5, 1, 2, 4), or none."),
+                                "budget's times 0.25, 0.5, 1, 2, 4; --quick 0.5, 1, 2), or none."),
                  QStringLiteral("LIST")});
     p.addOption({kLevel, QStringLiteral("Significance level of the paired tests (default 0.05)."),
                  QStringLiteral("L")});

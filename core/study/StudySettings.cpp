@@ -39,7 +39,8 @@ void setDefaultFrontLimits(StudySettings& s) {
     s.frontLimits.clear();
     const double c = s.budgetChattering();
     if (std::isnan(c)) return;
-    for (const double f : {0.25, 0.5, 1.0, 2.0, 4.0}) s.frontLimits.push_back(f * c);
+    const std::vector<double> full{0.25, 0.5, 1.0, 2.0, 4.0}, quick{0.5, 1.0, 2.0};
+    for (const double f : s.quick ? quick : full) s.frontLimits.push_back(f * c);
 }
 
 StudySettings defaultStudySettings(const Scenario& base, bool quick) {

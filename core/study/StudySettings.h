@@ -67,12 +67,13 @@ struct StudySettings {
 };
 
 /// The settings of a study of base with every default in place; `quick` makes it small
-/// enough for a first look (2 seeds, 25 evaluations per gain, 8 + 4 scenarios, 5 fronts
-/// of fewer evaluations). The fronts' limits are the budget's chattering limit times
-/// 1/4, 1/2, 1, 2 and 4 (none when the budget limits no chattering).
+/// enough for a first look (2 seeds, 25 evaluations per gain, a window of 30, 8
+/// validation and 4 stress scenarios, 3 front limits). The fronts' limits are the
+/// budget's chattering limit times 1/4, 1/2, 1, 2 and 4 (quick: 1/2, 1 and 2; none when
+/// the budget limits no chattering).
 [[nodiscard]] StudySettings defaultStudySettings(const Scenario& base, bool quick);
 
-/// Sets the fronts' limits for the current budget (the rule above).
+/// Sets the fronts' limits for the current budget and s.quick (the rule above).
 void setDefaultFrontLimits(StudySettings& s);
 
 }  // namespace sa

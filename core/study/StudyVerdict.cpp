@@ -51,8 +51,8 @@ std::string objectiveWords(TuneObjective o) {
     return "objective";
 }
 
-/// "1 fsmc; 2 sta, smc; 4 ...": the places of one ranking.
-std::string places(const StudySummary& s, bool stress) {
+/// The laws' indices by place, then by median objective: the order every list uses.
+std::vector<std::size_t> byPlace(const StudySummary& s, bool stress) {
     std::vector<std::size_t> order(s.laws.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     const auto placeOf = [&](std::size_t i) {
@@ -65,13 +65,19 @@ std::string places(const StudySummary& s, bool stress) {
         if (placeOf(a) != placeOf(b)) return placeOf(a) < placeOf(b);
         return objectiveOf(a) < objectiveOf(b);
     });
+    return order;
+}
+
+/// "1. fsmc; 2. sta, smc; 4. ...": the places of one ranking.
+std::string places(const StudySummary& s, bool stress) {
     std::string out;
     std::size_t last = 0;
-    for (const std::size_t i : order) {
-        if (placeOf(i) != last) {
+    for (const std::size_t i : byPlace(s, stress)) {
+        const std::size_t place = stress ? s.laws[i].stressPlace : s.laws[i].place;
+        if (place != last) {
             if (!out.empty()) out += "; ";
-            out += std::to_string(placeOf(i)) + ". ";
-            last = placeOf(i);
+            out += std::to_string(place) + ". ";
+            last = place;
         } else {
             out += ", ";
         }
@@ -82,8 +88,9 @@ std::string places(const StudySummary& s, bool stress) {
 
 std::vector<ControllerKind> atPlace(const StudySummary& s, std::size_t place, bool stress) {
     std::vector<ControllerKind> out;
-    for (const LawSummary& l : s.laws)
-        if ((stress ? l.stressPlace : l.place) == place) out.push_back(l.law);
+    for (const std::size_t i : byPlace(s, stress))
+        if ((stress ? s.laws[i].stressPlace : s.laws[i].place) == place)
+            out.push_back(s.laws[i].law);
     return out;
 }
 
@@ -194,10 +201,15 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
                  percent(medians[1] / medians[0] - 1.0);
     out.push_back(seeds + ".");
 
-    if (!s.laws.empty() && s.laws.front().stress.runs > 0)
-        out.push_back("**Outside the envelope** (" + std::to_string(st.stressCount) +
-                      " stress scenarios × " + std::to_string(st.seeds) + " seeds): best " +
-                      joinedNames(atPlace(s, 1, true)) + ". Places: " + places(s, true) + ".");
+    if (!s.laws.empty() && s.laws.front().stress.runs > 0) {
+        const std::vector<ControllerKind> first = atPlace(s, 1, true);
+        std::string stress = "**Outside the envelope** (" + std::to_string(st.stressCount) +
+                             " stress scenarios × " + std::to_string(st.seeds) + " seeds): ";
+        stress += first.size() == s.laws.size()
+                      ? "no law is separated from the others"
+                      : "best " + joinedNames(first) + ". Places: " + places(s, true);
+        out.push_back(stress + ".");
+    }
 
     std::vector<const FrontPoint*> common;
     for (const FrontPoint& p : s.fronts)

@@ -159,7 +159,7 @@ class TestStudySummary : public QObject {
         st.stressCount = kStress;
         st.budgetText = "chattering<=30";
         const std::vector<std::string> v = sa::studyVerdict(s, st);
-        QVERIFY(v[0].find("smc and ctc, which no paired test separates") != std::string::npos);
+        QVERIFY(v[0].find("ctc and smc, which no paired test separates") != std::string::npos);
         QVERIFY(v[0].find("1. ctc, smc; 3. sta") != std::string::npos);  // by median
         QVERIFY(v[1].find("held on every validation run for smc and sta; it held on fewer "
                           "for ctc 7 of 8") != std::string::npos);
