@@ -30,3 +30,6 @@ slidingarm_add_test(test_run_set SOURCES test_run_set.cpp LIBS slidingarm_io LAB
 slidingarm_add_test(test_tune SOURCES test_tune.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
 add_dependencies(test_tune slidingarm)
 target_compile_definitions(test_tune PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
+slidingarm_add_test(test_study SOURCES test_study.cpp LIBS Qt6::Core LABELS app TIMEOUT 600)
+add_dependencies(test_study slidingarm)
+target_compile_definitions(test_study PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
