@@ -86,15 +86,19 @@ class TestRunLimits : public QObject {
         for (int k = 0; k < 2; ++k)
             for (int m = 0; m < 3; ++m)
                 QVERIFY(boundOf(cut.overLimit->bounds[k], m) <= effortOf(whole.joints[k], m));
-        // The step before did not prove it: the run stopped at the first step it could.
+        // The step before did not prove it: the run stopped at the first step it could
+        // (smc's torque peaks at t = 0, so max |τ| breaks at the first step).
         sa::Scenario shorter = s;
-        shorter.loop.duration = static_cast<double>(cut.steps - 1) / s.loop.rate;
-        const sa::RunResult before = sa::simulate(shorter);
-        QCOMPARE(before.steps, cut.steps - 1);
-        const double wholeDuration = static_cast<double>(whole.steps) / s.loop.rate;
-        const double soFar = metric == 0 ? before.joints[j].chattering * before.time / wholeDuration
-                                         : effortOf(before.joints[j], metric);
-        QVERIFY(soFar <= limit * (1 + 1e-12));
+        if (cut.steps > 1) {
+            shorter.loop.duration = static_cast<double>(cut.steps - 1) / s.loop.rate;
+            const sa::RunResult before = sa::simulate(shorter);
+            QCOMPARE(before.steps, cut.steps - 1);
+            const double wholeDuration = static_cast<double>(whole.steps) / s.loop.rate;
+            const double soFar = metric == 0
+                                     ? before.joints[j].chattering * before.time / wholeDuration
+                                     : effortOf(before.joints[j], metric);
+            QVERIFY(soFar <= limit * (1 + 1e-12));
+        }
         // The figures are those of the run cut at that step.
         shorter.loop.duration = static_cast<double>(cut.steps) / s.loop.rate;
         const sa::RunResult prefix = sa::simulate(shorter);

@@ -159,9 +159,11 @@ class TestTuner : public QObject {
         sa::TuneSettings settings;
         settings.budgets = {{sa::BudgetMetric::MaxTorque, 60.0},
                             {sa::BudgetMetric::Chattering, 40.0}};
-        settings.evaluations = 60;
+        // Points stopped over budget give the local search no objective: fsmc, whose own
+        // gains break the chattering budget, needs more than 60 evaluations to meet it.
+        settings.evaluations = 120;
         const sa::TuneResult r = sa::tune(k, training, settings);
-        QCOMPARE(r.evaluations.size(), std::size_t{60});
+        QCOMPARE(r.evaluations.size(), std::size_t{120});
         QVERIFY(r.best);
         QVERIFY(r.budgetMet(settings.budgets));
         std::size_t refused = 0;
@@ -187,7 +189,7 @@ class TestTuner : public QObject {
             sum += sa::scenarioObjective(settings.objective, run);
         }
         QCOMPARE(sum / double(training.size()), r.best->objective);
-        std::printf("%s: %zu of 60 points refused by a rule; best rms %.5g\n",
+        std::printf("%s: %zu of 120 points refused by a rule; best rms %.5g\n",
                     std::string(sa::toString(k)).c_str(), refused, r.best->objective);
     }
 
@@ -287,6 +289,7 @@ class TestTuner : public QObject {
         // Ranked after a feasible point, before a refused one, by violation among the rest.
         sa::PointEvaluation feasible = *whole;
         feasible.index = 5;
+        feasible.budgetValues = {1.0, 1.0};
         sa::PointEvaluation refused;
         refused.status = sa::PointStatus::Refused;
         QVERIFY(sa::better(feasible, *cut, settings.budgets));
