@@ -357,6 +357,51 @@ class TestTune : public QObject {
         QCOMPARE(fair.cell(0, "objective"), rows.cell(0, "objective"));
     }
 
+    // By default a point whose runs break the budget stops there: overBudget in tuning.csv,
+    // no objective, its budget value a lower bound above the limit. --full-runs runs every
+    // point to its end.
+    void anOverBudgetPointStopsUnlessFullRuns() {
+        QTemporaryDir dir;
+        const QStringList args{"--controllers", "smc", "--budget", "maxTorque<=25"};
+        QCOMPARE(slidingarm(shortTune(dir.filePath("s"), "20") + args).code, 0);
+        QCOMPARE(
+            slidingarm(shortTune(dir.filePath("f"), "20") + args + QStringList{"--full-runs"}).code,
+            0);
+        const CsvTable stopped = readCsvTable(dir.filePath("s/tuning.csv"));
+        const CsvTable full = readCsvTable(dir.filePath("f/tuning.csv"));
+        int over = 0;
+        for (std::size_t i = 0; i < stopped.rows.size(); ++i) {
+            if (stopped.cell(i, "status") != "overBudget") continue;
+            ++over;
+            QVERIFY(stopped.cell(i, "objective").isEmpty());
+            QVERIFY(stopped.cell(i, "maxTorque").toDouble() > 25.0);
+            QCOMPARE(stopped.cell(i, "feasible"), QString("0"));
+            QVERIFY(stopped.cell(i, "note").contains("maxTorque of joint"));
+        }
+        QVERIFY(over > 0);
+        for (std::size_t i = 0; i < full.rows.size(); ++i)
+            QVERIFY(full.cell(i, "status") != "overBudget");
+        QVERIFY(readAll(dir.filePath("s/fair-table.md")).contains("a run stops at the step"));
+        QVERIFY(readAll(dir.filePath("f/fair-table.md")).contains("every run to its end"));
+    }
+
+    // --converge ends a search that stops improving before its cap, and says so.
+    void aConvergedSearchSaysSo() {
+        QTemporaryDir dir;
+        const Result r = slidingarm(shortTune(dir.filePath("c"), "200") +
+                                    QStringList{"--controllers", "ctc", "--budget", "maxTorque<=40",
+                                                "--converge", "5,0.5"});
+        QCOMPARE(r.code, 0);
+        const CsvTable rows = readCsvTable(dir.filePath("c/tuning.csv"));
+        QVERIFY(rows.rows.size() < 200);
+        QVERIFY2(r.out.contains("evaluations (converged)"), qPrintable(r.out));
+        QVERIFY(readAll(dir.filePath("c/fair-table.md"))
+                    .contains(QString("| ctc | %1 (converged) |").arg(rows.rows.size()).toUtf8()));
+        const QJsonObject record = readJson(dir.filePath("c/tune.json"));
+        QCOMPARE(record["laws"].toArray()[0].toObject()["converged"].toBool(), true);
+        QCOMPARE(record["convergenceWindow"].toInt(), 5);
+    }
+
     void badInputExits2NamingIt_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("evals");
@@ -397,6 +442,10 @@ class TestTune : public QObject {
             "change it");
         row("validate searched gain", budget + QStringList{"--validate", "reaching.k01=1"},
             "is a gain the tuning searches for");
+        row("converge 0", budget + QStringList{"--converge", "0"},
+            "--converge = 0: must be W[,TOL]");
+        row("converge tolerance", budget + QStringList{"--converge", "10,-1"},
+            "--converge = 10,-1: the tolerance TOL must be a finite number >= 0");
     }
     void badInputExits2NamingIt() {
         QFETCH(QStringList, args);
