@@ -27,8 +27,7 @@ void AnalyticPlant::integrate(const Vec2& torque, double dt) {
         const JointTrig trig = JointTrig::of(x_.q);
         const auto f = [&](const ArmState& x, const JointTrig& tr) {
             if constexpr (WithFriction)
-                return ArmState{
-                    x.dq, model_.acceleration(x, tr, torque + frictionForce(friction_, x.dq))};
+                return ArmState{x.dq, model_.acceleration(x, tr, torque + friction_.force(x.dq))};
             else
                 return ArmState{x.dq, model_.acceleration(x, tr, torque)};
         };

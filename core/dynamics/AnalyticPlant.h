@@ -26,7 +26,7 @@ class AnalyticPlant final : public Plant {
     void loadState(std::span<const double> state) override;
     void setArm(const ArmParams& p) override { model_ = ArmModel(p, model_.coriolisForm()); }
     /// Friction enters the state derivative, so every RK4 stage evaluates it at its own rates.
-    void setFriction(const FrictionParams& f) override { friction_ = f; }
+    void setFriction(const FrictionParams& f) override { friction_ = JointFriction(f); }
     /// "analytic", or "paper (as printed)" for the printed Coriolis sign.
     [[nodiscard]] std::string_view name() const override;
 
@@ -38,7 +38,7 @@ class AnalyticPlant final : public Plant {
     void integrate(const Vec2& torque, double dt);
 
     ArmModel model_;
-    FrictionParams friction_;
+    JointFriction friction_;
     int substeps_;
     ArmState x_;
 };

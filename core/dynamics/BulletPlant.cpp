@@ -149,7 +149,7 @@ void BulletPlant::applyTorque(const Vec2& torque) {
     if (!friction_.active()) return;
     // Each joint's friction against its own (relative) rate θ̇ⱼ, as a joint torque.
     for (int j = 0; j < 2; ++j)
-        w_->body->addJointTorque(j, jointFriction(friction_, w_->body->getJointVel(j)));
+        w_->body->addJointTorque(j, friction_.torque(w_->body->getJointVel(j)));
 }
 
 void BulletPlant::stepMultiBody(double h) {

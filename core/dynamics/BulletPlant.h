@@ -47,7 +47,7 @@ class BulletPlant final : public Plant {
     void setArm(const ArmParams& p) override;
     /// Friction as joint torques from the joint rates at the start of each internal step,
     /// added to the applied ones (explicit, as Bullet treats every applied torque).
-    void setFriction(const FrictionParams& f) override { friction_ = f; }
+    void setFriction(const FrictionParams& f) override { friction_ = JointFriction(f); }
     /// "bullet", or "bullet (RK4)" with Bullet's RK4 integration.
     [[nodiscard]] std::string_view name() const override {
         return rk4_ ? "bullet (RK4)" : "bullet";
@@ -80,7 +80,7 @@ class BulletPlant final : public Plant {
     void applyTorque(const Vec2& torque);
 
     ArmParams arm_;
-    FrictionParams friction_;
+    JointFriction friction_;
     int substeps_;
     bool rk4_;
     std::unique_ptr<World> w_;

@@ -13,13 +13,13 @@ std::span<const Field<FrictionParams>> FrictionParams::fields() {
              .unit = "N·m·s/rad",
              .range = {.min = 0.0, .max = 1000.0},
              .doc = "viscous friction −b ω at each joint (ω its own rate: q̇₁, q̇₂ − q̇₁)"}),
-        field<&FrictionParams::coulomb>(
-            {.name = "coulomb",
-             .symbol = "c",
-             .label = "Coulomb friction",
-             .unit = "N·m",
-             .range = {.min = 0.0, .max = 1000.0},
-             .doc = "Coulomb friction −c ω/√(ω² + v₀²) at each joint, smoothed below v₀"}),
+        field<&FrictionParams::coulomb>({.name = "coulomb",
+                                         .symbol = "c",
+                                         .label = "Coulomb friction",
+                                         .unit = "N·m",
+                                         .range = {.min = 0.0, .max = 1000.0},
+                                         .doc = "Coulomb friction −c sat(ω/v₀) at each joint: −c "
+                                                "sign ω above v₀, a damper of c/v₀ below"}),
         field<&FrictionParams::smoothing>(
             {.name = "smoothing",
              .symbol = "v₀",

@@ -1,8 +1,10 @@
 // Joint friction against the energy it must take: a free swing of the analytic plant loses
 // exactly ∫ Σ φⱼ ωⱼ dt (to the integrator's accuracy), the Bullet plant loses the same within
-// its first-order error, friction is of the joints' own rates, and none is none.
+// its first-order error; the law is −b ω − c sat(ω/v₀) (hand values, and below v₀ the plant of
+// a damper b + c/v₀), friction is of the joints' own rates, and none is none.
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,7 +22,8 @@ constexpr int kSteps = 20000;  // 2 s
 // The friction's power Σ φⱼ(ωⱼ) ωⱼ at the joints' rates ω₁ = q̇₁, ω₂ = q̇₂ − q̇₁.
 double power(const sa::FrictionParams& f, const sa::Vec2& dq) {
     const double w1 = dq(0), w2 = dq(1) - dq(0);
-    return sa::jointFriction(f, w1) * w1 + sa::jointFriction(f, w2) * w2;
+    const sa::JointFriction law(f);
+    return law.torque(w1) * w1 + law.torque(w2) * w2;
 }
 
 struct Swing {
@@ -82,16 +85,59 @@ class TestFriction : public QObject {
         QVERIFY2(gap2 < 0.7 * gap, qPrintable(QString("%1 vs %2").arg(gap2).arg(gap)));
     }
 
+    void theLawIsViscousPlusSaturatedCoulomb_data() {
+        QTest::addColumn<double>("w");
+        QTest::addColumn<double>("expected");
+        // b = 0.5, c = 0.25, v₀ = 0.01: −b ω, then −c ω/v₀ within ±v₀ and −c sign ω beyond.
+        QTest::newRow("at rest") << 0.0 << 0.0;
+        QTest::newRow("a quarter of v0") << 0.0025 << -0.5 * 0.0025 - 0.25 * 0.25;
+        QTest::newRow("minus half of v0") << -0.005 << 0.5 * 0.005 + 0.25 * 0.5;
+        QTest::newRow("at v0") << 0.01 << -0.5 * 0.01 - 0.25;
+        QTest::newRow("twice v0") << 0.02 << -0.5 * 0.02 - 0.25;
+        QTest::newRow("fast, backwards") << -3.0 << 0.5 * 3.0 + 0.25;
+    }
+    void theLawIsViscousPlusSaturatedCoulomb() {
+        QFETCH(double, w);
+        QFETCH(double, expected);
+        const sa::JointFriction law({.viscous = 0.5, .coulomb = 0.25, .smoothing = 0.01});
+        SA_COMPARE_NEAR(law.torque(w), expected, 1e-15);
+        SA_COMPARE_NEAR(law.torque(-w), -expected, 1e-15);  // odd in ω
+    }
+
+    void belowTheSmoothingCoulombIsADamperOfCOverV0() {
+        // A small swing about the hanging pose (q = π, π) whose joint rates stay within ±v₀
+        // sees b + c/v₀ of viscous friction alone: the trajectory of the plant with that
+        // damper and no Coulomb term.
+        const double v0 = 0.5, b = 0.1, c = 0.2;
+        sa::AnalyticPlant coulomb(sa::ArmParams{}, sa::CoriolisForm::Correct);
+        sa::AnalyticPlant damper(sa::ArmParams{}, sa::CoriolisForm::Correct);
+        coulomb.setFriction({.viscous = b, .coulomb = c, .smoothing = v0});
+        damper.setFriction({.viscous = b + c / v0, .coulomb = 0.0});
+        const sa::ArmState x0{sa::Vec2(M_PI + 0.03, M_PI + 0.06), sa::Vec2(0.0, 0.0)};
+        coulomb.reset(x0);
+        damper.reset(x0);
+        double fastest = 0.0;
+        for (int k = 0; k < 2000; ++k) {
+            coulomb.advance(sa::Vec2::Zero(), 1e-3);
+            damper.advance(sa::Vec2::Zero(), 1e-3);
+            const sa::Vec2 dq = damper.state().dq;
+            fastest = std::max({fastest, std::abs(dq(0)), std::abs(dq(1) - dq(0))});
+        }
+        QVERIFY2(fastest > 0.05 && fastest < v0, qPrintable(QString::number(fastest)));
+        SA_COMPARE_NEAR((coulomb.state().q - damper.state().q).norm(), 0.0, 1e-12);
+        SA_COMPARE_NEAR((coulomb.state().dq - damper.state().dq).norm(), 0.0, 1e-12);
+    }
+
     void frictionActsOnTheJointsOwnRates() {
         // Both links turning together at ω: the elbow does not turn (ω₂ = 0), so only the
-        // shoulder's friction −b ω acts, on q₁ alone: Γ_f = (−b ω, 0).
-        const sa::FrictionParams f{.viscous = 0.5, .coulomb = 0.25, .smoothing = 0.01};
-        const sa::Vec2 g = sa::frictionForce(f, sa::Vec2(2.0, 2.0));
-        SA_COMPARE_NEAR(g(0), -0.5 * 2.0 - 0.25 * 2.0 / std::sqrt(4.0 + 1e-4), 1e-15);
+        // shoulder's friction −b ω − c acts, on q₁ alone: Γ_f = (−b ω − c, 0).
+        const sa::JointFriction law({.viscous = 0.5, .coulomb = 0.25, .smoothing = 0.01});
+        const sa::Vec2 g = law.force(sa::Vec2(2.0, 2.0));
+        SA_COMPARE_NEAR(g(0), -0.5 * 2.0 - 0.25, 1e-15);
         QCOMPARE(g(1), 0.0);
         // The elbow alone: φ₂ on q₂ and its reaction −φ₂ on q₁.
-        const sa::Vec2 e = sa::frictionForce(f, sa::Vec2(0.0, 1.0));
-        QCOMPARE(e(1), sa::jointFriction(f, 1.0));
+        const sa::Vec2 e = law.force(sa::Vec2(0.0, 1.0));
+        QCOMPARE(e(1), law.torque(1.0));
         QCOMPARE(e(0), -e(1));
     }
 
