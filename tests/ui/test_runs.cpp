@@ -3,6 +3,7 @@
 // and a run added late catches up from t = 0.
 #include <QAbstractButton>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QMessageBox>
 #include <QPushButton>
@@ -390,10 +391,12 @@ class TestRuns : public QObject {
         w.selectRun(smc);
         QCOMPARE(w.runs().selectedId(), smc);
         QVERIFY(w.controls().scenario().control.controller.kind == ControllerKind::Smc);
-        Scenario s = w.controls().scenario();
-        s.control.linear.lambda *= 2.0;
-        emit w.controls().scenarioChanged(s);
-        QTRY_COMPARE(w.runs().find(smc)->applied.control.linear.lambda, s.control.linear.lambda);
+        auto* lambda = w.controls().findChild<QDoubleSpinBox*>("linear.lambda");
+        QVERIFY(lambda);
+        lambda->setValue(2.0 * lambda->value());
+        const double posted = w.controls().scenario().control.linear.lambda;
+        QCOMPARE(posted, 2.0 * quickScenario().control.linear.lambda);
+        QTRY_COMPARE(w.runs().find(smc)->applied.control.linear.lambda, posted);
         // The other run keeps its own settings.
         QCOMPARE(w.runs().runs()[0].applied.control.linear.lambda,
                  quickScenario().control.linear.lambda);

@@ -14,6 +14,7 @@
 #include "settings/FieldText.h"
 #include "settings/ParamRow.h"
 #include "settings/SectionBox.h"
+#include "worker/SimulationWorker.h"
 
 namespace sa::ui {
 
@@ -34,7 +35,8 @@ bool appliesIn(const T& s, std::string_view name) {
 
 }  // namespace
 
-ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
+ControlPanel::ControlPanel(SimulationWorker* worker, QWidget* parent)
+    : QWidget(parent), worker_(worker) {
     auto* layout = new QVBoxLayout(this);
     auto* top = new QHBoxLayout;
     auto* all = new QPushButton(tr("All settings to defaults"), this);
@@ -153,7 +155,7 @@ void ControlPanel::addSection(S section) {
             }
             if (r->needsReset && f.get(S::in(scenario_)) != old) r->widget->setPendingReset(true);
             refresh();
-            emit scenarioChanged(scenario_);
+            post();
         });
         const ParamInfo& in = f.info;
         add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
@@ -200,9 +202,15 @@ bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* bo
     scenario_ = candidate;
     if (kindChanged) arrange();
     refresh();
-    emit scenarioChanged(scenario_);
+    post();
     if (usesFuzzyModel() != fuzzyBefore) emit fuzzyModelUsed(usesFuzzyModel());
     return true;
+}
+
+void ControlPanel::post() {
+    if (worker_)
+        posted_ = editedRun_ ? worker_->submit(*editedRun_, scenario_) : worker_->submit(scenario_);
+    emit scenarioChanged(scenario_);
 }
 
 void ControlPanel::refresh() {

@@ -9,6 +9,7 @@
 #include <QWidget>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,12 +22,21 @@ namespace sa::ui {
 
 class FieldRow;
 class SectionBox;
+class SimulationWorker;
 
 class ControlPanel : public QWidget {
     Q_OBJECT
   public:
-    explicit ControlPanel(QWidget* parent = nullptr);
+    /// A validated change goes to worker's queue, for the run edited (none: a panel alone).
+    explicit ControlPanel(SimulationWorker* worker = nullptr, QWidget* parent = nullptr);
     ~ControlPanel() override;
+
+    /// The run whose settings the panel edits; none before the worker's first batch (a
+    /// change then goes to the first run).
+    void setEditedRun(std::optional<int> id) { editedRun_ = id; }
+    [[nodiscard]] std::optional<int> editedRun() const { return editedRun_; }
+    /// The worker's generation of the last change posted (0 before any).
+    [[nodiscard]] quint64 lastPosted() const { return posted_; }
 
     /// Shows s in every editor; emits nothing but fuzzyModelUsed when that changes.
     void setScenario(const Scenario& s);
@@ -47,7 +57,7 @@ class ControlPanel : public QWidget {
     void restoreAllDefaults();
 
   signals:
-    /// A validated change; the caller posts it to the simulation.
+    /// A validated change, already posted to the worker.
     void scenarioChanged(const sa::Scenario& s);
     /// The selected law now does (or no longer does) run on the fuzzy nominal model.
     void fuzzyModelUsed(bool used);
@@ -87,7 +97,12 @@ class ControlPanel : public QWidget {
     bool accept(const Scenario& candidate, Row* origin, SectionBox* box);
     void refresh();
     void arrange();
+    /// Posts the scenario to the edited run, then emits scenarioChanged.
+    void post();
 
+    SimulationWorker* worker_ = nullptr;
+    std::optional<int> editedRun_;
+    quint64 posted_ = 0;
     Scenario scenario_;
     std::vector<std::unique_ptr<Row>> rows_;
     bool gainsOnly_ = false;

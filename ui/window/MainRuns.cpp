@@ -65,6 +65,7 @@ void MainWindow::takeRuns(const SampleBatch& b) {
         // that is selected now.
         const bool first = editing_ == 0;
         editing_ = r->id;
+        controls_->setEditedRun(editing_);
         if (!first) {
             controls_->setScenario(r->applied);
             arm_->clearTrace();
@@ -226,6 +227,7 @@ void MainWindow::selectRun(int id) {
     if (!r) return;
     runs_.select(id);
     editing_ = id;
+    controls_->setEditedRun(id);
     controls_->setScenario(r->applied);
     arm_->setArm(r->applied.arm);
     fuzzy_->setModel(r->applied.arm, r->applied.fuzzy);

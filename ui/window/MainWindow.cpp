@@ -54,7 +54,7 @@ MainWindow::MainWindow(bool useSavedSettings, QWidget* parent)
     controls_->setScenario(start);
     arm_->setArm(start.arm);
     fuzzy_->setModel(start.arm, start.fuzzy);
-    connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::post);
+    connect(controls_, &ControlPanel::scenarioChanged, this, &MainWindow::showModel);
     sim_->start();  // connected: its first batch, the state at t = 0, reaches take()
     wall_.start();
     // One frame at most kFrameMs after the first change, however many follow it.
@@ -134,7 +134,7 @@ void MainWindow::buildPanels() {
     split->setStretchFactor(1, 5);
     setCentralWidget(split);
 
-    controls_ = new ControlPanel;
+    controls_ = new ControlPanel(sim_->worker());
     auto* scroll = new QScrollArea;
     scroll->setWidget(controls_);
     scroll->setWidgetResizable(true);
@@ -177,10 +177,11 @@ void MainWindow::buildPanels() {
     for (QLabel* l : {timeLabel_, rtfLabel_, rmsLabel_}) line->addReadout(l);
 }
 
-void MainWindow::post(const Scenario& s) {
-    if (!sim_) return;
-    const RunView* edited = runs_.selected();  // none before the first batch: the first run
-    posted_ = edited ? worker().submit(edited->id, s) : worker().submit(s);
+quint64 MainWindow::lastPosted() const {
+    return std::max(posted_, controls_->lastPosted());
+}
+
+void MainWindow::showModel(const Scenario& s) {
     arm_->setArm(s.arm);
     fuzzy_->setModel(s.arm, s.fuzzy);
 }

@@ -149,7 +149,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     /// Finished at loop.duration, diverged, or neither, as of the latest batch.
     [[nodiscard]] RunStatus runStatus() const { return status_; }
     [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
-    [[nodiscard]] quint64 lastPosted() const { return posted_; }
+    /// The worker's generation of the last settings posted, by the panel or a load.
+    [[nodiscard]] quint64 lastPosted() const;
 
   signals:
     /// After each batch from the worker has been taken in.
@@ -170,7 +171,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     void showRuns();
     void showChangeMarks(double t0, double t1);
     [[nodiscard]] std::string nameOf(const Scenario& s) const;
-    void post(const Scenario& s);
+    /// The arm's and the fuzzy model's views after a change of settings.
+    void showModel(const Scenario& s);
     void updateStatus();
     void markDirty();
     void restore();
