@@ -18,9 +18,16 @@ namespace sa {
 /// are left out.
 std::string describeDifference(const Scenario& base, const Scenario& run);
 
+/// How a name spells a setting: Keys as above, for files and logs; Symbols for people, a
+/// field by its table's symbol (else its label) with its unit and numbers to four
+/// significant digits, minus as "−": "nftsmc-t2, Δ = −30 %", "smc, φ = 0.005472 rad".
+enum class Wording { Keys, Symbols };
+std::string describeDifference(const Scenario& base, const Scenario& run, Wording wording);
+
 /// What changed from before to after, in the same words without the controller's name
 /// unless the law itself changed: "k01 = 10", "switching = sign, disturbance.amplitude = 2",
 /// "controller = fsmc". Empty when nothing that acts on after's law changed.
-std::string describeChange(const Scenario& before, const Scenario& after);
+std::string describeChange(const Scenario& before, const Scenario& after,
+                           Wording wording = Wording::Keys);
 
 }  // namespace sa

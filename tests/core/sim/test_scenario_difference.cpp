@@ -18,6 +18,18 @@ class TestScenarioDifference : public QObject {
         QCOMPARE(sa::describeDifference(base, smc), std::string("smc"));
     }
 
+    void forPeopleBySymbolAndUnitRounded() {
+        const sa::Scenario base;
+        sa::Scenario run = base;
+        run.uncertainty.percent = -30.0;
+        run.control.controller.boundaryLayer = 0.005471624869265729;
+        run.initial.q1 = 1.2;
+        QCOMPARE(sa::describeDifference(base, run, sa::Wording::Symbols),
+                 std::string("nftsmc-t2, φ = 0.005472 rad, Δ = −30 %, q₁(0) = 1.2 rad"));
+        QCOMPARE(sa::describeDifference(base, run, sa::Wording::Keys),
+                 sa::describeDifference(base, run));
+    }
+
     void gainsByTheirNamesOtherFieldsBySection() {
         const sa::Scenario base;
         sa::Scenario run = base;
