@@ -20,6 +20,7 @@ target_sources(slidingarm_plot PRIVATE
   plot/NiceTicks.cpp plot/NiceTicks.h plot/Palette.h plot/Plot.h plot/PlotCurves.cpp plot/PlotCurves.h
   plot/PlotExport.cpp plot/PlotExport.h plot/PlotSamples.cpp plot/PlotSamples.h
   plot/QtChartsPlot.cpp plot/SpecFractionView.cpp plot/SpecFractionView.h
+  plot/WrappedLegend.cpp plot/WrappedLegend.h
   plot/SweepFigures.cpp plot/SweepFigures.h)
 
 # The Qt Widgets window in its rooms: the simulation worker, the settings, the runs, the
@@ -47,7 +48,8 @@ target_sources(slidingarm_ui PRIVATE
   settings/SectionBox.cpp settings/SectionBox.h settings/SliderScale.cpp settings/SliderScale.h
   runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h
   runs/RecentRms.cpp runs/RecentRms.h runs/RunHistory.cpp runs/RunHistory.h
-  runs/RunList.cpp runs/RunList.h runs/RunRecord.cpp runs/RunRecord.h
+  runs/RunList.cpp runs/RunList.h runs/RunNames.cpp runs/RunNames.h
+  runs/RunRecord.cpp runs/RunRecord.h
   runs/RunsPanel.cpp runs/RunsPanel.h runs/RunsTable.cpp runs/RunsTable.h
   runs/Timeline.cpp runs/Timeline.h
   views/ArmView.cpp views/ArmView.h views/FuzzyView.cpp views/FuzzyView.h

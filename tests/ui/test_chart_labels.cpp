@@ -1,5 +1,9 @@
 // The charts' tick labels as a reader sees them: nice numbers, zero printed "0",
 // none elided, at any chart size down to the smallest and for the default scenario.
+#include <QChart>
+#include <QChartView>
+#include <QFontMetricsF>
+#include <QGraphicsTextItem>
 #include <QTest>
 #include <cmath>
 #include <vector>
@@ -146,6 +150,51 @@ class TestChartLabels : public QObject {
                                                        .arg(bad)));
             }
         }
+    }
+
+    // Eight runs' names on a chart of presentation text: Qt Charts' row would elide them
+    // ("nfts…"); the legend wraps instead, every name whole, inside the view and over the
+    // plot area, never on it.
+    void manyRunsNamesWrapWhole() {
+        ChartPanel panel;
+        panel.setStyle(18.0, 2.5);
+        showPanel(panel);
+        QWidget* view = panel.plot(ChartPanel::Positions).widget();
+        view->setFixedSize(700, 420);
+        const std::vector<Sample> s = sines(0.05);
+        const QStringList names{"nftsmc-t2, Δ = −30 %",   "nftsmc-t2", "nftsmc-t2, Δ = 30 %",
+                                "smc, Δ = −30 %",         "nftsmc",    "fsmc",
+                                "tsmc, φ = 0.005472 rad", "ctc"};
+        std::vector<sa::ui::RunCurves> runs;
+        for (int k = 0; k < names.size(); ++k)
+            runs.push_back({s, QColor::fromHsv(40 * k, 200, 180), names[k]});
+        panel.resize(800, 1200);
+        QCoreApplication::processEvents();
+        panel.showRuns(runs, 0.0, 10.0);
+        QCoreApplication::processEvents();
+        panel.flushChanges();
+        auto* chartView = qobject_cast<QChartView*>(view);
+        QChart* chart = chartView->chart();
+        QGraphicsTextItem* legend = nullptr;
+        for (QGraphicsItem* item : chart->childItems())
+            if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
+                t && t->objectName() == "wrappedLegend")
+                legend = t;
+        QVERIFY(legend && legend->isVisible());
+        const QString text = legend->toPlainText().replace(QChar(0x00A0), ' ');
+        for (const QString& n : names) QVERIFY2(text.contains(n), qPrintable(n + " in " + text));
+        const QRectF r = chartView->mapFromScene(legend->sceneBoundingRect()).boundingRect();
+        QVERIFY2(QRectF(view->rect()).contains(r), qPrintable(QString("legend %1,%2 %3×%4")
+                                                                  .arg(r.x())
+                                                                  .arg(r.y())
+                                                                  .arg(r.width())
+                                                                  .arg(r.height())));
+        QVERIFY(legend->sceneBoundingRect().bottom() <=
+                chart->mapToScene(chart->plotArea()).boundingRect().top() + 1);
+        QVERIFY(legend->boundingRect().height() > 1.5 * QFontMetricsF(legend->font()).height());
+        // The title and the axes stay whole beside it.
+        const QString bad = sa::test::wholeText(view, {"t [s]"});
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
     }
 
     // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.

@@ -150,6 +150,39 @@ class TestCharts : public QObject {
         panel.clear();
         QCOMPARE(panel.totalPoints(), 0);
     }
+
+    void theGuidesShowOverSeveralRuns() {
+        // Over an overlay too, the S chart outlines the selected law's band ±φ within its
+        // axes, and the phase plane draws that law's surface S = 0.
+        ChartPanel panel;
+        panel.resize(1100, 800);
+        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        sa::ControlParams law;
+        law.controller.kind = sa::ControllerKind::Nftsmc;
+        law.controller.switching = sa::SwitchingKind::Saturation;
+        law.controller.boundaryLayer = 0.1;  // beyond the curves' |S|
+        panel.setLaw(law);
+        std::vector<Sample> s = run();
+        s.resize(5'000);
+        const sa::ui::RunCurves runs[] = {{s, Qt::blue, "a"}, {s, Qt::darkGreen, "b"}};
+        panel.showRuns(runs, 0.0, 5.0);
+        QVERIFY(panel.overlays());
+        const sa::ui::Plot& sliding = panel.plot(ChartPanel::Sliding);
+        const QList<QPointF> band = sliding.points(2);
+        QVERIFY(!band.isEmpty());
+        const auto [lo, hi] = std::minmax_element(
+            band.begin(), band.end(), [](QPointF a, QPointF b) { return a.y() < b.y(); });
+        QCOMPARE(lo->y(), -0.1);
+        QCOMPARE(hi->y(), 0.1);
+        QVERIFY(sliding.ranges().y0 <= -0.1 && sliding.ranges().y1 >= 0.1);
+        const sa::ui::Plot& phase = panel.plot(ChartPanel::Phase);
+        QVERIFY(phase.points(2).size() > 10);
+        const sa::ui::AxisRanges r = phase.ranges();
+        for (const QPointF& p : phase.points(2))
+            QVERIFY(r.x0 <= p.x() && p.x() <= r.x1 && r.y0 <= p.y() && p.y() <= r.y1);
+    }
 };
 
 QTEST_MAIN(TestCharts)

@@ -2,12 +2,15 @@
 // sets the window up with its runs and its paragraph.
 #include <QAction>
 #include <QDir>
+#include <QDockWidget>
 #include <QMenu>
 #include <QPushButton>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTest>
 
 #include "WindowTest.h"
+#include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
 #include "tools/LessonPanel.h"
 #include "tools/Lessons.h"
@@ -167,9 +170,11 @@ class TestLessons : public QObject {
         for (std::size_t i = 0; i < expected.size(); ++i)
             QTRY_VERIFY(w.runs().runs()[i].applied == expected[i]);
         QVERIFY(w.worker().running());
-        // Each run is named by what differs from the lesson's preset.
-        QCOMPARE(w.runs().runs()[0].name, QString("nftsmc-t2, uncertainty.percent = -30"));
-        QCOMPARE(w.runs().runs()[3].name, QString("smc, uncertainty.percent = -30"));
+        // Each run is named by what differs from the lesson's preset, in the parameter
+        // tables' symbols and units.
+        QCOMPARE(w.runs().runs()[0].name, QString("nftsmc-t2, Δ = −30 %"));
+        QCOMPARE(w.runs().runs()[1].name, QString("nftsmc-t2, Δ = 0 %"));  // the preset's 10 %
+        QCOMPARE(w.runs().runs()[3].name, QString("smc, Δ = −30 %"));
         QVERIFY(w.lessonPanel());
         QVERIFY(w.lessonPanel()->text().contains("Robustness to uncertainty"));
         // Next opens the fifth, whose two runs replace the four.
@@ -180,11 +185,54 @@ class TestLessons : public QObject {
         QCOMPARE(w.lessonPanel()->index(), 4);
         QVERIFY(next->isEnabled());
         QTRY_VERIFY(w.runs().runs()[0].applied.initial.q1 == 1.2);
+        // What both runs share (the initial error, the sign function) names neither.
+        QTRY_COMPARE(w.runs().runs()[0].name, QString("nftsmc"));
+        QCOMPARE(w.runs().runs()[1].name, QString("smc"));
         // The last lesson has no next one.
         menu->actions().back()->trigger();
         QTRY_COMPARE(w.runs().size(), ui::lessons().back().runs.size());
         QCOMPARE(w.lessonPanel()->index(), int(ui::lessons().size()) - 1);
         QVERIFY(!next->isEnabled());
+    }
+
+    // The fuzzy-model lesson points at the type-2 fuzzy model's view: its nftsmc-t2 run
+    // is selected once the runs are in, so the panel edits it and the view shows.
+    void aLessonSelectsTheRunItsTextPointsAt() {
+        QTest::failOnWarning(QRegularExpression(".*"));
+        MainWindow w(false);
+        const auto& lessons = ui::lessons();
+        const auto k =
+            std::size_t(std::find_if(lessons.begin(), lessons.end(),
+                                     [](const Lesson& l) { return l.key == "fuzzy-model"; }) -
+                        lessons.begin());
+        QCOMPARE(lessons[k].selected, std::size_t(1));
+        w.openLesson(int(k));
+        QTRY_COMPARE(w.runs().size(), std::size_t(2));
+        QTRY_COMPARE(w.runs().selectedId(), w.runs().runs()[1].id);
+        QVERIFY(w.runs().selected()->applied.control.controller.kind == ControllerKind::NftsmcT2);
+        QCOMPARE(w.controls().editedRun(), std::optional<int>(w.runs().runs()[1].id));
+        QVERIFY(w.controls().usesFuzzyModel());
+        auto* fuzzy = w.findChild<QDockWidget*>("fuzzyDock");
+        QVERIFY(fuzzy && !fuzzy->isHidden());
+    }
+
+    // A lesson pauses when its time window is first full, the moment its text describes,
+    // with Run still open (not at the run's end); Run goes on past it.
+    void aLessonPausesWhereItsTextLooks() {
+        QTest::failOnWarning(QRegularExpression(".*"));
+        MainWindow w(false);
+        w.openLesson(4);  // finite time: a 3 s window
+        const double pause = ui::lessons()[4].timeWindow;
+        QCOMPARE(pause, 3.0);
+        QTRY_VERIFY_WITH_TIMEOUT(w.simTime() > 1.0, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(!w.worker().running(), 10000);
+        QTest::qWait(100);
+        QVERIFY(std::abs(w.simTime() - pause) < 0.01);
+        QVERIFY(w.runStatus() == RunStatus::Running);  // Run is not greyed
+        QVERIFY(w.statusBar()->currentMessage().contains("Run (Space) goes on"));
+        w.setRunning(true);
+        QTRY_VERIFY_WITH_TIMEOUT(w.simTime() > pause + 0.2, 10000);
+        QVERIFY(w.worker().running());
     }
 };
 

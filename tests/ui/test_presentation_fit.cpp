@@ -24,6 +24,7 @@
 #include "plot/ChartPanel.h"
 #include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
+#include "tools/LessonPanel.h"
 #include "window/MainWindow.h"
 #include "window/Presentation.h"
 
@@ -178,6 +179,24 @@ class TestPresentationFit : public QObject {
         QCoreApplication::processEvents();
         QVERIFY(!w.charts().shown(ChartPanel::Errors));
         QVERIFY(w.charts().shown(ChartPanel::Torques) && torques->isChecked());
+    }
+
+    // A lesson's chart (the finite-time lesson's phase plane) is among those shown, however
+    // few fit; the grid stays readable.
+    void aLessonShowsTheChartItPointsAt() {
+        MainWindow w(false);
+        present(w, paperSine());
+        w.openLesson(4);
+        QVERIFY(w.lessonPanel()->text().contains("phase plane"));
+        QCoreApplication::processEvents();
+        QVERIFY(w.charts().shown(ChartPanel::Phase));
+        QVERIFY(w.findChild<QAction*>("chart.phase")->isChecked());
+        w.setRunning(false);
+        w.charts().showSamples(paperSine(), 6.0, 16.0);
+        QCoreApplication::processEvents();
+        w.charts().flushChanges();
+        const QString wrong = chartsWrong(w);
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
     }
 
     // The running law's gains with their units whole, at the presentation text size and

@@ -2,9 +2,14 @@
 // metrics, the charts overlay each run's own history, removing a run releases its history,
 // and a run added late catches up from t = 0.
 #include <QAbstractButton>
+#include <QChartView>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QGraphicsTextItem>
+#include <QLabel>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -23,6 +28,7 @@
 #include "plot/Decimate.h"
 #include "plot/FigureImage.h"
 #include "runs/RunList.h"
+#include "runs/RunNames.h"
 #include "runs/RunsPanel.h"
 #include "runs/RunsTable.h"
 #include "runs/Timeline.h"
@@ -104,15 +110,17 @@ class TestRuns : public QObject {
         QCOMPARE(cells[4], QByteArray());  // max |e| late does not exist yet: empty
         QVERIFY(table.markdown().contains("| smc |"));
 
-        // The charts overlay every run: its error curves are the decimation of its history.
+        // The charts overlay every run: its error curves are the decimation of its history,
+        // the selected run's (the first) drawn last.
         w.refreshFrame();
         const ui::ChartPanel& charts = w.charts();
         QVERIFY(charts.overlays());
+        QCOMPARE(w.runs().selectedId(), runs[0].id);
         const ui::Plot& errors = charts.plot(ui::ChartPanel::Errors);
         for (int k = 0; k < 3; ++k) {
             const int i = charts.overlaySeries(ui::ChartPanel::Errors, k, 1);
             QVERIFY(errors.pointCount(i) > 0);
-            const ui::RunView& r = runs[std::size_t(k)];
+            const ui::RunView& r = runs[std::size_t((k + 1) % 3)];
             // Every point is a sample of this run's own history (e₂ at its time).
             for (const QPointF& p : errors.points(i)) {
                 const Sample* at = ui::sampleAt(r.history, p.x());
@@ -289,6 +297,12 @@ class TestRuns : public QObject {
         QVERIFY(branch.held);  // waits for its settings while paused
         QCOMPARE(branch.steps, 300L);
         QCOMPARE(branch.name, QString("nftsmc @ 0.3 s"));
+        // The branch is the run the settings now edit, and the panel says so.
+        QCOMPARE(w.runs().selectedId(), branch.id);
+        QCOMPARE(w.controls().editedRun(), std::optional<int>(branch.id));
+        auto* edited = w.controls().findChild<QLabel*>("editedRun");
+        QVERIFY(edited && !edited->isHidden());
+        QVERIFY2(edited->text().contains("nftsmc @ 0.3 s"), qPrintable(edited->text()));
         // Unchanged, it goes on as the original did, and charts from its start.
         runTo(w, 0.7);
         const ui::RunView& original = w.runs().runs()[0];
@@ -379,6 +393,49 @@ class TestRuns : public QObject {
             for (QAbstractButton* other : buttons)
                 QVERIFY2(other == b || !r.intersects(other->geometry()), qPrintable(b->text()));
         }
+    }
+
+    // The selected run is drawn last, over the others, so that no other run hides it.
+    void theSelectedRunIsDrawnOnTop() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc, ControllerKind::Fsmc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(3));
+        runTo(w, 0.2);
+        // The legend lists the runs in the order they are drawn: its row, or its lines
+        // where the names wrap.
+        const auto legendText = [&w] {
+            auto* view =
+                qobject_cast<QChartView*>(w.charts().plot(ui::ChartPanel::Positions).widget());
+            QStringList row;
+            for (QLegendMarker* m : view->chart()->legend()->markers())
+                if (m->isVisible()) row << m->label();
+            for (QGraphicsItem* item : view->chart()->childItems())
+                if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
+                    t && t->isVisible() && t->objectName() == "wrappedLegend")
+                    row << t->toPlainText().replace(QChar(0x00A0), ' ');
+            return row.join(' ');
+        };
+        for (const int k : {0, 1}) {
+            w.selectRun(w.runs().runs()[std::size_t(k)].id);
+            w.refreshFrame();
+            const QString legend = legendText();
+            QVERIFY2(legend.endsWith(w.runs().runs()[std::size_t(k)].name), qPrintable(legend));
+        }
+    }
+
+    void namesDropWhatEveryRunShares() {
+        using ui::distinctNames;
+        using V = std::vector<std::string>;
+        QCOMPARE(distinctNames({"smc, q₁(0) = 1.2 rad, switching = sign",
+                                "nftsmc, q₁(0) = 1.2 rad, switching = sign"}),
+                 (V{"smc", "nftsmc"}));
+        QCOMPARE(distinctNames({"nftsmc-t2, Δ = −30 %", "nftsmc-t2", "smc, Δ = −30 %"}),
+                 (V{"nftsmc-t2, Δ = −30 %", "nftsmc-t2", "smc, Δ = −30 %"}));
+        QCOMPARE(distinctNames({"smc, φ = 0.1 rad"}), V{"smc, φ = 0.1 rad"});  // one: whole
+        // The controller's name stays, shared or not.
+        QCOMPARE(distinctNames({"smc, A = 2", "smc, A = 2, φ = 0.1 rad"}),
+                 (V{"smc", "smc, φ = 0.1 rad"}));
     }
 
     void selectingARunEditsIt() {

@@ -118,8 +118,11 @@ class TestTunePanel : public QObject {
         QTRY_COMPARE(w.runs().size(), std::size_t(2));
         QTRY_VERIFY(w.runs().runs()[1].applied == *p->tuned());
         // Named, as every run is, by what differs: the tuned gains.
-        QCOMPARE(w.runs().runs()[1].name,
-                 QString::fromStdString(describeDifference(w.base(), *p->tuned())));
+        QCOMPARE(w.runs().runs()[1].name, QString::fromStdString(describeDifference(
+                                              w.base(), *p->tuned(), Wording::Symbols)));
+        // Rounded for a reader: four significant digits, not the tuner's sixteen.
+        QVERIFY2(!w.runs().runs()[1].name.contains(QRegularExpression("\\d{5}")),
+                 qPrintable(w.runs().runs()[1].name));
     }
 };
 

@@ -145,30 +145,37 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     static constexpr SampleValue kState[] = {[](const Sample& s) { return s.stateNorm[0]; },
                                              [](const Sample& s) { return s.stateNorm[1]; }};
     if (showsState()) data[State] = minMax(run, kStateKey, kState, t0, t1, columns(State));
-    // The boundary layer as the outline of a band: +φ across the window, then −φ back
-    // (the two joining segments lie on the chart's edges).
-    const double phi = law_.controller.boundaryLayer;
-    if (law_.controller.switching != SwitchingKind::Sign &&
-        law_.controller.kind != ControllerKind::Ctc)
-        data[Sliding].push_back({{t0, phi}, {t1, phi}, {t1, -phi}, {t0, -phi}, {t0, phi}});
-    else
-        data[Sliding].push_back({});
+    data[Sliding].push_back(boundaryBand(t0, t1));
     data[Phase].push_back({});
     for (int c = 0; c < ChartCount; ++c) {
         if (c == State && !showsState()) continue;
         AxisRanges r = fit(data[c]);
-        if (c == Phase) {
-            // S = 0 over the plane as shown, clipped to it: it never widens the axes.
-            const double limit = std::max(std::abs(r.y0), std::abs(r.y1));
-            for (const auto& [e, de] :
-                 surfaceCurve(controllerEntry(law_.controller.kind), law_, r.x0, r.x1, 121, limit))
-                data[Phase].back().append(QPointF(e, de));
-        }
+        if (c == Phase) data[Phase].back() = surface(r);
         if (c != Phase) r.x0 = t0, r.x1 = t1;
         data[c].resize(std::size_t(plots_[c]->seriesCount()));
         addCursor(data[c], c, r);
         plots_[c]->setFrame(data[c], r, c == Phase);
     }
+}
+
+QList<QPointF> ChartPanel::boundaryBand(double t0, double t1) const {
+    // The outline of a band: +φ across the window, then −φ back (the two joining segments
+    // lie on the chart's edges).
+    const double phi = law_.controller.boundaryLayer;
+    if (law_.controller.switching == SwitchingKind::Sign ||
+        law_.controller.kind == ControllerKind::Ctc)
+        return {};
+    return {{t0, phi}, {t1, phi}, {t1, -phi}, {t0, -phi}, {t0, phi}};
+}
+
+QList<QPointF> ChartPanel::surface(const AxisRanges& r) const {
+    // Over the plane as shown, clipped to it: it never widens the axes.
+    const double limit = std::max(std::abs(r.y0), std::abs(r.y1));
+    QList<QPointF> out;
+    for (const auto& [e, de] :
+         surfaceCurve(controllerEntry(law_.controller.kind), law_, r.x0, r.x1, 121, limit))
+        out.append(QPointF(e, de));
+    return out;
 }
 
 void ChartPanel::clear() {

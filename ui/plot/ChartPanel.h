@@ -67,8 +67,9 @@ class ChartPanel : public QWidget {
     /// The series of run slot k, joint j (0 or 1) on chart c, in overlay frames.
     [[nodiscard]] int overlaySeries(Chart c, int k, int j) const;
     void clear();
-    /// The running law and its gains: the phase plane draws its surface S = 0, the S
-    /// chart its boundary layer ±φ (for the switching functions that have one).
+    /// The running law and its gains (the selected run's): the phase plane draws its
+    /// surface S = 0, the S chart its boundary layer ±φ (for the switching functions that
+    /// have one), for one run and over several.
     void setLaw(const ControlParams& p);
     /// Shows the State chart, titled with what the state is (ControllerEntry::stateName),
     /// or hides it for an empty name.
@@ -123,6 +124,13 @@ class ChartPanel : public QWidget {
     void keepCaches(std::span<const RunCurves> runs);
     // Restyles the charts for one run or for an overlay of these runs.
     void styleFor(std::span<const RunCurves> runs);
+    // The series of the guides: ±φ on the S chart, S = 0 on the phase plane.
+    static constexpr int kGuideSeries = 2;
+    // The selected run's boundary layer ±φ on the S chart over [t0, t1] (none for a law
+    // or a switching function without one), and its surface S = 0 within the phase
+    // plane's ranges r: drawn for one run and over an overlay alike.
+    [[nodiscard]] QList<QPointF> boundaryBand(double t0, double t1) const;
+    [[nodiscard]] QList<QPointF> surface(const AxisRanges& r) const;
     // The cursor's line on chart c within the y range r.
     void addCursor(std::vector<QList<QPointF>>& curves, int c, const AxisRanges& r) const;
 

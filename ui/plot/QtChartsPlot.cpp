@@ -36,6 +36,7 @@
 #include "plot/NiceTicks.h"
 #include "plot/Plot.h"
 #include "plot/PlotCurves.h"
+#include "plot/WrappedLegend.h"
 
 namespace sa::ui {
 
@@ -75,7 +76,8 @@ class QtChartsPlot final : public Plot {
           view_(new QChartView(chart_, parent)),
           grid_(new PlotCurves(chart_)),
           curves_(new PlotCurves(chart_)),
-          marks_(chart_) {
+          marks_(chart_),
+          legend_(chart_) {
         grid_->setZValue(kGridZ);
         curves_->setZValue(kCurvesZ);
         chart_->setTitle(title);
@@ -103,7 +105,11 @@ class QtChartsPlot final : public Plot {
             fit(y_);
             placeCurves();
             placeMarks();
+            legend_.place(margins_.left());
         });
+        // A legend that no longer fits its row wraps, and back.
+        QObject::connect(chart_, &QGraphicsWidget::geometryChanged, chart_,
+                         [this] { showLegend(); });
         fit(x_);
         fit(y_);
         // Antialiased 1 px lines take the raster engine's fast (cosmetic) path too:
@@ -126,6 +132,7 @@ class QtChartsPlot final : public Plot {
         s->attachAxis(x_.axis);
         s->attachAxis(y_.axis);
         series_.push_back(s);
+        inLegend_.push_back(true);
         curves_->add(pen);
         return static_cast<int>(series_.size()) - 1;
     }
@@ -140,9 +147,13 @@ class QtChartsPlot final : public Plot {
         s->setPen(pen);
         curves_->setPen(i, pen);
         s->setName(name);
-        for (QLegendMarker* m : chart_->legend()->markers(s)) m->setVisible(inLegend);
+        inLegend_[std::size_t(i)] = inLegend;
+        showLegend();
     }
-    void setLegendVisible(bool on) override { chart_->legend()->setVisible(on); }
+    void setLegendVisible(bool on) override {
+        legendOn_ = on;
+        showLegend();
+    }
 
     void setPoints(int i, const QList<QPointF>& points) override { curves_->setPoints(i, points); }
 
@@ -183,7 +194,8 @@ class QtChartsPlot final : public Plot {
         }
         // The x axis' last label is centred on the plot's right end: room for its half.
         const int m = qRound(textPixels / 3);
-        chart_->setMargins(QMargins(m, m, qRound(textPixels * 1.4), m));
+        margins_ = QMargins(m, m, qRound(textPixels * 1.4), m);
+        showLegend();
         fitLeastSize();
         fit(x_);
         fit(y_);
@@ -260,6 +272,28 @@ class QtChartsPlot final : public Plot {
         view_->setMinimumSize(std::max(kLeastWidth, int(std::ceil(width))), height);
     }
 
+    // Qt Charts' legend row where the names fit it, else the wrapped lines (with room
+    // for them above the plot area): a name is never elided.
+    void showLegend() {
+        std::vector<WrappedLegend::Entry> entries;
+        for (std::size_t i = 0; i < series_.size(); ++i)
+            if (legendOn_ && inLegend_[i]) entries.push_back({series_[i]->name(), pens_[i]});
+        const QFont font = chart_->legend()->font();
+        const double width = chart_->size().width() - margins_.left() - margins_.right();
+        const bool wrap =
+            !entries.empty() && width > 0 && WrappedLegend::rowWidth(entries, font) > width;
+        chart_->legend()->setVisible(legendOn_ && !wrap);
+        for (std::size_t i = 0; i < series_.size(); ++i)
+            for (QLegendMarker* m : chart_->legend()->markers(series_[i]))
+                m->setVisible(inLegend_[i] && !wrap);
+        const int room =
+            legend_.show(wrap ? entries : std::vector<WrappedLegend::Entry>{}, font, width);
+        QMargins mg = margins_;
+        mg.setTop(mg.top() + room);
+        if (chart_->margins() != mg) chart_->setMargins(mg);
+        legend_.place(margins_.left());
+    }
+
     // The curves follow the plot area and the axes' ranges as shown.
     void placeCurves() {
         curves_->setFrame(chart_->plotArea(), ranges());
@@ -311,9 +345,13 @@ class QtChartsPlot final : public Plot {
 
     QChart* chart_;  // owned by view_
     QChartView* view_;
-    PlotCurves* grid_;    // owned by chart_
-    PlotCurves* curves_;  // owned by chart_
-    MarkItems marks_;     // over the plot area, children of chart_
+    PlotCurves* grid_;            // owned by chart_
+    PlotCurves* curves_;          // owned by chart_
+    MarkItems marks_;             // over the plot area, children of chart_
+    WrappedLegend legend_;        // in place of Qt Charts' row where that would elide
+    std::vector<bool> inLegend_;  // per series, as setSeriesLook said
+    bool legendOn_ = true;
+    QMargins margins_;  // the chart's, without the wrapped legend's room
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
     std::vector<QPen> pens_;  // as added: colour and dash

@@ -1,5 +1,6 @@
 #include "settings/ControlPanel.h"
 
+#include <QColor>
 #include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -38,6 +39,13 @@ bool appliesIn(const T& s, std::string_view name) {
 ControlPanel::ControlPanel(SimulationWorker* worker, QWidget* parent)
     : QWidget(parent), worker_(worker) {
     auto* layout = new QVBoxLayout(this);
+    edited_ = new QLabel(this);
+    edited_->setObjectName("editedRun");
+    edited_->setWordWrap(true);  // a long name wraps; it never widens the dock
+    edited_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    edited_->setToolTip(tr("The run these settings are of: select another in the Runs panel"));
+    edited_->hide();
+    layout->addWidget(edited_);
     auto* top = new QHBoxLayout;
     auto* all = new QPushButton(tr("All settings to defaults"), this);
     all->setObjectName("allDefaults");
@@ -205,6 +213,15 @@ bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* bo
     post();
     if (usesFuzzyModel() != fuzzyBefore) emit fuzzyModelUsed(usesFuzzyModel());
     return true;
+}
+
+void ControlPanel::setEditedRun(std::optional<int> id, const QString& name, const QColor& colour) {
+    editedRun_ = id;
+    edited_->setVisible(id && !name.isEmpty());
+    const QString swatch =
+        colour.isValid() ? QString("<span style=\"color:%1\">■</span> ").arg(colour.name()) : "";
+    const QString text = tr("Settings of: %1<b>%2</b>").arg(swatch, name.toHtmlEscaped());
+    if (text != edited_->text()) edited_->setText(text);  // each batch: a layout only if new
 }
 
 void ControlPanel::post() {

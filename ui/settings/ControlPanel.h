@@ -16,6 +16,8 @@
 
 #include "sim/Scenario.h"
 
+class QColor;
+class QLabel;
 class QVBoxLayout;
 
 namespace sa::ui {
@@ -31,9 +33,9 @@ class ControlPanel : public QWidget {
     explicit ControlPanel(SimulationWorker* worker = nullptr, QWidget* parent = nullptr);
     ~ControlPanel() override;
 
-    /// The run whose settings the panel edits; none before the worker's first batch (a
-    /// change then goes to the first run).
-    void setEditedRun(std::optional<int> id) { editedRun_ = id; }
+    /// The run whose settings the panel edits, its name and colour shown above them; none
+    /// before the worker's first batch (a change then goes to the first run).
+    void setEditedRun(std::optional<int> id, const QString& name = {}, const QColor& colour = {});
     [[nodiscard]] std::optional<int> editedRun() const { return editedRun_; }
     /// The worker's generation of the last change posted (0 before any).
     [[nodiscard]] quint64 lastPosted() const { return posted_; }
@@ -102,6 +104,7 @@ class ControlPanel : public QWidget {
 
     SimulationWorker* worker_ = nullptr;
     std::optional<int> editedRun_;
+    QLabel* edited_ = nullptr;  // "Settings of: ■ name"
     quint64 posted_ = 0;
     Scenario scenario_;
     std::vector<std::unique_ptr<Row>> rows_;

@@ -39,7 +39,11 @@ void LessonPanel::show(int index) {
     const auto& all = lessons();
     if (index < 0 || index >= int(all.size())) return;
     index_ = index;
-    position_->setText(tr("Lesson %1 of %2").arg(index + 1).arg(all.size()));
+    position_->setText(tr("Lesson %1 of %2 · pauses at t = %3 s; Run (Space) goes on")
+                           .arg(index + 1)
+                           .arg(all.size())
+                           .arg(all[std::size_t(index)].timeWindow, 0, 'g', 4));
+    position_->setWordWrap(true);
     text_->setHtml(all[std::size_t(index)].text);
     previous_->setEnabled(index > 0);
     next_->setEnabled(index + 1 < int(all.size()));

@@ -10,6 +10,7 @@ namespace {
 
 Lesson chattering() {
     Lesson l;
+    l.chart = ChartPanel::Torques;
     l.key = "chattering";
     l.title = QObject::tr("Chattering: sat against sign");
     l.preset = ":paper-sine";
@@ -34,6 +35,7 @@ Lesson chattering() {
 
 Lesson boundaryLayer() {
     Lesson l;
+    l.chart = ChartPanel::Sliding;
     l.key = "boundary-layer";
     l.title = QObject::tr("The boundary layer's width against the late error");
     l.preset = ":paper-sine";
@@ -56,6 +58,8 @@ Lesson boundaryLayer() {
 
 Lesson fuzzyModel() {
     Lesson l;
+    l.selected = 1;  // the type-2 fuzzy model's view shows for this run
+    l.chart = ChartPanel::Errors;
     l.key = "fuzzy-model";
     l.title = QObject::tr("What the fuzzy model costs: nftsmc against nftsmc-t2");
     l.preset = ":paper-sine";
@@ -80,6 +84,7 @@ Lesson fuzzyModel() {
 
 Lesson robustness() {
     Lesson l;
+    l.chart = ChartPanel::Errors;
     l.key = "robustness";
     l.title = QObject::tr("Robustness to uncertainty, and where it ends");
     l.preset = ":paper-sine";
@@ -107,6 +112,7 @@ Lesson robustness() {
 
 Lesson finiteTime() {
     Lesson l;
+    l.chart = ChartPanel::Phase;
     l.key = "finite-time";
     l.title = QObject::tr("Finite-time reaching: the NFTSMC surface against a line");
     l.preset = ":paper-sine";
@@ -128,8 +134,8 @@ Lesson finiteTime() {
         "<h3>Finite-time reaching</h3>"
         "<p>The NFTSMC and a linear SMC from a large initial error (1.2 rad on joint 1), both "
         "with the sign function so that each slides exactly on its own surface.</p>"
-        "<p><b>Look at</b> the phase plane: the dashed curve is the selected run's surface "
-        "S = 0. The SMC's is the line ė = −λe, on which the error only decays "
+        "<p><b>Look at</b> the phase plane: the grey dashed curve is the selected run's "
+        "surface S = 0. The SMC's is the line ė = −λe, on which the error only decays "
         "exponentially; the NFTSMC's curve of eq. (9) is steep near the origin, so on it "
         "the error reaches zero in finite time. Select each run in the Runs panel to see "
         "its surface. In the Runs table the NFTSMC's late error is a few times smaller "
@@ -142,6 +148,7 @@ Lesson finiteTime() {
 
 Lesson noise() {
     Lesson l;
+    l.chart = ChartPanel::Sliding;
     l.key = "noise";
     l.title = QObject::tr("Noise and the terminal surface");
     l.preset = ":paper-sine";
@@ -184,6 +191,7 @@ Lesson noise() {
 
 Lesson actuatorLag() {
     Lesson l;
+    l.chart = ChartPanel::Torques;
     l.key = "actuator-lag";
     l.title = QObject::tr("Actuator lag and chattering");
     l.preset = ":paper-sine";

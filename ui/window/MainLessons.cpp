@@ -1,8 +1,11 @@
 // MainWindow's lessons: setting the window up for one, and the dock that explains it.
 #include <QDockWidget>
 #include <QScreen>
+#include <QStatusBar>
+#include <algorithm>
 
 #include "io/ScenarioIo.h"
+#include "plot/ChartPanel.h"
 #include "settings/ControlPanel.h"
 #include "tools/LessonPanel.h"
 #include "tools/Lessons.h"
@@ -37,19 +40,46 @@ void MainWindow::openLesson(int index) {
     clearCursor();
     // The runs' names say how each differs from the lesson's preset.
     base_ = io::loadScenario(lesson.preset).scenario;
-    controls_->setScenario(runs.front());
+    const Scenario& selected = runs.at(lesson.selected);
+    controls_->setScenario(selected);
     std::vector<std::pair<Scenario, std::string>> list;
     for (const Scenario& s : runs) list.emplace_back(s, nameOf(s));
+    int lastId = 0;
+    for (const RunView& r : runs_.runs()) lastId = std::max(lastId, r.id);
+    lessonSelect_ = LessonSelect{lastId, runs.size(), lesson.selected};
     worker().replaceRuns(list);
-    arm_->setArm(runs.front().arm);
-    fuzzy_->setModel(runs.front().arm, runs.front().fuzzy);
+    arm_->setArm(selected.arm);
+    fuzzy_->setModel(selected.arm, selected.fuzzy);
     reset();
     setTimeWindow(lesson.timeWindow);
+    charts_->setWanted(lesson.chart, true);
     setSpeed(1.0);
+    // It pauses when its window is first full: the moment its text describes.
+    worker().setStopTime(lesson.timeWindow);
+    lessonPause_ = lesson.timeWindow;
     lessonPanel_->show(index);
     lessonDock_->show();
     lessonDock_->raise();
     setRunning(true);
+}
+
+void MainWindow::takeLesson(const SampleBatch& b) {
+    // The run the lesson's text points at, once the batch lists the lesson's runs.
+    if (lessonSelect_ && runs_.size() == lessonSelect_->runs &&
+        runs_.runs().front().id > lessonSelect_->idsAbove) {
+        const std::size_t k = lessonSelect_->select;
+        lessonSelect_.reset();
+        selectRun(runs_.runs()[k].id);
+    }
+    if (lessonPause_ >= 0.0 && !worker().running() &&
+        SimulationWorker::reachedStop(b.time, lessonPause_, b.dt)) {
+        worker().setStopTime(-1.0);  // Run goes on from here
+        lessonPause_ = -1.0;
+        statusBar()->showMessage(
+            tr("The lesson paused at t = %1 s, where its text looks: Run (Space) goes on")
+                .arg(b.time, 0, 'g', 4),
+            15000);
+    }
 }
 
 }  // namespace sa::ui

@@ -9,6 +9,7 @@
 
 #include "plot/ChartPanel.h"
 #include "run/RunSet.h"
+#include "runs/RunNames.h"
 #include "runs/RunsPanel.h"
 #include "runs/Timeline.h"
 #include "settings/ControlPanel.h"
@@ -28,7 +29,7 @@ const RunHistory& MainWindow::history() const {
 }
 
 std::string MainWindow::nameOf(const Scenario& s) const {
-    return describeDifference(base_, s);
+    return describeDifference(base_, s, Wording::Symbols);
 }
 
 void MainWindow::placeRunsDock(int height) {
@@ -55,8 +56,12 @@ void MainWindow::connectRuns() {
 
 void MainWindow::takeRuns(const SampleBatch& b) {
     const bool structure = runs_.take(b);
-    for (const RunView& r : runs_.runs()) {
-        QString name = QString::fromStdString(nameOf(r.applied));
+    std::vector<std::string> names;
+    for (const RunView& r : runs_.runs()) names.push_back(nameOf(r.applied));
+    names = distinctNames(names);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        const RunView& r = runs_.runs()[k];
+        QString name = QString::fromStdString(names[k]);
         if (r.branchedAt >= 0.0) name += QStringLiteral(" @ %1 s").arg(r.branchedAt, 0, 'g', 4);
         runs_.rename(r.id, name);
     }
@@ -65,7 +70,6 @@ void MainWindow::takeRuns(const SampleBatch& b) {
         // that is selected now.
         const bool first = editing_ == 0;
         editing_ = r->id;
-        controls_->setEditedRun(editing_);
         if (!first) {
             controls_->setScenario(r->applied);
             arm_->clearTrace();
@@ -76,6 +80,16 @@ void MainWindow::takeRuns(const SampleBatch& b) {
         runsPanel_->refresh(true);
         runsPanel_->setRoom(runs_.size() < RunSet::kMaxRuns);
     }
+    // A branch made here is the run to change next: it is selected once it comes in.
+    if (selectAbove_ >= 0)
+        for (const RunView& r : runs_.runs())
+            if (r.id > selectAbove_) {
+                selectAbove_ = -1;
+                selectRun(r.id);
+                break;
+            }
+    if (const RunView* r = runs_.find(editing_))
+        controls_->setEditedRun(editing_, r->name, runs_.size() > 1 ? r->colour : QColor());
     for (int id : runs_.newlySnapshotCapped())
         if (const RunView* r = runs_.find(id))
             statusBar()->showMessage(
@@ -125,6 +139,10 @@ void MainWindow::showRuns() {
         else
             ghosts.push_back({s, r.colour});
     }
+    // The selected run drawn last, over the others: its curves are never hidden.
+    if (sel)
+        std::stable_partition(curves.begin(), curves.end(),
+                              [&](const RunCurves& c) { return c.id != sel->id; });
     charts_->showRuns(curves, t0, t1);
     showChangeMarks(t0, t1);
     // The selected run's arm, opaque in its colour once there are several.
@@ -227,7 +245,7 @@ void MainWindow::selectRun(int id) {
     if (!r) return;
     runs_.select(id);
     editing_ = id;
-    controls_->setEditedRun(id);
+    controls_->setEditedRun(id, r->name, runs_.size() > 1 ? r->colour : QColor());
     controls_->setScenario(r->applied);
     arm_->setArm(r->applied.arm);
     fuzzy_->setModel(r->applied.arm, r->applied.fuzzy);

@@ -84,9 +84,12 @@ bool MainWindow::branchHere(const Scenario* changed) {
     const long first = std::lround(r->history.samples().front().t / r->dt);
     const long step = std::clamp(std::lround(cursor_ / r->dt), first, r->steps);
     const Scenario s = changed ? *changed : r->applied;
+    for (const RunView& v : runs_.runs()) selectAbove_ = std::max(selectAbove_, v.id);
     worker().branchRun(r->id, step, s, nameOf(s));
     statusBar()->showMessage(
-        tr("Branched %1 at t = %2 s: change its settings, then Run").arg(r->name).arg(step * r->dt),
+        tr("Branched %1 at t = %2 s: the branch is selected; change its settings, then Run")
+            .arg(r->name)
+            .arg(step * r->dt),
         8000);
     return true;
 }

@@ -244,6 +244,7 @@ void MainWindow::setTimeWindow(double seconds) {
 }
 
 void MainWindow::setStopTime(double t) {
+    lessonPause_ = -1.0;  // a stop of the caller's replaces the lesson's
     if (sim_) worker().setStopTime(t);
 }
 
@@ -254,6 +255,7 @@ void MainWindow::take(const SampleBatch& b) {
         pace_.clear();
     }
     takeRuns(b);
+    takeLesson(b);
     simTime_ = b.time;
     if (const RunView* r = runs_.selected()) {
         current_ = r->current;

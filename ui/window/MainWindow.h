@@ -9,6 +9,7 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "control/ControllerRegistry.h"
@@ -165,6 +166,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     void fitScreen();
     void take(const SampleBatch& b);
     void takeRuns(const SampleBatch& b);
+    /// A lesson's part of a batch: its run selected once in, its pause let go once reached.
+    void takeLesson(const SampleBatch& b);
     void connectRuns();
     QWidget* chartColumn();
     void showCursorValues();
@@ -185,7 +188,16 @@ class MainWindow : public QMainWindow, public FigureScene {
     LessonPanel* lessonPanel_ = nullptr;   ///< made with the first lesson, in lessonDock_
     QDockWidget* lessonDock_ = nullptr;
     Scenario base_;
-    int editing_ = 0;  // the run whose settings the panel shows
+    /// The lesson's run to select once its runs are in: those of a batch that lists as
+    /// many runs as it has, each with an id above every id the set had before.
+    struct LessonSelect {
+        int idsAbove = 0;
+        std::size_t runs = 0, select = 0;
+    };
+    std::optional<LessonSelect> lessonSelect_;
+    double lessonPause_ = -1.0;  ///< the lesson's pause, s, until reached; < 0: none
+    int selectAbove_ = -1;       ///< a branch's: select the first run with a greater id; < 0: none
+    int editing_ = 0;            // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::pair<int, Sample>> atCursor_;
     // The Runs table's figures and the status bar change at ≤ 5 Hz while running: readable.

@@ -1,0 +1,76 @@
+#include "plot/WrappedLegend.h"
+
+#include <QChart>
+#include <QFontMetricsF>
+#include <QGraphicsTextItem>
+#include <QTextDocument>
+#include <cmath>
+
+namespace sa::ui {
+
+namespace {
+
+// A marker and the gaps beside its name, in lines of the legend's font (as measured for
+// the least width of a chart).
+constexpr double kEntryLines = 1.6;
+
+QString stroke(const QPen& pen) {
+    switch (pen.style()) {
+        case Qt::DashLine:
+            return QStringLiteral("\u254C\u254C");  // ╌╌
+        case Qt::DotLine:
+            return QStringLiteral("\u2504\u2504");  // ┄┄
+        default:
+            return QStringLiteral("\u2501\u2501");  // ━━
+    }
+}
+
+}  // namespace
+
+WrappedLegend::WrappedLegend(QChart* chart) : chart_(chart), text_(new QGraphicsTextItem(chart)) {
+    text_->setObjectName("wrappedLegend");
+    text_->setZValue(6.0);  // over the chart's background, as its own legend (5)
+    text_->hide();
+}
+
+double WrappedLegend::rowWidth(const std::vector<Entry>& entries, const QFont& f) {
+    const QFontMetricsF fm(f);
+    double w = fm.height();
+    for (const Entry& e : entries) w += fm.horizontalAdvance(e.name) + kEntryLines * fm.height();
+    return w;
+}
+
+int WrappedLegend::show(const std::vector<Entry>& entries, const QFont& f, double width) {
+    if (entries.empty() || !(width > 0)) {
+        text_->hide();
+        height_ = 0;
+        return 0;
+    }
+    QStringList parts;
+    for (const Entry& e : entries) {
+        // No break inside a name: its spaces are non-breaking, the gaps between are not.
+        QString name = e.name.toHtmlEscaped();
+        name.replace(' ', QChar(0x00A0));
+        parts << QString("<span style=\"color:%1\">%2</span>\u00A0%3")
+                     .arg(e.pen.color().name(), stroke(e.pen), name);
+    }
+    text_->setFont(f);
+    text_->document()->setDocumentMargin(0);
+    text_->setTextWidth(width);
+    text_->setHtml(QString("<div align=\"center\">%1</div>").arg(parts.join("&nbsp;&nbsp; ")));
+    text_->show();
+    // The lines and a quarter line's gap over the plot area.
+    height_ = int(std::ceil(text_->boundingRect().height() + 0.25 * QFontMetricsF(f).height()));
+    return height_;
+}
+
+void WrappedLegend::place(double left) {
+    if (!text_->isVisible()) return;
+    text_->setPos(left, chart_->plotArea().top() - height_);
+}
+
+bool WrappedLegend::shown() const {
+    return text_->isVisible();
+}
+
+}  // namespace sa::ui

@@ -1,0 +1,43 @@
+#pragma once
+/// @file WrappedLegend.h
+/// A chart's legend that wraps onto more lines where Qt Charts' own, one row, would elide
+/// its names (several runs' names, or presentation text): each entry a short stroke in
+/// its curve's colour and dash, then its name whole; entries break between, never inside.
+
+#include <QFont>
+#include <QPen>
+#include <QString>
+#include <vector>
+
+class QChart;
+class QGraphicsTextItem;
+
+namespace sa::ui {
+
+class WrappedLegend {
+  public:
+    struct Entry {
+        QString name;
+        QPen pen;
+    };
+
+    explicit WrappedLegend(QChart* chart);
+
+    /// The width Qt Charts' row takes for these entries in font f, px (a marker and gaps
+    /// beside each name): where it exceeds the chart's, it elides.
+    [[nodiscard]] static double rowWidth(const std::vector<Entry>& entries, const QFont& f);
+    /// Shows the entries wrapped to width px (none: hidden); returns the height it needs
+    /// above the plot area, px (0 when hidden).
+    int show(const std::vector<Entry>& entries, const QFont& f, double width);
+    /// Puts the lines just above the plot area, from the chart's left edge plus left.
+    void place(double left);
+    [[nodiscard]] bool shown() const;
+    [[nodiscard]] QGraphicsTextItem* item() const { return text_; }
+
+  private:
+    QChart* chart_;
+    QGraphicsTextItem* text_;  // owned by chart_
+    int height_ = 0;
+};
+
+}  // namespace sa::ui
