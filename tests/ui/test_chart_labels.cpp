@@ -181,7 +181,8 @@ class TestChartLabels : public QObject {
                 t && t->objectName() == "wrappedLegend")
                 legend = t;
         QVERIFY(legend && legend->isVisible());
-        const QString text = legend->toPlainText().replace(QChar(0x00A0), ' ');
+        const QString text =
+            legend->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
         for (const QString& n : names) QVERIFY2(text.contains(n), qPrintable(n + " in " + text));
         const QRectF r = chartView->mapFromScene(legend->sceneBoundingRect()).boundingRect();
         QVERIFY2(QRectF(view->rect()).contains(r), qPrintable(QString("legend %1,%2 %3×%4")
@@ -189,8 +190,10 @@ class TestChartLabels : public QObject {
                                                                   .arg(r.y())
                                                                   .arg(r.width())
                                                                   .arg(r.height())));
-        QVERIFY(legend->sceneBoundingRect().bottom() <=
-                chart->mapToScene(chart->plotArea()).boundingRect().top() + 1);
+        // Under the plot area and its x axis' title, clear of the title above.
+        const QRectF plot = chart->mapToScene(chart->plotArea()).boundingRect();
+        QVERIFY(legend->sceneBoundingRect().top() >=
+                plot.bottom() + QFontMetricsF(legend->font()).height());
         QVERIFY(legend->boundingRect().height() > 1.5 * QFontMetricsF(legend->font()).height());
         // The title and the axes stay whole beside it.
         const QString bad = sa::test::wholeText(view, {"t [s]"});

@@ -413,7 +413,7 @@ class TestRuns : public QObject {
             for (QGraphicsItem* item : view->chart()->childItems())
                 if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
                     t && t->isVisible() && t->objectName() == "wrappedLegend")
-                    row << t->toPlainText().replace(QChar(0x00A0), ' ');
+                    row << t->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
             return row.join(' ');
         };
         for (const int k : {0, 1}) {

@@ -69,7 +69,16 @@ class TestTunePanel : public QObject {
         QVERIFY(done.wait(60000));
         QCOMPARE(p.evaluationsDone(), std::size_t(12));
         QVERIFY(p.tuned());
-        QCOMPARE(p.convergence().pointCount(0), qsizetype(12));
+        // Every evaluation drawn; within the budgets the best only falls.
+        QCOMPARE(p.convergence().pointCount(0) + p.convergence().pointCount(1), qsizetype(12));
+        const QList<QPointF> within = p.convergence().points(0);
+        QVERIFY(!within.isEmpty());
+        for (qsizetype i = 1; i < within.size(); ++i)
+            QVERIFY2(within[i].y() <= within[i - 1].y(),
+                     qPrintable(QString("evaluation %1: %2 after %3")
+                                    .arg(within[i].x())
+                                    .arg(within[i].y())
+                                    .arg(within[i - 1].y())));
 
         Scenario base = smcRun();
         base.loop.duration = 0.5;

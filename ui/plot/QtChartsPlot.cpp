@@ -105,7 +105,7 @@ class QtChartsPlot final : public Plot {
             fit(y_);
             placeCurves();
             placeMarks();
-            legend_.place(margins_.left());
+            legend_.place(margins_.left(), margins_.bottom());
         });
         // A legend that no longer fits its row wraps, and back.
         QObject::connect(chart_, &QGraphicsWidget::geometryChanged, chart_,
@@ -273,7 +273,7 @@ class QtChartsPlot final : public Plot {
     }
 
     // Qt Charts' legend row where the names fit it, else the wrapped lines (with room
-    // for them above the plot area): a name is never elided.
+    // for them under the axes): a name is never elided.
     void showLegend() {
         std::vector<WrappedLegend::Entry> entries;
         for (std::size_t i = 0; i < series_.size(); ++i)
@@ -288,10 +288,11 @@ class QtChartsPlot final : public Plot {
                 m->setVisible(inLegend_[i] && !wrap);
         const int room =
             legend_.show(wrap ? entries : std::vector<WrappedLegend::Entry>{}, font, width);
+        // Qt Charts' margins lie outside its title and axes: the lines go in the foot.
         QMargins mg = margins_;
-        mg.setTop(mg.top() + room);
+        mg.setBottom(mg.bottom() + room);
         if (chart_->margins() != mg) chart_->setMargins(mg);
-        legend_.place(margins_.left());
+        legend_.place(margins_.left(), margins_.bottom());
     }
 
     // The curves follow the plot area and the axes' ranges as shown.

@@ -48,9 +48,10 @@ int WrappedLegend::show(const std::vector<Entry>& entries, const QFont& f, doubl
     }
     QStringList parts;
     for (const Entry& e : entries) {
-        // No break inside a name: its spaces are non-breaking, the gaps between are not.
+        // No break inside a name: its spaces and hyphens are non-breaking, the gaps
+        // between the names are not.
         QString name = e.name.toHtmlEscaped();
-        name.replace(' ', QChar(0x00A0));
+        name.replace(' ', QChar(0x00A0)).replace('-', QChar(0x2011));
         parts << QString("<span style=\"color:%1\">%2</span>\u00A0%3")
                      .arg(e.pen.color().name(), stroke(e.pen), name);
     }
@@ -59,14 +60,14 @@ int WrappedLegend::show(const std::vector<Entry>& entries, const QFont& f, doubl
     text_->setTextWidth(width);
     text_->setHtml(QString("<div align=\"center\">%1</div>").arg(parts.join("&nbsp;&nbsp; ")));
     text_->show();
-    // The lines and a quarter line's gap over the plot area.
+    // The lines and a quarter line's gap above them.
     height_ = int(std::ceil(text_->boundingRect().height() + 0.25 * QFontMetricsF(f).height()));
     return height_;
 }
 
-void WrappedLegend::place(double left) {
+void WrappedLegend::place(double left, double bottom) {
     if (!text_->isVisible()) return;
-    text_->setPos(left, chart_->plotArea().top() - height_);
+    text_->setPos(left, chart_->size().height() - bottom - text_->boundingRect().height());
 }
 
 bool WrappedLegend::shown() const {

@@ -27,10 +27,11 @@ class WrappedLegend {
     /// beside each name): where it exceeds the chart's, it elides.
     [[nodiscard]] static double rowWidth(const std::vector<Entry>& entries, const QFont& f);
     /// Shows the entries wrapped to width px (none: hidden); returns the height it needs
-    /// above the plot area, px (0 when hidden).
+    /// under the chart's axes, px (0 when hidden): the chart's bottom margin grows by it.
     int show(const std::vector<Entry>& entries, const QFont& f, double width);
-    /// Puts the lines just above the plot area, from the chart's left edge plus left.
-    void place(double left);
+    /// Puts the lines at the chart's foot, under the x axis' title: left px from its left
+    /// edge, bottom px (the chart's own margin) above its bottom edge.
+    void place(double left, double bottom);
     [[nodiscard]] bool shown() const;
     [[nodiscard]] QGraphicsTextItem* item() const { return text_; }
 

@@ -34,7 +34,8 @@ struct TunePanel::Search {
     std::vector<Scenario> training;
     TuneSettings settings;
     std::mutex lock;
-    std::vector<double> best;  // the best objective after each evaluation (NaN: none ran)
+    std::vector<double> best;    // the best objective after each evaluation (NaN: none ran)
+    std::vector<bool> feasible;  // whether that best met the budgets
     bool bestFeasible = false;
     TuneResult result;  // read once the job has finished
 };
@@ -110,8 +111,10 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent), job_(new BackgroundJob(
 
     plot_ =
         makePlot(tr("Convergence: the best point so far"), tr("evaluation"), tr("objective"), this);
-    plot_->addSeries(tr("best so far"), QColor(colour::kBlue));
-    plot_->setLegendVisible(false);
+    // Within the budgets the best only falls; before any point met them, the best is the
+    // least violation, whose objective may be higher or lower: a dashed curve of its own.
+    plot_->addSeries(tr("best within the budgets"), QColor(colour::kBlue));
+    plot_->addSeries(tr("best, no point within the budgets yet"), QColor(colour::kBlue), true);
 
     auto* column = new QVBoxLayout(this);
     column->addWidget(title_);
@@ -188,6 +191,7 @@ bool TunePanel::start(QString* error) {
                                          ? best.objective
                                          : std::numeric_limits<double>::quiet_NaN());
                     s.bestFeasible = best.feasible(s.settings.budgets);
+                    s.feasible.push_back(s.bestFeasible);
                     done = s.best.size();
                 }
                 progress(done);
@@ -218,24 +222,28 @@ QString TunePanel::status() const {
 void TunePanel::showSearch() {
     if (!search_) return;
     std::vector<double> best;
+    std::vector<bool> met;
     bool feasible = false;
     {
         std::lock_guard<std::mutex> hold(search_->lock);
         best = search_->best;
+        met = search_->feasible;
         feasible = search_->bestFeasible;
     }
     done_ = best.size();
-    QList<QPointF> curve;
+    QList<QPointF> within, before, curve;  // curve: every point, for the figures
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t i = 0; i < best.size(); ++i) {
         if (!std::isfinite(best[i])) continue;
-        curve.append(QPointF(double(i + 1), best[i]));
+        const QPointF p(double(i + 1), best[i]);
+        (met[i] ? within : before).append(p);
+        curve.append(p);
         lo = std::min(lo, best[i]);
         hi = std::max(hi, best[i]);
     }
     if (!curve.isEmpty()) {
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-12, 0.05 * std::abs(hi));
-        const std::vector<QList<QPointF>> curves{curve};
+        const std::vector<QList<QPointF>> curves{within, before};
         plot_->setFrame(
             curves, {1.0, std::max(2.0, double(search_->settings.evaluations)), lo - pad, hi + pad},
             true);

@@ -76,9 +76,7 @@ void MainWindow::takeLesson(const SampleBatch& b) {
         worker().setStopTime(-1.0);  // Run goes on from here
         lessonPause_ = -1.0;
         statusBar()->showMessage(
-            tr("The lesson paused at t = %1 s, where its text looks: Run (Space) goes on")
-                .arg(b.time, 0, 'g', 4),
-            15000);
+            tr("Lesson paused at t = %1 s: Run (Space) goes on").arg(b.time, 0, 'g', 4), 15000);
     }
 }
 
