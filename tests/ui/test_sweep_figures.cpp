@@ -50,7 +50,9 @@ class TestSweepFigures : public QObject {
         const HeatMapData m = f.heatMap(ControllerKind::Smc, 0);  // rmsError
         QCOMPARE(m.x, (std::vector<double>{-10, 0, 10}));         // reversed to increase
         QCOMPARE(m.y, (std::vector<double>{1, 2}));
-        QCOMPARE(m.xLabel, QString("uncertainty.percent"));
+        // The axes in the parameter tables' words, not the file keys.
+        QCOMPARE(m.xLabel, QString("Δ parameter error [%]"));
+        QCOMPARE(m.yLabel, QString("A scale"));
         // Point p sits at u[p / 2], d[p % 2]; x index of u = 10, 0, -10 is 2, 1, 0.
         for (std::size_t p = 0; p < 6; ++p) {
             const std::size_t cell = m.index(2 - p / 2, p % 2);
@@ -92,9 +94,9 @@ class TestSweepFigures : public QObject {
         view.setData(m, ColourScale::over({&m}));
         view.resize(400, 300);
         QCOMPARE(view.cellText(m.index(1, 1)),
-                 QString("uncertainty.percent = 5\ndisturbance.amplitude = 2\ndiverged"));
+                 QString("Δ parameter error [%] = 5\nA scale = 2\ndiverged"));
         QCOMPARE(view.cellText(m.index(0, 0)),
-                 QString("uncertainty.percent = -5\ndisturbance.amplitude = 1\nrmsError = 0.02"));
+                 QString("Δ parameter error [%] = -5\nA scale = 1\nrmsError = 0.02"));
         // The cell under the grid's lower-left and upper-right corners.
         QCOMPARE(view.cellAt(QPoint(70, 250)), std::optional<std::size_t>(m.index(0, 0)));
         QCOMPARE(view.cellAt(QPoint(280, 35)), std::optional<std::size_t>(m.index(1, 1)));

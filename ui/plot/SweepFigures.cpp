@@ -14,6 +14,7 @@
 #include "plot/Palette.h"
 #include "plot/Plot.h"
 #include "plot/SpecFractionView.h"
+#include "sim/FieldPath.h"
 
 namespace sa::ui {
 
@@ -86,6 +87,25 @@ void SweepFigures::add(const io::SweepRow& row) {
     }
 }
 
+namespace {
+
+// A varied field for a person: its table's symbol, label and unit, "Δ parameter error
+// [%]"; the path itself for a field no table has.
+QString axisWords(const std::string& path) {
+    const auto f = findScenarioField(path);
+    if (!f) return QString::fromStdString(path);
+    const auto str = [](std::string_view v) {
+        return QString::fromUtf8(v.data(), qsizetype(v.size()));
+    };
+    QStringList words;
+    if (!f->info.symbol.empty()) words << str(f->info.symbol);
+    words << (f->info.label.empty() ? str(f->info.name) : str(f->info.label));
+    if (!f->info.unit.empty()) words << "[" + str(f->info.unit) + "]";
+    return words.join(' ');
+}
+
+}  // namespace
+
 std::vector<std::size_t> SweepFigures::drawnAxes() const {
     std::vector<std::size_t> axes;
     if (points_ == 0) return axes;
@@ -104,8 +124,8 @@ HeatMapData SweepFigures::heatMap(ControllerKind k, std::size_t m) const {
     for (std::size_t a = counts_.size() - 1; a-- > 0;) stride[a] = stride[a + 1] * counts_[a + 1];
     d.title = QStringLiteral("%1: %2").arg(QString::fromUtf8(toString(k).data()),
                                            QString::fromUtf8(figureMetrics()[m].title));
-    d.xLabel = QString::fromStdString(varied_[ax]);
-    d.yLabel = QString::fromStdString(varied_[ay]);
+    d.xLabel = axisWords(varied_[ax]);
+    d.yLabel = axisWords(varied_[ay]);
     d.valueLabel = QString::fromUtf8(figureMetrics()[m].name);
     // Values increase along each axis as drawn (a FROM above TO runs backwards): the
     // grid index of drawn position i along an axis of n values.

@@ -264,11 +264,13 @@ std::optional<Scenario> RobustnessMap::scenarioOfCell(std::size_t cell) const {
     // The varied values in the plan's order: the two drawn axes from the cell, any
     // other axis at its one value; then the scenario exactly as the sweep made it.
     const std::size_t ix = cell % d.x.size(), iy = cell / d.x.size();
+    // The first axis of several values is drawn across, the second up (SweepFigures).
     std::vector<double> v;
-    for (const SweepAxis& a : grid_)
-        v.push_back(a.count < 2                                        ? a.value(0)
-                    : QString::fromStdString(a.field.path) == d.xLabel ? d.x[ix]
-                                                                       : d.y[iy]);
+    bool across = true;
+    for (const SweepAxis& a : grid_) {
+        v.push_back(a.count < 2 ? a.value(0) : across ? d.x[ix] : d.y[iy]);
+        if (a.count >= 2) across = false;
+    }
     return plan.scenarioWith(v, static_cast<ControllerKind>(controller_->currentData().toInt()));
 }
 
@@ -276,8 +278,12 @@ QString RobustnessMap::nameOfCell(std::size_t cell) const {
     const HeatMapData& d = view_->data();
     if (d.x.empty() || cell >= d.kind.size()) return {};
     const std::size_t ix = cell % d.x.size(), iy = cell / d.x.size();
+    QStringList drawn;  // the paths of the axes across and up
+    for (const SweepAxis& a : grid_)
+        if (a.count >= 2) drawn << QString::fromStdString(a.field.path);
+    if (drawn.size() != 2) return {};
     return QStringLiteral("%1 @ %2 = %3, %4 = %5")
-        .arg(controller_->currentText(), d.xLabel, QString::number(d.x[ix], 'g', 6), d.yLabel,
+        .arg(controller_->currentText(), drawn[0], QString::number(d.x[ix], 'g', 6), drawn[1],
              QString::number(d.y[iy], 'g', 6));
 }
 
