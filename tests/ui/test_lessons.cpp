@@ -231,6 +231,7 @@ class TestLessons : public QObject {
         QVERIFY(w.runStatus() == RunStatus::Running);  // Run is not greyed
         QVERIFY(w.statusBar()->currentMessage().contains("Run (Space) goes on"));
         w.setRunning(true);
+        QVERIFY(!w.statusBar()->currentMessage().contains("paused"));  // no longer true
         QTRY_VERIFY_WITH_TIMEOUT(w.simTime() > pause + 0.2, 10000);
         QVERIFY(w.worker().running());
     }

@@ -75,8 +75,9 @@ void MainWindow::takeLesson(const SampleBatch& b) {
         SimulationWorker::reachedStop(b.time, lessonPause_, b.dt)) {
         worker().setStopTime(-1.0);  // Run goes on from here
         lessonPause_ = -1.0;
-        statusBar()->showMessage(
-            tr("Lesson paused at t = %1 s: Run (Space) goes on").arg(b.time, 0, 'g', 4), 15000);
+        lessonPausedSaid_ =
+            tr("Lesson paused at t = %1 s: Run (Space) goes on").arg(b.time, 0, 'g', 4);
+        statusBar()->showMessage(lessonPausedSaid_, 15000);
     }
 }
 

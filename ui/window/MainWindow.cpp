@@ -214,6 +214,8 @@ bool MainWindow::loadScenario(const QString& spec, QString* error) {
 void MainWindow::setRunning(bool on) {
     if (!sim_) return;
     if (on) clearCursor();
+    // A lesson's "paused" is no longer true once it runs on.
+    if (on && statusBar()->currentMessage() == lessonPausedSaid_) statusBar()->clearMessage();
     worker().setRunning(on);
     actions_->showRunning(on);
 }

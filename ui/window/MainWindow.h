@@ -196,6 +196,7 @@ class MainWindow : public QMainWindow, public FigureScene {
     };
     std::optional<LessonSelect> lessonSelect_;
     double lessonPause_ = -1.0;  ///< the lesson's pause, s, until reached; < 0: none
+    QString lessonPausedSaid_;   ///< the status line that said so, cleared when it runs on
     int selectAbove_ = -1;       ///< a branch's: select the first run with a greater id; < 0: none
     int editing_ = 0;            // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
