@@ -69,7 +69,16 @@ class TestTunePanel : public QObject {
         QVERIFY(done.wait(60000));
         QCOMPARE(p.evaluationsDone(), std::size_t(12));
         QVERIFY(p.tuned());
-        QCOMPARE(p.convergence().pointCount(0), qsizetype(12));
+        // Every evaluation drawn; within the budgets the best only falls.
+        QCOMPARE(p.convergence().pointCount(0) + p.convergence().pointCount(1), qsizetype(12));
+        const QList<QPointF> within = p.convergence().points(0);
+        QVERIFY(!within.isEmpty());
+        for (qsizetype i = 1; i < within.size(); ++i)
+            QVERIFY2(within[i].y() <= within[i - 1].y(),
+                     qPrintable(QString("evaluation %1: %2 after %3")
+                                    .arg(within[i].x())
+                                    .arg(within[i].y())
+                                    .arg(within[i - 1].y())));
 
         Scenario base = smcRun();
         base.loop.duration = 0.5;
@@ -118,8 +127,11 @@ class TestTunePanel : public QObject {
         QTRY_COMPARE(w.runs().size(), std::size_t(2));
         QTRY_VERIFY(w.runs().runs()[1].applied == *p->tuned());
         // Named, as every run is, by what differs: the tuned gains.
-        QCOMPARE(w.runs().runs()[1].name,
-                 QString::fromStdString(describeDifference(w.base(), *p->tuned())));
+        QCOMPARE(w.runs().runs()[1].name, QString::fromStdString(describeDifference(
+                                              w.base(), *p->tuned(), Wording::Symbols)));
+        // Rounded for a reader: four significant digits, not the tuner's sixteen.
+        QVERIFY2(!w.runs().runs()[1].name.contains(QRegularExpression("\\d{5}")),
+                 qPrintable(w.runs().runs()[1].name));
     }
 };
 

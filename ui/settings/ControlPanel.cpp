@@ -1,5 +1,6 @@
 #include "settings/ControlPanel.h"
 
+#include <QColor>
 #include <QEvent>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -14,6 +15,7 @@
 #include "settings/FieldText.h"
 #include "settings/ParamRow.h"
 #include "settings/SectionBox.h"
+#include "worker/SimulationWorker.h"
 
 namespace sa::ui {
 
@@ -34,8 +36,16 @@ bool appliesIn(const T& s, std::string_view name) {
 
 }  // namespace
 
-ControlPanel::ControlPanel(QWidget* parent) : QWidget(parent) {
+ControlPanel::ControlPanel(SimulationWorker* worker, QWidget* parent)
+    : QWidget(parent), worker_(worker) {
     auto* layout = new QVBoxLayout(this);
+    edited_ = new QLabel(this);
+    edited_->setObjectName("editedRun");
+    edited_->setWordWrap(true);  // a long name wraps; it never widens the dock
+    edited_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    edited_->setToolTip(tr("The run these settings are of: select another in the Runs panel"));
+    edited_->hide();
+    layout->addWidget(edited_);
     auto* top = new QHBoxLayout;
     auto* all = new QPushButton(tr("All settings to defaults"), this);
     all->setObjectName("allDefaults");
@@ -153,7 +163,7 @@ void ControlPanel::addSection(S section) {
             }
             if (r->needsReset && f.get(S::in(scenario_)) != old) r->widget->setPendingReset(true);
             refresh();
-            emit scenarioChanged(scenario_);
+            post();
         });
         const ParamInfo& in = f.info;
         add(std::move(row), labelText(in.symbol, in.label, in.name, in.needsReset),
@@ -200,9 +210,24 @@ bool ControlPanel::accept(const Scenario& candidate, Row* origin, SectionBox* bo
     scenario_ = candidate;
     if (kindChanged) arrange();
     refresh();
-    emit scenarioChanged(scenario_);
+    post();
     if (usesFuzzyModel() != fuzzyBefore) emit fuzzyModelUsed(usesFuzzyModel());
     return true;
+}
+
+void ControlPanel::setEditedRun(std::optional<int> id, const QString& name, const QColor& colour) {
+    editedRun_ = id;
+    edited_->setVisible(id && !name.isEmpty());
+    const QString swatch =
+        colour.isValid() ? QString("<span style=\"color:%1\">■</span> ").arg(colour.name()) : "";
+    const QString text = tr("Settings of: %1<b>%2</b>").arg(swatch, name.toHtmlEscaped());
+    if (text != edited_->text()) edited_->setText(text);  // each batch: a layout only if new
+}
+
+void ControlPanel::post() {
+    if (worker_)
+        posted_ = editedRun_ ? worker_->submit(*editedRun_, scenario_) : worker_->submit(scenario_);
+    emit scenarioChanged(scenario_);
 }
 
 void ControlPanel::refresh() {

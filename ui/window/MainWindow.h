@@ -9,6 +9,7 @@
 #include <deque>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "control/ControllerRegistry.h"
@@ -149,7 +150,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     /// Finished at loop.duration, diverged, or neither, as of the latest batch.
     [[nodiscard]] RunStatus runStatus() const { return status_; }
     [[nodiscard]] quint64 appliedGeneration() const { return appliedGen_; }
-    [[nodiscard]] quint64 lastPosted() const { return posted_; }
+    /// The worker's generation of the last settings posted, by the panel or a load.
+    [[nodiscard]] quint64 lastPosted() const;
 
   signals:
     /// After each batch from the worker has been taken in.
@@ -164,13 +166,16 @@ class MainWindow : public QMainWindow, public FigureScene {
     void fitScreen();
     void take(const SampleBatch& b);
     void takeRuns(const SampleBatch& b);
+    /// A lesson's part of a batch: its run selected once in, its pause let go once reached.
+    void takeLesson(const SampleBatch& b);
     void connectRuns();
     QWidget* chartColumn();
     void showCursorValues();
     void showRuns();
     void showChangeMarks(double t0, double t1);
     [[nodiscard]] std::string nameOf(const Scenario& s) const;
-    void post(const Scenario& s);
+    /// The arm's and the fuzzy model's views after a change of settings.
+    void showModel(const Scenario& s);
     void updateStatus();
     void markDirty();
     void restore();
@@ -183,7 +188,17 @@ class MainWindow : public QMainWindow, public FigureScene {
     LessonPanel* lessonPanel_ = nullptr;   ///< made with the first lesson, in lessonDock_
     QDockWidget* lessonDock_ = nullptr;
     Scenario base_;
-    int editing_ = 0;  // the run whose settings the panel shows
+    /// The lesson's run to select once its runs are in: those of a batch that lists as
+    /// many runs as it has, each with an id above every id the set had before.
+    struct LessonSelect {
+        int idsAbove = 0;
+        std::size_t runs = 0, select = 0;
+    };
+    std::optional<LessonSelect> lessonSelect_;
+    double lessonPause_ = -1.0;  ///< the lesson's pause, s, until reached; < 0: none
+    QString lessonPausedSaid_;   ///< the status line that said so, cleared when it runs on
+    int selectAbove_ = -1;       ///< a branch's: select the first run with a greater id; < 0: none
+    int editing_ = 0;            // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
     std::vector<std::pair<int, Sample>> atCursor_;
     // The Runs table's figures and the status bar change at ≤ 5 Hz while running: readable.
