@@ -16,8 +16,11 @@ target_compile_options(slidingarm_core PRIVATE
 
 pybind11_add_module(slidingarm_python MODULE NO_EXTRAS
   module/Module.cpp
+  module/PyLaw.cpp module/PyLaw.h
   module/PyRun.cpp module/PyRun.h
-  module/PyScenario.cpp module/PyScenario.h)
+  module/PyScenario.cpp module/PyScenario.h
+  module/PySweep.cpp module/PySweep.h
+  module/PyTune.cpp module/PyTune.h)
 # NO_EXTRAS: no link-time optimization, so the core runs as the command line builds it.
 slidingarm_target_settings(slidingarm_python)
 target_link_libraries(slidingarm_python PRIVATE slidingarm_io)

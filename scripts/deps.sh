@@ -35,6 +35,8 @@ if ((test)); then
   packages+=(clang-format)  # the style check of every C++ file (tests/architecture)
   packages+=(python3-scipy)  # the signed-rank test checked against scipy's (tests/core/math)
   packages+=(python3-pytest)  # the Python module's tests (tests/python)
+  # the notebook docs/notebooks/slidingarm.ipynb, run end to end (tests/python)
+  packages+=(python3-nbclient python3-ipykernel python3-matplotlib)
 fi
 
 if ((list)); then

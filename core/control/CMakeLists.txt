@@ -3,6 +3,7 @@ target_sources(slidingarm_core PRIVATE
   Controller.cpp
   ControlParams.cpp
   ControllerRegistry.cpp
+  ExternalLaws.cpp
   SurfaceCurve.cpp
   FiniteTimeBound.cpp
   Fsmc.cpp

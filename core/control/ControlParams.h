@@ -3,7 +3,9 @@
 /// Every controller gain, grouped by the term it belongs to. Controllers that
 /// share a term share its values, so a comparison is fair by construction.
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -172,6 +174,16 @@ struct FsmcParams {
     bool operator==(const FsmcParams&) const = default;
 };
 
+/// The gains of a law registered at run time (ExternalLaws.h), in the order its
+/// registration names them. Not a section of the files: the module that registers the
+/// law fills it for each run.
+struct ExternalGains {
+    static constexpr std::size_t kMax = 8;
+    std::array<double, kMax> values{};
+
+    bool operator==(const ExternalGains&) const = default;
+};
+
 /// All gains of all controllers: the part of a scenario a controller reads, and
 /// what the window changes live.
 struct ControlParams {
@@ -184,6 +196,7 @@ struct ControlParams {
     CtcParams ctc;
     StaParams sta;
     FsmcParams fsmc;
+    ExternalGains external;  ///< an external law's gains; zero for a built-in law
 
     bool operator==(const ControlParams&) const = default;
 };

@@ -5,6 +5,7 @@
 
 #include "control/ComputedTorque.h"
 #include "control/Controller.h"
+#include "control/ExternalLaws.h"
 #include "control/Fsmc.h"
 #include "control/Nftsmc.h"
 #include "control/Ntsmc.h"
@@ -139,7 +140,7 @@ constexpr auto kTitles = column<std::string_view>([](const ControllerEntry& e) {
 
 const ControllerEntry* entryOf(ControllerKind k) {
     const auto i = static_cast<std::size_t>(k);
-    return i < kControllers.size() ? &kControllers[i] : nullptr;
+    return i < kControllers.size() ? &kControllers[i] : externalEntry(k);
 }
 
 }  // namespace
@@ -157,7 +158,7 @@ const ControllerEntry& controllerEntry(ControllerKind k) {
 const ControllerEntry* findController(std::string_view name) {
     for (const ControllerEntry& e : kControllers)
         if (e.name == name) return &e;
-    return nullptr;
+    return findExternal(name);
 }
 
 bool isGainSection(ControlSections section) {

@@ -62,9 +62,10 @@ struct ControllerEntry {
 
 /// Every law, in the order the comparison table lists them.
 std::span<const ControllerEntry> controllers();
-/// The entry of k; throws std::invalid_argument for a value that names no law.
+/// The entry of k (a law of the table or one registered at run time, ExternalLaws.h);
+/// throws std::invalid_argument for a value that names no law.
 const ControllerEntry& controllerEntry(ControllerKind k);
-/// The entry called `name`, or nullptr.
+/// The entry called `name` (of the table, else an external law's), or nullptr.
 const ControllerEntry* findController(std::string_view name);
 /// True when some law reads the section `s` of ControlParams; such a section matters
 /// only while one of its laws runs.

@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "control/ExternalLaws.h"
+
 namespace sa {
 
 namespace {
@@ -23,9 +25,25 @@ ScenarioField fieldOf(S section, const Field<T>& f) {
                          .set = [f](Scenario& s, double v) { f.set(S::in(s), v); }};
 }
 
+// The gain of a law registered at run time: in a scenario that runs another law it reads
+// as the value the registration gives it, as a built-in gain reads as its default.
+ScenarioField externalField(const ExternalGainSlot& g) {
+    ParamInfo info{.name = g.gainName, .range = {.min = g.lo, .max = g.hi}};
+    return ScenarioField{
+        .path = joined(g.lawName, g.gainName),
+        .info = info,
+        .get =
+            [g](const Scenario& s) {
+                return s.control.controller.kind == g.law ? s.control.external.values[g.index]
+                                                          : g.value;
+            },
+        .set = [g](Scenario& s, double v) { s.control.external.values[g.index] = v; }};
+}
+
 }  // namespace
 
 std::optional<ScenarioField> scenarioField(const ControlGain& g) {
+    if (const auto slot = externalGain(g)) return externalField(*slot);
     std::optional<ScenarioField> found;
     visitSections([&](auto section) {
         if (controlSectionOf(section) != g.section) return;
@@ -49,6 +67,11 @@ std::optional<ScenarioField> findScenarioField(std::string_view path, FieldLooku
         for (const ChoiceField<T>& c : T::choices())
             if (joined(section.name, c.name) == path) what = FieldLookup::Choice;
     });
+    if (!found)
+        if (const auto slot = externalGain(path)) {
+            what = FieldLookup::Numeric;
+            found = externalField(*slot);
+        }
     if (kind) *kind = what;
     return found;
 }

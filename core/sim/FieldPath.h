@@ -27,7 +27,8 @@ struct ScenarioField {
 /// What findScenarioField found for a path.
 enum class FieldLookup { Numeric, Choice, Unknown };
 
-/// The numeric field at path; nullopt when there is none, with *kind saying whether
+/// The numeric field at path (a gain of a law registered at run time too, "law.gain",
+/// ExternalLaws.h); nullopt when there is none, with *kind saying whether
 /// the path names a choice (an enum, not a number) or nothing at all.
 std::optional<ScenarioField> findScenarioField(std::string_view path, FieldLookup* kind = nullptr);
 

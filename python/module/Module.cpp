@@ -9,9 +9,14 @@
 #include <memory>
 #include <stdexcept>
 
+#include "PyLaw.h"
 #include "PyRun.h"
 #include "PyScenario.h"
+#include "PySweep.h"
+#include "PyTune.h"
 #include "control/ControllerRegistry.h"
+#include "control/ExternalLaws.h"
+#include "dynamics/NominalModel.h"
 #include "io/ScenarioIo.h"
 #include "run/ParallelRunner.h"
 #include "run/RunReport.h"
@@ -105,6 +110,68 @@ py::dict trajectory(const std::shared_ptr<RunOutput>& out) {
     return d;
 }
 
+// The scenario (JSON text) read and checked, carrying an external law's gains.
+sa::Scenario readWithGains(const std::string& json, const std::string& origin,
+                           const std::vector<double>& gains) {
+    sa::Scenario s = sa::py::readScenario(json, origin);
+    if (gains.size() > s.control.external.values.size())
+        throw std::invalid_argument("more gains than a law may have");
+    for (std::size_t i = 0; i < gains.size(); ++i) s.control.external.values[i] = gains[i];
+    return s;
+}
+
+// Every scenario run to its end, built-in laws in parallel on `jobs` threads and without
+// the GIL; a Python law's runs one after another on this thread, each step taking the GIL.
+std::vector<sa::RunResult> runEvery(const std::vector<sa::Scenario>& scenarios, std::size_t jobs) {
+    std::vector<sa::Scenario> builtIn;
+    std::vector<std::size_t> builtInAt, externalAt;
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        if (sa::isExternal(scenarios[i].control.controller.kind)) {
+            externalAt.push_back(i);
+        } else {
+            builtIn.push_back(scenarios[i]);
+            builtInAt.push_back(i);
+        }
+    }
+    std::vector<sa::RunResult> out(scenarios.size());
+    py::gil_scoped_release free;
+    std::vector<sa::RunResult> rs = sa::runAll(builtIn, jobs);
+    for (std::size_t k = 0; k < rs.size(); ++k) out[builtInAt[k]] = std::move(rs[k]);
+    for (std::size_t i : externalAt) out[i] = sa::simulate(scenarios[i]);
+    return out;
+}
+
+// One law's tuning: the searched gains' paths, every evaluation, the best one's index.
+py::dict tuning(const sa::TuneResult& r, const sa::TuneSettings& st) {
+    py::dict d;
+    d["controller"] = std::string(toString(r.controller));
+    py::list paths;
+    for (const sa::TunedGain& g : r.box) paths.append(g.field.path);
+    d["gains"] = paths;
+    py::list budgets;
+    for (const sa::Budget& b : st.budgets) budgets.append(std::string(toString(b.metric)));
+    d["budgets"] = budgets;
+    py::list evals;
+    for (const sa::PointEvaluation& e : r.evaluations) {
+        py::dict x;
+        x["evaluation"] = e.index;
+        x["search"] = e.local ? "local" : "global";
+        x["status"] = e.status == sa::PointStatus::Ran       ? "ran"
+                      : e.status == sa::PointStatus::Refused ? "refused"
+                                                             : "diverged";
+        x["objective"] =
+            e.status == sa::PointStatus::Ran ? py::object(py::float_(e.objective)) : py::none();
+        x["budget_values"] = e.budgetValues;
+        x["feasible"] = e.feasible(st.budgets);
+        x["gains"] = e.gains;
+        x["note"] = e.note;
+        evals.append(x);
+    }
+    d["evaluations"] = evals;
+    d["best"] = r.best ? py::object(py::int_(r.best->index)) : py::none();
+    return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -116,6 +183,26 @@ PYBIND11_MODULE(_core, m) {
             PyErr_SetString(PyExc_ValueError, e.what());
         }
     });
+
+    py::class_<sa::py::SweepRequest>(m, "SweepRequest")
+        .def(py::init<>())
+        .def_readwrite("grid", &sa::py::SweepRequest::grid)
+        .def_readwrite("draws", &sa::py::SweepRequest::draws)
+        .def_readwrite("seed", &sa::py::SweepRequest::seed)
+        .def_readwrite("spreads", &sa::py::SweepRequest::spreads)
+        .def_readwrite("controllers", &sa::py::SweepRequest::controllers)
+        .def_readwrite("jobs", &sa::py::SweepRequest::jobs);
+
+    py::class_<sa::py::TuneRequest>(m, "TuneRequest")
+        .def(py::init<>())
+        .def_readwrite("controllers", &sa::py::TuneRequest::controllers)
+        .def_readwrite("train", &sa::py::TuneRequest::train)
+        .def_readwrite("budget", &sa::py::TuneRequest::budget)
+        .def_readwrite("objective", &sa::py::TuneRequest::objective)
+        .def_readwrite("aggregate", &sa::py::TuneRequest::aggregate)
+        .def_readwrite("evaluations", &sa::py::TuneRequest::evaluations)
+        .def_readwrite("seed", &sa::py::TuneRequest::seed)
+        .def_readwrite("jobs", &sa::py::TuneRequest::jobs);
 
     m.def("scenario_json", &sa::py::scenarioJson, py::arg("spec"),
           "The scenario of a preset (':paper-sine') or a file, as JSON text.");
@@ -146,8 +233,8 @@ PYBIND11_MODULE(_core, m) {
         "The shipped scenarios: (':name', description) pairs.");
     m.def(
         "run",
-        [](const std::string& json, const std::string& origin) {
-            const sa::Scenario s = sa::py::readScenario(json, origin);
+        [](const std::string& json, const std::string& origin, const std::vector<double>& gains) {
+            const sa::Scenario s = readWithGains(json, origin, gains);
             std::shared_ptr<RunOutput> out;
             {
                 py::gil_scoped_release free;
@@ -157,22 +244,90 @@ PYBIND11_MODULE(_core, m) {
             d["trajectory"] = trajectory(out);
             return d;
         },
-        py::arg("json"), py::arg("origin"),
-        "One run of the scenario (JSON text): its report and trajectory columns.");
+        py::arg("json"), py::arg("origin"), py::arg("gains") = std::vector<double>{},
+        "One run of the scenario (JSON text; `gains`: an external law's): its report and "
+        "trajectory columns.");
     m.def(
         "run_all",
-        [](const std::vector<std::string>& jsons, const std::string& origin, std::size_t jobs) {
+        [](const std::vector<std::string>& jsons, const std::string& origin, std::size_t jobs,
+           const std::vector<std::vector<double>>& gains) {
             std::vector<sa::Scenario> scenarios;
-            for (const std::string& j : jsons) scenarios.push_back(sa::py::readScenario(j, origin));
-            std::vector<sa::RunResult> rs;
-            {
-                py::gil_scoped_release free;
-                rs = sa::runAll(scenarios, jobs);
-            }
+            for (std::size_t i = 0; i < jsons.size(); ++i)
+                scenarios.push_back(readWithGains(
+                    jsons[i], origin, i < gains.size() ? gains[i] : std::vector<double>{}));
+            const std::vector<sa::RunResult> rs = runEvery(scenarios, jobs);
             py::list out;
             for (const sa::RunResult& r : rs) out.append(report(r));
             return out;
         },
         py::arg("jsons"), py::arg("origin"), py::arg("jobs") = 0,
-        "Runs every scenario (JSON texts) in parallel, as compare does: their reports.");
+        py::arg("gains") = std::vector<std::vector<double>>{},
+        "Runs every scenario (JSON texts) in parallel, as compare does: their reports. A "
+        "Python law's runs go one after another, holding the GIL at each step.");
+    py::class_<sa::ExactNominalModel>(
+        m, "NominalModel",
+        "The exact nominal model M̂, Ĉ, Ĝ of a scenario's arm (JSON text), as ctc and the "
+        "sliding-mode laws on the exact model evaluate it.")
+        .def(py::init([](const std::string& json, const std::string& origin) {
+                 return sa::ExactNominalModel(sa::py::readScenario(json, origin).arm);
+             }),
+             py::arg("json"), py::arg("origin"))
+        .def(
+            "terms",
+            [](const sa::ExactNominalModel& model, py::array_t<double, py::array::forcecast> q,
+               py::array_t<double, py::array::forcecast> dq) {
+                if (q.size() != 2 || dq.size() != 2)
+                    throw std::invalid_argument("terms(q, dq): q and dq hold two joints each");
+                const sa::NominalTerms t =
+                    model.evaluate(sa::Vec2(q.at(0), q.at(1)), sa::Vec2(dq.at(0), dq.at(1)));
+                py::array_t<double> inertia({2, 2});
+                auto mi = inertia.mutable_unchecked<2>();
+                for (int i = 0; i < 2; ++i)
+                    for (int j = 0; j < 2; ++j) mi(i, j) = t.inertia(i, j);
+                py::array_t<double> c(2), g(2);
+                for (int i = 0; i < 2; ++i) {
+                    c.mutable_at(i) = t.coriolis[i];
+                    g.mutable_at(i) = t.gravity[i];
+                }
+                return py::make_tuple(inertia, c, g);
+            },
+            py::arg("q"), py::arg("dq"), "(M̂(q), Ĉ(q, q̇) q̇, Ĝ(q)) as NumPy arrays (2×2, 2, 2).");
+    m.def(
+        "sweep",
+        [](const std::string& json, const std::string& origin, const std::vector<double>& gains,
+           sa::py::SweepRequest q) {
+            const sa::Scenario base = readWithGains(json, origin, gains);
+            py::gil_scoped_release free;
+            return sa::py::sweepCsvText(base, q);
+        },
+        py::arg("json"), py::arg("origin"), py::arg("gains"), py::arg("request"),
+        "The sweep of the scenario (JSON text) as sweep.csv's text.");
+    m.def(
+        "tune",
+        [](const std::string& json, const std::string& origin, const std::vector<double>& gains,
+           const sa::py::TuneRequest& q) {
+            const sa::Scenario base = readWithGains(json, origin, gains);
+            const sa::TuneSettings st = sa::py::tuneSettings(q);
+            std::vector<sa::TuneResult> rs;
+            {
+                py::gil_scoped_release free;
+                rs = sa::py::tuneLaws(base, q);
+            }
+            py::list out;
+            for (const sa::TuneResult& r : rs) out.append(tuning(r, st));
+            return out;
+        },
+        py::arg("json"), py::arg("origin"), py::arg("gains"), py::arg("request"),
+        "Each law of the request tuned on its training set: its evaluations.");
+    m.def(
+        "register_law",
+        [](const std::string& name, const std::string& title,
+           const std::vector<std::tuple<std::string, double, double, double>>& gains,
+           py::object factory) {
+            std::vector<sa::ExternalGain> table;
+            for (const auto& [gain, lo, hi, value] : gains) table.push_back({gain, lo, hi, value});
+            sa::py::registerPythonLaw(name, title, std::move(table), std::move(factory));
+        },
+        py::arg("name"), py::arg("title"), py::arg("gains"), py::arg("factory"),
+        "Registers a law written in Python: factory(**gains) builds it for each run.");
 }

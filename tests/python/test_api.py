@@ -126,3 +126,61 @@ def test_unknown_inputs_are_refused():
         slidingarm.run(42)
     assert ":paper-table1" in slidingarm.presets()
     assert slidingarm.CONTROLLERS[0] == "nftsmc-t2" and "sta" in slidingarm.CONTROLLERS
+
+
+def test_a_sweep_is_the_command_lines_sweep_csv(tmp_path):
+    cli("sweep", ":paper-table1", "--vary", "uncertainty.percent=-10:10:3", "--vary",
+        "disturbance.amplitude=0:2:2", "--controllers", "smc,nftsmc", "--duration", "1",
+        "--out", str(tmp_path), "--quiet")
+    want = (tmp_path / "sweep.csv").read_text()
+    kw = dict(vary={"uncertainty.percent": (-10, 10, 3), "disturbance.amplitude": (0, 2, 2)},
+              controllers="smc,nftsmc", loop={"duration": 1})
+    assert slidingarm.sweep_csv(":paper-table1", **kw) == want
+    rows = slidingarm.sweep(":paper-table1", **kw)
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    cells = read_csv(tmp_path / "sweep.csv")
+    assert len(rows) == len(cells) == 24
+    for mine, row in zip(rows, cells):
+        assert mine["controller"] == row["controller"] and mine["joint"] == int(row["joint"])
+        for f in ("uncertainty.percent", "rmsError", "chattering", "steadyRms", "settlingTime"):
+            assert mine[f] == number(row[f]) or (mine[f] is None and row[f] == ""), f
+
+
+def test_a_monte_carlo_sweep_and_bad_plans():
+    kw = dict(controllers=["smc"], loop={"duration": 0.5})
+    rows = slidingarm.sweep(":paper-table1", draws=3, spread={"uncertainty.percent": 5}, seed=7, **kw)
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    assert len(rows) == 6 and all(abs(r["uncertainty.percent"] - 10) <= 5 for r in rows)
+    with pytest.raises(ValueError, match="unknown field nosuch.field"):
+        slidingarm.sweep(":paper-table1", vary={"nosuch.field": (0, 1, 2)}, **kw)
+    with pytest.raises(ValueError, match="give either a grid"):
+        slidingarm.sweep(":paper-table1", **kw)
+    with pytest.raises(ValueError, match="unknown controller nolaw"):
+        slidingarm.sweep(":paper-table1", vary={"uncertainty.percent": (0, 1, 2)},
+                         controllers=["nolaw"])
+
+
+def test_a_tuning_is_the_command_lines_tuning_csv(tmp_path):
+    cli("tune", ":paper-table1", "--controllers", "smc,ctc", "--budget", "maxTorque<=25",
+        "--evals", "12", "--train", "uncertainty.percent=0,10", "--validate",
+        "uncertainty.percent=5", "--duration", "1", "--jobs", "2", "--out", str(tmp_path),
+        "--quiet")
+    want = read_csv(tmp_path / "tuning.csv")
+    rows = slidingarm.tune(":paper-table1", "smc,ctc", "maxTorque<=25", evaluations=12,
+                           train="uncertainty.percent=0,10", jobs=2, loop={"duration": 1})
+    rows = rows.to_dict("records") if hasattr(rows, "to_dict") else rows
+    assert len(rows) == len(want) > 12
+    for mine, row in zip(rows, want):
+        for k in ("controller", "search", "status"):
+            assert mine[k] == row[k], k
+        assert mine["evaluation"] == int(row["evaluation"])
+        assert mine["feasible"] == (row["feasible"] == "1")
+        for k in ("objective", "maxTorque", "bestSoFar", "linear.lambda", "reaching.k01", "ctc.kp",
+                  "ctc.kd"):
+            got = mine[k]
+            got = None if got is None or (isinstance(got, float) and got != got) else got
+            assert got == number(row[k]), (k, mine["evaluation"])
+    with pytest.raises(ValueError, match="budget: is required"):
+        slidingarm.tune(":paper-table1", "smc", "", evaluations=2)
+    with pytest.raises(ValueError, match="unknown controller nolaw"):
+        slidingarm.tune(":paper-table1", "nolaw", "maxTorque<=25", evaluations=2)
