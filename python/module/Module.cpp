@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "PyLaw.h"
@@ -120,6 +121,26 @@ sa::Scenario readWithGains(const std::string& json, const std::string& origin,
     return s;
 }
 
+// Releases the GIL for built-in laws' runs; keeps it for a Python law's, whose every step
+// takes it anyway (so it stays on this thread, and the steps pay nothing to take it).
+class ReleaseUnless {
+  public:
+    explicit ReleaseUnless(bool pythonLaw) {
+        if (!pythonLaw) free_.emplace();
+    }
+
+  private:
+    std::optional<py::gil_scoped_release> free_;
+};
+
+bool namesPythonLaw(const std::vector<std::string>& names) {
+    for (const std::string& n : names) {
+        sa::ControllerKind k{};
+        if (sa::parseController(n, k) && sa::isExternal(k)) return true;
+    }
+    return false;
+}
+
 // Every scenario run to its end, built-in laws in parallel on `jobs` threads and without
 // the GIL; a Python law's runs one after another on this thread, each step taking the GIL.
 std::vector<sa::RunResult> runEvery(const std::vector<sa::Scenario>& scenarios, std::size_t jobs) {
@@ -134,9 +155,11 @@ std::vector<sa::RunResult> runEvery(const std::vector<sa::Scenario>& scenarios, 
         }
     }
     std::vector<sa::RunResult> out(scenarios.size());
-    py::gil_scoped_release free;
-    std::vector<sa::RunResult> rs = sa::runAll(builtIn, jobs);
-    for (std::size_t k = 0; k < rs.size(); ++k) out[builtInAt[k]] = std::move(rs[k]);
+    {
+        py::gil_scoped_release free;
+        std::vector<sa::RunResult> rs = sa::runAll(builtIn, jobs);
+        for (std::size_t k = 0; k < rs.size(); ++k) out[builtInAt[k]] = std::move(rs[k]);
+    }
     for (std::size_t i : externalAt) out[i] = sa::simulate(scenarios[i]);
     return out;
 }
@@ -237,7 +260,7 @@ PYBIND11_MODULE(_core, m) {
             const sa::Scenario s = readWithGains(json, origin, gains);
             std::shared_ptr<RunOutput> out;
             {
-                py::gil_scoped_release free;
+                const ReleaseUnless free(sa::isExternal(s.control.controller.kind));
                 out = std::make_shared<RunOutput>(sa::py::runScenario(s));
             }
             py::dict d = report(out->result);
@@ -297,7 +320,7 @@ PYBIND11_MODULE(_core, m) {
         [](const std::string& json, const std::string& origin, const std::vector<double>& gains,
            sa::py::SweepRequest q) {
             const sa::Scenario base = readWithGains(json, origin, gains);
-            py::gil_scoped_release free;
+            const ReleaseUnless free(namesPythonLaw(q.controllers));
             return sa::py::sweepCsvText(base, q);
         },
         py::arg("json"), py::arg("origin"), py::arg("gains"), py::arg("request"),
@@ -310,7 +333,7 @@ PYBIND11_MODULE(_core, m) {
             const sa::TuneSettings st = sa::py::tuneSettings(q);
             std::vector<sa::TuneResult> rs;
             {
-                py::gil_scoped_release free;
+                const ReleaseUnless free(namesPythonLaw(q.controllers));
                 rs = sa::py::tuneLaws(base, q);
             }
             py::list out;

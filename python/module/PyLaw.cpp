@@ -21,12 +21,19 @@ std::string where(const std::string& name, double t) {
     return std::string("law ").append(name).append(buf);
 }
 
-pyb::array_t<double> pair(const Vec2& v) {
-    pyb::array_t<double> a(2);
-    double* d = a.mutable_data();
+// A fresh NumPy array of the two joints' values (the law may keep it). NumPy's own
+// constructor, not array_t's: no shape vectors to allocate at each step.
+pyb::object pair(const Vec2& v) {
+    const auto& api = pyb::detail::npy_api::get();
+    Py_intptr_t dims[1] = {2};
+    PyObject* a = api.PyArray_NewFromDescr_(
+        api.PyArray_Type_, api.PyArray_DescrFromType_(pyb::detail::npy_api::NPY_DOUBLE_), 1, dims,
+        nullptr, nullptr, 0, nullptr);
+    if (!a) throw pyb::error_already_set();
+    auto* d = reinterpret_cast<double*>(pyb::detail::array_proxy(a)->data);
     d[0] = v[0];
     d[1] = v[1];
-    return a;
+    return pyb::reinterpret_steal<pyb::object>(a);
 }
 
 class PyLaw final : public Controller {

@@ -27,8 +27,8 @@ struct SweepRequest {
 
 /// The sweep of base under q, as the text of sweep.csv (header and rows). Throws
 /// std::invalid_argument with the reason when the plan may not run. A plan with a law
-/// registered from Python runs on this thread alone (it holds the GIL at each step).
-/// Call without the GIL.
+/// registered from Python runs on this thread alone, which holds the GIL then; call
+/// without the GIL otherwise.
 std::string sweepCsvText(const Scenario& base, const SweepRequest& q);
 
 }  // namespace sa::py

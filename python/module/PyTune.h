@@ -30,7 +30,8 @@ TuneSettings tuneSettings(const TuneRequest& q);
 
 /// Every law of q tuned on the training set of q made from base, in q's order. Throws
 /// std::invalid_argument when the request may not run. A law registered from Python runs
-/// its training scenarios on this thread alone. Call without the GIL.
+/// its training scenarios on this thread alone, which holds the GIL then; call without the
+/// GIL otherwise.
 std::vector<TuneResult> tuneLaws(const Scenario& base, const TuneRequest& q);
 
 }  // namespace sa::py

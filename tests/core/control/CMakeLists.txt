@@ -5,6 +5,7 @@ slidingarm_add_test(test_control_laws SOURCES test_control_laws.cpp LIBS sliding
 slidingarm_add_test(test_finite_time SOURCES test_finite_time.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_closed_loop SOURCES test_closed_loop.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_controller_registry SOURCES test_controller_registry.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_external_laws SOURCES test_external_laws.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_sta SOURCES test_sta.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_fsmc SOURCES test_fsmc.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_surface_curve SOURCES test_surface_curve.cpp LIBS slidingarm::core LABELS core)
