@@ -33,6 +33,9 @@ class _Law:
         self.gains = gains  # {gain: (lo, hi, default)}, in the order the law declared them
 
 
+#: The sections of a scenario file (a law's gains take a section of its own name).
+_SECTIONS = frozenset(json.loads(_core.scenario_json(":paper-sine")))
+
 #: The laws registered from Python, by name.
 _LAWS = {}
 
@@ -57,6 +60,9 @@ def register_law(name, factory, gains=None, title=None):
         raise ValueError("a law's name is a non-empty string")
     if name in CONTROLLERS:
         raise ValueError(f"law {name}: a built-in law has that name")
+    if "." in name or name in _SECTIONS:
+        raise ValueError(f"law {name}: its gains' section would be a scenario section's "
+                         f"name or path; choose a name without '.' that no section has")
     if not callable(factory):
         raise TypeError(f"law {name}: the factory must be callable")
     table = {}

@@ -78,6 +78,8 @@ def test_unknown_laws_and_gains_are_refused():
         slidingarm.run(SCENARIO, controller={"kind": "pyctc"}, pyctc__kp=20000)
     with pytest.raises(ValueError, match="a built-in law has that name"):
         slidingarm.register_law("ctc", PythonCtc)
+    with pytest.raises(ValueError, match="a scenario section's name"):
+        slidingarm.register_law("loop", PythonCtc)
     with pytest.raises(ValueError, match="lo < hi"):
         slidingarm.register_law("bad", PythonCtc, gains={"kp": (5, 1, 2)})
     with pytest.raises(ValueError, match="log scale around the default, which must be > 0"):
