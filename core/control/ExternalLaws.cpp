@@ -53,8 +53,6 @@ std::unique_ptr<Controller> makeExternal(const ControlParams& p,
     return make(p);
 }
 
-}  // namespace
-
 void setTunables(External& e) {
     e.entry.tunable = {};
     for (std::size_t i = 0; i < e.gains.size(); ++i) e.entry.tunable[i].member = &e.tags[i];
@@ -70,6 +68,8 @@ ExternalGainSlot slotOf(const External& e, std::size_t i) {
             .hi = g.hi,
             .value = g.value};
 }
+
+}  // namespace
 
 ControllerKind registerExternalLaw(const std::string& name, const std::string& title,
                                    std::vector<ExternalGain> gains, ExternalFactory make) {
