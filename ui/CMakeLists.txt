@@ -60,9 +60,11 @@ target_sources(slidingarm_ui PRIVATE
   tools/HelpPages.cpp tools/HelpPages.h tools/LessonPanel.cpp tools/LessonPanel.h
   tools/Lessons.cpp tools/Lessons.h tools/RobustnessMap.cpp tools/RobustnessMap.h
   tools/TunePanel.cpp tools/TunePanel.h
+  tools/StudyFolder.cpp tools/StudyFolder.h tools/StudyPanel.cpp tools/StudyPanel.h
   window/GuiMain.cpp window/GuiMain.h window/GuiOptions.cpp window/GuiOptions.h
   window/MainActions.cpp window/MainActions.h window/MainLessons.cpp window/MainRobustness.cpp
   window/MainRuns.cpp window/MainTimeline.cpp window/MainTune.cpp
+  window/MainStudy.cpp
   window/MainWindow.cpp window/MainWindow.h window/Presentation.cpp window/Presentation.h
   window/Profiling.cpp window/Profiling.h window/SavedSettings.cpp window/SavedSettings.h
   window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h

@@ -49,6 +49,11 @@ slidingarm_add_test(test_ui_lessons SOURCES test_lessons.cpp
   LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_tune_panel SOURCES test_tune_panel.cpp
   LIBS slidingarm_ui LABELS ui)
+# The Study panel on a study the program makes.
+slidingarm_add_test(test_ui_study_panel SOURCES test_ui_study_panel.cpp
+  LIBS slidingarm_ui slidingarm_io LABELS ui)
+add_dependencies(test_ui_study_panel slidingarm)
+target_compile_definitions(test_ui_study_panel PRIVATE SLIDINGARM_EXE="$<TARGET_FILE:slidingarm>")
 slidingarm_add_test(test_ui_background_job SOURCES test_background_job.cpp
   LIBS slidingarm_ui LABELS ui)
 # Clips of the window (ClipRecorder, `gui --record`), read back with FFmpeg's libraries.

@@ -97,6 +97,7 @@ void MainActions::buildMenus() {
     sim->addAction(tr("T&une the selected run…"), QKeySequence(tr("Ctrl+T")), &w_,
                    &MainWindow::showTuner)
         ->setObjectName("tune");
+    sim->addAction(tr("&Study…"), &w_, &MainWindow::showStudy)->setObjectName("study");
 
     help_ = w_.menuBar()->addMenu(tr("&Help"));
     help_->addAction(tr("&User guide"), QKeySequence::HelpContents, this,

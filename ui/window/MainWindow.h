@@ -104,6 +104,9 @@ class MainWindow : public QMainWindow, public FigureScene {
     /// in the background, Apply adds them as a new run beside it.
     void showTuner();
     [[nodiscard]] TunePanel* tuner() const { return tuner_; }
+    /// Opens the Study panel (a floating dock, MainStudy.cpp): a finished study's verdict,
+    /// ranking and front; "Add as run" adds a law's tuned scenario beside the runs.
+    void showStudy();
     /// Replaces the runs by one per law, on the selected run's settings (Table I live); asks
     /// first (Replace / Cancel, a dialog named "replaceRuns") when runs would be lost.
     void addAllControllers();
