@@ -218,7 +218,7 @@ void StudyPanel::showFront() {
     const double padX = x1 > x0 ? 0.06 * (x1 - x0) : std::max(1e-9, 0.1 * std::abs(x1));
     const double padY = y1 > y0 ? 0.06 * (y1 - y0) : std::max(1e-9, 0.1 * std::abs(y1));
     const AxisRanges r{std::max(0.0, x0 - padX), x1 + padX, std::max(0.0, y0 - padY), y1 + padY};
-    const double dx = 0.008 * (r.x1 - r.x0), dy = 0.014 * (r.y1 - r.y0);
+    const double dx = 0.007 * (r.x1 - r.x0), dy = 0.02 * (r.y1 - r.y0);
 
     const auto& palette = RunList::palette();
     std::vector<QList<QPointF>> curves;
