@@ -196,9 +196,11 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
     std::sort(medians.begin(), medians.end());
     std::string seeds = "**Seeds**: the tuned training objective moved by at most " +
                         percent(spread) + " of its mean between seeds (" + name(widest) + ")";
-    if (medians.size() > 1 && medians[0] > 0.0)
+    if (medians.size() > 1 && medians[0] > 0.0) {
+        const double ratio = medians[1] / medians[0];
         seeds += "; the two lowest validation medians differ by " +
-                 percent(medians[1] / medians[0] - 1.0);
+                 (ratio < 2.0 ? percent(ratio - 1.0) : "a factor of " + fig(ratio, 2));
+    }
     out.push_back(seeds + ".");
 
     if (!s.laws.empty() && s.laws.front().stress.runs > 0) {
