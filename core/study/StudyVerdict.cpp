@@ -199,7 +199,9 @@ std::vector<std::string> studyVerdict(const StudySummary& s, const StudySettings
     if (medians.size() > 1 && medians[0] > 0.0) {
         const double ratio = medians[1] / medians[0];
         seeds += "; the two lowest validation medians differ by " +
-                 (ratio < 2.0 ? percent(ratio - 1.0) : "a factor of " + fig(ratio, 2));
+                 (ratio < 2.0    ? percent(ratio - 1.0)
+                  : ratio < 10.0 ? "a factor of " + fig(ratio, 2)
+                                 : "a factor of " + std::to_string(std::lround(ratio)));
     }
     out.push_back(seeds + ".");
 
