@@ -16,20 +16,6 @@ std::string num(double v) {
     return number(v);
 }
 
-std::string_view statusName(PointStatus s) {
-    switch (s) {
-        case PointStatus::Ran:
-            return "ran";
-        case PointStatus::Refused:
-            return "refused";
-        case PointStatus::Diverged:
-            return "diverged";
-        case PointStatus::OverBudget:
-            return "overBudget";
-    }
-    return "?";
-}
-
 // The union of every law's searched gains, in the order first met.
 std::vector<std::string> gainColumns(const std::vector<TunedLaw>& laws) {
     std::vector<std::string> cols;
@@ -94,7 +80,7 @@ QByteArray tuningCsv(const std::vector<TunedLaw>& laws, const TuneRun& run) {
         const std::vector<double> best = bestSoFar(l.result, run.settings);
         for (const PointEvaluation& e : l.result.evaluations) {
             out += std::string(toString(l.result.controller)) + ',' + std::to_string(e.index) +
-                   ',' + (e.local ? "local" : "global") + ',' + std::string(statusName(e.status)) +
+                   ',' + (e.local ? "local" : "global") + ',' + std::string(toString(e.status)) +
                    ',';
             if (e.status == PointStatus::Ran) out += num(e.objective);
             // An over-budget point's values are lower bounds, the broken one above its limit.

@@ -6,6 +6,20 @@
 
 namespace sa {
 
+std::string_view toString(PointStatus s) {
+    switch (s) {
+        case PointStatus::Ran:
+            return "ran";
+        case PointStatus::Refused:
+            return "refused";
+        case PointStatus::Diverged:
+            return "diverged";
+        case PointStatus::OverBudget:
+            return "overBudget";
+    }
+    return "?";
+}
+
 bool PointEvaluation::measured() const {
     return status == PointStatus::Ran || status == PointStatus::OverBudget;
 }

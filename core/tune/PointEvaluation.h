@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "run/Runner.h"
@@ -25,6 +26,10 @@ enum class PointStatus {
     /// its limit, and there is no objective.
     OverBudget,
 };
+
+/// The status as tuning.csv and the Python module spell it: "ran", "refused", "diverged",
+/// "overBudget".
+[[nodiscard]] std::string_view toString(PointStatus s);
 
 /// One evaluated point.
 struct PointEvaluation {

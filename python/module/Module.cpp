@@ -179,9 +179,7 @@ py::dict tuning(const sa::TuneResult& r, const sa::TuneSettings& st) {
         py::dict x;
         x["evaluation"] = e.index;
         x["search"] = e.local ? "local" : "global";
-        x["status"] = e.status == sa::PointStatus::Ran       ? "ran"
-                      : e.status == sa::PointStatus::Refused ? "refused"
-                                                             : "diverged";
+        x["status"] = std::string(toString(e.status));
         x["objective"] =
             e.status == sa::PointStatus::Ran ? py::object(py::float_(e.objective)) : py::none();
         x["budget_values"] = e.budgetValues;

@@ -129,9 +129,17 @@ class TestTunePanel : public QObject {
         // Named, as every run is, by what differs: the tuned gains.
         QCOMPARE(w.runs().runs()[1].name, QString::fromStdString(describeDifference(
                                               w.base(), *p->tuned(), Wording::Symbols)));
-        // Rounded for a reader: four significant digits, not the tuner's sixteen.
-        QVERIFY2(!w.runs().runs()[1].name.contains(QRegularExpression("\\d{5}")),
-                 qPrintable(w.runs().runs()[1].name));
+        // Rounded for a reader: four significant digits, not the tuner's sixteen (leading
+        // zeros are no significant digits: 0.04289 has four).
+        const QString name = w.runs().runs()[1].name;
+        QRegularExpressionMatchIterator numbers =
+            QRegularExpression("\\d+(\\.\\d+)?").globalMatch(name);
+        QVERIFY(numbers.hasNext());
+        while (numbers.hasNext()) {
+            QString digits = numbers.next().captured(0).remove('.');
+            while (digits.startsWith('0')) digits.remove(0, 1);
+            QVERIFY2(digits.size() <= 4, qPrintable(name));
+        }
     }
 };
 
