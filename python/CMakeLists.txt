@@ -20,6 +20,7 @@ pybind11_add_module(slidingarm_python MODULE NO_EXTRAS
   module/PyRun.cpp module/PyRun.h
   module/PyScenario.cpp module/PyScenario.h
   module/PySweep.cpp module/PySweep.h
+  module/PyStudy.cpp module/PyStudy.h
   module/PyTune.cpp module/PyTune.h)
 # NO_EXTRAS: no link-time optimization, so the core runs as the command line builds it.
 slidingarm_target_settings(slidingarm_python)

@@ -13,6 +13,7 @@
 #include "PyLaw.h"
 #include "PyRun.h"
 #include "PyScenario.h"
+#include "PyStudy.h"
 #include "PySweep.h"
 #include "PyTune.h"
 #include "control/ControllerRegistry.h"
@@ -225,6 +226,25 @@ PYBIND11_MODULE(_core, m) {
         .def_readwrite("seed", &sa::py::TuneRequest::seed)
         .def_readwrite("jobs", &sa::py::TuneRequest::jobs);
 
+    py::class_<sa::py::StudyRequest>(m, "StudyRequest")
+        .def(py::init<>())
+        .def_readwrite("controllers", &sa::py::StudyRequest::controllers)
+        .def_readwrite("quick", &sa::py::StudyRequest::quick)
+        .def_readwrite("seeds", &sa::py::StudyRequest::seeds)
+        .def_readwrite("first_seed", &sa::py::StudyRequest::firstSeed)
+        .def_readwrite("budget", &sa::py::StudyRequest::budget)
+        .def_readwrite("objective", &sa::py::StudyRequest::objective)
+        .def_readwrite("aggregate", &sa::py::StudyRequest::aggregate)
+        .def_readwrite("envelope", &sa::py::StudyRequest::envelope)
+        .def_readwrite("validate", &sa::py::StudyRequest::validate)
+        .def_readwrite("stress", &sa::py::StudyRequest::stress)
+        .def_readwrite("evals_per_gain", &sa::py::StudyRequest::evaluationsPerGain)
+        .def_readwrite("fronts", &sa::py::StudyRequest::fronts)
+        .def_readwrite("no_fronts", &sa::py::StudyRequest::noFronts)
+        .def_readwrite("level", &sa::py::StudyRequest::level)
+        .def_readwrite("draw_seed", &sa::py::StudyRequest::drawSeed)
+        .def_readwrite("jobs", &sa::py::StudyRequest::jobs);
+
     m.def("scenario_json", &sa::py::scenarioJson, py::arg("spec"),
           "The scenario of a preset (':paper-sine') or a file, as JSON text.");
     m.def(
@@ -340,6 +360,45 @@ PYBIND11_MODULE(_core, m) {
         },
         py::arg("json"), py::arg("origin"), py::arg("gains"), py::arg("request"),
         "Each law of the request tuned on its training set: its evaluations.");
+    m.def(
+        "study",
+        [](const std::string& json, const std::string& origin, const std::vector<double>& gains,
+           const sa::py::StudyRequest& q) {
+            const sa::Scenario base = readWithGains(json, origin, gains);
+            sa::py::StudyOutcome o;
+            {
+                const py::gil_scoped_release free;
+                o = sa::py::runStudy(base, q);
+            }
+            py::dict d;
+            d["verdict"] = o.verdict;
+            d["searches_csv"] = sa::searchesCsv(o.records.searches);
+            d["scenarios_csv"] = sa::scenariosCsv(o.records.scenarios);
+            py::list laws;
+            for (const sa::LawSummary& l : o.summary.laws) {
+                py::dict x;
+                x["controller"] = std::string(toString(l.law));
+                x["place"] = l.place;
+                x["stress_place"] = l.stressPlace;
+                x["searches"] = l.searches;
+                x["searches_met_budget"] = l.searchesMet;
+                x["objective_mean"] = l.meanObjective;
+                x["objective_sd"] = l.sdObjective;
+                x["objective_best"] = l.bestObjective;
+                x["objective_worst"] = l.worstObjective;
+                x["validation_median"] = l.validation.medianObjective;
+                x["validation_budget_held"] = l.validation.held;
+                x["validation_runs"] = l.validation.runs;
+                x["stress_median"] = l.stress.medianObjective;
+                x["stress_budget_held"] = l.stress.held;
+                x["stress_runs"] = l.stress.runs;
+                laws.append(x);
+            }
+            d["laws"] = laws;
+            return d;
+        },
+        py::arg("json"), py::arg("origin"), py::arg("gains"), py::arg("request"),
+        "The whole study of the scenario: its verdict, rows and per-law summary.");
     m.def(
         "register_law",
         [](const std::string& name, const std::string& title,

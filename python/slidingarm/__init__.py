@@ -20,7 +20,7 @@ import os
 
 from . import _core
 
-__all__ = ["run", "compare", "sweep", "sweep_csv", "tune", "presets", "scenario", "register_law", "laws", "nominal_model", "Run",
+__all__ = ["run", "compare", "sweep", "sweep_csv", "tune", "study", "presets", "scenario", "register_law", "laws", "nominal_model", "Run",
            "CONTROLLERS"]
 
 #: The built-in laws, in the command line's `all` order (the core's registry).
@@ -343,3 +343,39 @@ def tune(spec, controllers, budget, train=None, evaluations=2000, seed=1, object
     except ImportError:
         return records
     return pandas.DataFrame.from_records(records)
+
+
+def study(spec, controllers="all", quick=False, seeds=None, budget=None, objective=None,
+          aggregate=None, envelope=None, validate=None, stress=None, evals_per_gain=None,
+          fronts=None, level=None, first_seed=1, draw_seed=1, jobs=0, **overrides):
+    """The whole protocol of `slidingarm study` (docs/study.md) on the same core, with the
+    same rows: each argument as its option (None keeps the study's default; fronts a list
+    of chattering limits or "none"). Built-in laws only. Returns a dict: "verdict" (the
+    report's bullets), "laws" (one record per law: places, the seeds' spread, the sets'
+    medians and budget held; a DataFrame when pandas is installed), "searches_csv" and
+    "scenarios_csv" (the text of searches.csv and scenarios.csv)."""
+    d, origin = _base(spec)
+    _apply(d, overrides)
+    q = _core.StudyRequest()
+    q.controllers = [] if controllers == "all" else _names(controllers)
+    q.quick = bool(quick)
+    q.seeds = int(seeds or 0)
+    q.first_seed, q.draw_seed, q.jobs = int(first_seed), int(draw_seed), int(jobs)
+    q.budget, q.objective = budget or "", objective or ""
+    q.aggregate, q.envelope = aggregate or "", envelope or ""
+    q.validate = -1 if validate is None else int(validate)
+    q.stress = -1 if stress is None else int(stress)
+    q.evals_per_gain = int(evals_per_gain or 0)
+    if fronts == "none":
+        q.no_fronts = True
+    elif fronts is not None:
+        q.fronts = [float(c) for c in fronts]
+    q.level = float(level or 0.0)
+    gains = _gains(d)
+    out = _core.study(json.dumps(d), origin, gains, q)
+    try:
+        import pandas
+        out["laws"] = pandas.DataFrame.from_records(out["laws"])
+    except ImportError:
+        pass
+    return out

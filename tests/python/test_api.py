@@ -184,3 +184,33 @@ def test_a_tuning_is_the_command_lines_tuning_csv(tmp_path):
         slidingarm.tune(":paper-table1", "smc", "", evaluations=2)
     with pytest.raises(ValueError, match="unknown controller nolaw"):
         slidingarm.tune(":paper-table1", "nolaw", "maxTorque<=25", evaluations=2)
+
+
+def test_a_study_is_the_command_lines_study(tmp_path):
+    """study() runs the protocol of `slidingarm study`: the same rows to the byte and the
+    same verdict; bad options raise ValueError naming the option."""
+    options = ["--controllers", "smc,ctc", "--plant", "analytic", "--duration", "0.5",
+               "--objective", "rms", "--seeds", "2", "--evals-per-gain", "4", "--validate",
+               "3", "--stress", "2", "--budget", "maxTorque<=60,chattering<=80", "--fronts",
+               "40,80"]
+    done = cli("study", ":paper-table1", *options, "--quiet", "--out", str(tmp_path),
+               check=False)
+    assert done.returncode in (0, 4), done.stderr  # 4: a law met the budget in no search
+    out = done.stdout
+    s = slidingarm.study(":paper-table1", controllers="smc,ctc", objective="rms", seeds=2,
+                         evals_per_gain=4, validate=3, stress=2,
+                         budget="maxTorque<=60,chattering<=80", fronts=[40, 80],
+                         plant={"kind": "analytic"}, loop={"duration": 0.5})
+    assert s["searches_csv"] == (tmp_path / "searches.csv").read_text()
+    assert s["scenarios_csv"] == (tmp_path / "scenarios.csv").read_text()
+    printed = [line.strip() for line in out.splitlines() if line.startswith("  **")]
+    assert s["verdict"] == printed
+    laws = s["laws"]
+    laws = laws.to_dict("records") if hasattr(laws, "to_dict") else laws
+    want = read_csv(tmp_path / "laws.csv")
+    assert [law["controller"] for law in laws] == [row["controller"] for row in want]
+    assert [law["place"] for law in laws] == [int(row["place"]) for row in want]
+    with pytest.raises(ValueError, match="envelope: 'nosuch.field=0..1': unknown field"):
+        slidingarm.study(":paper-table1", envelope="nosuch.field=0..1")
+    with pytest.raises(ValueError, match="level: must be in"):
+        slidingarm.study(":paper-table1", level=0.7)
