@@ -12,10 +12,7 @@ namespace sa::cli {
 namespace {
 
 std::string fig(double v, int digits = 4) {
-    if (std::isnan(v)) return "–";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
+    return studyFigure(v, digits);
 }
 
 std::string law(ControllerKind k) {

@@ -10,10 +10,7 @@ namespace sa {
 namespace {
 
 std::string fig(double v, int digits = 3) {
-    if (std::isnan(v)) return "–";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    return buf;
+    return studyFigure(v, digits);
 }
 
 std::string percent(double v) {
@@ -132,6 +129,13 @@ std::string paperClaim(const StudySummary& s) {
 }
 
 }  // namespace
+
+std::string studyFigure(double v, int digits) {
+    if (std::isnan(v)) return "–";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    return buf;
+}
 
 std::string joinedNames(const std::vector<ControllerKind>& laws) {
     std::string out;

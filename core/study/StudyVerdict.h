@@ -16,6 +16,10 @@ namespace sa {
 [[nodiscard]] std::vector<std::string> studyVerdict(const StudySummary& summary,
                                                     const StudySettings& settings);
 
+/// v to `digits` significant digits ("%g"), "–" for a missing (NaN) figure: how the
+/// verdict and the report write a number.
+[[nodiscard]] std::string studyFigure(double v, int digits);
+
 /// "fsmc, sta and smc": names joined for a sentence.
 [[nodiscard]] std::string joinedNames(const std::vector<ControllerKind>& laws);
 
