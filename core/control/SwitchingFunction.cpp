@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "math/Clamp.h"
+
 namespace sa {
 
 double fuzzySwitching(double x) {
@@ -29,13 +31,14 @@ bool parseSwitching(std::string_view s, SwitchingKind& out) {
 
 double switching(SwitchingKind kind, double s, double phi) {
     switch (kind) {
+        // Written without branches: near the surface (with a noisy sensor, at every other
+        // step) S changes its sign or leaves ±φ unpredictably, and a mispredicted branch
+        // costs more than these few instructions.
         case SwitchingKind::Sign:
-            // sign(0) = 0: on the surface the reaching law pushes nowhere.
-            return s > 0.0 ? 1.0 : (s < 0.0 ? -1.0 : 0.0);
-        case SwitchingKind::Saturation: {
-            const double x = s / phi;
-            return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x);
-        }
+            // sign(0) = 0: on the surface the reaching law pushes nowhere (NaN gives 0 too).
+            return static_cast<double>(static_cast<int>(s > 0.0) - static_cast<int>(s < 0.0));
+        case SwitchingKind::Saturation:
+            return clampNoBranch(s / phi, -1.0, 1.0);
         case SwitchingKind::Tanh:
             return std::tanh(s / phi);
         case SwitchingKind::Fuzzy:

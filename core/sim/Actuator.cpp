@@ -6,6 +6,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace sa {
 
 std::span<const Field<ActuatorParams>> ActuatorParams::fields() {
@@ -59,23 +63,73 @@ ActuatorPeriod actuatorPeriod(const ActuatorParams& p, double a0, double u, doub
     return {end, integral / h};
 }
 
-Vec2 Actuator::applyReal(const Vec2& u, double h) {
-    const double m = decayOver(h);
-    const double T = p_.timeConstant, r = p_.rateLimit;
+namespace {
+
+// Both joints' period joint by joint: the decay alone while |u − a| ≤ rT, otherwise the exact
+// solution of actuatorPeriod. Out of line, so that the common path stays short.
+[[gnu::noinline]] Vec2 jointByJoint(const ActuatorParams& p, Vec2& a, const Vec2& u, double h,
+                                    double m, double meanFactor) {
+    const double T = p.timeConstant, r = p.rateLimit;
     Vec2 mean;
     for (int j = 0; j < 2; ++j) {
-        const double d = u(j) - a_(j);
+        const double d = u(j) - a(j);
         if (T > 0.0 && (r == 0.0 || std::abs(d) <= r * T)) {
             // Not at the rate limit all period: the decay alone, with its factors of h kept.
-            mean(j) = u(j) - d * cachedMeanFactor_;
-            a_(j) = u(j) - d * (1.0 - m);
+            mean(j) = u(j) - d * meanFactor;
+            a(j) = u(j) - d * (1.0 - m);
             continue;
         }
-        const ActuatorPeriod k = actuatorPeriod(p_, a_(j), u(j), h, m);
-        a_(j) = k.end;
+        const ActuatorPeriod k = actuatorPeriod(p, a(j), u(j), h, m);
+        a(j) = k.end;
         mean(j) = k.mean;
     }
     return mean;
+}
+
+}  // namespace
+
+Vec2 Actuator::applyReal(const Vec2& u, double h) {
+    const double m = decayOver(h);
+#if defined(__SSE2__)
+    // With a lag, both joints at once, each in one of the two regimes a chattering command
+    // switches between at random: the decay alone (|u − a| ≤ rT) or at the rate limit all
+    // period (from a, at rate r towards u). Both are computed and one is picked by a mask,
+    // since a branch on the regime would be mispredicted at every other step. The same
+    // operations as jointByJoint and actuatorPeriod, so the same bits (test_real_arm); a
+    // joint that leaves the limit within the period goes there.
+    const double T = p_.timeConstant, r = p_.rateLimit;
+    if (T > 0.0) {
+        const __m128d U = _mm_loadu_pd(u.data()), A = _mm_loadu_pd(a_.data());
+        const __m128d D = _mm_sub_pd(U, A);
+        const __m128d endFree = _mm_sub_pd(U, _mm_mul_pd(D, _mm_set1_pd(1.0 - m)));
+        const __m128d meanFree = _mm_sub_pd(U, _mm_mul_pd(D, _mm_set1_pd(cachedMeanFactor_)));
+        __m128d end = endFree, mean = meanFree;
+        if (r > 0.0) {
+            const __m128d signBit = _mm_set1_pd(-0.0);
+            const __m128d absD = _mm_andnot_pd(signBit, D);
+            const __m128d bound = _mm_set1_pd(r * T);
+            const __m128d free = _mm_cmple_pd(absD, bound);  // false for NaN
+            // The time at the limit, (|d| − rT)/r, only decides whether a joint leaves the
+            // limit within the period (rare): the pick below does not wait for the division.
+            const __m128d ramp = _mm_div_pd(_mm_sub_pd(absD, bound), _mm_set1_pd(r));
+            const __m128d limited = _mm_cmpge_pd(ramp, _mm_set1_pd(h));
+            if (_mm_movemask_pd(_mm_or_pd(free, limited)) != 3) [[unlikely]]
+                return jointByJoint(p_, a_, u, h, m, cachedMeanFactor_);
+            // a + sign(d) r h and a + sign(d) r h / 2: the sign bit of d on r h.
+            const __m128d sign = _mm_and_pd(signBit, D);
+            const double rh = r * h;
+            const __m128d endLimited = _mm_add_pd(A, _mm_or_pd(_mm_set1_pd(rh), sign));
+            const __m128d meanLimited = _mm_add_pd(A, _mm_or_pd(_mm_set1_pd(rh * 0.5), sign));
+            end = _mm_or_pd(_mm_and_pd(free, endFree), _mm_andnot_pd(free, endLimited));
+            mean = _mm_or_pd(_mm_and_pd(free, meanFree), _mm_andnot_pd(free, meanLimited));
+        }
+        _mm_storeu_pd(a_.data(), end);
+        Vec2 out;
+        _mm_storeu_pd(out.data(), mean);
+        return out;
+    }
+#endif
+    return jointByJoint(p_, a_, u, h, m, cachedMeanFactor_);
 }
 
 double Actuator::decayOver(double h) {

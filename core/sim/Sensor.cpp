@@ -122,12 +122,15 @@ double Sensor::quantize(double q) const {
 }
 
 ArmState Sensor::measureReal(const ArmState& x) {
-    ArmState m;
-    for (int j = 0; j < 2; ++j) {
-        double q = x.q(j);
-        if (p_.noise > 0.0) q += p_.noise * random_.normal();
-        m.q(j) = quantize(q);
+    double q0 = x.q(0), q1 = x.q(1);
+    if (p_.noise > 0.0) {
+        q0 += p_.noise * random_.normal();  // joint 1's draw first, then joint 2's
+        q1 += p_.noise * random_.normal();
     }
+    // Built from two registers: writing the angles one by one into m.q and reading the pair
+    // back as one vector stalls on store forwarding, which cost more than the rest.
+    ArmState m;
+    m.q = Vec2(quantize(q0), quantize(q1));
     switch (p_.velocity) {
         case VelocitySource::Exact:
             m.dq = x.dq;

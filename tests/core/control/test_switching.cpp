@@ -2,11 +2,16 @@
 #include <QTest>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "Tolerance.h"
 #include "control/Fsmc.h"
 #include "control/SwitchingFunction.h"
+#include "math/Clamp.h"
 
 namespace {
 
@@ -48,6 +53,30 @@ class TestSwitching : public QObject {
             SA_COMPARE_NEAR(sa::switching(sa::SwitchingKind::Saturation, s, phi), s / phi, 1e-15);
         QCOMPARE(sa::switching(sa::SwitchingKind::Saturation, 0.06, phi), 1.0);
         QCOMPARE(sa::switching(sa::SwitchingKind::Saturation, -7.0, phi), -1.0);
+    }
+    // sign and sat are written without branches; they must still be the textbook ternaries
+    // to the bit, signed zeros, the bounds themselves, infinities and NaN included.
+    void signAndSaturationAreTheTernariesToTheBit() {
+        const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+        const double inf = std::numeric_limits<double>::infinity();
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const double phi = 0.05;
+        std::vector<double> xs = {0.0,   -0.0,  phi,
+                                  -phi,  inf,   -inf,
+                                  nan,   -nan,  std::numeric_limits<double>::denorm_min(),
+                                  1e300, -1e300};
+        for (int i = -300; i <= 300; ++i) xs.push_back(i * 3.7e-4);
+        for (double b : {phi, -phi})
+            xs.insert(xs.end(), {std::nextafter(b, 0.0), std::nextafter(b, 2.0 * b)});
+        for (double x : xs) {
+            const double sign = x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+            const double r = x / phi;
+            const double sat = r > 1.0 ? 1.0 : (r < -1.0 ? -1.0 : r);
+            QCOMPARE(bits(sa::switching(sa::SwitchingKind::Sign, x, phi)), bits(sign));
+            QCOMPARE(bits(sa::switching(sa::SwitchingKind::Saturation, x, phi)), bits(sat));
+            QCOMPARE(bits(sa::clampNoBranch(x, -0.02, 0.03)),
+                     bits(x > 0.03 ? 0.03 : (x < -0.02 ? -0.02 : x)));
+        }
     }
     void allOddBoundedMonotone() {
         for (auto k :

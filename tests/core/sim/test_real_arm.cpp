@@ -13,6 +13,7 @@
 
 #include "RunCompare.h"
 #include "Tolerance.h"
+#include "math/Random.h"
 #include "run/Sweep.h"
 #include "sim/Actuator.h"
 #include "sim/Disturbance.h"
@@ -172,6 +173,56 @@ class TestRealArm : public QObject {
             const double t = k * h;  // ramp until t = 5 ms, then 1 − 0.5 e^(−(t − 5 ms)/T)
             const double want = t <= 5e-3 ? 100.0 * t : 1.0 - 0.5 * std::exp(-(t - 5e-3) / T);
             SA_COMPARE_NEAR(a.output()(0), want, 1e-13);
+        }
+    }
+
+    void bothJointsAtOnceAreActuatorPeriodJointByJoint() {
+        // The drive steps both joints together, picking per joint between the decay alone and
+        // the rate limit held all period; actuatorPeriod solves one joint exactly with
+        // branches. Over commands that jump between the regimes (and leave the limit within a
+        // period now and then) they must agree to the bit, output and mean.
+        const double h = 1e-3;
+        for (const sa::ActuatorParams p :
+             {sa::ActuatorParams{.timeConstant = 5e-3, .rateLimit = 2000.0},
+              sa::ActuatorParams{.timeConstant = 5e-3},
+              sa::ActuatorParams{.timeConstant = 0.05, .rateLimit = 100.0},
+              sa::ActuatorParams{.rateLimit = 300.0}}) {
+            sa::Actuator a;
+            a.reset(p);
+            sa::Vec2 ref = sa::Vec2::Zero();  // the output, joint by joint
+            sa::Random noise(7, 3);
+            int regimes[3] = {0, 0, 0};  // free, limited all period, leaving the limit
+            for (int k = 0; k < 4000; ++k) {
+                const sa::Vec2 u(25.0 * noise.normal(), 3.0 * std::sin(0.01 * k) + noise.normal());
+                const sa::Vec2 mean = a.apply(u, h);
+                for (int j = 0; j < 2; ++j) {
+                    const double d = std::abs(u(j) - ref(j)), bound = p.rateLimit * p.timeConstant;
+                    const bool free = p.timeConstant > 0.0 && (p.rateLimit == 0.0 || d <= bound);
+                    const bool held = !free && (d - bound) / p.rateLimit >= h;
+                    ++regimes[free ? 0 : (held ? 1 : 2)];
+                    sa::ActuatorPeriod want = sa::actuatorPeriod(p, ref(j), u(j), h);
+                    if (free) {
+                        // The decay alone keeps its factors of h, (T/h)(1 − e^(−h/T)) and
+                        // 1 − e^(−h/T): the same solution rounded otherwise.
+                        const double m = -std::expm1(-h / p.timeConstant);
+                        const double dj = u(j) - ref(j);
+                        SA_COMPARE_NEAR(mean(j), want.mean, 1e-13);
+                        SA_COMPARE_NEAR(a.output()(j), want.end, 1e-13);
+                        want = {u(j) - dj * (1.0 - m), u(j) - dj * (p.timeConstant * m / h)};
+                    }
+                    QVERIFY2(mean(j) == want.mean && a.output()(j) == want.end,
+                             qPrintable(QString("joint %1, step %2: (%3, %4), want (%5, %6)")
+                                            .arg(j + 1)
+                                            .arg(k)
+                                            .arg(a.output()(j), 0, 'g', 17)
+                                            .arg(mean(j), 0, 'g', 17)
+                                            .arg(want.end, 0, 'g', 17)
+                                            .arg(want.mean, 0, 'g', 17)));
+                    ref(j) = want.end;
+                }
+            }
+            if (p.rateLimit > 0.0) QVERIFY(regimes[1] > 100);
+            if (p.timeConstant > 0.0) QVERIFY(regimes[0] > 100);
         }
     }
 
