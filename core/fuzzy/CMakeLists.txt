@@ -1,2 +1,2 @@
 target_sources(
-    slidingarm_core PRIVATE It2Set.cpp RuleBase.cpp TypeReducer.cpp FuzzyNominalModel.cpp)
+    slidingarm_core PRIVATE It2Set.cpp RuleBase.cpp SetPair.cpp TypeReducer.cpp FuzzyNominalModel.cpp)

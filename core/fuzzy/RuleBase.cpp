@@ -26,7 +26,10 @@ std::vector<It2Set> uniformPartition(double lo, double hi, int n, double fou) {
 }
 
 GridRuleBase::GridRuleBase(std::vector<It2Set> setsA, std::vector<It2Set> setsB)
-    : a_(std::move(setsA)), b_(std::move(setsB)) {}
+    : a_(std::move(setsA)), b_(std::move(setsB)) {
+    pairsA_ = std::vector<SetPair>(a_.begin(), a_.end());
+    pairsB_ = std::vector<SetPair>(b_.begin(), b_.end());
+}
 
 void GridRuleBase::fire(double x1, double x2, std::vector<Firing>& out) const {
     out.resize(static_cast<std::size_t>(size()));
@@ -49,21 +52,20 @@ void GridRuleBase::fire(double x1, double x2, std::span<double> lower,
     assert(lower.size() >= static_cast<std::size_t>(size()));
     assert(upper.size() >= static_cast<std::size_t>(size()));
     // The second input's memberships once, not once per set of the first (the control
-    // step's path; at most kMaxSets sets per input take the stack buffer).
+    // step's path; at most kMaxSets sets per input take the stack buffer). SetPair gives
+    // each set's lower and upper membership at once, the same numbers as the sets'.
     constexpr std::size_t kMaxSets = 16;
     std::array<double, kMaxSets> lb, ub;
-    if (b_.size() > kMaxSets) {
+    if (pairsB_.size() > kMaxSets) {
         fireSlow(x1, x2, lower, upper);
         return;
     }
-    for (std::size_t j = 0; j < b_.size(); ++j) {
-        lb[j] = b_[j].mu_lower(x2);
-        ub[j] = b_[j].mu_upper(x2);
-    }
+    for (std::size_t j = 0; j < pairsB_.size(); ++j) pairsB_[j].memberships(x2, lb[j], ub[j]);
     std::size_t k = 0;
-    for (const It2Set& a : a_) {
-        const double la = a.mu_lower(x1), ua = a.mu_upper(x1);
-        for (std::size_t j = 0; j < b_.size(); ++j) {
+    for (const SetPair& a : pairsA_) {
+        double la = 0.0, ua = 0.0;
+        a.memberships(x1, la, ua);
+        for (std::size_t j = 0; j < pairsB_.size(); ++j) {
             lower[k] = la * lb[j];  // product t-norm
             upper[k] = ua * ub[j];
             ++k;

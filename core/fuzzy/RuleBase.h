@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fuzzy/It2Set.h"
+#include "fuzzy/SetPair.h"
 
 namespace sa {
 
@@ -38,6 +39,7 @@ class GridRuleBase {
   private:
     void fireSlow(double x1, double x2, std::span<double> lower, std::span<double> upper) const;
     std::vector<It2Set> a_, b_;
+    std::vector<SetPair> pairsA_, pairsB_;  // the same sets, for the hot path
 };
 
 }  // namespace sa

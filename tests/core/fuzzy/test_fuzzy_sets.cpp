@@ -1,11 +1,16 @@
 // IT2 triangles, the uniform partition and the product t-norm of the grid rule base.
 #include <QTest>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "Tolerance.h"
 #include "fuzzy/It2Set.h"
 #include "fuzzy/RuleBase.h"
+#include "fuzzy/SetPair.h"
 
 class TestFuzzySets : public QObject {
     Q_OBJECT
@@ -88,6 +93,59 @@ class TestFuzzySets : public QObject {
                 QVERIFY(f[k].lower <= f[k].upper);
             }
         }
+    }
+    // The branch-free pair of memberships against the triangles' own code, to the bit, at
+    // every kind of point: feet, apex, shoulders, flat sides of degenerate triangles,
+    // outside the support, infinities and NaN.
+    void setPairIsTheTrianglesToTheBit() {
+        const auto same = [](double a, double b) {
+            return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+        };
+        std::vector<sa::It2Set> sets = sa::uniformPartition(-1.0, 1.0, 5, 0.3);
+        for (const sa::It2Set& s : sa::uniformPartition(0.0, 4.0, 2, 0.0)) sets.push_back(s);
+        sa::It2Set odd;  // feet on the apex without the shoulder flags, another height
+        odd.upper = sa::Triangle{0.5, 0.5, 2.0, 0.8, false, false};
+        odd.lower = sa::Triangle{-1.0, 0.5, 0.5, 0.6, false, false};
+        sets.push_back(odd);
+        std::vector<double> xs = {-std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::infinity(),
+                                  std::numeric_limits<double>::quiet_NaN(), -0.0, 0.0};
+        for (const sa::It2Set& s : sets)
+            for (const sa::Triangle& t : {s.lower, s.upper})
+                for (double x : {t.left, t.peak, t.right})
+                    xs.insert(xs.end(), {x, std::nextafter(x, -10.0), std::nextafter(x, 10.0)});
+        for (int i = 0; i <= 4000; ++i) xs.push_back(-3.0 + 7.0 * i / 4000.0);
+        int checked = 0;
+        for (const sa::It2Set& s : sets) {
+            const sa::SetPair pair(s);
+            for (double x : xs) {
+                double lower = -1.0, upper = -1.0;
+                pair.memberships(x, lower, upper);
+                if (!same(lower, s.mu_lower(x)) || !same(upper, s.mu_upper(x)))
+                    QFAIL(qPrintable(QString("x = %1: (%2, %3), the triangles say (%4, %5)")
+                                         .arg(x, 0, 'g', 17)
+                                         .arg(lower, 0, 'g', 17)
+                                         .arg(upper, 0, 'g', 17)
+                                         .arg(s.mu_lower(x), 0, 'g', 17)
+                                         .arg(s.mu_upper(x), 0, 'g', 17)));
+                ++checked;
+            }
+        }
+        QVERIFY(checked > 30000);
+        // And the rule base's firings through it, against the per-rule products.
+        const sa::GridRuleBase rules(sets, sets);
+        const std::size_t n = sets.size() * sets.size();
+        std::vector<double> lo(n), up(n);
+        for (double x1 : {-0.5, 0.0, 0.35, 2.5})
+            for (double x2 : {-2.0, 0.5, 1.0, 3.9}) {
+                rules.fire(x1, x2, lo, up);
+                for (std::size_t i = 0; i < sets.size(); ++i)
+                    for (std::size_t j = 0; j < sets.size(); ++j) {
+                        const std::size_t k = i * sets.size() + j;
+                        QVERIFY(same(lo[k], sets[i].mu_lower(x1) * sets[j].mu_lower(x2)));
+                        QVERIFY(same(up[k], sets[i].mu_upper(x1) * sets[j].mu_upper(x2)));
+                    }
+            }
     }
 };
 
