@@ -43,9 +43,12 @@ std::span<const ChoiceField<ControllerChoice>> ControllerChoice::choices() {
 }
 
 bool ControllerChoice::uses(std::string_view name) const {
-    if (name == "switching" || name == "boundaryLayer")
-        return controllerEntry(kind).reads(sectionsOf<&ControlParams::reaching>());
-    return true;
+    if (name != "switching" && name != "boundaryLayer") return true;
+    if (!controllerEntry(kind).reads(sectionsOf<&ControlParams::reaching>())) return false;
+    // fsmc switches by its own fuzzy function over the layer, whatever `switching` says;
+    // sign(S) has no layer.
+    if (kind == ControllerKind::Fsmc) return name == "boundaryLayer";
+    return name == "switching" || switching != SwitchingKind::Sign;
 }
 
 std::span<const Field<ReachingParams>> ReachingParams::fields() {

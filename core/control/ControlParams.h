@@ -42,7 +42,8 @@ struct ControllerChoice {
     static std::span<const ChoiceField<ControllerChoice>> choices();
     void check(std::string_view) const {}
     /// True when the field or choice `name` has an effect with the law: the switching
-    /// function and φ only for a law with a reaching law; the window hides the ones that have none.
+    /// function for a law with a reaching law other than fsmc (its own fuzzy one), φ for those
+    /// unless the function is sign, and for fsmc; the window hides the ones that have none.
     [[nodiscard]] bool uses(std::string_view name) const;
 
     bool operator==(const ControllerChoice&) const = default;

@@ -125,6 +125,33 @@ class TestControlParams : public QObject {
         n.pq = 2.0;
         SA_EXPECT_FIELD_ERROR(sa::validate(n, "ntsmc"), "ntsmc.pq");
     }
+    // The window shows, and a run's name says, only what has an effect on the law: the
+    // switching function where a reaching law reads it (fsmc has its own fuzzy one), φ where
+    // the switching function has a layer (not sign) or for fsmc's fuzzy switching.
+    void switchingAndLayerUsedWhereTheyAct() {
+        using K = sa::ControllerKind;
+        using W = sa::SwitchingKind;
+        const auto uses = [](K k, W w, const char* name) {
+            sa::ControllerChoice c;
+            c.kind = k;
+            c.switching = w;
+            return c.uses(name);
+        };
+        for (K k : {K::NftsmcT2, K::Nftsmc, K::Tsmc, K::Ntsmc, K::Smc}) {
+            for (W w : {W::Sign, W::Saturation, W::Tanh, W::Fuzzy}) {
+                QVERIFY(uses(k, w, "switching"));
+                QCOMPARE(uses(k, w, "boundaryLayer"), w != W::Sign);
+            }
+        }
+        for (W w : {W::Sign, W::Saturation}) {
+            QVERIFY(!uses(K::Fsmc, w, "switching"));
+            QVERIFY(uses(K::Fsmc, w, "boundaryLayer"));
+            for (K k : {K::Ctc, K::Sta})
+                QVERIFY(!uses(k, w, "switching") && !uses(k, w, "boundaryLayer"));
+        }
+        QVERIFY(uses(K::Smc, W::Sign, "kind"));
+    }
+
     void boundaryLayerMustBePositive() {
         sa::ControllerChoice c;
         c.boundaryLayer = 0.0;
