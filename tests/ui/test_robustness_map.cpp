@@ -5,6 +5,8 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <QFontMetricsF>
+#include <algorithm>
 #include <cmath>
 
 #include "io/ScenarioIo.h"
@@ -85,6 +87,51 @@ class TestRobustnessMap : public QObject {
         QVERIFY(s.control.controller.kind == ControllerKind::Sta);
         QCOMPARE(map.nameOfCell(std::size_t(cell)),
                  QString("sta @ uncertainty.percent = 20, disturbance.amplitude = 2"));
+    }
+    // Each tick names a column's or a row's value and stands at its centre (round ticks
+    // of the span would fall between the cells: -50, 0, 50, 100 under -40, 20, 80); a grid
+    // too fine for every label names every k-th, still at centres.
+    void ticksStandAtTheCellsCentres() {
+        for (const std::size_t n : {std::size_t(3), std::size_t(40)}) {
+            HeatMapData d;
+            for (std::size_t i = 0; i < n; ++i) d.x.push_back(-40.0 + 60.0 * double(i));
+            d.y = {0.5, 1.0, 1.5, 2.0};
+            d.value.assign(d.x.size() * d.y.size(), 1.0);
+            d.kind.assign(d.value.size(), CellKind::Value);
+            HeatMapView v;
+            v.resize(600, 400);
+            v.setData(d, {});
+            for (const bool x : {true, false}) {
+                const std::vector<HeatMapView::AxisTick> ticks = v.ticks(x);
+                const std::vector<double>& values = x ? d.x : d.y;
+                QVERIFY(ticks.size() >= 2);
+                QVERIFY(ticks.size() <= values.size());
+                const QFontMetricsF fm(v.font());
+                for (std::size_t k = 0; k < ticks.size(); ++k) {
+                    const auto i = std::size_t(
+                        std::find(values.begin(), values.end(), ticks[k].value) - values.begin());
+                    QVERIFY2(i < values.size(), qPrintable(QString::number(ticks[k].value)));
+                    QCOMPARE(ticks[k].label, QString::number(ticks[k].value, 'g', 4));
+                    // The cell's centre: the same cell a cell width's half less a pixel
+                    // either side, another one a pixel beyond.
+                    const double half =
+                        (x ? 600.0 - 64 - 112 : 400.0 - 28 - 46) / double(values.size()) / 2;
+                    const auto cellAt = [&](double along) {
+                        const QPoint p = x ? QPoint(int(std::lround(along)), 200)
+                                           : QPoint(300, int(std::lround(along)));
+                        const std::optional<std::size_t> c = v.cellAt(p);
+                        return c ? (x ? *c % d.x.size() : *c / d.x.size()) : values.size();
+                    };
+                    QCOMPARE(cellAt(ticks[k].px), i);
+                    QCOMPARE(cellAt(ticks[k].px - half + 1.5), i);
+                    QCOMPARE(cellAt(ticks[k].px + half - 1.5), i);
+                    // Labels apart from each other.
+                    if (k > 0 && x)
+                        QVERIFY(ticks[k].px - ticks[k - 1].px >
+                                fm.horizontalAdvance(ticks[k].label));
+                }
+            }
+        }
     }
     void cancelStopsTheSweep() {
         RobustnessMap map;

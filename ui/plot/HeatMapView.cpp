@@ -152,6 +152,30 @@ void HeatMapView::mousePressEvent(QMouseEvent* e) {
     QWidget::mousePressEvent(e);
 }
 
+// Axes: a tick at each cell's centre, named by its value (the values the grid ran);
+// every k-th when every one's label would not fit, the first always.
+std::vector<HeatMapView::AxisTick> HeatMapView::ticks(bool x) const {
+    const std::vector<double>& values = x ? data_.x : data_.y;
+    if (values.empty()) return {};
+    const QRectF g = gridRect();
+    const QFontMetricsF fm(font());
+    const AxisMap m = AxisMap::of(values);
+    const double length = x ? g.width() : g.height();
+    double need = fm.height() + 4;
+    if (x)
+        for (const double v : values)
+            need = std::max(need, fm.horizontalAdvance(shortNumber(v)) + 8);
+    const double cell = length / double(values.size());
+    const auto every = std::max<std::size_t>(1, std::size_t(std::ceil(need / cell)));
+    std::vector<AxisTick> out;
+    for (std::size_t i = 0; i < values.size(); i += every) {
+        const double u = m.unit(values[i]);
+        out.push_back({values[i], shortNumber(values[i]),
+                       x ? g.left() + u * g.width() : g.bottom() - u * g.height()});
+    }
+    return out;
+}
+
 void HeatMapView::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.fillRect(rect(), Qt::white);
@@ -190,19 +214,14 @@ void HeatMapView::paintEvent(QPaintEvent*) {
         }
     p.setPen(QPen(Qt::black, 1));
     p.drawRect(g);
-    // Axes: ticks at round values inside the grid's span.
-    const Ticks tx = niceTicks(mx.lo, mx.hi, 6), ty = niceTicks(my.lo, my.hi, 6);
-    for (const double v : tx.values) {
-        const double x = px(v);
-        p.drawLine(QPointF(x, g.bottom()), QPointF(x, g.bottom() + 4));
-        p.drawText(QRectF(x - 40, g.bottom() + 5, 80, fm.height()), Qt::AlignHCenter,
-                   tickLabel(v, tx.step));
+    for (const AxisTick& t : ticks(true)) {
+        p.drawLine(QPointF(t.px, g.bottom()), QPointF(t.px, g.bottom() + 4));
+        p.drawText(QRectF(t.px - 40, g.bottom() + 5, 80, fm.height()), Qt::AlignHCenter, t.label);
     }
-    for (const double v : ty.values) {
-        const double y = py(v);
-        p.drawLine(QPointF(g.left() - 4, y), QPointF(g.left(), y));
-        p.drawText(QRectF(0, y - fm.height() / 2, g.left() - 6, fm.height()),
-                   Qt::AlignRight | Qt::AlignVCenter, tickLabel(v, ty.step));
+    for (const AxisTick& t : ticks(false)) {
+        p.drawLine(QPointF(g.left() - 4, t.px), QPointF(g.left(), t.px));
+        p.drawText(QRectF(0, t.px - fm.height() / 2, g.left() - 6, fm.height()),
+                   Qt::AlignRight | Qt::AlignVCenter, t.label);
     }
     p.drawText(QRectF(g.left(), height() - fm.height() - 2, g.width(), fm.height()),
                Qt::AlignHCenter, data_.xLabel);

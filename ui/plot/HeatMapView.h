@@ -50,6 +50,15 @@ class HeatMapView : public QWidget {
     [[nodiscard]] std::optional<std::size_t> cellAt(QPoint p) const;
     /// The text a hover shows for a cell: both varied values and the value or status.
     [[nodiscard]] QString cellText(std::size_t cell) const;
+    /// A tick of an axis: the value it names, its label and where it stands, px along the
+    /// widget's x (or y).
+    struct AxisTick {
+        double value;
+        QString label;
+        double px;
+    };
+    /// The ticks of the x (or y) axis as drawn.
+    [[nodiscard]] std::vector<AxisTick> ticks(bool x) const;
     /// Called with the cell a click lands on.
     std::function<void(std::size_t cell)> onClick;
 
