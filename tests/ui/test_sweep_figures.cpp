@@ -3,6 +3,9 @@
 // runs both axes upwards whatever the sweep's direction, and one colour scale covers
 // every controller's map.
 #include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include "plot/HeatMapView.h"
@@ -96,11 +99,26 @@ class TestSweepFigures : public QObject {
         QCOMPARE(view.cellText(m.index(1, 1)),
                  QString("Δ parameter error [%] = 5\nA scale = 2\ndiverged"));
         QCOMPARE(view.cellText(m.index(0, 0)),
-                 QString("Δ parameter error [%] = -5\nA scale = 1\nrmsError = 0.02"));
+                 QString("Δ parameter error [%] = -5\nA scale = 1\nRMS error = 0.02 rad"));
         // The cell under the grid's lower-left and upper-right corners.
         QCOMPARE(view.cellAt(QPoint(70, 250)), std::optional<std::size_t>(m.index(0, 0)));
         QCOMPARE(view.cellAt(QPoint(280, 35)), std::optional<std::size_t>(m.index(1, 1)));
         QCOMPARE(view.cellAt(QPoint(5, 5)), std::optional<std::size_t>());
+    }
+    // A one-field sweep's curves: the x axis in the parameter table's words, not the key.
+    void curvesNameTheFieldInWords() {
+        SweepFigures f({"uncertainty.percent"}, {3});
+        for (std::size_t p = 0; p < 3; ++p)
+            addRun(f, p, ControllerKind::Smc, "finished", 0.01 * double(p + 1), 0.005,
+                   {-10.0 + 10.0 * double(p)});
+        QTemporaryDir dir;
+        QString error;
+        QVERIFY2(f.write(dir.path(), {}, {}, &error), qPrintable(error));
+        QFile svg(QDir(dir.path()).filePath("curve-rmsError.svg"));
+        QVERIFY2(svg.open(QIODevice::ReadOnly), qPrintable(svg.fileName()));
+        const QString text = QString::fromUtf8(svg.readAll());
+        QVERIFY(text.contains("parameter error [%]"));
+        QVERIFY(!text.contains("uncertainty.percent"));
     }
 };
 

@@ -120,6 +120,7 @@ QString HeatMapView::cellText(std::size_t cell) const {
     switch (data_.kind[cell]) {
         case CellKind::Value:
             what = data_.valueLabel + " = " + shortNumber(data_.value[cell]);
+            if (!data_.valueUnit.isEmpty()) what += ' ' + data_.valueUnit;
             break;
         case CellKind::Diverged:
             what = QStringLiteral("diverged");

@@ -19,9 +19,10 @@ enum class CellKind : unsigned char { Value, Diverged, Refused, Missing };
 
 /// The cells of one heat map, row iy (the second varied field) by column ix (the first).
 struct HeatMapData {
-    QString title, xLabel, yLabel, valueLabel;
-    std::vector<double> x, y;   ///< the grid's values along each axis, increasing
-    std::vector<double> value;  ///< value[iy * x.size() + ix], read when the kind is Value
+    QString title, xLabel, yLabel;
+    QString valueLabel, valueUnit;  ///< what a cell's value is, "RMS error", and its unit
+    std::vector<double> x, y;       ///< the grid's values along each axis, increasing
+    std::vector<double> value;      ///< value[iy * x.size() + ix], read when the kind is Value
     std::vector<CellKind> kind;
     [[nodiscard]] std::size_t index(std::size_t ix, std::size_t iy) const {
         return iy * x.size() + ix;

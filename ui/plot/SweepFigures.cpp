@@ -126,7 +126,9 @@ HeatMapData SweepFigures::heatMap(ControllerKind k, std::size_t m) const {
                                            QString::fromUtf8(figureMetrics()[m].title));
     d.xLabel = axisWords(varied_[ax]);
     d.yLabel = axisWords(varied_[ay]);
-    d.valueLabel = QString::fromUtf8(figureMetrics()[m].name);
+    const MetricInfo& metric = metricTable()[m];
+    d.valueLabel = QString::fromUtf8(metric.label.data(), qsizetype(metric.label.size()));
+    d.valueUnit = QString::fromUtf8(metric.unit.data(), qsizetype(metric.unit.size()));
     // Values increase along each axis as drawn (a FROM above TO runs backwards): the
     // grid index of drawn position i along an axis of n values.
     const auto gridIndex = [](const std::vector<double>& v) {
@@ -178,9 +180,9 @@ bool SweepFigures::writeCurves(const QString& dir, QString* error) const {
     const std::size_t a = drawnAxes().front();
     for (std::size_t m = 0; m < figureMetrics().size(); ++m) {
         QWidget holder;
-        std::unique_ptr<Plot> plot = makePlot(QString::fromUtf8(figureMetrics()[m].title),
-                                              QString::fromStdString(varied_[a]),
-                                              QString::fromUtf8(figureMetrics()[m].title), &holder);
+        std::unique_ptr<Plot> plot =
+            makePlot(QString::fromUtf8(figureMetrics()[m].title), axisWords(varied_[a]),
+                     QString::fromUtf8(figureMetrics()[m].title), &holder);
         double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
         std::vector<QList<QPointF>> curves;
         int colour = 0;
