@@ -21,7 +21,8 @@ target_sources(slidingarm_plot PRIVATE
   plot/PlotExport.cpp plot/PlotExport.h plot/PlotSamples.cpp plot/PlotSamples.h
   plot/QtChartsPlot.cpp plot/SpecFractionView.cpp plot/SpecFractionView.h
   plot/WrappedLegend.cpp plot/WrappedLegend.h
-  plot/SweepFigures.cpp plot/SweepFigures.h)
+  plot/SweepFigures.cpp plot/SweepFigures.h
+  plot/FieldWords.cpp plot/FieldWords.h)
 
 # The Qt Widgets window in its rooms: the simulation worker, the settings, the runs, the
 # arm's views, figures and clips, the tools (map, tuner, lessons, help), the window itself.

@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -42,6 +43,23 @@ class TestTunePanel : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() { test::useTestPaths(); }
+
+    // The training set is shown in the parameter tables' words, symbols and units beside
+    // the field that holds it in the option's syntax, and follows its edits.
+    void theTrainingSetIsSaidInWords() {
+        TunePanel p;
+        p.setRun(smcRun(), "smc");
+        const auto* words = p.findChild<QLabel*>("tuneTrainingWords");
+        QVERIFY(words);
+        QCOMPARE(words->text(), QString("6 scenarios: Δ parameter error [%] = −10, 0, 10, then "
+                                        "A scale = 0.5, 1, 2"));
+        p.findChild<QLineEdit*>("tuneTraining")
+            ->setText("uncertainty.percent=-20,20;initial.q1=-0.3,0.6");
+        QCOMPARE(words->text(), QString("4 scenarios: Δ parameter error [%] = −20, 20 × "
+                                        "q₁(0) link 1 angle [rad] = −0.3, 0.6"));
+        p.findChild<QLineEdit*>("tuneTraining")->setText("uncertainty.percent=");
+        QCOMPARE(words->text(), QString());  // no set: nothing said, the error says why
+    }
 
     void aBadFieldIsNamedAndNothingStarts() {
         TunePanel p;

@@ -10,11 +10,11 @@
 #include <memory>
 
 #include "io/AtomicFile.h"
+#include "plot/FieldWords.h"
 #include "plot/FigureImage.h"
 #include "plot/Palette.h"
 #include "plot/Plot.h"
 #include "plot/SpecFractionView.h"
-#include "sim/FieldPath.h"
 
 namespace sa::ui {
 
@@ -87,25 +87,6 @@ void SweepFigures::add(const io::SweepRow& row) {
     }
 }
 
-namespace {
-
-// A varied field for a person: its table's symbol, label and unit, "Δ parameter error
-// [%]"; the path itself for a field no table has.
-QString axisWords(const std::string& path) {
-    const auto f = findScenarioField(path);
-    if (!f) return QString::fromStdString(path);
-    const auto str = [](std::string_view v) {
-        return QString::fromUtf8(v.data(), qsizetype(v.size()));
-    };
-    QStringList words;
-    if (!f->info.symbol.empty()) words << str(f->info.symbol);
-    words << (f->info.label.empty() ? str(f->info.name) : str(f->info.label));
-    if (!f->info.unit.empty()) words << "[" + str(f->info.unit) + "]";
-    return words.join(' ');
-}
-
-}  // namespace
-
 std::vector<std::size_t> SweepFigures::drawnAxes() const {
     std::vector<std::size_t> axes;
     if (points_ == 0) return axes;
@@ -124,8 +105,8 @@ HeatMapData SweepFigures::heatMap(ControllerKind k, std::size_t m) const {
     for (std::size_t a = counts_.size() - 1; a-- > 0;) stride[a] = stride[a + 1] * counts_[a + 1];
     d.title = QStringLiteral("%1: %2").arg(QString::fromUtf8(toString(k).data()),
                                            QString::fromUtf8(figureMetrics()[m].title));
-    d.xLabel = axisWords(varied_[ax]);
-    d.yLabel = axisWords(varied_[ay]);
+    d.xLabel = fieldWords(varied_[ax]);
+    d.yLabel = fieldWords(varied_[ay]);
     const MetricInfo& metric = metricTable()[m];
     d.valueLabel = QString::fromUtf8(metric.label.data(), qsizetype(metric.label.size()));
     d.valueUnit = QString::fromUtf8(metric.unit.data(), qsizetype(metric.unit.size()));
@@ -181,7 +162,7 @@ bool SweepFigures::writeCurves(const QString& dir, QString* error) const {
     for (std::size_t m = 0; m < figureMetrics().size(); ++m) {
         QWidget holder;
         std::unique_ptr<Plot> plot =
-            makePlot(QString::fromUtf8(figureMetrics()[m].title), axisWords(varied_[a]),
+            makePlot(QString::fromUtf8(figureMetrics()[m].title), fieldWords(varied_[a]),
                      QString::fromUtf8(figureMetrics()[m].title), &holder);
         double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
         std::vector<QList<QPointF>> curves;

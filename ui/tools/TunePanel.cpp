@@ -14,6 +14,7 @@
 
 #include "control/ControllerRegistry.h"
 #include "params/Param.h"
+#include "plot/FieldWords.h"
 #include "plot/Palette.h"
 #include "plot/Plot.h"
 #include "tools/BackgroundJob.h"
@@ -60,6 +61,14 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent), job_(new BackgroundJob(
     training_->setToolTip(
         tr("The scenarios the objective is the mean over: the run's "
            "scenario with these fields changed (docs/cli.md, tune --train)"));
+    trainingWords_ = new QLabel;
+    trainingWords_->setObjectName("tuneTrainingWords");
+    trainingWords_->setWordWrap(true);
+    const auto sayTraining = [this] {
+        trainingWords_->setText(scenarioSetWords(training_->text().toStdString()));
+    };
+    connect(training_, &QLineEdit::textChanged, this, sayTraining);
+    sayTraining();
     trainingError_ = new QLabel;
     for (QLabel* l : {budgetError_, trainingError_}) {
         l->setStyleSheet(colour::textIn(colour::kAlert));
@@ -87,6 +96,7 @@ TunePanel::TunePanel(QWidget* parent) : QWidget(parent), job_(new BackgroundJob(
     form->addRow(tr("Budget"), budget_);
     form->addRow(QString(), budgetError_);
     form->addRow(tr("Training set"), training_);
+    form->addRow(QString(), trainingWords_);
     form->addRow(QString(), trainingError_);
     form->addRow(tr("Plant"), plant_);
     form->addRow(tr("Each run"), duration_);

@@ -68,6 +68,7 @@ class TunePanel : public QWidget {
     QLineEdit* budget_ = nullptr;
     QLabel* budgetError_ = nullptr;
     QLineEdit* training_ = nullptr;
+    QLabel* trainingWords_ = nullptr;  // the set in the parameter tables' words
     QLabel* trainingError_ = nullptr;
     QComboBox* plant_ = nullptr;
     QDoubleSpinBox* duration_ = nullptr;
