@@ -86,7 +86,7 @@ class TestRobustnessMap : public QObject {
         QCOMPARE(s.disturbance.amplitude, 2.0);
         QVERIFY(s.control.controller.kind == ControllerKind::Sta);
         QCOMPARE(map.nameOfCell(std::size_t(cell)),
-                 QString("sta @ uncertainty.percent = 20, disturbance.amplitude = 2"));
+                 QString("sta, Δ = 20 %, A = 2"));  // in the tables' symbols and units
     }
     // Each tick names a column's or a row's value and stands at its centre (round ticks
     // of the span would fall between the cells: -50, 0, 50, 100 under -40, 20, 80); a grid

@@ -278,13 +278,24 @@ QString RobustnessMap::nameOfCell(std::size_t cell) const {
     const HeatMapData& d = view_->data();
     if (d.x.empty() || cell >= d.kind.size()) return {};
     const std::size_t ix = cell % d.x.size(), iy = cell / d.x.size();
-    QStringList drawn;  // the paths of the axes across and up
-    for (const SweepAxis& a : grid_)
-        if (a.count >= 2) drawn << QString::fromStdString(a.field.path);
-    if (drawn.size() != 2) return {};
-    return QStringLiteral("%1 @ %2 = %3, %4 = %5")
-        .arg(controller_->currentText(), drawn[0], QString::number(d.x[ix], 'g', 6), drawn[1],
-             QString::number(d.y[iy], 'g', 6));
+    // Each drawn axis as a run's name says a setting: its symbol (else its label), the
+    // value to four digits with "−" and the unit: "sta, Δ = 20 %, A = 2".
+    QStringList said;
+    const double values[] = {d.x[ix], d.y[iy]};
+    for (const SweepAxis& a : grid_) {
+        if (a.count < 2) continue;
+        if (said.size() == 2) return {};
+        const ParamInfo& in = a.field.info;
+        const std::string_view name = !in.symbol.empty()  ? in.symbol
+                                      : !in.label.empty() ? in.label
+                                                          : std::string_view(a.field.path);
+        QString v = QString::number(values[said.size()], 'g', 4).replace('-', QChar(0x2212));
+        if (!in.unit.empty())
+            v += ' ' + QString::fromUtf8(in.unit.data(), qsizetype(in.unit.size()));
+        said << QString::fromUtf8(name.data(), qsizetype(name.size())) + " = " + v;
+    }
+    if (said.size() != 2) return {};
+    return controller_->currentText() + ", " + said.join(", ");
 }
 
 bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis>& grid,

@@ -53,7 +53,7 @@ class RobustnessMap : public QWidget {
     /// The scenario of a cell of the map shown: the base with the cell's values and the
     /// chosen controller.
     [[nodiscard]] std::optional<Scenario> scenarioOfCell(std::size_t cell) const;
-    /// A run's name for a cell: "smc @ uncertainty.percent = 20, disturbance.amplitude = 2".
+    /// A run's name for a cell, its axes in the tables' symbols and units: "smc, Δ = 20 %, A = 2".
     [[nodiscard]] QString nameOfCell(std::size_t cell) const;
     void setSelection(ControllerKind k, std::size_t metric);
     /// The scenario the Sweep button sweeps (the window's selected run).
