@@ -177,11 +177,47 @@ class TestCharts : public QObject {
         QCOMPARE(lo->y(), -0.1);
         QCOMPARE(hi->y(), 0.1);
         QVERIFY(sliding.ranges().y0 <= -0.1 && sliding.ranges().y1 >= 0.1);
+        // Filled and edged in the selected run's colour (the last, drawn on top), the fill
+        // opaque enough to see over several runs' curves, the edges opaque.
+        const sa::ui::PlotBand filled = sliding.band();
+        QCOMPARE(filled.y0, -0.1);
+        QCOMPARE(filled.y1, 0.1);
+        QVERIFY(filled.fill.isValid());
+        QCOMPARE(filled.fill.rgb(), QColor(Qt::darkGreen).rgb());
+        QVERIFY2(filled.fill.alphaF() >= 0.2, qPrintable(QString::number(filled.fill.alphaF())));
+        QCOMPARE(sliding.seriesColour(2), QColor(Qt::darkGreen));
         const sa::ui::Plot& phase = panel.plot(ChartPanel::Phase);
         QVERIFY(phase.points(2).size() > 10);
         const sa::ui::AxisRanges r = phase.ranges();
         for (const QPointF& p : phase.points(2))
             QVERIFY(r.x0 <= p.x() && p.x() <= r.x1 && r.y0 <= p.y() && p.y() <= r.y1);
+    }
+
+    // One run: the band in the guides' grey, as opaque; with the sign function, which has
+    // no boundary layer, no band at all; the axis holds ±φ beyond the curves.
+    void theBandOfOneRunAndOfTheSignFunction() {
+        ChartPanel panel;
+        panel.resize(1100, 800);
+        sa::ControlParams law;
+        law.controller.kind = sa::ControllerKind::Nftsmc;
+        law.controller.switching = sa::SwitchingKind::Saturation;
+        law.controller.boundaryLayer = 0.5;
+        panel.setLaw(law);
+        std::vector<Sample> s = run();
+        s.resize(5'000);
+        const sa::ui::RunCurves one[] = {{s, QColor(), QString()}};
+        panel.showRuns(one, 0.0, 5.0);
+        const sa::ui::Plot& sliding = panel.plot(ChartPanel::Sliding);
+        QVERIFY(sliding.ranges().y0 <= -0.5 && sliding.ranges().y1 >= 0.5);
+        QCOMPARE(sliding.band().y1, 0.5);
+        QVERIFY(sliding.band().fill.isValid());
+        QVERIFY(sliding.band().fill.alphaF() >= 0.2);
+        QCOMPARE(sliding.seriesColour(2).alphaF(), 1.0);
+        law.controller.switching = sa::SwitchingKind::Sign;
+        panel.setLaw(law);
+        panel.showRuns(one, 0.0, 5.0);
+        QVERIFY(!sliding.band().fill.isValid());
+        QVERIFY(sliding.points(2).isEmpty());
     }
 };
 

@@ -173,7 +173,10 @@ void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1)
             data[1] = std::move(two[0]);
             data[3] = std::move(two[1]);
         }
-        if (c == Sliding) data[kGuideSeries] = boundaryBand(t0, t1);
+        if (c == Sliding) {
+            data[kGuideSeries] = boundaryBand(t0, t1);
+            showBand(runs.back().colour.isValid() ? runs.back().colour : kReference);
+        }
         AxisRanges r = fitAll(data);
         if (c == Phase) data[kGuideSeries] = surface(r);
         if (c != Phase) r.x0 = t0, r.x1 = t1;

@@ -16,6 +16,8 @@ namespace {
 const QColor kJoint1(0x1f, 0x77, 0xb4);
 const QColor kJoint2(0xd6, 0x27, 0x28);
 const QColor kGuide(0x70, 0x70, 0x70);  // the surface and the boundary layer
+// The band ±φ's fill: seen through several runs' curves, which stay readable over it.
+constexpr double kBandAlpha = 0.22;
 
 // Pixels per min/max column of the time charts.
 constexpr int kColumnPixels = 2;
@@ -146,6 +148,7 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
                                              [](const Sample& s) { return s.stateNorm[1]; }};
     if (showsState()) data[State] = minMax(run, kStateKey, kState, t0, t1, columns(State));
     data[Sliding].push_back(boundaryBand(t0, t1));
+    showBand(kGuide);
     data[Phase].push_back({});
     for (int c = 0; c < ChartCount; ++c) {
         if (c == State && !showsState()) continue;
@@ -158,14 +161,29 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     }
 }
 
+bool ChartPanel::hasBoundaryLayer() const {
+    return law_.controller.switching != SwitchingKind::Sign &&
+           law_.controller.kind != ControllerKind::Ctc;
+}
+
 QList<QPointF> ChartPanel::boundaryBand(double t0, double t1) const {
     // The outline of a band: +φ across the window, then −φ back (the two joining segments
     // lie on the chart's edges).
     const double phi = law_.controller.boundaryLayer;
-    if (law_.controller.switching == SwitchingKind::Sign ||
-        law_.controller.kind == ControllerKind::Ctc)
-        return {};
+    if (!hasBoundaryLayer()) return {};
     return {{t0, phi}, {t1, phi}, {t1, -phi}, {t0, -phi}, {t0, phi}};
+}
+
+void ChartPanel::showBand(const QColor& colour) {
+    Plot& p = *plots_[Sliding];
+    QColor fill = colour;
+    fill.setAlphaF(kBandAlpha);
+    const double phi = law_.controller.boundaryLayer;
+    p.setBand(hasBoundaryLayer() ? PlotBand{-phi, phi, fill} : PlotBand{});
+    if (colour == bandColour_) return;
+    bandColour_ = colour;
+    // Dash-dotted: neither a joint's solid nor its dashed curve.
+    p.setSeriesLook(kGuideSeries, tr("±φ"), colour, Qt::DashDotLine, true);
 }
 
 QList<QPointF> ChartPanel::surface(const AxisRanges& r) const {
@@ -179,8 +197,10 @@ QList<QPointF> ChartPanel::surface(const AxisRanges& r) const {
 }
 
 void ChartPanel::clear() {
-    for (auto& p : plots_)
+    for (auto& p : plots_) {
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+        p->setBand({});
+    }
 }
 
 void ChartPanel::setLaw(const ControlParams& p) {

@@ -55,6 +55,8 @@ class ChartPanel : public QWidget {
     /// Overlays several runs, each in its colour, joint 1 solid and joint 2 dashed, with
     /// a legend by run on the positions chart and the first run's reference dotted. With
     /// one run (or none) it is showSamples() of that run, in the joints' colours.
+    /// The last run is the selected one, drawn over the others: the band ±φ of setLaw()
+    /// is filled and edged in its colour.
     void showRuns(std::span<const RunCurves> runs, double t0, double t1);
     /// Marks moments on every time chart (the changes of settings), each a dotted line
     /// whose text shows on hover; the phase plane has no time axis and none.
@@ -130,6 +132,9 @@ class ChartPanel : public QWidget {
     // or a switching function without one), and its surface S = 0 within the phase
     // plane's ranges r: drawn for one run and over an overlay alike.
     [[nodiscard]] QList<QPointF> boundaryBand(double t0, double t1) const;
+    [[nodiscard]] bool hasBoundaryLayer() const;
+    // The S chart's band ±φ, filled and edged in colour (the guides' edge series), or none.
+    void showBand(const QColor& colour);
     [[nodiscard]] QList<QPointF> surface(const AxisRanges& r) const;
     // The cursor's line on chart c within the y range r.
     void addCursor(std::vector<QList<QPointF>>& curves, int c, const AxisRanges& r) const;
@@ -142,6 +147,7 @@ class ChartPanel : public QWidget {
     QStringList overlayLook_;  // names and colours the overlay series were styled with
     QString stateName_;
     ControlParams law_;
+    QColor bandColour_;  // the band's edges were last styled in
     std::vector<bool> wanted_ = std::vector<bool>(ChartCount, true);
     std::vector<int> priority_{Positions, Errors, Sliding, Torques, Phase, State};
     std::vector<ChartPlace> placed_;

@@ -29,6 +29,14 @@ struct PlotMark {
     bool operator==(const PlotMark&) const = default;
 };
 
+/// A band across a chart's plot area, between y0 and y1, filled in its colour (with its
+/// alpha) over the grid and under the curves; none for an invalid colour.
+struct PlotBand {
+    double y0 = 0.0, y1 = 0.0;
+    QColor fill;
+    bool operator==(const PlotBand&) const = default;
+};
+
 /// A chart of a few named curves with linear axes. Drawn by raster painting,
 /// never OpenGL, so offscreen runs and exports work.
 class Plot {
@@ -41,6 +49,10 @@ class Plot {
     virtual void setSeriesLook(int series, const QString& name, const QColor& color,
                                Qt::PenStyle style, bool inLegend) = 0;
     virtual void setLegendVisible(bool on) = 0;
+    /// The curve's colour as last styled.
+    [[nodiscard]] virtual QColor seriesColour(int series) const = 0;
+    virtual void setBand(const PlotBand& band) = 0;
+    [[nodiscard]] virtual PlotBand band() const = 0;
     /// Replaces the whole curve at once (one replace() per frame).
     virtual void setPoints(int series, const QList<QPointF>& points) = 0;
     /// nice: round the ends to tick-friendly numbers (not for a scrolling time axis,

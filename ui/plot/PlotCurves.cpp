@@ -1,6 +1,7 @@
 #include "plot/PlotCurves.h"
 
 #include <QPainter>
+#include <algorithm>
 
 namespace sa::ui {
 
@@ -52,6 +53,12 @@ void PlotCurves::setGrid(const std::vector<double>& xs, const std::vector<double
     update();
 }
 
+void PlotCurves::setBand(const PlotBand& band) {
+    if (band == band_) return;
+    band_ = band;
+    update();
+}
+
 void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidget*) {
     const double dx = ranges_.x1 - ranges_.x0, dy = ranges_.y1 - ranges_.y0;
     if (!(dx > 0) || !(dy > 0) || area_.isEmpty()) return;
@@ -73,6 +80,13 @@ void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
                 const double py = area_.bottom() - (y - ranges_.y0) * sy;
                 painter->drawLine(QPointF(area_.left(), py), QPointF(area_.right(), py));
             }
+    }
+    if (band_.fill.isValid()) {
+        const double a = area_.bottom() - (band_.y0 - ranges_.y0) * sy;
+        const double b = area_.bottom() - (band_.y1 - ranges_.y0) * sy;
+        painter->fillRect(
+            QRectF(QPointF(area_.left(), std::min(a, b)), QPointF(area_.right(), std::max(a, b))),
+            band_.fill);
     }
     for (Curve& c : curves_) {
         if (c.points.size() < 2) continue;  // a line needs two points, as a chart series

@@ -37,6 +37,10 @@ class PlotCurves : public QGraphicsItem {
     /// Grid lines at these x and y values (those within the ranges), under the curves.
     void setGrid(const std::vector<double>& xs, const std::vector<double>& ys, const QPen& pen);
 
+    /// A band filled across the area, over the grid and under the curves.
+    void setBand(const PlotBand& band);
+    [[nodiscard]] const PlotBand& band() const { return band_; }
+
     [[nodiscard]] QRectF boundingRect() const override { return area_; }
     void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
 
@@ -53,6 +57,7 @@ class PlotCurves : public QGraphicsItem {
     QPen gridPen_;
     QRectF area_;
     AxisRanges ranges_;
+    PlotBand band_;
 };
 
 }  // namespace sa::ui

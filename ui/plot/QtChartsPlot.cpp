@@ -150,6 +150,12 @@ class QtChartsPlot final : public Plot {
         inLegend_[std::size_t(i)] = inLegend;
         showLegend();
     }
+    [[nodiscard]] QColor seriesColour(int i) const override {
+        return pens_.at(std::size_t(i)).color();
+    }
+    // The grid's item draws the band: under the curves' item.
+    void setBand(const PlotBand& band) override { grid_->setBand(band); }
+    [[nodiscard]] PlotBand band() const override { return grid_->band(); }
     void setLegendVisible(bool on) override {
         legendOn_ = on;
         showLegend();
