@@ -72,3 +72,4 @@ set_tests_properties(test_ui_presentation_fit_hd PROPERTIES
   ENVIRONMENT "QT_QPA_PLATFORM=offscreen;QT_FATAL_WARNINGS=0" TIMEOUT 300 LABELS ui)
 # The arm view's torque labels clear of the arms at several poses.
 slidingarm_add_test(test_ui_arm_view SOURCES test_arm_view.cpp LIBS slidingarm_ui LABELS ui)
+slidingarm_add_test(test_ui_fuzzy_view SOURCES test_fuzzy_view.cpp LIBS slidingarm_ui LABELS ui)

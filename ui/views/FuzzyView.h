@@ -5,6 +5,8 @@
 /// rule's firing interval, and the model's error against the exact one.
 
 #include <QPixmap>
+#include <QRectF>
+#include <QString>
 #include <QWidget>
 #include <memory>
 #include <vector>
@@ -26,13 +28,30 @@ class FuzzyView : public QWidget {
     [[nodiscard]] std::pair<double, double> inputs() const { return {q1_, q2_}; }
     [[nodiscard]] QSize sizeHint() const override { return {420, 360}; }
 
+    /// A text the view draws: where, aligned by flags (Qt::AlignmentFlag, TextWordWrap).
+    struct Label {
+        QRectF rect;
+        QString text;
+        int flags = 0;
+    };
+    /// Every text of the view at its size and font: the plots' titles, their axes'
+    /// names and ticks, the rules' names under their bars and the model's error.
+    [[nodiscard]] std::vector<Label> labels() const;
+
   protected:
     void paintEvent(QPaintEvent*) override;
     void changeEvent(QEvent* e) override;
 
   private:
+    // The three plots (q1's sets, q2's sets, the rules' firings), from the font and size.
+    struct Layout {
+        QRectF in1, in2, firings;
+        double line = 0.0;  // a text line's height
+    };
+    [[nodiscard]] Layout layout() const;
+    [[nodiscard]] QString errorText() const;
     void drawSets(QPainter& p, const QRectF& r, const std::vector<It2Set>& sets) const;
-    void drawInput(QPainter& p, const QRectF& r, double x, const QString& name) const;
+    void drawInput(QPainter& p, const QRectF& r, double x) const;
     void drawFirings(QPainter& p, const QRectF& r) const;
 
     ArmParams nominal_;
