@@ -81,6 +81,9 @@ class TestLessons : public QObject {
             QVERIFY(m[1][J].chattering > m[2][J].chattering);
             QVERIFY(late(m[2], j) > 0.3 * 0.1 && late(m[2], j) < 0.7 * 0.1);
         }
+        // The text points at the band ±φ: the selected run's is the widest, 0.1 rad.
+        const Lesson& l = *ui::findLesson("boundary-layer");
+        QCOMPARE(ui::lessonScenarios(l).at(l.selected).control.controller.boundaryLayer, 0.1);
     }
 
     // The exact-model run tracks joint 2 better than the fuzzy-model run.

@@ -36,6 +36,7 @@ Lesson chattering() {
 Lesson boundaryLayer() {
     Lesson l;
     l.chart = ChartPanel::Sliding;
+    l.selected = 2;  // the widest layer: its band ±φ is the one shaded on the S chart
     l.key = "boundary-layer";
     l.title = QObject::tr("The boundary layer's width against the late error");
     l.preset = ":paper-sine";
@@ -47,7 +48,8 @@ Lesson boundaryLayer() {
         "<p>Three runs with the sat switching function and a boundary layer φ of 0.001, "
         "0.01 and 0.1 rad. Inside the layer the switching term is linear in S, so the state "
         "is only driven into the layer, not onto S = 0.</p>"
-        "<p><b>Look at</b> the S chart, where the band ±φ is outlined, and at the late "
+        "<p><b>Look at</b> the S chart, where the selected run's band ±φ (φ = 0.1 rad) is "
+        "shaded in its colour, and at the late "
         "error in the Runs table: it grows with φ (at φ = 0.1 it is about half of φ), while "
         "the chattering index falls. The width is the trade between tracking and a smooth "
         "torque.</p>"
