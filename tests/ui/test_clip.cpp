@@ -5,8 +5,11 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -16,6 +19,7 @@
 #include "control/ControllerRegistry.h"
 #include "export/ClipEncoder.h"
 #include "export/ClipRecorder.h"
+#include "export/FigureActions.h"
 #include "window/MainWindow.h"
 
 extern "C" {
@@ -269,6 +273,43 @@ class TestClip : public QObject {
         QCOMPARE(info.height, settled.height() & ~1);
         QCOMPARE(w.centralWidget()->size(), settled);
         QCOMPARE(info.frames, 6L);
+    }
+
+    // The recording's own indicator, a red "● REC 0.3 s, 18 frames" in the status bar, is
+    // seen in the window and not in its frames: the clip's status bar holds no red.
+    void theIndicatorIsNotFilmed() {
+        QTemporaryDir dir;
+        MainWindow w(false);
+        w.setSpeed(0.0);
+        w.resize(1000, 700);
+        w.show();  // recorded as it paints
+        w.useScenario(quickScenario());
+        QTest::qWait(100);
+        auto* figures = w.findChild<ui::FigureActions*>();
+        auto* indicator = w.findChild<QLabel*>("recordingIndicator");
+        QVERIFY(figures && indicator);
+        QString error;
+        const QString path = dir.filePath("r.gif");  // in RGB: red is told from black
+        QVERIFY2(figures->recorder().start(path, ClipRecorder::Area::Window, &error),
+                 qPrintable(error));
+        runTo(w, 0.3);
+        QTest::qWait(100);
+        runTo(w, 0.6);
+        QVERIFY(indicator->isVisible());
+        QVERIFY2(indicator->text().contains("REC"), qPrintable(indicator->text()));
+        const QRect bar(w.statusBar()->mapTo(&w, QPoint(0, 0)), w.statusBar()->size());
+        const QSize window = w.size();
+        QVERIFY2(figures->recorder().stop(&error), qPrintable(error));
+        const ClipInfo info = readClip(path);
+        QVERIFY(info.ok);
+        const double ky = info.height / double(window.height());
+        int red = 0;
+        for (int y = int(bar.top() * ky); y < std::min(info.height, int(bar.bottom() * ky)); ++y)
+            for (int x = 0; x < info.width; ++x) {
+                const QRgb p = info.lastRgb.pixel(x, y);
+                red += qRed(p) > 150 && qGreen(p) < 110 && qBlue(p) < 110 ? 1 : 0;
+            }
+        QVERIFY2(red == 0, qPrintable(QString("%1 red pixels in the clip's status bar").arg(red)));
     }
 
     // A clip dropped before its end leaves no file, not even the temporary one.

@@ -6,6 +6,9 @@
 #include <QEvent>
 #include <QFile>
 #include <QFileInfo>
+#include <QPainter>
+#include <QVariant>
+#include <QWidget>
 #include <algorithm>
 #include <cmath>
 
@@ -79,19 +82,35 @@ bool ClipRecorder::start(const QString& path, Area area, QString* error) {
 }
 
 QImage ClipRecorder::capture() {
+    QImage frame;
     if (fromPaint_) {
         const auto* image =
             static_cast<const QImage*>(scene_.sceneWidget().backingStore()->paintDevice());
         const qreal dpr = image->devicePixelRatio();
         const QRect r(area().mapTo(&scene_.sceneWidget(), QPoint(0, 0)) * dpr, area().size() * dpr);
-        return image->copy(r);
+        frame = image->copy(r);
+    } else {
+        scene_.refreshFrame();
+        frame = area().grab().toImage();
+        // Rendering the charts' views into the grab takes the region they had still to
+        // paint on screen: the whole area is painted again at the next update.
+        area().update();
     }
-    scene_.refreshFrame();
-    const QImage frame = area().grab().toImage();
-    // Rendering the charts' views into the grab takes the region they had still to paint
-    // on screen: the whole area is painted again at the next update.
-    area().update();
+    blankUnfilmed(frame);
     return frame;
+}
+
+void ClipRecorder::blankUnfilmed(QImage& frame) const {
+    QWidget& window = scene_.sceneWidget();
+    const QPoint origin = area().mapTo(&window, QPoint(0, 0));
+    QPainter p;
+    for (const QWidget* w : window.findChildren<QWidget*>()) {
+        if (!w->property(kNotFilmed).toBool() || !w->isVisible()) continue;
+        if (!p.isActive()) p.begin(&frame);  // in the area's logical pixels
+        const QWidget* under = w->parentWidget() ? w->parentWidget() : &window;
+        p.fillRect(QRect(w->mapTo(&window, QPoint(0, 0)) - origin, w->size()),
+                   under->palette().window());
+    }
 }
 
 bool ClipRecorder::eventFilter(QObject* watched, QEvent* e) {

@@ -26,6 +26,10 @@ class ClipRecorder : public QObject {
     /// draws at most 62.5 per second.
     static constexpr int kVideoRate = 60;
 
+    /// A widget whose property of this name is true is left out of the frames, its place
+    /// filled with its parent's background: the recording's own indicator.
+    static constexpr const char* kNotFilmed = "notFilmed";
+
     /// Films scene (a child of its widget).
     explicit ClipRecorder(FigureScene& scene);
     ~ClipRecorder() override;
@@ -64,6 +68,8 @@ class ClipRecorder : public QObject {
     bool addDue(long due, QString* error);
     /// The area as the window last painted it, or rendered anew (see start()).
     QImage capture();
+    /// Fills the place of each shown kNotFilmed widget within the area in frame.
+    void blankUnfilmed(QImage& frame) const;
     void paintNow();
     [[nodiscard]] QWidget& area() const;
 

@@ -36,6 +36,7 @@ FigureActions::FigureActions(FigureScene& scene, QMenu* file)
     record_->setObjectName("recordClip");
     indicator_ = new QLabel;
     indicator_->setObjectName("recordingIndicator");
+    indicator_->setProperty(ClipRecorder::kNotFilmed, true);  // seen live, not in the clip
     indicator_->setStyleSheet(colour::textIn(colour::kAlert) + " font-weight: bold;");
     indicator_->hide();
     scene_.sceneStatus()->addPermanentWidget(indicator_);
