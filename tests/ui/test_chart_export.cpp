@@ -8,6 +8,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
 #include <QTest>
@@ -130,6 +131,33 @@ class TestChartExport : public QObject {
             QCOMPARE(svg.height, "101.6mm");
             QCOMPARE(json(svg.desc.section('\n', 1).toUtf8()), record);
         }
+    }
+
+    // A figure's curves have as many points as its pixels, not as the window's charts or
+    // its layout's width: at 3 pixels a layout pixel, a curve's polyline holds more than
+    // two points per layout pixel (the window's decimation, two per two pixels, left
+    // corners a few pixels apart; 7 s at 1 kHz are 7000 samples to draw from).
+    void curvesHaveThePointsOfTheFiguresPixels() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        runTo(w, 7.0);
+        QTemporaryDir dir;
+        ui::ChartExportOptions o;
+        o.dir = dir.filePath("figs");
+        o.size = {QSize(2880, 1620), 288.0};  // lays out at 960 × 540
+        o.charts = {ChartPanel::Errors};
+        o.png = false;
+        o.svg = true;
+        o.wholeRun = true;
+        QString error;
+        QVERIFY2(ui::exportCharts(w.charts(), w.runs(), o, &error), qPrintable(error));
+        const QString svg = QString::fromUtf8(readAll(QDir(o.dir).filePath("errors.svg")));
+        qsizetype most = 0;
+        static const QRegularExpression polyline(
+            QStringLiteral("<polyline[^>]*points=\"([^\"]*)\""));
+        for (auto m = polyline.globalMatch(svg); m.hasNext();)
+            most = std::max(most, m.next().captured(1).split(' ', Qt::SkipEmptyParts).size());
+        QVERIFY2(most > 2 * 960, qPrintable(QString("%1 points").arg(most)));
     }
 
     void oneChartInOneFormat() {

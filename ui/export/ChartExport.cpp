@@ -95,6 +95,8 @@ std::optional<QStringList> exportCharts(const ChartPanel& shown, const RunList& 
             if (c != ChartPanel::State || panel.showsState())
                 charts.push_back(ChartPanel::Chart(c));
     const QSize layout = o.size.layout();
+    // The curves as fine as the figure's pixels, not as its layout's.
+    panel.setFigureDetail(double(o.size.pixels.width()) / layout.width());
     for (int c = 0; c < ChartPanel::ChartCount; ++c) {
         QWidget* chart = panel.plot(ChartPanel::Chart(c)).widget();
         chart->setParent(nullptr);  // each chart alone, at the figure's size

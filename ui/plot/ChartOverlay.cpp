@@ -148,15 +148,18 @@ void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1)
         Plot& p = *plots_[std::size_t(c)];
         std::vector<QList<QPointF>> data(std::size_t(p.seriesCount()));
         const JointValues v = valuesOf(Chart(c));
-        const int columns = std::max(100, p.plotWidth() / kColumnPixels);
-        // The columns shared among the runs, so that a frame draws about as many points as
-        // one run's (measured: a quarter each for seven runs cost p95 46 ms a frame).
-        const int perRun = std::max(50, columns / int(runs.size()));
+        const int columns = std::max(100, int(p.plotWidth() * detail_) / kColumnPixels);
+        // Live, the columns shared among the runs, so that a frame draws about as many points
+        // as one run's (measured: a quarter each for seven runs cost p95 46 ms a frame); a
+        // figure draws each run whole.
+        const int perRun = figure_ ? columns : std::max(50, columns / int(runs.size()));
         for (std::size_t k = 0; k < runs.size(); ++k) {
             const auto s = runs[k].samples;
             const int i = overlaySeries(Chart(c), int(k), 0);
             if (v.x1) {
-                const int points = std::max(200, p.widget()->width()) / int(runs.size()) + 50;
+                const int width = int(p.widget()->width() * detail_);
+                const int points =
+                    figure_ ? std::max(200, width) : std::max(200, width) / int(runs.size()) + 50;
                 data[std::size_t(i)] = decimateStride(s, v.x1, v.y1, points);
                 data[std::size_t(i) + 1] = decimateStride(s, v.x2, v.y2, points);
             } else {

@@ -121,7 +121,9 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     // A min/max pair per 2-px column of each chart's plot area: as many points as
     // the line has pixels, which is what Qt Charts can replace and draw at 30+
     // frames per second, and every column's extremes stay visible.
-    auto columns = [&](Chart c) { return std::max(100, plots_[c]->plotWidth() / kColumnPixels); };
+    auto columns = [&](Chart c) {
+        return std::max(100, int(plots_[c]->plotWidth() * detail_) / kColumnPixels);
+    };
     static constexpr SampleValue kPositions[] = {
         [](const Sample& s) { return s.q[0]; }, [](const Sample& s) { return s.qd[0]; },
         [](const Sample& s) { return s.q[1]; }, [](const Sample& s) { return s.qd[1]; }};
@@ -137,7 +139,7 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     std::vector<QList<QPointF>> six = minMax(run, kSmallKey, kSmall, t0, t1, small);
     for (int c = Errors, k = 0; c <= Sliding; ++c, k += 2)
         data[c] = {std::move(six[k]), std::move(six[k + 1])};
-    const int phasePoints = std::max(200, plots_[Phase]->widget()->width());
+    const int phasePoints = std::max(200, int(plots_[Phase]->widget()->width() * detail_));
     data[Phase] = {decimateStride(
                        samples, [](const Sample& s) { return s.e[0]; },
                        [](const Sample& s) { return s.de[0]; }, phasePoints),
@@ -201,6 +203,11 @@ void ChartPanel::clear() {
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
         p->setBand({});
     }
+}
+
+void ChartPanel::setFigureDetail(double k) {
+    figure_ = true;
+    detail_ = std::max(1.0, k);
 }
 
 void ChartPanel::setLaw(const ControlParams& p) {

@@ -77,6 +77,10 @@ class ChartPanel : public QWidget {
     /// or hides it for an empty name.
     void setStateName(const QString& name);
     [[nodiscard]] bool showsState() const { return !stateName_.isEmpty(); }
+    /// For a figure of k pixels per layout pixel (k ≥ 1): each curve decimated to k times
+    /// the points its chart's width gives live, and every run of an overlay as many (live,
+    /// they share them). Charts on screen never call it.
+    void setFigureDetail(double k);
     /// Every chart's text, px, and curve width, px (Plot::setStyle).
     void setStyle(double textPixels, double lineWidth);
     /// Hands every chart's queued changes to its widget now, so that a synchronous
@@ -147,7 +151,9 @@ class ChartPanel : public QWidget {
     QStringList overlayLook_;  // names and colours the overlay series were styled with
     QString stateName_;
     ControlParams law_;
-    QColor bandColour_;  // the band's edges were last styled in
+    QColor bandColour_;    // the band's edges were last styled in
+    double detail_ = 1.0;  // setFigureDetail's k
+    bool figure_ = false;
     std::vector<bool> wanted_ = std::vector<bool>(ChartCount, true);
     std::vector<int> priority_{Positions, Errors, Sliding, Torques, Phase, State};
     std::vector<ChartPlace> placed_;
