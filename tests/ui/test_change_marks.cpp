@@ -3,7 +3,6 @@
 #include <QSlider>
 #include <QStandardPaths>
 #include <QTest>
-#include <charconv>
 
 #include "WindowTest.h"
 #include "plot/ChartPanel.h"
@@ -44,7 +43,7 @@ class TestChangeMarks : public QObject {
         m.take(1.0, next);
         QCOMPARE(m.marks().size(), std::size_t(1));
         QCOMPARE(m.marks()[0].t, 1.0);
-        QCOMPARE(m.marks()[0].what, QString("k01 = 10"));
+        QCOMPARE(m.marks()[0].what, QString("k₀₁ = 10 1/s² or 1/s"));
         // The same settings again, or one that waits for a reset: no mark.
         m.take(2.0, next);
         next.loop.rate = 250.0;
@@ -69,7 +68,8 @@ class TestChangeMarks : public QObject {
         }
         QCOMPARE(m.marks().size(), std::size_t(1));
         QCOMPARE(m.marks()[0].t, 4.01);
-        QCOMPARE(m.marks()[0].what, QString("k01 = %1").arg(s.control.reaching.k01 + 20));
+        QCOMPARE(m.marks()[0].what,
+                 QString("k₀₁ = %1 1/s² or 1/s").arg(s.control.reaching.k01 + 20));
         // Dragged back where it started within the join: no mark is left.
         m.take(4.3, s);
         QVERIFY(m.marks().empty());
@@ -100,11 +100,10 @@ class TestChangeMarks : public QObject {
         w.refreshFrame();
         w.charts().flushChanges();
 
-        char k01Text[32];
-        const auto end = std::to_chars(k01Text, k01Text + sizeof k01Text, k01).ptr;
-        const QString expected = QString("t = %1 s: k01 = %2")
+        // In the table's symbol and unit, to four significant digits.
+        const QString expected = QString("t = %1 s: k₀₁ = %2 1/s² or 1/s")
                                      .arg(at, 0, 'f', 3)
-                                     .arg(QString::fromLatin1(k01Text, end - k01Text));
+                                     .arg(QString::number(k01, 'g', 4));
         const QStringList errors = hoverTexts(w.charts().plot(ui::ChartPanel::Errors));
         QVERIFY2(errors == QStringList{expected},
                  qPrintable(errors.join(" | ") + " vs " + expected));

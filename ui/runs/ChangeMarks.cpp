@@ -15,7 +15,7 @@ void ChangeMarks::take(double t, const Scenario& applied) {
     if (next == live_) return;
     const bool join = !marks_.empty() && t - marks_.back().t < kJoinSeconds;
     const Scenario& from = join ? marks_.back().before : live_;
-    const std::string what = describeChange(from, next);
+    const std::string what = describeChange(from, next, Wording::Symbols);  // for people
     if (join) {
         if (what.empty())
             marks_.pop_back();  // back where the joined change started
