@@ -10,6 +10,7 @@
 #include <QLegend>
 #include <QLegendMarker>
 #include <QStringList>
+#include <QTextDocument>
 #include <QWidget>
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,8 @@ namespace sa::test {
 struct AxisLabels {
     QStringList x, y;      // left to right, bottom to top
     double pixelSize = 0;  // the largest label's font, px
+    // Where each label's text is drawn, in the view's pixels (its document's margin off).
+    std::vector<QRectF> xBoxes, yBoxes;
 };
 
 inline AxisLabels axisLabels(QWidget* chartWidget) {
@@ -27,7 +30,12 @@ inline AxisLabels axisLabels(QWidget* chartWidget) {
     if (!view || !view->chart()) return out;
     QChart* chart = view->chart();
     const QRectF plot = chart->plotArea();
-    std::vector<std::pair<double, QString>> xs, ys;
+    struct Label {
+        double pos;
+        QString text;
+        QRectF ink;
+    };
+    std::vector<Label> xs, ys;
     for (QGraphicsItem* item : chart->scene()->items()) {
         auto* text = dynamic_cast<QGraphicsTextItem*>(item);
         if (!text || !text->isVisible() || text->toPlainText().isEmpty()) continue;
@@ -39,25 +47,28 @@ inline AxisLabels axisLabels(QWidget* chartWidget) {
         if (s == chart->title()) continue;
         const QRectF box = text->sceneBoundingRect();
         const QPointF c = box.center();
+        const double m = text->document()->documentMargin();
+        const QRectF ink = view->mapFromScene(box.adjusted(m, m, -m, -m)).boundingRect();
         // Axis titles are words; tick labels are numbers (or what elision left of them).
         if (s.contains('[') || s == "S") continue;
         // An x label lies wholly below the plot; the y axis' lowest label is centred on
         // the plot's bottom edge, and beside it.
         if (box.top() > plot.bottom() - 2 && c.x() >= plot.left() - 40 &&
             c.x() <= plot.right() + 40)
-            xs.emplace_back(c.x(), s);
+            xs.push_back({c.x(), s, ink});
         else if (box.right() < plot.left() + 2 && c.y() >= plot.top() - 20 &&
                  c.y() <= plot.bottom() + 20)
-            ys.emplace_back(-c.y(), s);
+            ys.push_back({-c.y(), s, ink});
         else
             continue;
         const QFontInfo info(text->font());
         out.pixelSize = std::max(out.pixelSize, double(info.pixelSize()));
     }
-    std::sort(xs.begin(), xs.end());
-    std::sort(ys.begin(), ys.end());
-    for (const auto& [pos, s] : xs) out.x << s;
-    for (const auto& [pos, s] : ys) out.y << s;
+    const auto along = [](const Label& a, const Label& b) { return a.pos < b.pos; };
+    std::sort(xs.begin(), xs.end(), along);
+    std::sort(ys.begin(), ys.end(), along);
+    for (const Label& l : xs) out.x << l.text, out.xBoxes.push_back(l.ink);
+    for (const Label& l : ys) out.y << l.text, out.yBoxes.push_back(l.ink);
     return out;
 }
 

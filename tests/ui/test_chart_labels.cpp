@@ -100,6 +100,50 @@ class TestChartLabels : public QObject {
                       QString("±%1 at %2×%3").arg(amplitude).arg(size.width()).arg(size.height()));
     }
 
+    // Each tick label whole inside its chart, and apart from the other axis' labels: the
+    // last x label centred on the plot's right end needs room for its half ("0.0002" was
+    // clipped at the phase plane's edge), the lowest y label beside the x labels' row.
+    void tickLabelsLieWithinTheChart_data() {
+        QTest::addColumn<double>("amplitude");
+        QTest::addColumn<double>("pixels");
+        for (double a : {2e-4, 1.5e-3, 0.3, 40.0})
+            for (double px : {12.0, 20.0, 30.0}) QTest::addRow("a=%g %g px", a, px) << a << px;
+    }
+    void tickLabelsLieWithinTheChart() {
+        QFETCH(double, amplitude);
+        QFETCH(double, pixels);
+        ChartPanel panel;
+        showPanel(panel);
+        panel.setStyle(pixels, 1.0);
+        showAt(panel, QSize(1100, 1000), sines(amplitude));
+        QStringList wrong;
+        for (int c = 0; c < ChartPanel::ChartCount; ++c) {
+            QWidget* w = panel.plot(ChartPanel::Chart(c)).widget();
+            if (w->isHidden()) continue;
+            const sa::test::AxisLabels l = sa::test::axisLabels(w);
+            const QRectF view = QRectF(w->rect()).adjusted(-0.5, -0.5, 0.5, 0.5);
+            const auto box = [](const QRectF& r) {
+                return QString("%1,%2 %3×%4").arg(r.x()).arg(r.y()).arg(r.width()).arg(r.height());
+            };
+            for (std::size_t i = 0; i < l.xBoxes.size(); ++i) {
+                if (!view.contains(l.xBoxes[i]))
+                    wrong << QString("%1: x label %2 at %3 outside %4")
+                                 .arg(ChartPanel::stem(ChartPanel::Chart(c)), l.x[qsizetype(i)],
+                                      box(l.xBoxes[i]), box(w->rect()));
+                for (std::size_t j = 0; j < l.yBoxes.size(); ++j)
+                    if (l.xBoxes[i].intersects(l.yBoxes[j]))
+                        wrong << QString("%1: x label %2 over y label %3")
+                                     .arg(ChartPanel::stem(ChartPanel::Chart(c)), l.x[qsizetype(i)],
+                                          l.y[qsizetype(j)]);
+            }
+            for (std::size_t j = 0; j < l.yBoxes.size(); ++j)
+                if (!view.contains(l.yBoxes[j]))
+                    wrong << QString("%1: y label %2 outside")
+                                 .arg(ChartPanel::stem(ChartPanel::Chart(c)), l.y[qsizetype(j)]);
+        }
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong.join("\n")));
+    }
+
     // The window's smallest chart: each chart's minimum size.
     void smallestChartElidesNothing() {
         ChartPanel panel;

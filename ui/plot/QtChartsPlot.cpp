@@ -200,7 +200,8 @@ class QtChartsPlot final : public Plot {
         }
         // The x axis' last label is centred on the plot's right end: room for its half.
         const int m = qRound(textPixels / 3);
-        margins_ = QMargins(m, m, qRound(textPixels * 1.4), m);
+        rightMargin_ = qRound(textPixels * 1.4);
+        margins_ = QMargins(m, m, rightMargin_, m);
         showLegend();
         fitLeastSize();
         fit(x_);
@@ -338,6 +339,23 @@ class QtChartsPlot final : public Plot {
         a.ticks = t.ticks.values;
         QStringList labels;
         for (double v : t.ticks.values) labels << tickLabel(v, t.ticks.step);
+        if (a.horizontal) {
+            // The x labels are centred on their ticks: the widest one's half may stand past
+            // the plot's right end, so the chart keeps room for it there.
+            double widest = 0.0;
+            for (const QString& l : labels) widest = std::max(widest, fm.horizontalAdvance(l));
+            const int right = std::max(rightMargin_, int(std::ceil(widest / 2 + kLabelSlack)));
+            if (right != margins_.right()) {
+                margins_.setRight(right);
+                showLegend();  // sets the chart's margins
+            }
+        } else if (labels.size() >= 3 && atStart(y_) && atStart(x_)) {
+            // Where the axes meet, the x axis' first label and the y axis' lowest would
+            // touch (the y one, centred on the plot's bottom edge, reads as the x axis'):
+            // the corner keeps the x one.
+            labels.front().clear();
+        }
+        if (a.horizontal) fit(y_);  // its corner follows the x axis' first tick
         if (labels == axis.categoriesLabels()) return;
         for (const QString& l : axis.categoriesLabels()) axis.remove(l);
         if (labels.isEmpty()) return;
@@ -346,6 +364,12 @@ class QtChartsPlot final : public Plot {
         axis.setStartValue(t.ticks.values.front() - t.ticks.step);
         for (qsizetype i = 0; i < labels.size(); ++i)
             axis.append(labels[i], t.ticks.values[std::size_t(i)]);
+    }
+
+    // Whether the axis' first tick lies on its lower end.
+    [[nodiscard]] static bool atStart(const AxisState& a) {
+        const double span = a.axis->max() - a.axis->min();
+        return !a.ticks.empty() && std::abs(a.ticks.front() - a.axis->min()) <= 1e-9 * span;
     }
 
     void placeMarks() { marks_.place(chart_->plotArea(), x_.axis->min(), x_.axis->max()); }
@@ -358,7 +382,8 @@ class QtChartsPlot final : public Plot {
     WrappedLegend legend_;        // in place of Qt Charts' row where that would elide
     std::vector<bool> inLegend_;  // per series, as setSeriesLook said
     bool legendOn_ = true;
-    QMargins margins_;  // the chart's, without the wrapped legend's room
+    QMargins margins_;     // the chart's, without the wrapped legend's room
+    int rightMargin_ = 0;  // the least right margin, from the text size
     AxisState x_, y_;
     std::vector<QLineSeries*> series_;
     std::vector<QPen> pens_;  // as added: colour and dash
