@@ -5,6 +5,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <QComboBox>
 #include <QFontMetricsF>
 #include <algorithm>
 #include <cmath>
@@ -132,6 +133,22 @@ class TestRobustnessMap : public QObject {
                 }
             }
         }
+    }
+    // The fields to sweep are listed in the tables' words; the grid asked for is by path.
+    void theFieldsAreListedInWords() {
+        RobustnessMap map;
+        const auto* x = map.findChild<QComboBox*>("sweepField1");
+        const auto* y = map.findChild<QComboBox*>("sweepField2");
+        QVERIFY(x && y);
+        QCOMPARE(x->currentText(), QString("Δ parameter error [%]"));
+        QCOMPARE(y->currentText(), QString("A scale"));
+        for (int i = 0; i < x->count(); ++i)
+            QVERIFY2(x->itemText(i) != x->itemData(i).toString(), qPrintable(x->itemText(i)));
+        QString error;
+        const std::vector<SweepAxis> grid = map.requestedGrid(&error);
+        QCOMPARE(grid.size(), std::size_t(2));
+        QCOMPARE(grid[0].field.path, std::string("uncertainty.percent"));
+        QCOMPARE(grid[1].field.path, std::string("disturbance.amplitude"));
     }
     void cancelStopsTheSweep() {
         RobustnessMap map;

@@ -16,9 +16,11 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <map>
 
 #include "io/ScenarioIo.h"
 #include "io/SweepCsv.h"
+#include "plot/FieldWords.h"
 #include "plot/HeatMapView.h"
 #include "tools/BackgroundJob.h"
 
@@ -90,10 +92,20 @@ QWidget* RobustnessMap::buildSetup() {
     for (int i = 0; i < 2; ++i) {
         AxisRow& r = axes_[std::size_t(i)];
         r.field = new QComboBox;
+        // Each field in the tables' words, its path (what `sweep --vary` takes) as its data
+        // and tooltip, and beside the words where two fields' words are alike.
+        std::vector<std::pair<QString, QString>> items;  // (words, path)
+        std::map<QString, int> alike;
         for (const std::string& p : scenarioFieldPaths())
-            if (const auto f = findScenarioField(p); f && !f->flag)
-                r.field->addItem(QString::fromStdString(p));
-        r.field->setCurrentText(QString::fromUtf8(defaults[i]));
+            if (const auto f = findScenarioField(p); f && !f->flag) {
+                items.emplace_back(fieldWords(p), QString::fromStdString(p));
+                ++alike[items.back().first];
+            }
+        for (const auto& [words, path] : items) {
+            r.field->addItem(alike[words] > 1 ? words + " (" + path + ")" : words, path);
+            r.field->setItemData(r.field->count() - 1, path, Qt::ToolTipRole);
+        }
+        r.field->setCurrentIndex(r.field->findData(QString::fromUtf8(defaults[i])));
         r.field->setObjectName(QStringLiteral("sweepField%1").arg(i + 1));
         r.from = new QDoubleSpinBox;
         r.to = new QDoubleSpinBox;
@@ -136,7 +148,7 @@ std::vector<SweepAxis> RobustnessMap::requestedGrid(QString* error) const {
     std::vector<SweepAxis> grid;
     for (const AxisRow& r : axes_) {
         const std::optional<ScenarioField> f =
-            findScenarioField(r.field->currentText().toStdString());
+            findScenarioField(r.field->currentData().toString().toStdString());
         if (!f) {
             *error = tr("unknown field %1").arg(r.field->currentText());
             return {};
