@@ -16,6 +16,8 @@ namespace {
 const QColor kJoint1(0x1f, 0x77, 0xb4);
 const QColor kJoint2(0xd6, 0x27, 0x28);
 const QColor kGuide(0x70, 0x70, 0x70);  // the surface and the boundary layer
+// The band ±φ's fill: seen through several runs' curves, which stay readable over it.
+constexpr double kBandAlpha = 0.22;
 
 // Pixels per min/max column of the time charts.
 constexpr int kColumnPixels = 2;
@@ -119,7 +121,9 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     // A min/max pair per 2-px column of each chart's plot area: as many points as
     // the line has pixels, which is what Qt Charts can replace and draw at 30+
     // frames per second, and every column's extremes stay visible.
-    auto columns = [&](Chart c) { return std::max(100, plots_[c]->plotWidth() / kColumnPixels); };
+    auto columns = [&](Chart c) {
+        return std::max(100, int(plots_[c]->plotWidth() * detail_) / kColumnPixels);
+    };
     static constexpr SampleValue kPositions[] = {
         [](const Sample& s) { return s.q[0]; }, [](const Sample& s) { return s.qd[0]; },
         [](const Sample& s) { return s.q[1]; }, [](const Sample& s) { return s.qd[1]; }};
@@ -135,7 +139,7 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     std::vector<QList<QPointF>> six = minMax(run, kSmallKey, kSmall, t0, t1, small);
     for (int c = Errors, k = 0; c <= Sliding; ++c, k += 2)
         data[c] = {std::move(six[k]), std::move(six[k + 1])};
-    const int phasePoints = std::max(200, plots_[Phase]->widget()->width());
+    const int phasePoints = std::max(200, int(plots_[Phase]->widget()->width() * detail_));
     data[Phase] = {decimateStride(
                        samples, [](const Sample& s) { return s.e[0]; },
                        [](const Sample& s) { return s.de[0]; }, phasePoints),
@@ -146,6 +150,7 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
                                              [](const Sample& s) { return s.stateNorm[1]; }};
     if (showsState()) data[State] = minMax(run, kStateKey, kState, t0, t1, columns(State));
     data[Sliding].push_back(boundaryBand(t0, t1));
+    showBand(kGuide);
     data[Phase].push_back({});
     for (int c = 0; c < ChartCount; ++c) {
         if (c == State && !showsState()) continue;
@@ -158,14 +163,29 @@ void ChartPanel::showRun(const RunCurves& run, double t0, double t1) {
     }
 }
 
+bool ChartPanel::hasBoundaryLayer() const {
+    return law_.controller.switching != SwitchingKind::Sign &&
+           law_.controller.kind != ControllerKind::Ctc;
+}
+
 QList<QPointF> ChartPanel::boundaryBand(double t0, double t1) const {
     // The outline of a band: +φ across the window, then −φ back (the two joining segments
     // lie on the chart's edges).
     const double phi = law_.controller.boundaryLayer;
-    if (law_.controller.switching == SwitchingKind::Sign ||
-        law_.controller.kind == ControllerKind::Ctc)
-        return {};
+    if (!hasBoundaryLayer()) return {};
     return {{t0, phi}, {t1, phi}, {t1, -phi}, {t0, -phi}, {t0, phi}};
+}
+
+void ChartPanel::showBand(const QColor& colour) {
+    Plot& p = *plots_[Sliding];
+    QColor fill = colour;
+    fill.setAlphaF(kBandAlpha);
+    const double phi = law_.controller.boundaryLayer;
+    p.setBand(hasBoundaryLayer() ? PlotBand{-phi, phi, fill} : PlotBand{});
+    if (colour == bandColour_) return;
+    bandColour_ = colour;
+    // Dash-dotted: neither a joint's solid nor its dashed curve.
+    p.setSeriesLook(kGuideSeries, tr("±φ"), colour, Qt::DashDotLine, true);
 }
 
 QList<QPointF> ChartPanel::surface(const AxisRanges& r) const {
@@ -179,8 +199,15 @@ QList<QPointF> ChartPanel::surface(const AxisRanges& r) const {
 }
 
 void ChartPanel::clear() {
-    for (auto& p : plots_)
+    for (auto& p : plots_) {
         for (int i = 0; i < p->seriesCount(); ++i) p->setPoints(i, {});
+        p->setBand({});
+    }
+}
+
+void ChartPanel::setFigureDetail(double k) {
+    figure_ = true;
+    detail_ = std::max(1.0, k);
 }
 
 void ChartPanel::setLaw(const ControlParams& p) {

@@ -19,9 +19,10 @@ enum class CellKind : unsigned char { Value, Diverged, Refused, Missing };
 
 /// The cells of one heat map, row iy (the second varied field) by column ix (the first).
 struct HeatMapData {
-    QString title, xLabel, yLabel, valueLabel;
-    std::vector<double> x, y;   ///< the grid's values along each axis, increasing
-    std::vector<double> value;  ///< value[iy * x.size() + ix], read when the kind is Value
+    QString title, xLabel, yLabel;
+    QString valueLabel, valueUnit;  ///< what a cell's value is, "RMS error", and its unit
+    std::vector<double> x, y;       ///< the grid's values along each axis, increasing
+    std::vector<double> value;      ///< value[iy * x.size() + ix], read when the kind is Value
     std::vector<CellKind> kind;
     [[nodiscard]] std::size_t index(std::size_t ix, std::size_t iy) const {
         return iy * x.size() + ix;
@@ -50,6 +51,15 @@ class HeatMapView : public QWidget {
     [[nodiscard]] std::optional<std::size_t> cellAt(QPoint p) const;
     /// The text a hover shows for a cell: both varied values and the value or status.
     [[nodiscard]] QString cellText(std::size_t cell) const;
+    /// A tick of an axis: the value it names, its label and where it stands, px along the
+    /// widget's x (or y).
+    struct AxisTick {
+        double value;
+        QString label;
+        double px;
+    };
+    /// The ticks of the x (or y) axis as drawn.
+    [[nodiscard]] std::vector<AxisTick> ticks(bool x) const;
     /// Called with the cell a click lands on.
     std::function<void(std::size_t cell)> onClick;
 

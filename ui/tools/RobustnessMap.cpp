@@ -16,9 +16,11 @@
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <map>
 
 #include "io/ScenarioIo.h"
 #include "io/SweepCsv.h"
+#include "plot/FieldWords.h"
 #include "plot/HeatMapView.h"
 #include "tools/BackgroundJob.h"
 
@@ -90,10 +92,20 @@ QWidget* RobustnessMap::buildSetup() {
     for (int i = 0; i < 2; ++i) {
         AxisRow& r = axes_[std::size_t(i)];
         r.field = new QComboBox;
+        // Each field in the tables' words, its path (what `sweep --vary` takes) as its data
+        // and tooltip, and beside the words where two fields' words are alike.
+        std::vector<std::pair<QString, QString>> items;  // (words, path)
+        std::map<QString, int> alike;
         for (const std::string& p : scenarioFieldPaths())
-            if (const auto f = findScenarioField(p); f && !f->flag)
-                r.field->addItem(QString::fromStdString(p));
-        r.field->setCurrentText(QString::fromUtf8(defaults[i]));
+            if (const auto f = findScenarioField(p); f && !f->flag) {
+                items.emplace_back(fieldWords(p), QString::fromStdString(p));
+                ++alike[items.back().first];
+            }
+        for (const auto& [words, path] : items) {
+            r.field->addItem(alike[words] > 1 ? words + " (" + path + ")" : words, path);
+            r.field->setItemData(r.field->count() - 1, path, Qt::ToolTipRole);
+        }
+        r.field->setCurrentIndex(r.field->findData(QString::fromUtf8(defaults[i])));
         r.field->setObjectName(QStringLiteral("sweepField%1").arg(i + 1));
         r.from = new QDoubleSpinBox;
         r.to = new QDoubleSpinBox;
@@ -136,7 +148,7 @@ std::vector<SweepAxis> RobustnessMap::requestedGrid(QString* error) const {
     std::vector<SweepAxis> grid;
     for (const AxisRow& r : axes_) {
         const std::optional<ScenarioField> f =
-            findScenarioField(r.field->currentText().toStdString());
+            findScenarioField(r.field->currentData().toString().toStdString());
         if (!f) {
             *error = tr("unknown field %1").arg(r.field->currentText());
             return {};
@@ -278,13 +290,24 @@ QString RobustnessMap::nameOfCell(std::size_t cell) const {
     const HeatMapData& d = view_->data();
     if (d.x.empty() || cell >= d.kind.size()) return {};
     const std::size_t ix = cell % d.x.size(), iy = cell / d.x.size();
-    QStringList drawn;  // the paths of the axes across and up
-    for (const SweepAxis& a : grid_)
-        if (a.count >= 2) drawn << QString::fromStdString(a.field.path);
-    if (drawn.size() != 2) return {};
-    return QStringLiteral("%1 @ %2 = %3, %4 = %5")
-        .arg(controller_->currentText(), drawn[0], QString::number(d.x[ix], 'g', 6), drawn[1],
-             QString::number(d.y[iy], 'g', 6));
+    // Each drawn axis as a run's name says a setting: its symbol (else its label), the
+    // value to four digits with "−" and the unit: "sta, Δ = 20 %, A = 2".
+    QStringList said;
+    const double values[] = {d.x[ix], d.y[iy]};
+    for (const SweepAxis& a : grid_) {
+        if (a.count < 2) continue;
+        if (said.size() == 2) return {};
+        const ParamInfo& in = a.field.info;
+        const std::string_view name = !in.symbol.empty()  ? in.symbol
+                                      : !in.label.empty() ? in.label
+                                                          : std::string_view(a.field.path);
+        QString v = QString::number(values[said.size()], 'g', 4).replace('-', QChar(0x2212));
+        if (!in.unit.empty())
+            v += ' ' + QString::fromUtf8(in.unit.data(), qsizetype(in.unit.size()));
+        said << QString::fromUtf8(name.data(), qsizetype(name.size())) + " = " + v;
+    }
+    if (said.size() != 2) return {};
+    return controller_->currentText() + ", " + said.join(", ");
 }
 
 bool RobustnessMap::startSweep(const Scenario& base, const std::vector<SweepAxis>& grid,
