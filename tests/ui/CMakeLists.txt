@@ -36,6 +36,9 @@ slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
   LIBS slidingarm_ui LABELS ui)
 # Several runs side by side: the Runs table, the overlay, removing and adding runs.
 slidingarm_add_test(test_ui_runs SOURCES test_runs.cpp LIBS slidingarm_ui slidingarm_io LABELS ui)
+# All controllers over runs with a history: Replace, Add beside or Cancel.
+slidingarm_add_test(test_ui_all_controllers SOURCES test_all_controllers.cpp
+  LIBS slidingarm_ui LABELS ui)
 slidingarm_add_test(test_ui_sweep_figures SOURCES test_sweep_figures.cpp
   LIBS slidingarm_plot slidingarm_io LABELS ui)
 slidingarm_add_test(test_ui_robustness_map SOURCES test_robustness_map.cpp

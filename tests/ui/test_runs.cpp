@@ -10,7 +10,6 @@
 #include <QLabel>
 #include <QLegend>
 #include <QLegendMarker>
-#include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QStandardPaths>
@@ -235,50 +234,6 @@ class TestRuns : public QObject {
         // Run goes back to live.
         w.setRunning(true);
         QVERIFY(std::isnan(w.cursorTime()));
-        w.setRunning(false);
-    }
-
-    // "All controllers" over runs that have a history asks first, Cancel by default, and
-    // Cancel keeps every run (the branch included); Replace puts one run per law from t = 0.
-    void allControllersAsksBeforeReplacing() {
-        MainWindow w(false);
-        w.useScenario(quickScenario());
-        QTRY_COMPARE(w.runs().size(), std::size_t(1));
-        w.compare({ControllerKind::Nftsmc, ControllerKind::Smc, ControllerKind::Ctc});
-        QTRY_COMPARE(w.runs().size(), std::size_t(3));
-        runTo(w, 0.5);
-        w.setCursorTime(0.3);
-        QVERIFY(w.branchHere());
-        QTRY_COMPARE(w.runs().size(), std::size_t(4));
-        QTest::qWait(100);
-        const auto ids = [&] {
-            std::vector<int> out;
-            for (const ui::RunView& r : w.runs().runs()) out.push_back(r.id);
-            return out;
-        };
-        const std::vector<int> before = ids();
-        auto* all = w.runsPanel().findChild<QAbstractButton*>("allControllers");
-        QVERIFY(all);
-        // The offscreen platform says so for any top-level window (the dialog).
-        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
-        all->click();
-        auto* ask = w.findChild<QMessageBox*>("replaceRuns");
-        QVERIFY(ask && ask->isVisible());
-        QVERIFY(ask->defaultButton() == ask->button(QMessageBox::Cancel));
-        QVERIFY(ask->button(QMessageBox::Ok) && ask->button(QMessageBox::Ok)->text() == "Replace");
-        QVERIFY2(ask->text().contains("4 runs"), qPrintable(ask->text()));
-        ask->button(QMessageBox::Cancel)->click();
-        QTest::qWait(200);
-        QCOMPARE(ids(), before);
-        QVERIFY(w.runs().runs()[3].branchedAt >= 0.0);
-        // The offscreen platform says so for any top-level window (the dialog).
-        QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
-        all->click();
-        ask = w.findChild<QMessageBox*>("replaceRuns");
-        QVERIFY(ask && ask->isVisible());
-        ask->button(QMessageBox::Ok)->click();
-        QTRY_COMPARE(w.runs().size(), allControllers().size());
-        for (const ui::RunView& r : w.runs().runs()) QCOMPARE(r.branchedAt, -1.0);
         w.setRunning(false);
     }
 

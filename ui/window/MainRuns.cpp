@@ -199,7 +199,8 @@ void MainWindow::compare(const std::vector<ControllerKind>& kinds) {
 }
 
 // One run per law from t = 0 takes the place of every run: asked first when that loses
-// something (several runs, a branch, a history), Cancel the default.
+// something (several runs, a branch, a history): Replace, Add beside (the laws not run yet,
+// as many as there is room for) or Cancel, Cancel the default.
 void MainWindow::addAllControllers() {
     const auto all = allControllers();
     const std::vector<ControllerKind> kinds(all.begin(), all.end());
@@ -213,6 +214,13 @@ void MainWindow::addAllControllers() {
         open->raise();
         return;
     }
+    std::vector<ControllerKind> missing;
+    for (ControllerKind k : kinds)
+        if (std::none_of(runs.begin(), runs.end(),
+                         [k](const RunView& r) { return r.applied.control.controller.kind == k; }))
+            missing.push_back(k);
+    const std::size_t room = RunSet::kMaxRuns - std::min(RunSet::kMaxRuns, runs.size());
+    const std::size_t beside = std::min(room, missing.size());
     const QString what = runs.size() == 1 ? tr("the run and its history")
                                           : tr("the %1 runs and their histories").arg(runs.size());
     auto* ask = new QMessageBox(QMessageBox::Question, tr("All controllers"),
@@ -223,10 +231,21 @@ void MainWindow::addAllControllers() {
     ask->setObjectName("replaceRuns");
     ask->setAttribute(Qt::WA_DeleteOnClose);
     ask->button(QMessageBox::Ok)->setText(tr("Replace"));
+    QPushButton* add = ask->addButton(tr("Add beside"), QMessageBox::AcceptRole);
+    add->setObjectName("addBeside");
+    // The panel offers All controllers only while there is room, so at least one law fits.
+    ask->setInformativeText(tr("Add beside keeps these runs and adds %1 of the %2 laws not run "
+                               "yet (at most %3 runs side by side); each catches up from t = 0.")
+                                .arg(beside)
+                                .arg(missing.size())
+                                .arg(RunSet::kMaxRuns));
     ask->setDefaultButton(QMessageBox::Cancel);
     ask->setEscapeButton(QMessageBox::Cancel);
-    connect(ask, &QMessageBox::finished, this, [this, ask, kinds] {
+    missing.resize(beside);
+    connect(ask, &QMessageBox::finished, this, [this, ask, add, kinds, missing] {
         if (ask->clickedButton() == ask->button(QMessageBox::Ok)) compare(kinds);
+        if (ask->clickedButton() == add)
+            for (ControllerKind k : missing) addRun(k);
     });
     ask->open();
 }

@@ -109,7 +109,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     /// ranking and front; "Add as run" adds a law's tuned scenario beside the runs.
     void showStudy();
     /// Replaces the runs by one per law, on the selected run's settings (Table I live); asks
-    /// first (Replace / Cancel, a dialog named "replaceRuns") when runs would be lost.
+    /// first (Replace / Add beside / Cancel, a dialog named "replaceRuns", its Add beside
+    /// button "addBeside") when runs would be lost.
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
     void compare(const std::vector<ControllerKind>& kinds);
