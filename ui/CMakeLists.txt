@@ -69,7 +69,7 @@ target_sources(slidingarm_ui PRIVATE
   window/MainStudy.cpp
   window/MainWindow.cpp window/MainWindow.h window/Presentation.cpp window/Presentation.h
   window/Profiling.cpp window/Profiling.h window/SavedSettings.cpp window/SavedSettings.h
-  window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h
+  window/PaceMeter.cpp window/PaceMeter.h window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h
   window/StatusLine.cpp window/StatusLine.h window/SteadyWidth.cpp window/SteadyWidth.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.

@@ -271,11 +271,13 @@ class TestWindow : public QObject {
         w.setSpeed(ui::SimulationWorker::kAsFastAsPossible);
         auto* run = w.findChild<QAction*>("run");
         QVERIFY(run);
+        // It says what a click does, with no tick beside it in the menu ("✓ Pause").
+        QVERIFY(!run->isCheckable() && !run->isChecked());
         run->trigger();
-        QVERIFY(run->isChecked());
+        QCOMPARE(run->text(), QString("Pause"));
+        QVERIFY(!run->isChecked());
         // The button returns to Run by itself, and says the run is over.
-        QTRY_VERIFY(!run->isChecked());
-        QCOMPARE(run->text(), QString("Run"));
+        QTRY_COMPARE(run->text(), QString("Run"));
         QVERIFY(!run->isEnabled());
         QCOMPARE(qint64(w.history().samples().size()), qint64(alone.stepCount()));
         QCOMPARE(w.history().samples().back().t, alone.lastSample().t);

@@ -80,10 +80,11 @@ void MainActions::buildMenus() {
     QMenu* sim = w_.menuBar()->addMenu(tr("&Simulation"));
     run_ = sim->addAction(tr("Run"));
     run_->setObjectName("run");
-    run_->setCheckable(true);
+    // Not checkable: its label says what a click does ("Pause" while running), so a tick
+    // beside it in the menu ("✓ Pause") would say the opposite.
     run_->setShortcut(Qt::Key_Space);
     run_->setToolTip(tr("Run or pause (Space)"));
-    connect(run_, &QAction::toggled, &w_, &MainWindow::setRunning);
+    connect(run_, &QAction::triggered, &w_, [this] { w_.setRunning(!running_); });
     step_ = sim->addAction(tr("S&tep"), &w_, &MainWindow::step);
     step_->setObjectName("step");
     // "." is a number field's decimal point; Ctrl+. steps from there too.
@@ -165,13 +166,12 @@ bool MainActions::eventFilter(QObject* watched, QEvent* e) {
 }
 
 void MainActions::showRunning(bool on) {
-    const QSignalBlocker block(run_);
-    run_->setChecked(on);
+    running_ = on;
     run_->setText(on ? tr("Pause") : tr("Run"));
 }
 
 bool MainActions::showsRunning() const {
-    return run_->isChecked();
+    return running_;
 }
 
 void MainActions::showRunnable(bool on) {

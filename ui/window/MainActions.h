@@ -53,6 +53,7 @@ class MainActions : public QObject, public WindowMenus {
     FigureActions* figures_ = nullptr;
     QMenu* help_ = nullptr;
     QAction* run_ = nullptr;
+    bool running_ = false;  // as shown: the run action says Pause
     QAction* step_ = nullptr;
     QAction* reset_ = nullptr;
     QComboBox* speedBox_ = nullptr;

@@ -218,6 +218,8 @@ void MainWindow::setRunning(bool on) {
     if (on && statusBar()->currentMessage() == lessonPausedSaid_) statusBar()->clearMessage();
     worker().setRunning(on);
     actions_->showRunning(on);
+    pace_.clear();  // measured again from the next batch, not across the pause
+    markDirty();
 }
 
 void MainWindow::step() {
@@ -271,8 +273,10 @@ void MainWindow::take(const SampleBatch& b) {
     charts_->setLaw(applied_.control);
     if (b.status != status_) actions_->showRunnable(b.status == RunStatus::Running);
     status_ = b.status;
-    pace_.emplace_back(wall_.nsecsElapsed() * 1e-9, b.time);
-    while (pace_.size() > 2 && pace_.back().first - pace_.front().first > 1.0) pace_.pop_front();
+    if (worker().running())
+        pace_.take(wall_.nsecsElapsed() * 1e-9, b.time);
+    else
+        pace_.clear();  // a step, or the last batch before the pause
     markDirty();
     if (!worker().running() && actions_->showsRunning()) setRunning(false);  // stopped by itself
     emit batchTaken(b.time, b.generation);
@@ -310,11 +314,7 @@ void MainWindow::updateStatus() {
     timeLabel_->setText(status_ == RunStatus::Finished
                             ? tr("t = %1 s, the end").arg(simTime_, 0, 'f', 3)
                             : tr("t = %1 s").arg(simTime_, 0, 'f', 3));
-    double rtf = 0.0;
-    if (pace_.size() >= 2 && pace_.back().first > pace_.front().first)
-        rtf = (pace_.back().second - pace_.front().second) /
-              (pace_.back().first - pace_.front().first);
-    rtfLabel_->setText(tr("%1× real time").arg(rtf, 0, 'f', 2));
+    rtfLabel_->setText(pace_.text(worker().running()));
     // Short, so that a message beside it has room: the tooltip says what the figures are.
     QString rms = tr("RMS e₁ %1, e₂ %2 rad")
                       .arg(metrics_[0].rmsError, 0, 'e', 2)

@@ -6,7 +6,6 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
-#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "control/ControllerRegistry.h"
 #include "export/FigureScene.h"
 #include "runs/RunList.h"
+#include "window/PaceMeter.h"
 #include "worker/SampleBatch.h"
 #include "worker/SimulationThread.h"
 
@@ -222,7 +222,7 @@ class MainWindow : public QMainWindow, public FigureScene {
 
     // The measured real-time factor: (wall, sim) pairs over the last second.
     QElapsedTimer wall_;
-    std::deque<std::pair<double, double>> pace_;
+    PaceMeter pace_;
 
     ControlPanel* controls_ = nullptr;
     ArmView* arm_ = nullptr;
