@@ -46,7 +46,7 @@ target_sources(slidingarm_ui PRIVATE
   settings/FieldRow.cpp settings/FieldRow.h settings/FieldText.cpp settings/FieldText.h
   settings/NumberFormat.cpp settings/NumberFormat.h settings/ParamRow.cpp settings/ParamRow.h
   settings/SectionBox.cpp settings/SectionBox.h settings/SliderScale.cpp settings/SliderScale.h
-  runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h
+  runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h runs/FrozenColumn.cpp runs/FrozenColumn.h
   runs/RecentRms.cpp runs/RecentRms.h runs/RunHistory.cpp runs/RunHistory.h
   runs/RunList.cpp runs/RunList.h runs/RunNames.cpp runs/RunNames.h
   runs/RunRecord.cpp runs/RunRecord.h

@@ -36,6 +36,9 @@ slidingarm_add_test(test_ui_slider_scale SOURCES test_slider_scale.cpp
   LIBS slidingarm_ui LABELS ui)
 # Several runs side by side: the Runs table, the overlay, removing and adding runs.
 slidingarm_add_test(test_ui_runs SOURCES test_runs.cpp LIBS slidingarm_ui slidingarm_io LABELS ui)
+# The Runs table with long names at 1280 x 720: a frozen name column.
+slidingarm_add_test(test_ui_runs_table SOURCES test_runs_table.cpp OffscreenScreen.h
+  LIBS slidingarm_ui LABELS ui)
 # The status bar's real-time factor.
 slidingarm_add_test(test_ui_pace SOURCES test_pace.cpp LIBS slidingarm_ui LABELS ui)
 # All controllers over runs with a history: Replace, Add beside or Cancel.

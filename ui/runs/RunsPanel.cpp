@@ -13,6 +13,7 @@
 
 #include "io/AtomicFile.h"
 #include "runs/FlowRow.h"
+#include "runs/FrozenColumn.h"
 #include "runs/RunList.h"
 #include "runs/RunsTable.h"
 
@@ -34,6 +35,8 @@ RunsPanel::RunsPanel(const RunList& runs, QWidget* parent) : QWidget(parent), ru
     view_->verticalHeader()->hide();
     view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     view_->setContextMenuPolicy(Qt::CustomContextMenu);
+    // The names stay while the metrics scroll sideways; a long one never pushes them away.
+    new FrozenColumn(view_);
     // A header and a row at least: the window still fits a 1280×720 screen; it scrolls.
     view_->setMinimumHeight(2 * view_->verticalHeader()->defaultSectionSize() + 6);
 
