@@ -80,6 +80,26 @@ class TestChangeMarks : public QObject {
         QCOMPARE(m.marks()[1].t, 6.0);
     }
 
+    // A drag that goes on longer than the join (a lecturer's slow drag, 2 s of sim time at
+    // 1×) is still one mark: the join counts from the drag's last change, not its first.
+    void aLongDragIsOneMark() {
+        const Scenario s;
+        ChangeMarks m;
+        m.restart(s);
+        Scenario next = s;
+        for (int i = 1; i <= 100; ++i) {
+            next.control.reaching.k01 = s.control.reaching.k01 + 0.1 * i;
+            m.take(1.0 + 0.02 * i, next);
+        }
+        QCOMPARE(m.marks().size(), std::size_t(1));
+        QCOMPARE(m.marks()[0].t, 1.02);
+        QCOMPARE(m.marks()[0].what, QString("k01 = %1").arg(s.control.reaching.k01 + 10.0));
+        // A change more than kJoinSeconds after the drag's last one is a mark of its own.
+        next.control.reaching.k02 = 1.0;
+        m.take(3.01 + ChangeMarks::kJoinSeconds, next);
+        QCOMPARE(m.marks().size(), std::size_t(2));
+    }
+
     void theChartsShowTheMarkOnHover() {
         QTest::failOnWarning(QRegularExpression(".*"));
         MainWindow w(false);

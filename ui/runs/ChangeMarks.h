@@ -12,16 +12,18 @@ namespace sa::ui {
 
 /// One change of a run's settings that acted on its law.
 struct ChangeMark {
-    double t = 0.0;   ///< the run's sim time when it took the change, s
-    QString what;     ///< "k01 = 10, switching = sign" (describeChange)
-    Scenario before;  ///< the settings it ran with until t
+    double t = 0.0;     ///< the run's sim time when it took the change, s
+    QString what;       ///< "k01 = 10, switching = sign" (describeChange)
+    Scenario before;    ///< the settings it ran with until t
+    double last = 0.0;  ///< the latest change joined into it, s (t if none)
 };
 
 /// A run's marks since its last reset, and the settings it steps with now.
 class ChangeMarks {
   public:
-    /// Changes closer than this in sim time are one mark: a slider dragged while the
-    /// run goes on is one change, from where it started to where it stopped.
+    /// Changes closer than this in sim time to the one before are one mark: a slider
+    /// dragged while the run goes on, however long the drag, is one change, from where it
+    /// started to where it stopped.
     static constexpr double kJoinSeconds = 0.5;
     /// Marks kept per run; the oldest go first.
     static constexpr std::size_t kMaxMarks = 500;
@@ -30,7 +32,7 @@ class ChangeMarks {
     void restart(const Scenario& applied);
     /// The run reported these settings at sim time t (RunBatch::applied, with the fields
     /// that wait for a reset still in it). A change that acts now adds a mark at t, or
-    /// joins the last mark when that is less than kJoinSeconds before t; a joined mark
+    /// joins the last mark when its latest change is less than kJoinSeconds before t; a joined mark
     /// that comes back to where it started goes.
     void take(double t, const Scenario& applied);
 
