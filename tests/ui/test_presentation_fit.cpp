@@ -22,6 +22,7 @@
 #include "OffscreenScreen.h"
 #include "io/ScenarioIo.h"
 #include "plot/ChartPanel.h"
+#include "runs/RunList.h"
 #include "settings/ControlPanel.h"
 #include "sim/Simulation.h"
 #include "tools/LessonPanel.h"
@@ -197,6 +198,45 @@ class TestPresentationFit : public QObject {
         w.charts().flushChanges();
         const QString wrong = chartsWrong(w);
         QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
+    }
+
+    // Larger text in presentation mode never asks for more than the screen: a window
+    // manager that cannot make it full screen (or none) would leave it wider than the
+    // screen (1569 px at 1280 × 720 after Ctrl+= twice, on a real X server).
+    void largerTextStillFitsTheScreen() {
+        MainWindow w(false);
+        present(w, paperSine());
+        w.compare({ControllerKind::NftsmcT2, ControllerKind::Smc, ControllerKind::Ctc});
+        QTRY_COMPARE(w.runs().size(), std::size_t(3));
+        const QSize screen = w.screen()->availableGeometry().size();
+        for (int i = 0; i <= 2; ++i) {
+            if (i > 0) QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
+            for (int k = 0; k < 5; ++k) QTest::qWait(20);  // queued fits
+            const QSize min = w.minimumSizeHint().expandedTo(w.minimumSize());
+            QStringList why;
+            for (QWidget* c : w.findChildren<QWidget*>(Qt::FindDirectChildrenOnly))
+                if (c->isVisible())
+                    why << QString("%1 %2×%3")
+                               .arg(c->objectName().isEmpty() ? c->metaObject()->className()
+                                                              : c->objectName())
+                               .arg(c->minimumSizeHint().width())
+                               .arg(c->minimumSizeHint().height());
+            QVERIFY2(min.width() <= screen.width() && min.height() <= screen.height(),
+                     qPrintable(QString("Ctrl+= ×%1: minimum %2×%3 (%4)")
+                                    .arg(i)
+                                    .arg(min.width())
+                                    .arg(min.height())
+                                    .arg(why.join(", "))));
+        }
+        // At 1280 × 720 the presentation text is as large as fits: Ctrl+= says why it did
+        // not grow.
+        if (w.presentation().textScale() < 1.0)
+            QFAIL("the text smaller than normal");
+        else if (w.presentation().textScale() == 1.0)
+            QVERIFY2(w.statusBar()->currentMessage().startsWith("No room for larger text"),
+                     qPrintable(w.statusBar()->currentMessage()));
+        w.setRunning(false);
+        w.presentation().setTextScale(1.0);
     }
 
     // The running law's gains with their units whole, at the presentation text size and

@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalBlocker>
@@ -82,6 +83,9 @@ void Presentation::showCharts() {
         w_.window.statusBar()->clearMessage();
     crowdedMessage_.clear();
     if (said.isEmpty()) return;
+    // Why the text did not grow stays: the charts it names are the ones waiting now.
+    if (!refusedMessage_.isEmpty() && w_.window.statusBar()->currentMessage() == refusedMessage_)
+        return;
     crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
                          "the chart chosen longest ago")
                           .arg(said);
@@ -144,6 +148,21 @@ void Presentation::fitSettings() {
     scroll->setMinimumWidth(presenting_ ? std::max(w_.settingsWidth, need) : w_.settingsWidth);
     // The text's new size laid out (and the dock widened): the window stays on its screen.
     QMetaObject::invokeMethod(&w_.window, w_.keepOnScreen, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, &Presentation::fitScreen, Qt::QueuedConnection);
+}
+
+// Text so large that the window's least size passes its screen: a window manager that
+// keeps it full screen would squeeze every panel below its minimum, one that cannot (or
+// none) leaves it hanging off the screen. A step back, until it fits or is normal.
+void Presentation::fitScreen() {
+    const QScreen* screen = w_.window.screen();
+    if (!screen || scale_ <= 1.0) return;
+    const QSize avail = screen->availableGeometry().size();
+    const QSize least = w_.window.minimumSizeHint().expandedTo(w_.window.minimumSize());
+    if (least.width() <= avail.width() && least.height() <= avail.height()) return;
+    refusedMessage_ = tr("No room for larger text: the window would not fit its screen");
+    w_.window.statusBar()->showMessage(refusedMessage_, 8000);
+    setTextScale(std::max(1.0, scale_ / kTextStep));
 }
 
 }  // namespace sa::ui

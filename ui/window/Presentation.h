@@ -49,7 +49,8 @@ class Presentation : public QObject {
     [[nodiscard]] QMenu* menu() const { return menu_; }
     [[nodiscard]] bool presenting() const { return presenting_; }
     void setPresenting(bool on);
-    /// Clamped to [kMinTextScale, kMaxTextScale]; 1 is the desktop's font.
+    /// Clamped to [kMinTextScale, kMaxTextScale]; 1 is the desktop's font. Above 1, a size
+    /// whose window would not fit its screen steps back (queued) with a message.
     void setTextScale(double k);
     [[nodiscard]] double textScale() const { return scale_; }
     /// The charts' text as now set, px.
@@ -60,6 +61,8 @@ class Presentation : public QObject {
     void showCharts();
     // The settings dock no narrower than its rows in presentation mode.
     void fitSettings();
+    // A text size whose window would not fit its screen steps back (then says so).
+    void fitScreen();
 
     PresentedWindow w_;
     QMenu* menu_ = nullptr;
@@ -71,6 +74,7 @@ class Presentation : public QObject {
     std::vector<QAction*> chartActions_;  // View → Charts, by ChartPanel::Chart
     QString crowdedSaid_;                 // the charts last said to have no room
     QString crowdedMessage_;              // and the message that said so
+    QString refusedMessage_;              // why the text did not grow
 };
 
 }  // namespace sa::ui
