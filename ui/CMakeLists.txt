@@ -78,8 +78,9 @@ qt_add_resources(slidingarm_ui "ui_icons"
   BASE "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps"
   FILES "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps/io.github.slidingarm.slidingarm.svg")
 
-# The user guide of Help > User guide: docs/window.md itself, so the two cannot differ.
+# The user guide of Help > User guide (F1): docs/guide.md itself, written for a lecturer
+# and a student (docs/window.md is the developers' page).
 qt_add_resources(slidingarm_ui "ui_help"
   PREFIX "/help"
   BASE "${PROJECT_SOURCE_DIR}/docs"
-  FILES "${PROJECT_SOURCE_DIR}/docs/window.md")
+  FILES "${PROJECT_SOURCE_DIR}/docs/guide.md")

@@ -4,6 +4,7 @@
 #include <QFile>
 #include <QMenu>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QTest>
 
 #include <functional>
@@ -43,13 +44,27 @@ class TestHelpPages : public QObject {
     }
     void theGuideIsTheDocsPage() {
         const QString guide = userGuideMarkdown();
-        QFile docs(QStringLiteral(SLIDINGARM_SOURCE_DIR "/docs/window.md"));
+        QFile docs(QStringLiteral(SLIDINGARM_SOURCE_DIR "/docs/guide.md"));
         QVERIFY(docs.open(QIODevice::ReadOnly));
         const QString text = QString::fromUtf8(docs.readAll());
-        QVERIFY(guide.startsWith("## The window"));
+        QVERIFY(guide.startsWith("## Using slidingarm"));
         QVERIFY(!guide.contains("\n!["));
-        QVERIFY(text.contains("\n!["));  // the docs page has figures; the guide drops them
         QCOMPARE(guide.count('\n') + text.count("\n!["), text.count('\n'));
+    }
+
+    // The guide is for a lecturer and a student: none of the developers' words (the
+    // program's classes, files, settings store, test names or environment variables).
+    void theGuideSpeaksToUsers() {
+        const QString guide = userGuideMarkdown();
+        QVERIFY(guide.size() > 2000);
+        const QRegularExpression developer(
+            "QSettings|Q[A-Z][a-z]+[A-Z]|QT_|::|\\.cpp|\\.h\\b|core/|ui/|test_|"
+            "\\b[A-Z][a-z]+[A-Z][a-z]+[A-Za-z]*\\b|`[a-z]+\\.[a-z]+`|--[a-z]");
+        const QRegularExpressionMatch m = developer.match(guide);
+        QVERIFY2(!m.hasMatch(), qPrintable("the guide says '" + m.captured(0) + "'"));
+        // What a newcomer needs first.
+        for (const char* said : {"Space", "Reset", "Lessons", "Presentation mode", "Runs"})
+            QVERIFY2(guide.contains(QString::fromUtf8(said)), said);
     }
 };
 

@@ -53,7 +53,7 @@ std::vector<std::pair<QString, QString>> shortcutRows(const QWidget& window) {
 }
 
 QString userGuideMarkdown() {
-    QFile f(QStringLiteral(":/help/window.md"));
+    QFile f(QStringLiteral(":/help/guide.md"));
     if (!f.open(QIODevice::ReadOnly)) return {};
     QStringList kept;
     for (const QString& line : QString::fromUtf8(f.readAll()).split('\n'))
