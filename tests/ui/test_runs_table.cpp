@@ -41,10 +41,12 @@ class TestRunsTable : public QObject {
         QTest::ignoreMessage(QtWarningMsg, "This plugin does not support propagateSizeHints()");
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.useScenario(test::quickScenario());
+        Scenario first = test::quickScenario();
+        first.control.controller.kind = ControllerKind::NftsmcT2;  // a name with a hyphen
+        w.useScenario(first);
         QTRY_COMPARE(w.runs().size(), std::size_t(1));
         // A tuner's applied run: six gains changed to many digits.
-        Scenario tuned = test::quickScenario();
+        Scenario tuned = first;
         tuned.control.reaching.k01 = 5.471624869265729;
         tuned.control.reaching.k02 = 0.6283185307179586;
         tuned.control.reaching.a0 = 2.718281828459045;
@@ -75,6 +77,12 @@ class TestRunsTable : public QObject {
                  qPrintable(header()));
         QVERIFY2(wholeInView(table, RunsTable::Name), qPrintable(header()));
         QVERIFY2(wholeInView(table, RunsTable::Rms1), qPrintable(header()));
+        // A short name shows whole, on one line (it broke at its hyphen: "nfts…" over "t2").
+        const QString shortName = w.runs().runs()[0].name;
+        QVERIFY2(table.columnWidth(RunsTable::Name) >=
+                     table.fontMetrics().horizontalAdvance(shortName) + 14,
+                 qPrintable(shortName + ": " + header()));
+        QVERIFY(!table.wordWrap());
         // The names stay in place while the table scrolls sideways.
         auto* frozen = table.findChild<QTableView*>("frozenColumn");
         QVERIFY(frozen && frozen->isVisible());

@@ -1,8 +1,11 @@
 #include "runs/FrozenColumn.h"
 
 #include <QEvent>
+#include <QFontMetrics>
 #include <QHeaderView>
+#include <QPixmap>
 #include <QScrollBar>
+#include <QStyle>
 #include <QTableView>
 #include <algorithm>
 
@@ -27,6 +30,9 @@ FrozenColumn::FrozenColumn(QTableView* table)
     frozen_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     frozen_->setVerticalScrollMode(QAbstractItemView::ScrollPerPixel);
     frozen_->setTextElideMode(Qt::ElideRight);
+    // One line a name, cut with "…" (a wrapped name broke at its hyphen: "nfts…" over "t2").
+    frozen_->setWordWrap(false);
+    table_->setWordWrap(false);
     table_->setVerticalScrollMode(QAbstractItemView::ScrollPerPixel);
     table_->setHorizontalScrollMode(QAbstractItemView::ScrollPerPixel);
     table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Fixed);
@@ -67,8 +73,8 @@ FrozenColumn::FrozenColumn(QTableView* table)
 }
 
 bool FrozenColumn::eventFilter(QObject* watched, QEvent* e) {
-    if (watched == table_ && (e->type() == QEvent::Resize || e->type() == QEvent::FontChange ||
-                              e->type() == QEvent::StyleChange))
+    if (watched == table_ && (e->type() == QEvent::Resize || e->type() == QEvent::Show ||
+                              e->type() == QEvent::FontChange || e->type() == QEvent::StyleChange))
         fit();
     return false;
 }
@@ -79,8 +85,17 @@ void FrozenColumn::fit() {
     for (int c = 1; c < model->columnCount(); ++c) frozen_->setColumnHidden(c, true);
     const int readable = 12 * table_->fontMetrics().averageCharWidth();
     const int cap = std::max(readable, table_->viewport()->width() / 3);
-    const int names = std::max(table_->horizontalHeader()->sectionSizeHint(0),
-                               static_cast<const QAbstractItemView*>(table_)->sizeHintForColumn(0));
+    // The widest name with its swatch, from the model (the view measures only the rows it
+    // has drawn, none while it waits behind a tab).
+    const QFontMetrics text(table_->font());
+    const int margin = 2 * (table_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin) + 1);
+    int names = table_->horizontalHeader()->sectionSizeHint(0);
+    for (int r = 0; r < model->rowCount(); ++r) {
+        const QModelIndex i = model->index(r, 0);
+        const QSize swatch = i.data(Qt::DecorationRole).value<QPixmap>().size();
+        names = std::max(names,
+                         text.horizontalAdvance(i.data().toString()) + swatch.width() + 3 * margin);
+    }
     table_->setColumnWidth(0, std::min(names, cap));
     frozen_->setColumnWidth(0, table_->columnWidth(0));
     for (int r = 0; r < model->rowCount(); ++r) frozen_->setRowHeight(r, table_->rowHeight(r));

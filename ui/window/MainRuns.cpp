@@ -234,11 +234,16 @@ void MainWindow::addAllControllers() {
     QPushButton* add = ask->addButton(tr("Add beside"), QMessageBox::AcceptRole);
     add->setObjectName("addBeside");
     // The panel offers All controllers only while there is room, so at least one law fits.
-    ask->setInformativeText(tr("Add beside keeps these runs and adds %1 of the %2 laws not run "
-                               "yet (at most %3 runs side by side); each catches up from t = 0.")
-                                .arg(beside)
-                                .arg(missing.size())
-                                .arg(RunSet::kMaxRuns));
+    ask->setInformativeText(
+        beside == missing.size()
+            ? tr("Add beside keeps these runs and adds the %1 laws not run yet; each catches up "
+                 "from t = 0.")
+                  .arg(beside)
+            : tr("Add beside keeps these runs and adds %1 of the %2 laws not run yet (at most %3 "
+                 "runs side by side); each catches up from t = 0.")
+                  .arg(beside)
+                  .arg(missing.size())
+                  .arg(RunSet::kMaxRuns));
     ask->setDefaultButton(QMessageBox::Cancel);
     ask->setEscapeButton(QMessageBox::Cancel);
     missing.resize(beside);
