@@ -239,6 +239,28 @@ class TestPresentationFit : public QObject {
         w.presentation().setTextScale(1.0);
     }
 
+    // "No room for X" is said only while X has no room: leaving presentation mode (every
+    // chart back) takes it away, and while it is said, X is not shown.
+    void noRoomOnlyWhileTheChartIsOut() {
+        MainWindow w(false);
+        present(w, paperSine());
+        w.resize(w.screen()->availableGeometry().size() * 0.8);  // fewer rows fit
+        w.presentation().setTextScale(ui::Presentation::kTextStep);
+        for (int k = 0; k < 5; ++k) QTest::qWait(20);
+        const auto said = [&] { return w.statusBar()->currentMessage(); };
+        for (int c = 0; c < ChartPanel::State; ++c)
+            if (said().startsWith("No room for") &&
+                said().contains(w.charts().plot(ChartPanel::Chart(c)).title()))
+                QVERIFY2(!w.charts().shown(ChartPanel::Chart(c)), qPrintable(said()));
+        w.presentation().setTextScale(1.0);
+        w.presentation().setPresenting(false);
+        QTRY_VERIFY(!w.isFullScreen());
+        w.resize(1200, 700);
+        for (int k = 0; k < 5; ++k) QTest::qWait(20);
+        QTRY_VERIFY(w.charts().crowdedOut().empty());
+        QVERIFY2(!said().contains("No room"), qPrintable(said()));
+    }
+
     // The running law's gains with their units whole, at the presentation text size and
     // one step larger, with no sideways scrolling.
     void theGainsShowTheirUnits() {

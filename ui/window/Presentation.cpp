@@ -95,6 +95,7 @@ void Presentation::showCharts() {
 void Presentation::setPresenting(bool on) {
     if (on == presenting_) return;
     presenting_ = on;
+    forgetRefusal();
     {
         const QSignalBlocker block(present_);
         present_->setChecked(on);
@@ -110,7 +111,15 @@ void Presentation::setPresenting(bool on) {
     apply();
 }
 
+// Why the text did not grow is no longer true once it changes again.
+void Presentation::forgetRefusal() {
+    if (!refusedMessage_.isEmpty() && w_.window.statusBar()->currentMessage() == refusedMessage_)
+        w_.window.statusBar()->clearMessage();
+    refusedMessage_.clear();
+}
+
 void Presentation::setTextScale(double k) {
+    forgetRefusal();
     scale_ = std::clamp(k, kMinTextScale, kMaxTextScale);
     if (std::abs(scale_ - 1.0) < 1e-3) scale_ = 1.0;  // Ctrl+= then Ctrl+- is normal again
     apply();
@@ -160,9 +169,9 @@ void Presentation::fitScreen() {
     const QSize avail = screen->availableGeometry().size();
     const QSize least = w_.window.minimumSizeHint().expandedTo(w_.window.minimumSize());
     if (least.width() <= avail.width() && least.height() <= avail.height()) return;
+    setTextScale(std::max(1.0, scale_ / kTextStep));
     refusedMessage_ = tr("No room for larger text: the window would not fit its screen");
     w_.window.statusBar()->showMessage(refusedMessage_, 8000);
-    setTextScale(std::max(1.0, scale_ / kTextStep));
 }
 
 }  // namespace sa::ui

@@ -63,6 +63,7 @@ class Presentation : public QObject {
     void fitSettings();
     // A text size whose window would not fit its screen steps back (then says so).
     void fitScreen();
+    void forgetRefusal();
 
     PresentedWindow w_;
     QMenu* menu_ = nullptr;
