@@ -200,6 +200,7 @@ class TestWindowFit : public QObject {
         // Its bottom on the screen's: the readout's lines must not push it below.
         w.move(w.frameGeometry().x(), avail.bottom() + 1 - w.frameGeometry().height());
         QString bad = inside("moved down");
+        const QSize live = w.size();
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
         for (const double t : {0.1, 0.25, 0.4}) {
             w.setCursorTime(t);
@@ -216,6 +217,9 @@ class TestWindowFit : public QObject {
         w.clearCursor();
         bad = inside("live");
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        // Live again, the window is as it was before the readout made it grow (it stayed
+        // 11 px taller offscreen, 49 px on an X server).
+        QTRY_COMPARE(w.size(), live);
         for (int i = 0; i < 2; ++i) {
             QTest::keyClick(&w, Qt::Key_Equal, Qt::ControlModifier);
             bad = inside("Ctrl+=");

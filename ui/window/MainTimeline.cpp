@@ -1,5 +1,6 @@
 // MainWindow's timeline: the cursor over the recorded history, the values there, and
 // Branch here.
+#include <QEvent>
 #include <QStatusBar>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -41,6 +42,10 @@ void MainWindow::setCursorTime(double t) {
     // Up to the run's time: the latest state, one period after the latest sample.
     if (const RunView* r = runs_.selected(); r && !h.empty())
         t = std::clamp(t, h.samples().front().t, r->time);
+    if (!std::isfinite(cursor_)) {
+        beforeCursor_ = size();  // the readout's lines may make it grow: Live takes it back
+        grewForCursor_ = shrinkPending_ = false;
+    }
     cursor_ = t;
     charts_->setCursor(t);
     timeline_->showCursor(t);
@@ -54,6 +59,21 @@ void MainWindow::clearCursor() {
     timeline_->showCursor(cursor_);
     atCursor_.clear();
     markDirty();
+    // The window grew to hold the readout's lines: back to its size before them once the
+    // layout has let them go (its least size falls then; see event()).
+    shrinkPending_ = grewForCursor_;
+    grewForCursor_ = false;
+    leastWithLines_ = minimumSize();
+}
+
+bool MainWindow::event(QEvent* e) {
+    const bool handled = QMainWindow::event(e);
+    if (e->type() == QEvent::LayoutRequest && shrinkPending_ && minimumSize() != leastWithLines_) {
+        shrinkPending_ = false;
+        if (!std::isfinite(cursor_) && !isFullScreen() && !isMaximized())
+            resize(beforeCursor_.expandedTo(minimumSize()));
+    }
+    return handled;
 }
 
 // q, e, Γ and S of every shown run at the cursor, a line each in the run's colour.

@@ -103,6 +103,7 @@ void MainWindow::resizeEvent(QResizeEvent* e) {
     const bool grownToMinimum =
         was.isValid() && ((now.height() > was.height() && now.height() == minimumHeight()) ||
                           (now.width() > was.width() && now.width() == minimumWidth()));
+    if (grownToMinimum && std::isfinite(cursor_)) grewForCursor_ = true;
     if (grownToMinimum && screen() && !screen()->availableGeometry().contains(frameGeometry()))
         QMetaObject::invokeMethod(this, &MainWindow::keepOnScreen, Qt::QueuedConnection);
 }

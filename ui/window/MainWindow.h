@@ -164,6 +164,8 @@ class MainWindow : public QMainWindow, public FigureScene {
   protected:
     void closeEvent(QCloseEvent* e) override;
     void resizeEvent(QResizeEvent* e) override;
+    /// After a layout request: the size before the timeline's readout, once it has gone.
+    bool event(QEvent* e) override;
 
   private:
     void buildPanels();
@@ -204,6 +206,10 @@ class MainWindow : public QMainWindow, public FigureScene {
     int selectAbove_ = -1;       ///< a branch's: select the first run with a greater id; < 0: none
     int editing_ = 0;            // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
+    QSize beforeCursor_;          // the window's size when the cursor left Live
+    bool grewForCursor_ = false;  // the readout's lines made it grow since
+    bool shrinkPending_ = false;  // Live again: back to beforeCursor_ once the least size falls
+    QSize leastWithLines_;        // the least size with the lines, when Live was asked
     std::vector<std::pair<int, Sample>> atCursor_;
     // The Runs table's figures and the status bar change at ≤ 5 Hz while running: readable.
     static constexpr int kReadoutMs = 200;
