@@ -47,7 +47,7 @@ target_sources(slidingarm_ui PRIVATE
   settings/FieldRow.cpp settings/FieldRow.h settings/FieldText.cpp settings/FieldText.h
   settings/NumberFormat.cpp settings/NumberFormat.h settings/ParamRow.cpp settings/ParamRow.h
   settings/SectionBox.cpp settings/SectionBox.h settings/SliderScale.cpp settings/SliderScale.h
-  runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h
+  runs/ChangeMarks.cpp runs/ChangeMarks.h runs/FlowRow.cpp runs/FlowRow.h runs/FrozenColumn.cpp runs/FrozenColumn.h
   runs/RecentRms.cpp runs/RecentRms.h runs/RunHistory.cpp runs/RunHistory.h
   runs/RunList.cpp runs/RunList.h runs/RunNames.cpp runs/RunNames.h
   runs/RunRecord.cpp runs/RunRecord.h
@@ -70,7 +70,7 @@ target_sources(slidingarm_ui PRIVATE
   window/MainStudy.cpp
   window/MainWindow.cpp window/MainWindow.h window/Presentation.cpp window/Presentation.h
   window/Profiling.cpp window/Profiling.h window/SavedSettings.cpp window/SavedSettings.h
-  window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h
+  window/PaceMeter.cpp window/PaceMeter.h window/ScreenFit.cpp window/ScreenFit.h window/ScriptPlan.cpp window/ScriptPlan.h
   window/StatusLine.cpp window/StatusLine.h window/SteadyWidth.cpp window/SteadyWidth.h)
 
 # The application icon, from the packaging's scalable source, for the window and About.
@@ -79,8 +79,9 @@ qt_add_resources(slidingarm_ui "ui_icons"
   BASE "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps"
   FILES "${PROJECT_SOURCE_DIR}/packaging/icons/hicolor/scalable/apps/io.github.slidingarm.slidingarm.svg")
 
-# The user guide of Help > User guide: docs/window.md itself, so the two cannot differ.
+# The user guide of Help > User guide (F1): docs/guide.md itself, written for a lecturer
+# and a student (docs/window.md is the developers' page).
 qt_add_resources(slidingarm_ui "ui_help"
   PREFIX "/help"
   BASE "${PROJECT_SOURCE_DIR}/docs"
-  FILES "${PROJECT_SOURCE_DIR}/docs/window.md")
+  FILES "${PROJECT_SOURCE_DIR}/docs/guide.md")

@@ -6,7 +6,6 @@
 #include <QElapsedTimer>
 #include <QMainWindow>
 #include <QTimer>
-#include <deque>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -15,6 +14,7 @@
 #include "control/ControllerRegistry.h"
 #include "export/FigureScene.h"
 #include "runs/RunList.h"
+#include "window/PaceMeter.h"
 #include "worker/SampleBatch.h"
 #include "worker/SimulationThread.h"
 
@@ -109,7 +109,8 @@ class MainWindow : public QMainWindow, public FigureScene {
     /// ranking and front; "Add as run" adds a law's tuned scenario beside the runs.
     void showStudy();
     /// Replaces the runs by one per law, on the selected run's settings (Table I live); asks
-    /// first (Replace / Cancel, a dialog named "replaceRuns") when runs would be lost.
+    /// first (Replace / Add beside / Cancel, a dialog named "replaceRuns", its Add beside
+    /// button "addBeside") when runs would be lost.
     void addAllControllers();
     /// Replaces the runs by one per law given, on the selected run's settings, at t = 0.
     void compare(const std::vector<ControllerKind>& kinds);
@@ -163,6 +164,8 @@ class MainWindow : public QMainWindow, public FigureScene {
   protected:
     void closeEvent(QCloseEvent* e) override;
     void resizeEvent(QResizeEvent* e) override;
+    /// After a layout request: the size before the timeline's readout, once it has gone.
+    bool event(QEvent* e) override;
 
   private:
     void buildPanels();
@@ -203,6 +206,10 @@ class MainWindow : public QMainWindow, public FigureScene {
     int selectAbove_ = -1;       ///< a branch's: select the first run with a greater id; < 0: none
     int editing_ = 0;            // the run whose settings the panel shows
     double cursor_ = std::numeric_limits<double>::quiet_NaN();
+    QSize beforeCursor_;          // the window's size when the cursor left Live
+    bool grewForCursor_ = false;  // the readout's lines made it grow since
+    bool shrinkPending_ = false;  // Live again: back to beforeCursor_ once the least size falls
+    QSize leastWithLines_;        // the least size with the lines, when Live was asked
     std::vector<std::pair<int, Sample>> atCursor_;
     // The Runs table's figures and the status bar change at ≤ 5 Hz while running: readable.
     static constexpr int kReadoutMs = 200;
@@ -221,7 +228,7 @@ class MainWindow : public QMainWindow, public FigureScene {
 
     // The measured real-time factor: (wall, sim) pairs over the last second.
     QElapsedTimer wall_;
-    std::deque<std::pair<double, double>> pace_;
+    PaceMeter pace_;
 
     ControlPanel* controls_ = nullptr;
     ArmView* arm_ = nullptr;

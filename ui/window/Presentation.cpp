@@ -5,6 +5,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QMenu>
+#include <QScreen>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalBlocker>
@@ -82,6 +83,9 @@ void Presentation::showCharts() {
         w_.window.statusBar()->clearMessage();
     crowdedMessage_.clear();
     if (said.isEmpty()) return;
+    // Why the text did not grow stays: the charts it names are the ones waiting now.
+    if (!refusedMessage_.isEmpty() && w_.window.statusBar()->currentMessage() == refusedMessage_)
+        return;
     crowdedMessage_ = tr("No room for %1 at this text size: View → Charts shows it in place of "
                          "the chart chosen longest ago")
                           .arg(said);
@@ -91,6 +95,7 @@ void Presentation::showCharts() {
 void Presentation::setPresenting(bool on) {
     if (on == presenting_) return;
     presenting_ = on;
+    forgetRefusal();
     {
         const QSignalBlocker block(present_);
         present_->setChecked(on);
@@ -106,7 +111,15 @@ void Presentation::setPresenting(bool on) {
     apply();
 }
 
+// Why the text did not grow is no longer true once it changes again.
+void Presentation::forgetRefusal() {
+    if (!refusedMessage_.isEmpty() && w_.window.statusBar()->currentMessage() == refusedMessage_)
+        w_.window.statusBar()->clearMessage();
+    refusedMessage_.clear();
+}
+
 void Presentation::setTextScale(double k) {
+    forgetRefusal();
     scale_ = std::clamp(k, kMinTextScale, kMaxTextScale);
     if (std::abs(scale_ - 1.0) < 1e-3) scale_ = 1.0;  // Ctrl+= then Ctrl+- is normal again
     apply();
@@ -144,6 +157,21 @@ void Presentation::fitSettings() {
     scroll->setMinimumWidth(presenting_ ? std::max(w_.settingsWidth, need) : w_.settingsWidth);
     // The text's new size laid out (and the dock widened): the window stays on its screen.
     QMetaObject::invokeMethod(&w_.window, w_.keepOnScreen, Qt::QueuedConnection);
+    QMetaObject::invokeMethod(this, &Presentation::fitScreen, Qt::QueuedConnection);
+}
+
+// Text so large that the window's least size passes its screen: a window manager that
+// keeps it full screen would squeeze every panel below its minimum, one that cannot (or
+// none) leaves it hanging off the screen. A step back, until it fits or is normal.
+void Presentation::fitScreen() {
+    const QScreen* screen = w_.window.screen();
+    if (!screen || scale_ <= 1.0) return;
+    const QSize avail = screen->availableGeometry().size();
+    const QSize least = w_.window.minimumSizeHint().expandedTo(w_.window.minimumSize());
+    if (least.width() <= avail.width() && least.height() <= avail.height()) return;
+    setTextScale(std::max(1.0, scale_ / kTextStep));
+    refusedMessage_ = tr("No room for larger text: the window would not fit its screen");
+    w_.window.statusBar()->showMessage(refusedMessage_, 8000);
 }
 
 }  // namespace sa::ui
