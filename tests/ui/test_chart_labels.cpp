@@ -4,6 +4,7 @@
 #include <QChartView>
 #include <QFontMetricsF>
 #include <QGraphicsTextItem>
+#include <QLegendMarker>
 #include <QTest>
 #include <cmath>
 #include <vector>
@@ -242,6 +243,43 @@ class TestChartLabels : public QObject {
         // The title and the axes stay whole beside it.
         const QString bad = sa::test::wholeText(view, {"t [s]"});
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
+    }
+
+    // Several runs in a narrow cell at presentation text (1280 × 720, the charts two by
+    // two): the positions chart's title stays whole, and the legend, which wraps, keys the
+    // joints' line styles beside the reference and the runs.
+    void theJointsAreKeyedInTheLegendNotTheTitle() {
+        ChartPanel panel;
+        panel.setStyle(18.0, 2.5);
+        showPanel(panel);
+        QWidget* view = panel.plot(ChartPanel::Positions).widget();
+        view->setFixedSize(430, 380);
+        const std::vector<Sample> s = sines(0.05);
+        const QStringList names{"nftsmc-t2", "smc", "fsmc", "ctc"};
+        std::vector<sa::ui::RunCurves> runs;
+        for (int k = 0; k < names.size(); ++k)
+            runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), names[k]});
+        panel.resize(800, 1200);
+        QCoreApplication::processEvents();
+        panel.showRuns(runs, 0.0, 10.0);
+        QCoreApplication::processEvents();
+        panel.flushChanges();
+        QCOMPARE(panel.plot(ChartPanel::Positions).title(), QString("Joint positions"));
+        const QString bad = sa::test::wholeText(view, {"t [s]"});
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+        QChart* chart = qobject_cast<QChartView*>(view)->chart();
+        QString text;
+        for (QGraphicsItem* item : chart->childItems())
+            if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
+                t && t->objectName() == "wrappedLegend" && t->isVisible())
+                text = t->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
+        if (text.isEmpty())  // the names fit Qt Charts' own row
+            for (QLegendMarker* m : chart->legend()->markers())
+                if (m->isVisible()) text += m->label() + ' ';
+        for (const QString& n : QStringList{"joint 1", "joint 2", "reference"} + names)
+            QVERIFY2(text.contains(n), qPrintable(n + " in " + text));
+        // One reference entry, and nothing keyed twice.
+        QCOMPARE(text.count("reference"), 1);
     }
 
     // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.

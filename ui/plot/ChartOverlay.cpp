@@ -16,6 +16,9 @@ namespace {
 const QColor kJoint1(0x1f, 0x77, 0xb4);
 const QColor kJoint2(0xd6, 0x27, 0x28);
 const QColor kReference(0x60, 0x60, 0x60);
+// Over several runs the positions chart's base series 0 and 1 key the joints' line styles
+// and hold no points; 2 and 3 hold the references.
+constexpr std::size_t kOverlayReference = 2;
 constexpr int kColumnPixels = 2;
 
 // The two joints' values each chart draws.
@@ -98,15 +101,11 @@ void ChartPanel::styleFor(std::span<const RunCurves> runs) {
     if (overlay == overlay_ && (!overlay || look == overlayLook_)) return;
     overlay_ = overlay;
     overlayLook_ = look;
-    const QString solidDashed = tr(" (solid: joint 1, dashed: joint 2)");
     static const char* titles[] = {"Joint positions",   "Tracking errors", "Torques",
                                    "Sliding variables", "Phase plane",     nullptr};
     for (int c = 0; c < ChartCount; ++c) {
         Plot& p = *plots_[std::size_t(c)];
-        // The joints by line style, said once in the widest chart's title (the narrow
-        // charts would elide it at 1280 × 720), beside the legend by run.
-        if (titles[c])
-            p.setTitle(tr(titles[c]) + (overlay && c == Positions ? solidDashed : QString()));
+        if (titles[c]) p.setTitle(tr(titles[c]));
         p.setLegendVisible(!overlay || c == Positions);
         const int base = c == Positions ? 4 : 2;
         for (int i = 0; i < base; ++i) {
@@ -115,8 +114,15 @@ void ChartPanel::styleFor(std::span<const RunCurves> runs) {
                                              {"q₁d", kJoint1.lighter(150), Qt::DashLine},
                                              {"q₂", kJoint2, Qt::SolidLine},
                                              {"q₂d", kJoint2.lighter(150), Qt::DashLine}};
+                // Over several runs the joints are told apart by line style: the legend
+                // (which wraps, where a title would be cut) keys them first, on the two
+                // series that hold no points then, and the references follow.
+                static const BaseLook key[] = {{"joint 1", kReference, Qt::SolidLine},
+                                               {"joint 2", kReference, Qt::DashLine},
+                                               {"reference", kReference, Qt::DotLine},
+                                               {"reference", kReference, Qt::DotLine}};
                 if (overlay)
-                    p.setSeriesLook(i, tr("reference"), kReference, Qt::DotLine, i == 1);
+                    p.setSeriesLook(i, tr(key[i].name), key[i].colour, key[i].style, i < 3);
                 else
                     p.setSeriesLook(i, QString::fromUtf8(q[i].name), q[i].colour, q[i].style, true);
             } else {
@@ -173,8 +179,8 @@ void ChartPanel::showRuns(std::span<const RunCurves> runs, double t0, double t1)
             const SampleValue refs[] = {[](const Sample& x) { return x.qd[0]; },
                                         [](const Sample& x) { return x.qd[1]; }};
             auto two = minMax(runs.front(), kReferenceKey, refs, t0, t1, perRun);
-            data[1] = std::move(two[0]);
-            data[3] = std::move(two[1]);
+            data[kOverlayReference] = std::move(two[0]);
+            data[kOverlayReference + 1] = std::move(two[1]);
         }
         if (c == Sliding) {
             data[kGuideSeries] = boundaryBand(t0, t1);
