@@ -93,7 +93,8 @@ class TestChangeMarks : public QObject {
         }
         QCOMPARE(m.marks().size(), std::size_t(1));
         QCOMPARE(m.marks()[0].t, 1.02);
-        QCOMPARE(m.marks()[0].what, QString("k01 = %1").arg(s.control.reaching.k01 + 10.0));
+        QCOMPARE(m.marks()[0].what,
+                 QString("k₀₁ = %1 1/s² or 1/s").arg(s.control.reaching.k01 + 10.0));
         // A change more than kJoinSeconds after the drag's last one is a mark of its own.
         next.control.reaching.k02 = 1.0;
         m.take(3.01 + ChangeMarks::kJoinSeconds, next);
