@@ -267,19 +267,26 @@ class TestChartLabels : public QObject {
         QCOMPARE(panel.plot(ChartPanel::Positions).title(), QString("Joint positions"));
         const QString bad = sa::test::wholeText(view, {"t [s]"});
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
-        QChart* chart = qobject_cast<QChartView*>(view)->chart();
-        QString text;
-        for (QGraphicsItem* item : chart->childItems())
-            if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
-                t && t->objectName() == "wrappedLegend" && t->isVisible())
-                text = t->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
-        if (text.isEmpty())  // the names fit Qt Charts' own row
-            for (QLegendMarker* m : chart->legend()->markers())
-                if (m->isVisible()) text += m->label() + ' ';
-        for (const QString& n : QStringList{"joint 1", "joint 2", "reference"} + names)
-            QVERIFY2(text.contains(n), qPrintable(n + " in " + text));
-        // One reference entry, and nothing keyed twice.
-        QCOMPARE(text.count("reference"), 1);
+        // The key is drawn as strokes (Qt Charts' squares would tell the joints apart by
+        // colour alone, which they share): the wrapped legend, in a narrow cell and in a wide
+        // one, where every name would fit Qt Charts' row.
+        for (const int width : {430, 1100}) {
+            view->setFixedSize(width, 380);
+            QCoreApplication::processEvents();
+            panel.showRuns(runs, 0.0, 10.0);
+            panel.flushChanges();
+            QChart* chart = qobject_cast<QChartView*>(view)->chart();
+            QString text;
+            for (QGraphicsItem* item : chart->childItems())
+                if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
+                    t && t->objectName() == "wrappedLegend" && t->isVisible())
+                    text = t->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
+            for (const QString& n : QStringList{"joint 1", "joint 2", "reference"} + names)
+                QVERIFY2(text.contains(n),
+                         qPrintable(QString("%1 in '%2' at %3 px").arg(n, text).arg(width)));
+            QCOMPARE(text.count("reference"), 1);  // one reference entry
+            QVERIFY(!chart->legend()->isVisible());
+        }
     }
 
     // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.

@@ -280,15 +280,21 @@ class QtChartsPlot final : public Plot {
     }
 
     // Qt Charts' legend row where the names fit it, else the wrapped lines (with room
-    // for them under the axes): a name is never elided.
+    // for them under the axes): a name is never elided. Qt Charts' squares tell entries
+    // apart by colour alone; where two share a colour (the joints' line styles over several
+    // runs) the wrapped lines, which draw each entry's stroke, are shown however wide.
     void showLegend() {
         std::vector<WrappedLegend::Entry> entries;
         for (std::size_t i = 0; i < series_.size(); ++i)
             if (legendOn_ && inLegend_[i]) entries.push_back({series_[i]->name(), pens_[i]});
+        bool sharedColour = false;
+        for (std::size_t i = 0; i < entries.size(); ++i)
+            for (std::size_t j = i + 1; j < entries.size(); ++j)
+                sharedColour = sharedColour || entries[i].pen.color() == entries[j].pen.color();
         const QFont font = chart_->legend()->font();
         const double width = chart_->size().width() - margins_.left() - margins_.right();
-        const bool wrap =
-            !entries.empty() && width > 0 && WrappedLegend::rowWidth(entries, font) > width;
+        const bool wrap = !entries.empty() && width > 0 &&
+                          (sharedColour || WrappedLegend::rowWidth(entries, font) > width);
         chart_->legend()->setVisible(legendOn_ && !wrap);
         for (std::size_t i = 0; i < series_.size(); ++i)
             for (QLegendMarker* m : chart_->legend()->markers(series_[i]))
