@@ -289,6 +289,37 @@ class TestChartLabels : public QObject {
         }
     }
 
+    // Presentation mode at 1280 × 720 gives the positions chart a cell of about 322 × 265
+    // px at 20 px text: four runs' legend must leave the plot its axis (its ticks read
+    // "…" and its title was gone when the legend took four lines of it).
+    void aLegendLeavesTheAxisItsRoom() {
+        ChartPanel panel;
+        panel.setStyle(20.0, 2.5);
+        showPanel(panel);
+        QWidget* view = panel.plot(ChartPanel::Positions).widget();
+        view->setFixedSize(322, 265);
+        const std::vector<Sample> s = sines(0.05);
+        const QStringList names{"nftsmc-t2", "smc", "fsmc", "ctc"};
+        std::vector<sa::ui::RunCurves> runs;
+        for (int k = 0; k < names.size(); ++k)
+            runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), names[k]});
+        panel.resize(800, 1200);
+        QCoreApplication::processEvents();
+        panel.showRuns(runs, 0.0, 10.0);
+        QCoreApplication::processEvents();
+        panel.flushChanges();
+        // What Qt Charts draws: no label cut to "…".
+        QStringList drawn;
+        for (QGraphicsItem* item : qobject_cast<QChartView*>(view)->chart()->scene()->items())
+            if (auto* t = dynamic_cast<QGraphicsTextItem*>(item); t && t->isVisible())
+                drawn << t->toPlainText();
+        for (const QString& t : drawn)
+            QVERIFY2(!t.contains(QChar(0x2026)) && !t.contains("..."),
+                     qPrintable("'" + t + "' in " + drawn.join('|')));
+        const QString bad = sa::test::wholeText(view, {"t [s]"});
+        QVERIFY2(bad.isEmpty(), qPrintable(bad));
+    }
+
     // The README's own figure: :paper-sine for 5 s, as `run --plots` draws it.
     void paperSineShowsZeroAsZero() {
         sa::Simulation sim(sa::io::loadScenario(":paper-sine").scenario);

@@ -299,8 +299,20 @@ class QtChartsPlot final : public Plot {
         for (std::size_t i = 0; i < series_.size(); ++i)
             for (QLegendMarker* m : chart_->legend()->markers(series_[i]))
                 m->setVisible(inLegend_[i] && !wrap);
-        const int room =
-            legend_.show(wrap ? entries : std::vector<WrappedLegend::Entry>{}, font, width);
+        int room = legend_.show(wrap ? entries : std::vector<WrappedLegend::Entry>{}, font, width);
+        // At most a quarter of the chart's height, so that the plot keeps its x axis (four runs
+        // in presentation mode's 1280 × 720 cell took four lines and cut the axis): beyond
+        // it, the lines' text steps down, to 60 % at least.
+        QFont small = font;
+        const double most = chart_->size().height() / 4.0;
+        for (int step = 1; wrap && room > most && step <= 4; ++step) {
+            const double k = 1.0 - 0.1 * step;
+            if (font.pixelSize() > 0)
+                small.setPixelSize(std::max(1, qRound(font.pixelSize() * k)));
+            else
+                small.setPointSizeF(font.pointSizeF() * k);
+            room = legend_.show(entries, small, width);
+        }
         // Qt Charts' margins lie outside its title and axes: the lines go in the foot.
         QMargins mg = margins_;
         mg.setBottom(mg.bottom() + room);
