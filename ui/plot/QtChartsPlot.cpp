@@ -279,40 +279,21 @@ class QtChartsPlot final : public Plot {
         view_->setMinimumSize(std::max(kLeastWidth, int(std::ceil(width))), height);
     }
 
-    // Qt Charts' legend row where the names fit it, else the wrapped lines (with room
-    // for them under the axes): a name is never elided. Qt Charts' squares tell entries
-    // apart by colour alone; where two share a colour (the joints' line styles over several
-    // runs) the wrapped lines, which draw each entry's stroke, are shown however wide.
+    // Qt Charts' legend row, or the wrapped lines (WrappedLegend::needed says when) with
+    // room for them under the axes: a name is never elided.
     void showLegend() {
         std::vector<WrappedLegend::Entry> entries;
         for (std::size_t i = 0; i < series_.size(); ++i)
             if (legendOn_ && inLegend_[i]) entries.push_back({series_[i]->name(), pens_[i]});
-        bool sharedColour = false;
-        for (std::size_t i = 0; i < entries.size(); ++i)
-            for (std::size_t j = i + 1; j < entries.size(); ++j)
-                sharedColour = sharedColour || entries[i].pen.color() == entries[j].pen.color();
         const QFont font = chart_->legend()->font();
         const double width = chart_->size().width() - margins_.left() - margins_.right();
-        const bool wrap = !entries.empty() && width > 0 &&
-                          (sharedColour || WrappedLegend::rowWidth(entries, font) > width);
+        const bool wrap = WrappedLegend::needed(entries, font, width);
         chart_->legend()->setVisible(legendOn_ && !wrap);
         for (std::size_t i = 0; i < series_.size(); ++i)
             for (QLegendMarker* m : chart_->legend()->markers(series_[i]))
                 m->setVisible(inLegend_[i] && !wrap);
-        int room = legend_.show(wrap ? entries : std::vector<WrappedLegend::Entry>{}, font, width);
-        // At most a quarter of the chart's height, so that the plot keeps its x axis (four runs
-        // in presentation mode's 1280 × 720 cell took four lines and cut the axis): beyond
-        // it, the lines' text steps down, to 60 % at least.
-        QFont small = font;
-        const double most = chart_->size().height() / 4.0;
-        for (int step = 1; wrap && room > most && step <= 4; ++step) {
-            const double k = 1.0 - 0.1 * step;
-            if (font.pixelSize() > 0)
-                small.setPixelSize(std::max(1, qRound(font.pixelSize() * k)));
-            else
-                small.setPointSizeF(font.pointSizeF() * k);
-            room = legend_.show(entries, small, width);
-        }
+        const int room = legend_.showWithin(wrap ? entries : std::vector<WrappedLegend::Entry>{},
+                                            font, width, chart_->size().height() / 4.0);
         // Qt Charts' margins lie outside its title and axes: the lines go in the foot.
         QMargins mg = margins_;
         mg.setBottom(mg.bottom() + room);

@@ -4,6 +4,7 @@
 #include <QFontMetricsF>
 #include <QGraphicsTextItem>
 #include <QTextDocument>
+#include <algorithm>
 #include <cmath>
 
 namespace sa::ui {
@@ -63,6 +64,30 @@ int WrappedLegend::show(const std::vector<Entry>& entries, const QFont& f, doubl
     // The lines and a quarter line's gap above them.
     height_ = int(std::ceil(text_->boundingRect().height() + 0.25 * QFontMetricsF(f).height()));
     return height_;
+}
+
+bool WrappedLegend::needed(const std::vector<Entry>& entries, const QFont& f, double width) {
+    if (entries.empty() || !(width > 0)) return false;
+    for (std::size_t i = 0; i < entries.size(); ++i)
+        for (std::size_t j = i + 1; j < entries.size(); ++j)
+            if (entries[i].pen.color() == entries[j].pen.color()) return true;
+    return rowWidth(entries, f) > width;
+}
+
+int WrappedLegend::showWithin(const std::vector<Entry>& entries, const QFont& f, double width,
+                              double most) {
+    // Four runs in presentation mode's 1280 × 720 cell took four lines and cut the x axis.
+    int room = show(entries, f, width);
+    QFont small = f;
+    for (int step = 1; room > most && step <= 4; ++step) {
+        const double k = 1.0 - 0.1 * step;
+        if (f.pixelSize() > 0)
+            small.setPixelSize(std::max(1, qRound(f.pixelSize() * k)));
+        else
+            small.setPointSizeF(f.pointSizeF() * k);
+        room = show(entries, small, width);
+    }
+    return room;
 }
 
 void WrappedLegend::place(double left, double bottom) {
