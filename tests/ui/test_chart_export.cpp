@@ -160,6 +160,39 @@ class TestChartExport : public QObject {
         QVERIFY2(most > 2 * 960, qPrintable(QString("%1 points").arg(most)));
     }
 
+    // A figure's curves are as thick, for its size, as the window's: at 3 pixels a layout
+    // pixel a 1 px curve is about 3 pixels across, not a one-pixel hairline (the pen was
+    // cosmetic, one device pixel, whatever the resolution). Measured on joint 1's error
+    // once it has settled, a nearly flat blue line: across it, column by column.
+    void curvesScaleWithTheFiguresResolution() {
+        MainWindow w(false);
+        w.useScenario(quickScenario());
+        runTo(w, 7.0);
+        QTemporaryDir dir;
+        ui::ChartExportOptions o;
+        o.dir = dir.filePath("figs");
+        o.size = {QSize(2880, 1620), 288.0};  // lays out at 960 × 540
+        o.charts = {ChartPanel::Errors};
+        QString error;
+        QVERIFY2(ui::exportCharts(w.charts(), w.runs(), o, &error), qPrintable(error));
+        const QImage png(QDir(o.dir).filePath("errors.png"));
+        QVERIFY(!png.isNull());
+        const auto blue = [](QRgb c) { return qBlue(c) > qRed(c) + 60 && qBlue(c) > 120; };
+        std::vector<int> widths;
+        for (int x = png.width() / 2; x < png.width() * 8 / 10; x += 7) {
+            int run = 0, best = 0;
+            for (int y = 0; y < png.height(); ++y) {
+                run = blue(png.pixel(x, y)) ? run + 1 : 0;
+                best = std::max(best, run);
+            }
+            if (best > 0) widths.push_back(best);
+        }
+        QVERIFY2(widths.size() > 20, qPrintable(QString("%1 columns").arg(widths.size())));
+        std::nth_element(widths.begin(), widths.begin() + long(widths.size() / 2), widths.end());
+        const int median = widths[widths.size() / 2];
+        QVERIFY2(median >= 2 && median <= 8, qPrintable(QString("%1 px across").arg(median)));
+    }
+
     void oneChartInOneFormat() {
         MainWindow w(false);
         w.useScenario(quickScenario());

@@ -1,5 +1,6 @@
 #include "plot/PlotCurves.h"
 
+#include <QPaintDevice>
 #include <QPainter>
 #include <algorithm>
 
@@ -63,6 +64,10 @@ void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
     const double dx = ranges_.x1 - ranges_.x0, dy = ranges_.y1 - ranges_.y0;
     if (!(dx > 0) || !(dy > 0) || area_.isEmpty()) return;
     const double sx = area_.width() / dx, sy = area_.height() / dy;
+    // A figure is drawn through a scaling device transform (the window rendered onto the
+    // figure's pixels); a screen of several pixels a point has a device pixel ratio.
+    const bool scaled =
+        painter->device()->devicePixelRatio() > 1.0 || painter->deviceTransform().isScaling();
     painter->save();
     painter->setClipRect(area_);
     painter->setBrush(Qt::NoBrush);
@@ -98,7 +103,10 @@ void PlotCurves::paint(QPainter* painter, const QStyleOptionGraphicsItem*, QWidg
             c.stale = false;
         }
         QPen pen = c.pen;
-        pen.setCosmetic(true);
+        // Cosmetic (one device pixel per pen pixel, the fast path) on a screen; a figure
+        // drawn at several pixels a layout pixel scales its pen with them, or its curves
+        // would be hairlines at print resolution.
+        pen.setCosmetic(!scaled);
         painter->setPen(pen);
         painter->drawPolyline(c.mapped);
     }
