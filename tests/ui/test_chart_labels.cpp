@@ -60,6 +60,30 @@ void showPanel(ChartPanel& panel) {
     panel.show();
 }
 
+// Four laws' runs of the same sines, for the legend tests below.
+const QStringList kFourLaws{"nftsmc-t2", "smc", "fsmc", "ctc"};
+std::vector<sa::ui::RunCurves> fourRuns() {
+    const std::vector<Sample> s = sines(0.05);
+    std::vector<sa::ui::RunCurves> runs;
+    for (int k = 0; k < kFourLaws.size(); ++k)
+        runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), kFourLaws[k]});
+    return runs;
+}
+
+// The panel at this text size with the positions chart at this size, showing them.
+QWidget* showFourRuns(ChartPanel& panel, double text, QSize size) {
+    panel.setStyle(text, 2.5);
+    showPanel(panel);
+    QWidget* view = panel.plot(ChartPanel::Positions).widget();
+    view->setFixedSize(size);
+    panel.resize(800, 1200);
+    QCoreApplication::processEvents();
+    panel.showRuns(fourRuns(), 0.0, 10.0);
+    QCoreApplication::processEvents();
+    panel.flushChanges();
+    return view;
+}
+
 void showAt(ChartPanel& panel, QSize size, const std::vector<Sample>& s) {
     panel.resize(size);
     QCoreApplication::processEvents();
@@ -250,20 +274,8 @@ class TestChartLabels : public QObject {
     // joints' line styles beside the reference and the runs.
     void theJointsAreKeyedInTheLegendNotTheTitle() {
         ChartPanel panel;
-        panel.setStyle(18.0, 2.5);
-        showPanel(panel);
-        QWidget* view = panel.plot(ChartPanel::Positions).widget();
-        view->setFixedSize(430, 380);
-        const std::vector<Sample> s = sines(0.05);
-        const QStringList names{"nftsmc-t2", "smc", "fsmc", "ctc"};
-        std::vector<sa::ui::RunCurves> runs;
-        for (int k = 0; k < names.size(); ++k)
-            runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), names[k]});
-        panel.resize(800, 1200);
-        QCoreApplication::processEvents();
-        panel.showRuns(runs, 0.0, 10.0);
-        QCoreApplication::processEvents();
-        panel.flushChanges();
+        QWidget* view = showFourRuns(panel, 18.0, QSize(430, 380));
+        const std::vector<sa::ui::RunCurves> runs = fourRuns();
         QCOMPARE(panel.plot(ChartPanel::Positions).title(), QString("Joint positions"));
         const QString bad = sa::test::wholeText(view, {"t [s]"});
         QVERIFY2(bad.isEmpty(), qPrintable(bad));
@@ -281,7 +293,7 @@ class TestChartLabels : public QObject {
                 if (auto* t = dynamic_cast<QGraphicsTextItem*>(item);
                     t && t->objectName() == "wrappedLegend" && t->isVisible())
                     text = t->toPlainText().replace(QChar(0x00A0), ' ').replace(QChar(0x2011), '-');
-            for (const QString& n : QStringList{"joint 1", "joint 2", "reference"} + names)
+            for (const QString& n : QStringList{"joint 1", "joint 2", "reference"} + kFourLaws)
                 QVERIFY2(text.contains(n),
                          qPrintable(QString("%1 in '%2' at %3 px").arg(n, text).arg(width)));
             QCOMPARE(text.count("reference"), 1);  // one reference entry
@@ -294,20 +306,7 @@ class TestChartLabels : public QObject {
     // "…" and its title was gone when the legend took four lines of it).
     void aLegendLeavesTheAxisItsRoom() {
         ChartPanel panel;
-        panel.setStyle(20.0, 2.5);
-        showPanel(panel);
-        QWidget* view = panel.plot(ChartPanel::Positions).widget();
-        view->setFixedSize(322, 265);
-        const std::vector<Sample> s = sines(0.05);
-        const QStringList names{"nftsmc-t2", "smc", "fsmc", "ctc"};
-        std::vector<sa::ui::RunCurves> runs;
-        for (int k = 0; k < names.size(); ++k)
-            runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), names[k]});
-        panel.resize(800, 1200);
-        QCoreApplication::processEvents();
-        panel.showRuns(runs, 0.0, 10.0);
-        QCoreApplication::processEvents();
-        panel.flushChanges();
+        QWidget* view = showFourRuns(panel, 20.0, QSize(322, 265));
         // What Qt Charts draws: no label cut to "…".
         QStringList drawn;
         for (QGraphicsItem* item : qobject_cast<QChartView*>(view)->chart()->scene()->items())
