@@ -74,6 +74,23 @@ void runTo(MainWindow& w, double t) {
     w.refreshFrame();  // the charts as exported
 }
 
+// The errors chart alone at 3 pixels a layout pixel: 2880 × 1620 at 288 dpi lays out at
+// 960 × 540, into dir.
+ui::ChartExportOptions errorsAtThreePixels(const QTemporaryDir& dir) {
+    ui::ChartExportOptions o;
+    o.dir = dir.filePath("figs");
+    o.size = {QSize(2880, 1620), 288.0};
+    o.charts = {ChartPanel::Errors};
+    return o;
+}
+
+// The quick scenario run to 7 s (7000 samples), then exported with o.
+bool exportAfterSevenSeconds(MainWindow& w, const ui::ChartExportOptions& o, QString* error) {
+    w.useScenario(quickScenario());
+    runTo(w, 7.0);
+    return bool(ui::exportCharts(w.charts(), w.runs(), o, error));
+}
+
 }  // namespace
 
 class TestChartExport : public QObject {
@@ -139,18 +156,13 @@ class TestChartExport : public QObject {
     // corners a few pixels apart; 7 s at 1 kHz are 7000 samples to draw from).
     void curvesHaveThePointsOfTheFiguresPixels() {
         MainWindow w(false);
-        w.useScenario(quickScenario());
-        runTo(w, 7.0);
         QTemporaryDir dir;
-        ui::ChartExportOptions o;
-        o.dir = dir.filePath("figs");
-        o.size = {QSize(2880, 1620), 288.0};  // lays out at 960 × 540
-        o.charts = {ChartPanel::Errors};
+        ui::ChartExportOptions o = errorsAtThreePixels(dir);
         o.png = false;
         o.svg = true;
         o.wholeRun = true;
         QString error;
-        QVERIFY2(ui::exportCharts(w.charts(), w.runs(), o, &error), qPrintable(error));
+        QVERIFY2(exportAfterSevenSeconds(w, o, &error), qPrintable(error));
         const QString svg = QString::fromUtf8(readAll(QDir(o.dir).filePath("errors.svg")));
         qsizetype most = 0;
         static const QRegularExpression polyline(
@@ -166,15 +178,10 @@ class TestChartExport : public QObject {
     // once it has settled, a nearly flat blue line: across it, column by column.
     void curvesScaleWithTheFiguresResolution() {
         MainWindow w(false);
-        w.useScenario(quickScenario());
-        runTo(w, 7.0);
         QTemporaryDir dir;
-        ui::ChartExportOptions o;
-        o.dir = dir.filePath("figs");
-        o.size = {QSize(2880, 1620), 288.0};  // lays out at 960 × 540
-        o.charts = {ChartPanel::Errors};
+        const ui::ChartExportOptions o = errorsAtThreePixels(dir);
         QString error;
-        QVERIFY2(ui::exportCharts(w.charts(), w.runs(), o, &error), qPrintable(error));
+        QVERIFY2(exportAfterSevenSeconds(w, o, &error), qPrintable(error));
         const QImage png(QDir(o.dir).filePath("errors.png"));
         QVERIFY(!png.isNull());
         const auto blue = [](QRgb c) { return qBlue(c) > qRed(c) + 60 && qBlue(c) > 120; };
