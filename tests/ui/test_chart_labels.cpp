@@ -63,7 +63,7 @@ void showPanel(ChartPanel& panel) {
 // Four laws' runs of the same sines, for the legend tests below.
 const QStringList kFourLaws{"nftsmc-t2", "smc", "fsmc", "ctc"};
 std::vector<sa::ui::RunCurves> fourRuns() {
-    const std::vector<Sample> s = sines(0.05);
+    static const std::vector<Sample> s = sines(0.05);  // the runs' spans outlive the call
     std::vector<sa::ui::RunCurves> runs;
     for (int k = 0; k < kFourLaws.size(); ++k)
         runs.push_back({s, QColor::fromHsv(60 * k, 200, 180), kFourLaws[k]});
