@@ -68,8 +68,8 @@ inline Vec2 ArmModel::acceleration(const ArmState& x, const JointTrig& trig,
     const double invDet = 1.0 / (m11 * m22 - m12 * m12);
     const double ks = invDet * s;
     const double w0 = x.dq(0) * x.dq(0), w1 = x.dq(1) * x.dq(1);
-    return {invDet * (m22 * r0 - m12 * r1) + (ks * m22 * w1 + ks * sign * m12 * w0),
-            invDet * (m11 * r1 - m12 * r0) - (ks * sign * m11 * w0 + ks * m12 * w1)};
+    return packed(invDet * (m22 * r0 - m12 * r1) + (ks * m22 * w1 + ks * sign * m12 * w0),
+                  invDet * (m11 * r1 - m12 * r0) - (ks * sign * m11 * w0 + ks * m12 * w1));
 }
 
 }  // namespace sa

@@ -3,6 +3,7 @@
 /// Everything recorded at one control step.
 
 #include <array>
+#include <cstddef>
 
 namespace sa {
 
@@ -11,7 +12,6 @@ namespace sa {
 /// (the same with the ideal sensor). tau is the command, tauApplied the mean torque the
 /// drive then held on the arm for dt (the same with the ideal actuator).
 struct Sample {
-    double t = 0.0;
     std::array<double, 2> q{}, dq{};    ///< rad, rad/s
     std::array<double, 2> qd{}, dqd{};  ///< reference
     std::array<double, 2> e{}, de{};    ///< e = q − qd
@@ -25,6 +25,13 @@ struct Sample {
     std::array<double, 2> stateNorm{};
     std::array<double, 2> qMeas{}, dqMeas{};  ///< measured angles and velocities
     std::array<double, 2> tauApplied{};       ///< torque on the arm (after the actuator), N·m
+    /// s. Last, so that the pairs lie on 16-byte boundaries: a step writes each pair as one
+    /// 16-byte store, and the recording's copy reads the same 16 bytes back at once (with t
+    /// first every read straddled two stores, and none could be forwarded).
+    double t = 0.0;
 };
+
+static_assert(offsetof(Sample, t) == sizeof(Sample) - sizeof(double) && sizeof(Sample) % 16 == 8,
+              "Sample: the pairs first and t last (see t)");
 
 }  // namespace sa

@@ -2,6 +2,7 @@
 slidingarm_add_test(test_random SOURCES test_random.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_signed_rank SOURCES test_signed_rank.cpp LIBS slidingarm::core LABELS core)
 slidingarm_add_test(test_ranking SOURCES test_ranking.cpp LIBS slidingarm::core LABELS core)
+slidingarm_add_test(test_vec SOURCES test_vec.cpp LIBS slidingarm::core LABELS core)
 
 # The same test against scipy's, an independent implementation (Debian's python3-scipy;
 # scripts/deps.sh --test installs it). Debian's own interpreter, not one earlier on PATH.
