@@ -16,6 +16,7 @@ add_library(slidingarm_cli STATIC
   cli/SweepPlanOptions.cpp
   cli/SweepReport.cpp
   cli/StudyCommand.cpp
+  cli/StudyOptions.cpp
   cli/StudyFigure.cpp
   cli/StudyFiles.cpp
   cli/StudyReport.cpp
