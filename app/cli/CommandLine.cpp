@@ -25,18 +25,19 @@ QString controllerList() {
     return QString::fromStdString(joinOptions(controllerNames()));
 }
 
+bool refuseOption(const QString& name, const QString& value, const QString& why) {
+    printError(QStringLiteral("command line: ") + optionError("--" + name, value, why));
+    return false;
+}
+
 bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo, qulonglong hi,
                      qulonglong& out) {
     if (!p.isSet(name)) return true;
     bool ok = false;
     const qulonglong v = p.value(name).toULongLong(&ok);
-    if (!ok || v < lo || v > hi) {
-        printError(
-            QStringLiteral("command line: ") +
-            optionError("--" + name, p.value(name),
-                        QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi)));
-        return false;
-    }
+    if (!ok || v < lo || v > hi)
+        return refuseOption(name, p.value(name),
+                            QStringLiteral("must be a whole number in [%1, %2]").arg(lo).arg(hi));
     out = v;
     return true;
 }

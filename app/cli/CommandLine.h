@@ -53,6 +53,10 @@ QString controllerList();
 /// default); false after printing the refusal.
 bool readControllers(const QCommandLineParser& p, std::vector<ControllerKind>& kinds);
 
+/// Prints "command line: --name = value: why" and returns false: the refusal of option
+/// `name` (without the dashes).
+bool refuseOption(const QString& name, const QString& value, const QString& why);
+
 /// Option `name` (without the dashes) as a whole number in [lo, hi] into out, left alone
 /// when the option is not given; false after printing the refusal.
 bool readWholeNumber(const QCommandLineParser& p, const QString& name, qulonglong lo, qulonglong hi,

@@ -23,11 +23,6 @@ const QString kSeeds = QStringLiteral("seeds"), kFirstSeed = QStringLiteral("fir
               kFronts = QStringLiteral("fronts"), kLevel = QStringLiteral("level"),
               kDrawSeed = QStringLiteral("draw-seed"), kJobs = QStringLiteral("jobs");
 
-bool refuse(const QString& name, const QString& value, const QString& why) {
-    printError(QStringLiteral("command line: ") + optionError("--" + name, value, why));
-    return false;
-}
-
 std::vector<std::string_view> commaParts(std::string_view s) {
     std::vector<std::string_view> parts;
     while (true) {
@@ -69,14 +64,14 @@ bool readStudySettings(const QCommandLineParser& p, StudySettings& s) {
     s.evaluationsPerGain = perGain;
     s.drawSeed = draw;
     if (p.isSet(kObjective) && !parseObjective(p.value(kObjective).toStdString(), s.objective))
-        return refuse(kObjective, p.value(kObjective),
-                      QStringLiteral("must be steadyRms, rms, iae or itae"));
+        return refuseOption(kObjective, p.value(kObjective),
+                            QStringLiteral("must be steadyRms, rms, iae or itae"));
     if (p.isSet(kAggregate) && !parseAggregate(p.value(kAggregate).toStdString(), s.aggregate))
-        return refuse(kAggregate, p.value(kAggregate), QStringLiteral("must be max or mean"));
+        return refuseOption(kAggregate, p.value(kAggregate), QStringLiteral("must be max or mean"));
     if (p.isSet(kBudget)) {
         std::string error;
         const auto budgets = parseBudgets(p.value(kBudget).toStdString(), &error);
-        if (!budgets) return refuse(kBudget, p.value(kBudget), QString::fromStdString(error));
+        if (!budgets) return refuseOption(kBudget, p.value(kBudget), QString::fromStdString(error));
         s.budgets = *budgets;
         s.budgetText = p.value(kBudget).toStdString();
         setDefaultFrontLimits(s);
@@ -84,7 +79,7 @@ bool readStudySettings(const QCommandLineParser& p, StudySettings& s) {
     if (p.isSet(kEnvelope)) {
         std::string error;
         const auto e = parseEnvelope(p.value(kEnvelope).toStdString(), &error);
-        if (!e) return refuse(kEnvelope, p.value(kEnvelope), QString::fromStdString(error));
+        if (!e) return refuseOption(kEnvelope, p.value(kEnvelope), QString::fromStdString(error));
         s.envelope = *e;
     }
     if (p.isSet(kConverge)) {
@@ -94,9 +89,9 @@ bool readStudySettings(const QCommandLineParser& p, StudySettings& s) {
         const std::optional<double> tol =
             parts.size() == 2 ? positiveNumber(parts[1]) : std::optional<double>(1e-3);
         if (parts.size() > 2 || !w || *w != std::floor(*w) || *w > 100000 || !tol || *tol >= 1.0)
-            return refuse(kConverge, p.value(kConverge),
-                          QStringLiteral("must read W[,TOL]: a window of 1 to 100000 "
-                                         "evaluations and a relative tolerance in (0, 1)"));
+            return refuseOption(kConverge, p.value(kConverge),
+                                QStringLiteral("must read W[,TOL]: a window of 1 to 100000 "
+                                               "evaluations and a relative tolerance in (0, 1)"));
         s.convergenceWindow = static_cast<std::size_t>(*w);
         s.convergenceTolerance = *tol;
     }
@@ -107,19 +102,20 @@ bool readStudySettings(const QCommandLineParser& p, StudySettings& s) {
             for (const std::string_view part : commaParts(text)) {
                 const std::optional<double> v = positiveNumber(part);
                 if (!v)
-                    return refuse(kFronts, p.value(kFronts),
-                                  QStringLiteral("must be chattering limits (N·m/s, positive) "
-                                                 "separated by commas, or none"));
+                    return refuseOption(
+                        kFronts, p.value(kFronts),
+                        QStringLiteral("must be chattering limits (N·m/s, positive) "
+                                       "separated by commas, or none"));
                 s.frontLimits.push_back(*v);
             }
         if (!s.frontLimits.empty() && std::isnan(s.budgetChattering()))
-            return refuse(kFronts, p.value(kFronts),
-                          QStringLiteral("needs a chattering limit in --budget to replace"));
+            return refuseOption(kFronts, p.value(kFronts),
+                                QStringLiteral("needs a chattering limit in --budget to replace"));
     }
     if (p.isSet(kLevel)) {
         const std::optional<double> v = positiveNumber(p.value(kLevel).toStdString());
         if (!v || *v >= 0.5)
-            return refuse(kLevel, p.value(kLevel), QStringLiteral("must be in (0, 0.5)"));
+            return refuseOption(kLevel, p.value(kLevel), QStringLiteral("must be in (0, 0.5)"));
         s.level = *v;
     }
     return true;
@@ -134,7 +130,7 @@ bool readStudyShard(const QCommandLineParser& p, std::size_t tasks, RunRange& ra
     const qulonglong k = kn.size() == 2 ? kn[0].toULongLong(&okK) : 0;
     const qulonglong n = kn.size() == 2 ? kn[1].toULongLong(&okN) : 0;
     if (!okK || !okN || k < 1 || k > n || n > tasks)
-        return refuse(
+        return refuseOption(
             kStudyShard, text,
             QStringLiteral("must be K/N with 1 <= K <= N <= %1 (the study's tasks)").arg(tasks));
     range = shardRange(tasks, k, n);

@@ -29,12 +29,6 @@ const QString kObjective = QStringLiteral("objective"), kBudget = QStringLiteral
               kJobs = QStringLiteral("jobs"), kAggregate = QStringLiteral("aggregate"),
               kConverge = QStringLiteral("converge"), kFullRuns = QStringLiteral("full-runs");
 
-// A refusal of option `name`, printed; always false.
-bool refuse(const QString& name, const QString& value, const QString& why) {
-    printError(QStringLiteral("command line: ") + optionError("--" + name, value, why));
-    return false;
-}
-
 // --converge W[,TOL]: a window of W ≥ 1 evaluations, a relative tolerance TOL ≥ 0.
 bool readConvergence(const QCommandLineParser& p, TuneSettings& s) {
     if (!p.isSet(kConverge)) return true;
@@ -43,15 +37,16 @@ bool readConvergence(const QCommandLineParser& p, TuneSettings& s) {
     bool ok = parts.size() <= 2;
     const qulonglong window = ok ? parts[0].trimmed().toULongLong(&ok) : 0;
     if (!ok || window < 1 || window > 1000000)
-        return refuse(kConverge, text,
-                      QStringLiteral("must be W[,TOL]: W a whole number of evaluations in [1, "
-                                     "1000000], TOL a relative tolerance >= 0"));
+        return refuseOption(
+            kConverge, text,
+            QStringLiteral("must be W[,TOL]: W a whole number of evaluations in [1, "
+                           "1000000], TOL a relative tolerance >= 0"));
     double tolerance = s.convergenceTolerance;
     if (parts.size() == 2) {
         tolerance = parts[1].trimmed().toDouble(&ok);
         if (!ok || !(tolerance >= 0.0) || !std::isfinite(tolerance))
-            return refuse(kConverge, text,
-                          QStringLiteral("the tolerance TOL must be a finite number >= 0"));
+            return refuseOption(kConverge, text,
+                                QStringLiteral("the tolerance TOL must be a finite number >= 0"));
     }
     s.convergenceWindow = window;
     s.convergenceTolerance = tolerance;
@@ -60,17 +55,18 @@ bool readConvergence(const QCommandLineParser& p, TuneSettings& s) {
 
 bool readSettings(const QCommandLineParser& p, TuneSettings& s, std::string& budgetText) {
     if (p.isSet(kObjective) && !parseObjective(p.value(kObjective).toStdString(), s.objective))
-        return refuse(kObjective, p.value(kObjective),
-                      QStringLiteral("must be rms, steadyRms, iae or itae"));
+        return refuseOption(kObjective, p.value(kObjective),
+                            QStringLiteral("must be rms, steadyRms, iae or itae"));
     if (p.isSet(kAggregate) && !parseAggregate(p.value(kAggregate).toStdString(), s.aggregate))
-        return refuse(kAggregate, p.value(kAggregate), QStringLiteral("must be mean or max"));
+        return refuseOption(kAggregate, p.value(kAggregate), QStringLiteral("must be mean or max"));
     if (!p.isSet(kBudget))
-        return refuse(kBudget, QString(),
-                      QStringLiteral("is required, e.g. --budget 'chattering<=20,maxTorque<=25'"));
+        return refuseOption(
+            kBudget, QString(),
+            QStringLiteral("is required, e.g. --budget 'chattering<=20,maxTorque<=25'"));
     budgetText = p.value(kBudget).toStdString();
     std::string error;
     const auto budgets = parseBudgets(budgetText, &error);
-    if (!budgets) return refuse(kBudget, p.value(kBudget), QString::fromStdString(error));
+    if (!budgets) return refuseOption(kBudget, p.value(kBudget), QString::fromStdString(error));
     s.budgets = *budgets;
     qulonglong evals = s.evaluations, seed = s.seed;
     if (!readWholeNumber(p, kEvals, 1, 1000000, evals) ||
@@ -92,7 +88,8 @@ bool readSet(const QCommandLineParser& p, const QString& option, std::string_vie
     text = p.isSet(option) ? p.value(option).toStdString() : std::string(fallback);
     std::string error;
     auto set = readScenarioSet(text, base, kinds, &error, &points);
-    if (!set) return refuse(option, QString::fromStdString(text), QString::fromStdString(error));
+    if (!set)
+        return refuseOption(option, QString::fromStdString(text), QString::fromStdString(error));
     scenarios = std::move(*set);
     return true;
 }
