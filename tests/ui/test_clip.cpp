@@ -144,6 +144,16 @@ QStringList entries(const QString& dir) {
     return QDir(dir).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
 }
 
+// The window at 1000×700 and shown (a clip records it as it paints), quickScenario()
+// loaded and paused.
+void showPaused(MainWindow& w) {
+    w.setSpeed(0.0);
+    w.resize(1000, 700);
+    w.show();
+    w.useScenario(quickScenario());
+    QTest::qWait(100);
+}
+
 }  // namespace
 
 class TestClip : public QObject {
@@ -168,11 +178,7 @@ class TestClip : public QObject {
         QFETCH(int, rate);
         QTemporaryDir dir;
         MainWindow w(false);
-        w.setSpeed(0.0);
-        w.resize(1000, 700);
-        w.show();  // recorded as it paints
-        w.useScenario(quickScenario());
-        QTest::qWait(100);
+        showPaused(w);
         ClipRecorder clip(w);
         QString error;
         const QString path = dir.filePath(file);
@@ -280,11 +286,7 @@ class TestClip : public QObject {
     void theIndicatorIsNotFilmed() {
         QTemporaryDir dir;
         MainWindow w(false);
-        w.setSpeed(0.0);
-        w.resize(1000, 700);
-        w.show();  // recorded as it paints
-        w.useScenario(quickScenario());
-        QTest::qWait(100);
+        showPaused(w);
         auto* figures = w.findChild<ui::FigureActions*>();
         auto* indicator = w.findChild<QLabel*>("recordingIndicator");
         QVERIFY(figures && indicator);
